@@ -1,0 +1,25 @@
+set(classes
+  vtkGBufferPass)
+
+# Shaders are kept as .glsl files and turned into C strings at build time.
+set(shader_files
+  glsl/vtkGBufferCommon.glsl
+  glsl/vtkGBufferDisplayFS.glsl)
+
+set(shader_sources)
+set(shader_headers)
+foreach (shader_file IN LISTS shader_files)
+  vtk_encode_string(
+    INPUT         "${shader_file}"
+    EXPORT_SYMBOL "VTKRENDERINGDEFERRED_NO_EXPORT"
+    EXPORT_HEADER "vtkRenderingDeferredModule.h"
+    HEADER_OUTPUT header
+    SOURCE_OUTPUT source)
+  list(APPEND shader_sources "${source}")
+  list(APPEND shader_headers "${header}")
+endforeach ()
+
+vtk_module_add_module(vtkDeferred::RenderingDeferred
+  CLASSES         ${classes}
+  SOURCES         ${shader_sources}
+  PRIVATE_HEADERS ${shader_headers})

@@ -1,0 +1,53 @@
+// vtkGBufferCommon.glsl
+// Encodings shared by the G-buffer writer (vtkGBufferPass's mapper shader
+// replacements) and every pass that reads the G-buffer. Keep the C++ twins in
+// vtkGBufferPass.cxx (DecodeNormal, ReconstructViewPosition) in step.
+
+vec2 gbSignNotZero(vec2 v)
+{
+  return vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0);
+}
+
+// Octahedral encoding of a view-space normal into [0,1]^2 (Cigolle et al.
+// 2014). Stored in RG16 unorm this keeps the angle within 0.005 degree.
+// A zero-length or NaN normal is stored as (0,0,1), facing the camera, so
+// that readers never see NaN.
+vec2 gbEncodeNormal(vec3 n)
+{
+  float l1 = abs(n.x) + abs(n.y) + abs(n.z);
+  if (!(l1 > 1e-30))
+  {
+    return vec2(0.5, 0.5);
+  }
+  vec2 p = n.xy / l1;
+  if (n.z < 0.0)
+  {
+    p = (1.0 - abs(p.yx)) * gbSignNotZero(p);
+  }
+  return clamp(p * 0.5 + 0.5, 0.0, 1.0);
+}
+
+vec3 gbDecodeNormal(vec2 e)
+{
+  vec2 f = e * 2.0 - 1.0;
+  vec3 n = vec3(f, 1.0 - abs(f.x) - abs(f.y));
+  float t = max(-n.z, 0.0);
+  n.xy -= t * gbSignNotZero(n.xy);
+  return normalize(n);
+}
+
+// View-space position from the pixel's normalized device coordinates and
+// its linear view depth (distance along -z). projRow0/1/3 are rows 0, 1 and
+// 3 of VTK's (row-major) projection matrix. Solving the projection for x and
+// y at a known z avoids inverting the non-linear window depth, so it keeps
+// float precision at any near/far ratio, and covers perspective (row 3 =
+// 0,0,-1,0), parallel (row 3 = 0,0,0,1) and off-axis projections alike.
+vec3 gbReconstructPositionVC(vec2 ndc, float viewDepth, vec4 projRow0, vec4 projRow1,
+  vec4 projRow3)
+{
+  float z = -viewDepth;
+  float w = projRow3.z * z + projRow3.w;
+  float y = (ndc.y * w - projRow1.z * z - projRow1.w) / projRow1.y;
+  float x = (ndc.x * w - projRow0.y * y - projRow0.z * z - projRow0.w) / projRow0.x;
+  return vec3(x, y, z);
+}

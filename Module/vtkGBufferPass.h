@@ -1,0 +1,319 @@
+/**
+ * @class   vtkGBufferPass
+ * @brief   Render a renderer's opaque props once into a G-buffer.
+ *
+ * vtkGBufferPass draws the opaque geometry of a renderer into a multiple
+ * render target framebuffer (the G-buffer) that deferred passes (lighting,
+ * ambient occlusion, motion blur) read. It does so by shader replacement on
+ * VTK's own poly-data mappers, so every ordinary actor (lookup-table colours,
+ * textures, property colours, flat/Gouraud/Phong, lines, points, two-sided
+ * surfaces, with or without normals) lands in it as VTK would have drawn it.
+ *
+ * Channels are allocated only when requested (RequestChannel(), SetChannels())
+ * and follow the renderer's viewport size. The depth attachment always exists,
+ * since the geometry needs a depth test.
+ *
+ * Conventions (all in the renderer's view coordinates, VC: camera at the
+ * origin looking down -z, +y up, in world units):
+ * - ALBEDO: diffuse colour (diffuse coefficient times diffuse colour, after
+ *   lookup tables and textures) and ambient colour (ambient coefficient times
+ *   ambient colour, after lookup tables and textures): what VTK's lighting
+ *   adds as `ambientColor + diffuseColor * diffuseLight`. Both in RGBA16F.
+ * - NORMAL: the view-space normal VTK lights with (after the two-sided flip),
+ *   octahedral encoded in RG16 (angular error below 0.005 degree).
+ *   Props without a usable normal store (0,0,1).
+ * - DEPTH: a 32-bit float depth attachment plus the linear view depth
+ *   (distance along -z, R32F). Position reconstruction from the linear depth
+ *   (see ReconstructViewPosition()) is exact for perspective and parallel
+ *   projections and keeps float precision at near/far ratios of 1e8.
+ *   Background pixels have window depth 1 and view depth 0.
+ * - MATERIAL: specular colour (coefficient times colour) and specular power,
+ *   RGBA16F. A negative power marks a fragment that VTK draws unlit
+ *   (lighting off, or lines and points without normals); VTK then shows
+ *   ambient + diffuse colour.
+ * - VELOCITY: screen-space velocity in pixels per frame, +x right, +y up:
+ *   where a surface point is drawn now minus where it was drawn in this
+ *   pass's previous Render() (RG32F). Computed from the camera's previous
+ *   view and projection and each prop's previous model matrix, all composed
+ *   on the CPU in double precision and applied to the view-space position,
+ *   so it is immune to VTK's coordinate shift/scale and to huge offsets.
+ *   A prop's first frame has zero velocity.
+ *
+ * Only opaque geometry goes into the G-buffer. After filling it, the pass
+ * shows one channel (SetDisplayChannel()) in the renderer's viewport and
+ * writes the G-buffer depth there, then lets VTK draw translucent props,
+ * volumes and overlays on top, so they are not lost.
+ *
+ * Textures: VTK multiplies the whole lit colour by an actor texture after
+ * lighting (without clamping). The G-buffer folds that factor into the
+ * diffuse, ambient and specular colours, which gives the same sum.
+ */
+
+#ifndef vtkGBufferPass_h
+#define vtkGBufferPass_h
+
+#include "vtkOpenGLRenderPass.h"
+#include "vtkRenderingDeferredModule.h" // for export macro
+
+#include <memory> // for std::unique_ptr
+
+class vtkImageData;
+class vtkMatrix4x4;
+class vtkOpenGLFramebufferObject;
+class vtkOpenGLQuadHelper;
+class vtkOpenGLRenderWindow;
+class vtkProp;
+class vtkRenderer;
+class vtkTextureObject;
+
+class VTKRENDERINGDEFERRED_EXPORT vtkGBufferPass : public vtkOpenGLRenderPass
+{
+public:
+  static vtkGBufferPass* New();
+  vtkTypeMacro(vtkGBufferPass, vtkOpenGLRenderPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * The logical channels of the G-buffer.
+   */
+  enum Channel
+  {
+    ALBEDO = 0,
+    NORMAL = 1,
+    DEPTH = 2,
+    MATERIAL = 3,
+    VELOCITY = 4,
+    NUMBER_OF_CHANNELS = 5
+  };
+
+  /**
+   * Bit of a channel in the mask of SetChannels(): 1 << channel.
+   * Returns 0 (with a warning) for an unknown channel.
+   */
+  static int GetChannelBit(int channel);
+
+  /**
+   * Name of a channel ("Albedo", "Normal", ...), or "Unknown".
+   */
+  static const char* GetChannelName(int channel);
+
+  ///@{
+  /**
+   * Which channels are allocated and written, as a mask of channel bits.
+   * Default: ALBEDO only. Unknown bits are dropped with a warning.
+   */
+  void SetChannels(int mask);
+  vtkGetMacro(Channels, int);
+  ///@}
+
+  /**
+   * Add one channel to the ones allocated and written (passes call this for
+   * what they read). An unknown channel is ignored with a warning.
+   */
+  void RequestChannel(int channel);
+
+  /**
+   * Whether a channel is requested.
+   */
+  bool HasChannel(int channel) const;
+
+  ///@{
+  /**
+   * The channel shown in the viewport after the G-buffer is filled:
+   * albedo as is, normals as RGB (n * 0.5 + 0.5), depth as grey (near
+   * black, far white over the camera's clipping range), material as
+   * (specular intensity, power / 128, lit), velocity as a colour wheel
+   * (hue = direction, saturation = speed / VelocityDisplayScale).
+   * The displayed channel is requested automatically. Default ALBEDO.
+   * An unknown channel is ignored with a warning.
+   */
+  void SetDisplayChannel(int channel);
+  vtkGetMacro(DisplayChannel, int);
+  ///@}
+
+  ///@{
+  /**
+   * Speed in pixels per frame shown fully saturated in the velocity display.
+   * Default 16.
+   */
+  vtkSetClampMacro(VelocityDisplayScale, double, 1e-6, 1e6);
+  vtkGetMacro(VelocityDisplayScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * Whether Render() shows the display channel and then draws translucent
+   * props, volumes and overlays. Passes that consume the G-buffer turn this
+   * off and compose the frame themselves. Default on.
+   */
+  vtkSetMacro(DisplayEnabled, bool);
+  vtkGetMacro(DisplayEnabled, bool);
+  vtkBooleanMacro(DisplayEnabled, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The pass that draws the geometry into the G-buffer. By default the pass
+   * updates the lights and draws the opaque props itself; a delegate given
+   * here replaces that (it is called with the G-buffer bound).
+   */
+  virtual void SetDelegatePass(vtkRenderPass* delegatePass);
+  vtkGetObjectMacro(DelegatePass, vtkRenderPass);
+  ///@}
+
+  /**
+   * Fill the G-buffer for s's renderer; see the class description.
+   */
+  void Render(const vtkRenderState* s) override;
+
+  /**
+   * Release the G-buffer textures, framebuffer and shaders.
+   */
+  void ReleaseGraphicsResources(vtkWindow* w) override;
+
+  /**
+   * Read a channel of the last frame back into `output` as float point data,
+   * pixel (0,0) at the bottom left, one point per pixel:
+   * - ALBEDO: scalars "Albedo" (diffuse RGB), array "Ambient" (RGB).
+   * - NORMAL: scalars "Normal" (decoded unit view-space normal).
+   * - DEPTH: scalars "Depth" (linear view depth, 0 on the background),
+   *   arrays "WindowDepth" (the depth attachment) and "Position"
+   *   (reconstructed view-space position, 0 on the background).
+   * - MATERIAL: scalars "SpecularColor" (RGB), arrays "SpecularPower" and
+   *   "Lighting" (1 lit, 0 unlit).
+   * - VELOCITY: scalars "Velocity" (pixels per frame, +x right, +y up).
+   * Returns false with a warning when the channel is unknown, was not
+   * requested, or nothing has been rendered yet. Needs the render window's
+   * context (call after Render()).
+   */
+  bool ReadChannel(int channel, vtkImageData* output);
+
+  /**
+   * View-space position of the pixel centre (x, y) (in G-buffer pixels,
+   * possibly fractional) at linear view depth `depth`, using the projection
+   * of the last frame. The GLSL twin is gbReconstructPositionVC() in
+   * vtkGBufferCommon.glsl. Works for perspective, parallel and off-axis
+   * projections.
+   */
+  void ReconstructViewPosition(double x, double y, double depth, double position[3]) const;
+
+  ///@{
+  /**
+   * Size in pixels of the G-buffer of the last frame (0 before the first).
+   */
+  int GetWidth() const { return this->Size[0]; }
+  int GetHeight() const { return this->Size[1]; }
+  ///@}
+
+  /**
+   * Textures of the last frame, for passes that read the G-buffer.
+   * `index` picks the texture within a channel (ALBEDO: 0 diffuse,
+   * 1 ambient). nullptr if the channel is not allocated.
+   */
+  vtkTextureObject* GetChannelTexture(int channel, int index = 0);
+
+  /**
+   * The 32-bit float depth attachment of the last frame.
+   */
+  vtkTextureObject* GetDepthTexture();
+
+  /**
+   * The framebuffer holding the G-buffer (bound while the geometry is drawn).
+   */
+  vtkOpenGLFramebufferObject* GetFramebuffer();
+
+  ///@{
+  /**
+   * The camera matrices of the last frame and of the one before it
+   * (row-major, VTK convention: view = world to view coordinates, projection
+   * = view to clip coordinates as VTK's mappers use them). Before the second
+   * frame the previous matrices equal the current ones.
+   */
+  void GetViewMatrix(vtkMatrix4x4* m) const;
+  void GetProjectionMatrix(vtkMatrix4x4* m) const;
+  void GetPreviousViewMatrix(vtkMatrix4x4* m) const;
+  void GetPreviousProjectionMatrix(vtkMatrix4x4* m) const;
+  ///@}
+
+  ///@{
+  /**
+   * The per-prop tracker that keeps each prop's previous model matrix.
+   * A prop enters when it is drawn and leaves after a frame in which it was
+   * not drawn (removed, hidden, or deleted), so the tracker never grows
+   * beyond the props of one frame and never holds a dangling pointer.
+   */
+  int GetNumberOfTrackedProps() const;
+  bool IsPropTracked(vtkProp* prop) const;
+  ///@}
+
+  /**
+   * Whether anything moved on screen in the last frame: the camera, or a
+   * tracked prop's model matrix. False on a static frame and on the first
+   * frame. Motion blur uses this to skip static frames.
+   */
+  vtkGetMacro(MotionDetected, bool);
+
+  /**
+   * Number of Render() calls that filled the G-buffer.
+   */
+  vtkGetMacro(FrameCount, vtkTypeUInt64);
+
+  /**
+   * Number of draw calls of the last frame that wrote the G-buffer.
+   */
+  vtkGetMacro(NumberOfGBufferDraws, int);
+
+  ///@{
+  /**
+   * vtkOpenGLRenderPass API: the G-buffer outputs are added to VTK's
+   * poly-data mapper shaders, and their uniforms set per draw.
+   */
+  bool PreReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
+  bool PostReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
+  bool SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
+    vtkOpenGLVertexArrayObject* VAO = nullptr) override;
+  vtkMTimeType GetShaderStageMTime() override;
+  ///@}
+
+protected:
+  vtkGBufferPass();
+  ~vtkGBufferPass() override;
+
+  // Create, resize or drop the attachments so that they match the requested
+  // channels and the size. Returns false if the framebuffer is incomplete.
+  bool UpdateTargets(vtkOpenGLRenderWindow* renWin, int width, int height);
+
+  // Record the camera matrices of this frame (and keep the last ones).
+  void UpdateCameraMatrices(vtkRenderer* ren);
+
+  // Draw the opaque geometry into the bound G-buffer.
+  void RenderGeometry(const vtkRenderState* s);
+
+  // Show the display channel in the viewport (x, y, w, h) of the current
+  // framebuffer, with the G-buffer depth, then draw translucent props,
+  // volumes and overlays.
+  void RenderDisplay(const vtkRenderState* s, int x, int y);
+
+  vtkRenderPass* DelegatePass;
+  int Channels;
+  int AllocatedChannels;
+  int DisplayChannel;
+  double VelocityDisplayScale;
+  bool DisplayEnabled;
+  bool MotionDetected;
+  vtkTypeUInt64 FrameCount;
+  int NumberOfGBufferDraws;
+  int Size[2];
+  vtkMTimeType ChannelsTime;
+
+private:
+  vtkGBufferPass(const vtkGBufferPass&) = delete;
+  void operator=(const vtkGBufferPass&) = delete;
+
+  class vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif

@@ -1,0 +1,5 @@
+add_subdirectory(Cxx)
+if (TARGET vtkDeferred::vtkDeferredPythonModules)
+  add_subdirectory(Python)
+endif ()
+add_subdirectory(Downstream)
