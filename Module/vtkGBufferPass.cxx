@@ -809,10 +809,6 @@ bool vtkGBufferPass::PostReplaceShaderValues(std::string& vertexShader,
       output(TARGET_VELOCITY) + " = vec4(gbVelocity, 0.0, 1.0);\n";
   }
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::GBuffer::Impl", impl, false);
-  if (getenv("VTKDEFERRED_DUMP_SHADERS"))
-  {
-    cerr << "=== VS\n" << vertexShader << "\n=== GS\n" << geometryShader << "\n=== FS\n" << fragmentShader << "\n";
-  }
   return true;
 }
 

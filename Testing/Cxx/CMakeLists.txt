@@ -1,5 +1,7 @@
 include_directories("${CMAKE_SOURCE_DIR}/Examples")
 
+# Regression images (baselines in ../Data/Baseline, each looked at before it
+# was committed) and numeric tests (NO_VALID) that assert tolerances.
 vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestGBufferAlbedo.cxx
   TestGBufferNormal.cxx
@@ -7,5 +9,14 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestGBufferMaterial.cxx
   TestGBufferVelocity.cxx
   TestGBufferParallel.cxx
+  TestGBufferComposite.cxx
+  TestGBufferVelocityActor.cxx,NO_VALID
+  TestGBufferVelocityCamera.cxx,NO_VALID
+  TestGBufferTracker.cxx,NO_VALID
+  TestGBufferNormalAccuracy.cxx,NO_VALID
+  TestGBufferPositionReconstruction.cxx,NO_VALID
+  TestGBufferLargeCoordinates.cxx,NO_VALID
+  TestGBufferBadInput.cxx,NO_VALID
+  TestGBufferChannels.cxx,NO_VALID
   )
 vtk_test_cxx_executable(vtkDeferredCxxTests tests RENDERING_FACTORY)

@@ -3,7 +3,11 @@
 #define vtkGBufferTestUtilities_h
 
 #include "vtkCallbackCommand.h"
+#include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkMath.h"
+#include "vtkPlaneSource.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkDataArray.h"
 #include "vtkGBufferPass.h"
 #include "vtkImageData.h"
@@ -72,9 +76,81 @@ inline int ForEachCovered(vtkGBufferPass* pass, const std::function<void(int, in
   return count;
 }
 
+/// A square facing +z of side `size` centred at `center`, with double
+/// precision points (so that huge offsets survive in the data).
+inline vtkSmartPointer<vtkActor> MakeSquare(
+  double cx, double cy, double cz, double size, vtkRenderer* renderer)
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  plane->SetOrigin(cx - size / 2, cy - size / 2, cz);
+  plane->SetPoint1(cx + size / 2, cy - size / 2, cz);
+  plane->SetPoint2(cx - size / 2, cy + size / 2, cz);
+  plane->SetResolution(2, 2);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(plane->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  if (renderer)
+  {
+    renderer->AddActor(actor);
+  }
+  return actor;
+}
+
+/// Perspective camera at `eye` looking down -z with a vertical view angle,
+/// fixed clipping range.
+inline void SetCamera(vtkRenderer* renderer, double ex, double ey, double ez, double viewAngle,
+  double nearPlane, double farPlane)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(ex, ey, ez);
+  camera->SetFocalPoint(ex, ey, ez - 1.0);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetViewAngle(viewAngle);
+  camera->SetClippingRange(nearPlane, farPlane);
+}
+
+/// Pixels per world unit at view distance z for a perspective camera.
+inline double PixelsPerUnit(vtkRenderer* renderer, double z)
+{
+  int w = 0, h = 0, x = 0, y = 0;
+  renderer->GetTiledSizeAndOrigin(&w, &h, &x, &y);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  if (camera->GetParallelProjection())
+  {
+    return 0.5 * h / camera->GetParallelScale();
+  }
+  return 0.5 * h / (z * std::tan(vtkMath::RadiansFromDegrees(camera->GetViewAngle()) / 2.0));
+}
+
+/// Largest difference between the velocity channel and `expected(x, y)` over
+/// covered pixels (pixel centres x = i + 0.5, y = j + 0.5); also counts them.
+inline double MaxVelocityError(vtkGBufferPass* pass,
+  const std::function<void(double, double, double[2])>& expected, int* covered = nullptr)
+{
+  vtkNew<vtkImageData> velocity;
+  pass->ReadChannel(vtkGBufferPass::VELOCITY, velocity);
+  vtkDataArray* v = velocity->GetPointData()->GetScalars();
+  double worst = 0.0;
+  const int count = ForEachCovered(pass, [&](int i, int j, vtkIdType k) {
+    double e[2];
+    expected(i + 0.5, j + 0.5, e);
+    const double dx = v->GetComponent(k, 0) - e[0];
+    const double dy = v->GetComponent(k, 1) - e[1];
+    const double d = std::sqrt(dx * dx + dy * dy);
+    worst = (d > worst || std::isnan(d)) ? (std::isnan(d) ? 1e30 : d) : worst;
+  });
+  if (covered)
+  {
+    *covered = count;
+  }
+  return worst;
+}
+
 /// Regression image of one channel's debug display for the demo scene.
-/// With `moveBetweenFrames` two frames are drawn, the second after the
-/// isosurface turned and the camera orbited, so that velocity is not zero.
+/// For VELOCITY the isosurface turns, the sphere slides and the camera
+/// orbits at every frame, so that velocity is not zero.
 inline int RunChannelImageTest(int argc, char* argv[], int channel, bool parallel,
   const std::function<void(vtkRenderer*)>& extra = nullptr)
 {
