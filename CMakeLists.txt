@@ -62,6 +62,9 @@ endif ()
 
 if (VTKDEFERRED_WRAP_PYTHON AND TARGET VTK::WrappingPythonCore)
   add_subdirectory(Wrapping/Python)
+  if (BUILD_TESTING)
+    add_subdirectory(Testing/Python)
+  endif ()
 endif ()
 
 if (VTKDEFERRED_BUILD_EXAMPLES)
@@ -74,14 +77,17 @@ endif ()
 # CMake package for downstream projects: find_package(vtkDeferred) gives
 # vtkDeferred::RenderingDeferred (the module export written by vtk_module_build).
 include(CMakePackageConfigHelpers)
+# Written next to the build tree's exported targets too, so that the build
+# tree itself can be found (CMAKE_PREFIX_PATH=build, see scripts/env.sh).
+set(config_dir "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/vtkDeferred")
 configure_package_config_file(
   "${CMAKE_CURRENT_SOURCE_DIR}/cmake/vtkDeferredConfig.cmake.in"
-  "${CMAKE_CURRENT_BINARY_DIR}/vtkDeferredConfig.cmake"
+  "${config_dir}/vtkDeferredConfig.cmake"
   INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/vtkDeferred")
 write_basic_package_version_file(
-  "${CMAKE_CURRENT_BINARY_DIR}/vtkDeferredConfigVersion.cmake"
+  "${config_dir}/vtkDeferredConfigVersion.cmake"
   COMPATIBILITY SameMajorVersion)
 install(FILES
-  "${CMAKE_CURRENT_BINARY_DIR}/vtkDeferredConfig.cmake"
-  "${CMAKE_CURRENT_BINARY_DIR}/vtkDeferredConfigVersion.cmake"
+  "${config_dir}/vtkDeferredConfig.cmake"
+  "${config_dir}/vtkDeferredConfigVersion.cmake"
   DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/vtkDeferred")

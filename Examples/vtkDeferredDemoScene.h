@@ -141,7 +141,7 @@ inline Scene AddScene(vtkRenderer* renderer)
   cubeMapper->SetInputConnection(cube->GetOutputPort());
   scene.Cube = vtkSmartPointer<vtkActor>::New();
   scene.Cube->SetMapper(cubeMapper);
-  scene.Cube->SetPosition(-11, 10, -8);
+  scene.Cube->SetPosition(-12, -12, -9);
   scene.Cube->GetProperty()->SetColor(0.3, 0.8, 0.4);
   scene.Cube->GetProperty()->LightingOff();
   renderer->AddActor(scene.Cube);

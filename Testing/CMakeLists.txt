@@ -1,5 +1,4 @@
+# Added by vtk_module_build (TEST_DIRECTORY_NAME ../Testing). The Python
+# tests are added from the top level, once the wrapping exists.
 add_subdirectory(Cxx)
-if (TARGET vtkDeferred::vtkDeferredPythonModules)
-  add_subdirectory(Python)
-endif ()
 add_subdirectory(Downstream)

@@ -1,0 +1,99 @@
+// vtkDeferredDemo: the G-buffer channels of the demo scene side by side.
+//
+//   vtkDeferredDemo [output.png] [width height]
+//
+// Six viewports share one camera: VTK's own forward rendering for reference,
+// then the albedo, normal, depth, material and velocity channels of
+// vtkGBufferPass. The isosurface turns and the camera orbits between
+// frames, so the velocity channel shows motion. Renders offscreen and writes
+// a PNG (default out/demo.png).
+#include "vtkCallbackCommand.h"
+#include "vtkGBufferPass.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkRenderWindow.h"
+#include "vtkTextActor.h"
+#include "vtkTextProperty.h"
+#include "vtkWindowToImageFilter.h"
+
+#include "vtkDeferredDemoScene.h"
+
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+int main(int argc, char* argv[])
+{
+  const std::string output = argc > 1 ? argv[1] : "out/demo.png";
+  const int width = argc > 3 ? std::atoi(argv[2]) : 1200;
+  const int height = argc > 3 ? std::atoi(argv[3]) : 600;
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(width, height);
+
+  const char* titles[6] = { "VTK forward", "albedo", "normal", "depth", "material",
+    "velocity" };
+  std::vector<vtkSmartPointer<vtkRenderer>> renderers;
+  std::vector<vtkSmartPointer<vtkGBufferPass>> passes;
+  std::vector<vtkDeferredDemo::Scene> scenes;
+  for (int k = 0; k < 6; ++k)
+  {
+    auto renderer = vtkSmartPointer<vtkRenderer>::New();
+    const double x = (k % 3) / 3.0;
+    const double y = (k < 3) ? 0.5 : 0.0;
+    renderer->SetViewport(x, y, x + 1.0 / 3.0, y + 0.5);
+    scenes.push_back(vtkDeferredDemo::AddScene(renderer));
+    if (k > 0)
+    {
+      renderer->SetActiveCamera(renderers[0]->GetActiveCamera());
+      auto gbuffer = vtkSmartPointer<vtkGBufferPass>::New();
+      gbuffer->SetDisplayChannel(k - 1); // ALBEDO, NORMAL, DEPTH, MATERIAL, VELOCITY
+      gbuffer->SetVelocityDisplayScale(4.0);
+      renderer->SetPass(gbuffer);
+      passes.push_back(gbuffer);
+    }
+    vtkNew<vtkTextActor> label;
+    label->SetInput(titles[k]);
+    label->GetTextProperty()->SetFontSize(16);
+    label->SetPosition(8, 8);
+    renderer->AddActor2D(label);
+    window->AddRenderer(renderer);
+    renderers.push_back(renderer);
+  }
+
+  // A turntable: the isosurface turns and the camera orbits a little at
+  // every frame, so velocity is the same whichever frame is captured.
+  vtkNew<vtkCallbackCommand> turn;
+  turn->SetClientData(&scenes);
+  turn->SetCallback([](vtkObject*, unsigned long, void* data, void*) {
+    for (auto& scene : *static_cast<std::vector<vtkDeferredDemo::Scene>*>(data))
+    {
+      scene.Isosurface->RotateZ(4.0);
+    }
+  });
+  window->AddObserver(vtkCommand::StartEvent, turn);
+  for (int frame = 0; frame < 3; ++frame)
+  {
+    renderers[0]->GetActiveCamera()->Azimuth(1.0);
+    renderers[0]->ResetCameraClippingRange();
+    window->Render();
+  }
+
+  vtkNew<vtkWindowToImageFilter> capture;
+  capture->SetInput(window);
+  capture->ShouldRerenderOff();
+  capture->ReadFrontBufferOff();
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputConnection(capture->GetOutputPort());
+  writer->SetFileName(output.c_str());
+  writer->Write();
+
+  for (auto& gbuffer : passes)
+  {
+    gbuffer->ReleaseGraphicsResources(window);
+  }
+  std::printf("%s\n", output.c_str());
+  return EXIT_SUCCESS;
+}
