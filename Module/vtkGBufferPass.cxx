@@ -67,11 +67,16 @@ struct TargetFormat
   std::array<float, 4> Clear;
 };
 
-// RGBA16F rather than RGB16F: RGB16F is not required to be colour-renderable.
+// Sized for bandwidth, which is what filling the G-buffer costs (measured on
+// llvmpipe: time follows bytes per pixel). Diffuse and ambient colours are
+// coefficients times 8-bit colours in [0,1], so RGBA8 loses at most half a
+// step (nothing when the coefficient is 1). Specular power needs more than
+// 8 bits, hence RGBA16F (RGBA rather than RGB: RGB16F is not required to be
+// colour-renderable). Half-float velocity keeps 0.05 px up to 100 px/frame.
 const TargetFormat TargetFormats[NUMBER_OF_TARGETS] = {
-  { vtkGBufferPass::ALBEDO, "diffuse", GL_RGBA16F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT,
+  { vtkGBufferPass::ALBEDO, "diffuse", GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, VTK_UNSIGNED_CHAR,
     { { 0.f, 0.f, 0.f, 0.f } } },
-  { vtkGBufferPass::ALBEDO, "ambient", GL_RGBA16F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT,
+  { vtkGBufferPass::ALBEDO, "ambient", GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, VTK_UNSIGNED_CHAR,
     { { 0.f, 0.f, 0.f, 0.f } } },
   // (0.5, 0.5) decodes to (0,0,1): background and unlit fragments face the camera.
   { vtkGBufferPass::NORMAL, "normal", GL_RG16, GL_RG, GL_UNSIGNED_SHORT, 2, VTK_UNSIGNED_SHORT,
@@ -139,6 +144,7 @@ struct TrackedProp
   bool HasPrevious = false;
   Matrix PreviousModel;
   std::array<float, 16> PrevVCToClip; // for this frame, GL column-major
+  bool Moving = false;                 // moved on screen since last frame
 };
 
 void InsertBeforeMain(std::string& source, const std::string& declarations)
@@ -164,6 +170,7 @@ public:
   vtkSmartPointer<vtkTextureObject> Textures[NUMBER_OF_TARGETS];
   int Attachment[NUMBER_OF_TARGETS]; // colour attachment of each target, -1 if none
   int NumberOfAttachments = 0;
+  bool AttachmentsValid = false; // the framebuffer holds the current textures
 
   std::unique_ptr<vtkOpenGLQuadHelper> DisplayQuad;
 
@@ -226,6 +233,7 @@ TrackedProp& vtkGBufferPass::vtkInternals::Track(
   entry.Frame = frame;
 
   Matrix prevVCToClip = this->Projection; // a first frame has zero velocity
+  entry.Moving = false;
   if (entry.HasPrevious)
   {
     if (entry.PreviousModel != model)
@@ -238,6 +246,7 @@ TrackedProp& vtkGBufferPass::vtkInternals::Track(
       const Matrix viewToModel = Multiply(Inverted(model), this->InverseView);
       prevVCToClip =
         Multiply(this->PreviousProjection, Multiply(previousModelView, viewToModel));
+      entry.Moving = prevVCToClip != this->Projection;
     }
   }
   const Matrix gl = Transposed(prevVCToClip);
@@ -260,7 +269,6 @@ vtkGBufferPass::vtkGBufferPass()
   , FrameCount(0)
   , NumberOfGBufferDraws(0)
   , Size{ 0, 0 }
-  , ChannelsTime(0)
   , Internals(new vtkInternals)
 {
 }
@@ -416,7 +424,7 @@ bool vtkGBufferPass::UpdateTargets(vtkOpenGLRenderWindow* renWin, int width, int
 
   vtkOpenGLFramebufferObject* fbo = internals.Framebuffer;
   fbo->Bind(GL_FRAMEBUFFER);
-  if (layoutChanged || fbo->GetNumberOfColorAttachments() != internals.NumberOfAttachments)
+  if (layoutChanged || !internals.AttachmentsValid)
   {
     fbo->RemoveColorAttachments(NUMBER_OF_TARGETS);
     int next = 0;
@@ -430,15 +438,14 @@ bool vtkGBufferPass::UpdateTargets(vtkOpenGLRenderWindow* renWin, int width, int
     }
     internals.NumberOfAttachments = next;
     fbo->AddDepthAttachment(internals.DepthTexture);
+    internals.AttachmentsValid = true;
   }
   fbo->ActivateDrawBuffers(internals.NumberOfAttachments);
   if (wanted != this->AllocatedChannels)
   {
     // The mapper shaders write one output per attachment: rebuild them.
     this->AllocatedChannels = wanted;
-    this->ChannelsTime = this->GetMTime() + 1;
-    this->Modified();
-    this->ChannelsTime = this->GetMTime();
+    this->ShaderStageTime.Modified();
   }
   const char* status = nullptr;
   if (!vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, status))
@@ -708,57 +715,41 @@ bool vtkGBufferPass::PostReplaceShaderValues(std::string& vertexShader,
   const bool wantDepth = internals.Attachment[TARGET_VIEW_DEPTH] >= 0;
   const bool wantVelocity = internals.Attachment[TARGET_VELOCITY] >= 0;
 
-  // Vertex shader: view-space depth and this/last frame's clip positions.
-  if (wantDepth || wantVelocity)
+  // Depth and velocity come from the view-space position. Filling the
+  // G-buffer is bound by per-fragment and per-triangle work on software
+  // rasterizers, so no varying is added when VTK already interpolates that
+  // position (lit shaders): last frame's clip position is then computed in
+  // the fragment shader, exactly, since it is linear in the view position.
+  const bool needPosition = wantDepth || wantVelocity;
+  const bool haveVertexVC = Contains(fragmentShader, "vec4 vertexVC = vertexVCVSOutput;");
+  std::string fsDecl = vtkGBufferCommon;
+  std::string positionVC = "vertexVC.xyz";
+  if (needPosition && !haveVertexVC)
   {
-    std::string decl;
+    std::string vsDecl = "out vec3 gbVertexVCVSOutput;\n";
     if (!Contains(vertexShader, "uniform mat4 MCVCMatrix"))
     {
-      decl += "uniform mat4 MCVCMatrix;\n";
+      vsDecl += "uniform mat4 MCVCMatrix;\n";
     }
-    decl += "out float gbViewDepthVSOutput;\n"
-            "out vec4 gbClipVSOutput;\n"
-            "out vec4 gbPrevClipVSOutput;\n"
-            "uniform mat4 gbVCToClip;\n"
-            "uniform mat4 gbPrevVCToClip;\n";
-    InsertBeforeMain(vertexShader, decl);
+    InsertBeforeMain(vertexShader, vsDecl);
     vtkShaderProgram::Substitute(vertexShader, "//VTK::GBuffer::Impl",
-      "vec4 gbVertexVC = MCVCMatrix * vertexMC;\n"
-      "  gbViewDepthVSOutput = -gbVertexVC.z;\n"
-      // Both positions through the same path, so a static prop gets
-      // exactly zero velocity.
-      "  gbClipVSOutput = gbVCToClip * gbVertexVC;\n"
-      "  gbPrevClipVSOutput = gbPrevVCToClip * gbVertexVC;\n",
-      false);
+      "gbVertexVCVSOutput = (MCVCMatrix * vertexMC).xyz;\n", false);
     if (!geometryShader.empty())
     {
-      InsertBeforeMain(geometryShader,
-        "in float gbViewDepthVSOutput[];\n"
-        "out float gbViewDepthGSOutput;\n"
-        "in vec4 gbClipVSOutput[];\n"
-        "out vec4 gbClipGSOutput;\n"
-        "in vec4 gbPrevClipVSOutput[];\n"
-        "out vec4 gbPrevClipGSOutput;\n");
+      InsertBeforeMain(geometryShader, "in vec3 gbVertexVCVSOutput[];\nout vec3 gbVertexVCGSOutput;\n");
       vtkShaderProgram::Substitute(geometryShader, "//VTK::GBuffer::Impl",
-        "gbViewDepthGSOutput = gbViewDepthVSOutput[i];\n"
-        "    gbClipGSOutput = gbClipVSOutput[i];\n"
-        "    gbPrevClipGSOutput = gbPrevClipVSOutput[i];\n",
-        false);
+        "gbVertexVCGSOutput = gbVertexVCVSOutput[i];\n", false);
     }
+    fsDecl += "in vec3 gbVertexVCVSOutput;\n";
+    positionVC = "gbVertexVCVSOutput";
   }
   vtkShaderProgram::Substitute(vertexShader, "//VTK::GBuffer::Impl", "", false);
   vtkShaderProgram::Substitute(geometryShader, "//VTK::GBuffer::Impl", "", false);
-
-  // Fragment shader.
-  std::string decl = vtkGBufferCommon;
-  if (wantDepth || wantVelocity)
+  if (wantVelocity)
   {
-    decl += "in float gbViewDepthVSOutput;\n"
-            "in vec4 gbClipVSOutput;\n"
-            "in vec4 gbPrevClipVSOutput;\n"
-            "uniform vec2 gbViewportSize;\n";
+    fsDecl += "uniform mat4 gbPrevVCToClip;\nuniform int gbMoving;\nuniform vec2 gbViewportSize;\n";
   }
-  InsertBeforeMain(fragmentShader, decl);
+  InsertBeforeMain(fragmentShader, fsDecl);
 
   // What VTK's lighting multiplies by after lighting (the actor texture) is
   // caught by letting the texture code act on white.
@@ -786,7 +777,7 @@ bool vtkGBufferPass::PostReplaceShaderValues(std::string& vertexShader,
   }
   if (wantDepth)
   {
-    impl += "  " + output(TARGET_VIEW_DEPTH) + " = vec4(gbViewDepthVSOutput, 0.0, 0.0, 1.0);\n";
+    impl += "  " + output(TARGET_VIEW_DEPTH) + " = vec4(-" + positionVC + ".z, 0.0, 0.0, 1.0);\n";
   }
   if (internals.Attachment[TARGET_MATERIAL] >= 0)
   {
@@ -797,13 +788,20 @@ bool vtkGBufferPass::PostReplaceShaderValues(std::string& vertexShader,
   }
   if (wantVelocity)
   {
-    // A vertex on the camera plane (w = 0) has no defined screen position:
-    // give it no velocity rather than infinity.
+    // Props that did not move (relative to the camera) skip the work and get
+    // exactly zero. A point on last frame's camera plane (w = 0) had no
+    // screen position: no velocity rather than infinity.
     impl += "  vec2 gbVelocity = vec2(0.0);\n"
-            "  if (abs(gbClipVSOutput.w) > 1e-30 && abs(gbPrevClipVSOutput.w) > 1e-30)\n"
+            "  if (gbMoving != 0)\n"
             "  {\n"
-            "    gbVelocity = (gbClipVSOutput.xy / gbClipVSOutput.w -\n"
-            "      gbPrevClipVSOutput.xy / gbPrevClipVSOutput.w) * 0.5 * gbViewportSize;\n"
+            "    vec4 gbPrevClip = gbPrevVCToClip * vec4(" +
+      positionVC +
+      ", 1.0);\n"
+            "    if (abs(gbPrevClip.w) > 1e-30)\n"
+            "    {\n"
+            "      vec2 gbPrevPixel = (gbPrevClip.xy / gbPrevClip.w * 0.5 + 0.5) * gbViewportSize;\n"
+            "      gbVelocity = gl_FragCoord.xy - gbPrevPixel;\n"
+            "    }\n"
             "  }\n"
             "  " +
       output(TARGET_VELOCITY) + " = vec4(gbVelocity, 0.0, 1.0);\n";
@@ -829,16 +827,7 @@ bool vtkGBufferPass::SetShaderParameters(vtkShaderProgram* program, vtkAbstractM
   {
     TrackedProp& entry = internals.Track(prop, this->FrameCount, this->MotionDetected);
     program->SetUniformMatrix4x4("gbPrevVCToClip", entry.PrevVCToClip.data());
-  }
-  if (program->IsUniformUsed("gbVCToClip"))
-  {
-    const Matrix gl = Transposed(internals.Projection);
-    float m[16];
-    std::transform(gl.begin(), gl.end(), m, [](double v) { return static_cast<float>(v); });
-    program->SetUniformMatrix4x4("gbVCToClip", m);
-  }
-  if (program->IsUniformUsed("gbViewportSize"))
-  {
+    program->SetUniformi("gbMoving", entry.Moving ? 1 : 0);
     const float size[2] = { static_cast<float>(this->Size[0]), static_cast<float>(this->Size[1]) };
     program->SetUniform2f("gbViewportSize", size);
   }
@@ -848,7 +837,7 @@ bool vtkGBufferPass::SetShaderParameters(vtkShaderProgram* program, vtkAbstractM
 //------------------------------------------------------------------------------
 vtkMTimeType vtkGBufferPass::GetShaderStageMTime()
 {
-  return this->ChannelsTime;
+  return this->ShaderStageTime.GetMTime();
 }
 
 //------------------------------------------------------------------------------
@@ -888,6 +877,7 @@ void vtkGBufferPass::ReleaseGraphicsResources(vtkWindow* w)
   }
   std::fill(internals.Attachment, internals.Attachment + NUMBER_OF_TARGETS, -1);
   internals.NumberOfAttachments = 0;
+  internals.AttachmentsValid = false;
   this->AllocatedChannels = 0;
 }
 

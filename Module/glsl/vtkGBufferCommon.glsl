@@ -14,17 +14,14 @@ vec2 gbSignNotZero(vec2 v)
 // that readers never see NaN.
 vec2 gbEncodeNormal(vec3 n)
 {
+  // Written with selects rather than branches: this runs for every fragment
+  // of every opaque prop.
   float l1 = abs(n.x) + abs(n.y) + abs(n.z);
-  if (!(l1 > 1e-30))
-  {
-    return vec2(0.5, 0.5);
-  }
-  vec2 p = n.xy / l1;
-  if (n.z < 0.0)
-  {
-    p = (1.0 - abs(p.yx)) * gbSignNotZero(p);
-  }
-  return clamp(p * 0.5 + 0.5, 0.0, 1.0);
+  bool usable = l1 > 1e-30; // false for zero length and NaN
+  vec2 p = n.xy / (usable ? l1 : 1.0);
+  vec2 folded = (1.0 - abs(p.yx)) * gbSignNotZero(p);
+  p = n.z < 0.0 ? folded : p;
+  return usable ? clamp(p * 0.5 + 0.5, 0.0, 1.0) : vec2(0.5, 0.5);
 }
 
 vec3 gbDecodeNormal(vec2 e)

@@ -55,6 +55,17 @@ int TestGBufferChannels(int, char*[])
   }
   check(gbuffer->GetDepthTexture() != nullptr, "depth kept for the depth test");
 
+  // A pass that never had a colour channel: a depth-only G-buffer from the
+  // first frame on (an incomplete framebuffer would print an error).
+  vtkNew<vtkGBufferPass> depthOnly;
+  depthOnly->SetChannels(0);
+  depthOnly->DisplayEnabledOff();
+  renderer->SetPass(depthOnly);
+  window->Render();
+  check(depthOnly->GetNumberOfGBufferDraws() > 0, "depth-only G-buffer drawn");
+  depthOnly->ReleaseGraphicsResources(window);
+  renderer->SetPass(gbuffer);
+
   gbuffer->ReleaseGraphicsResources(window);
   check(gbuffer->GetFramebuffer() == nullptr && gbuffer->GetDepthTexture() == nullptr,
     "ReleaseGraphicsResources frees the G-buffer");
