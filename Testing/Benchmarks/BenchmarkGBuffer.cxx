@@ -1,18 +1,22 @@
 // BenchmarkGBuffer: frame time of filling the G-buffer against VTK's plain
 // opaque render of the same scene, measured side by side in one run.
 //
-//   BenchmarkGBuffer [--size W H] [--frames N] [--copies K] [--csv FILE]
+//   BenchmarkGBuffer [--size W H] [--frames N] [--rounds R] [--copies K] [--csv FILE]
 //
-// Each configuration has its own window with the demo scene (K copies of it
-// in a grid, default 3x3). Frames are taken round-robin, so that machine
-// noise hits all configurations alike; each frame moves the isosurfaces so
-// velocity is not trivially zero, and is timed until the GPU is done
-// (WaitForCompletion). Prints the median per configuration and its ratio to
-// VTK's forward render, and writes the same table as CSV.
+// The scene is the demo scene, K x K copies of it (default 3x3, 45 actors).
+// Each configuration renders in a process of its own, and the processes take
+// turns in R rounds (default 5) of N/R timed frames, after two untimed ones;
+// so machine noise hits all configurations alike, and no configuration
+// pays for another's textures and contexts (llvmpipe slows down markedly
+// when several big windows live in one process). Each frame moves the
+// isosurfaces, so velocity is not trivially zero, and is timed until the GPU
+// is done (WaitForCompletion). Prints the median per configuration and its
+// ratio to VTK's forward render, and writes the same table as CSV.
 #include "vtkActor.h"
+#include "vtkCamera.h"
 #include "vtkGBufferPass.h"
 #include "vtkNew.h"
-#include "vtkOpenGLRenderWindow.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 
@@ -29,14 +33,21 @@
 
 namespace
 {
-struct Configuration
+struct Setup
 {
-  std::string Name;
-  vtkSmartPointer<vtkOpenGLRenderWindow> Window;
-  vtkSmartPointer<vtkRenderer> Renderer;
-  vtkSmartPointer<vtkGBufferPass> Pass;
-  std::vector<vtkDeferredDemo::Scene> Scenes;
-  std::vector<double> Milliseconds;
+  const char* Name;
+  int Channels; // -1: VTK's own forward render, no pass
+  bool Display;
+};
+
+const int AllChannels = (1 << vtkGBufferPass::NUMBER_OF_CHANNELS) - 1;
+const Setup Setups[] = {
+  { "vtk_forward", -1, true },
+  { "gbuffer_all_channels", AllChannels, true },
+  { "gbuffer_all_channels_fill_only", AllChannels, false },
+  { "gbuffer_albedo_only", 1 << vtkGBufferPass::ALBEDO, true },
+  { "gbuffer_normal_depth", (1 << vtkGBufferPass::NORMAL) | (1 << vtkGBufferPass::DEPTH), true },
+  { "gbuffer_depth_attachment_only_fill", 0, false },
 };
 
 double Median(std::vector<double> values)
@@ -45,12 +56,64 @@ double Median(std::vector<double> values)
   const size_t n = values.size();
   return n == 0 ? 0.0 : (n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]));
 }
+
+// The child: render `frames` timed frames of one configuration and print
+// their times in milliseconds, one per line.
+int RunConfiguration(const Setup& setup, int width, int height, int frames, int copies)
+{
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(width, height);
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  std::vector<vtkDeferredDemo::Scene> scenes;
+  for (int k = 0; k < copies * copies; ++k)
+  {
+    scenes.push_back(vtkDeferredDemo::AddScene(renderer));
+    const vtkDeferredDemo::Scene& scene = scenes.back();
+    for (vtkActor* actor : { scene.Isosurface.Get(), scene.Ground.Get(), scene.OpenSphere.Get(),
+           scene.Outline.Get(), scene.Cube.Get() })
+    {
+      actor->AddPosition(36.0 * (k % copies), 36.0 * (k / copies), 0.0);
+    }
+  }
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Elevation(-30);
+  renderer->ResetCameraClippingRange();
+  vtkNew<vtkGBufferPass> gbuffer;
+  if (setup.Channels >= 0)
+  {
+    gbuffer->SetChannels(setup.Channels);
+    gbuffer->SetDisplayEnabled(setup.Display);
+    renderer->SetPass(gbuffer);
+  }
+  const int settle = 2;
+  for (int frame = 0; frame < settle + frames; ++frame)
+  {
+    for (auto& scene : scenes)
+    {
+      scene.Isosurface->RotateZ(2.0);
+    }
+    const auto start = std::chrono::steady_clock::now();
+    window->Render();
+    window->WaitForCompletion();
+    const auto stop = std::chrono::steady_clock::now();
+    if (frame >= settle)
+    {
+      std::printf("%.4f\n", std::chrono::duration<double, std::milli>(stop - start).count());
+    }
+  }
+  gbuffer->ReleaseGraphicsResources(window);
+  return EXIT_SUCCESS;
+}
 }
 
 int main(int argc, char* argv[])
 {
-  int width = 1280, height = 720, frames = 20, copies = 3;
+  int width = 1280, height = 720, frames = 20, rounds = 5, copies = 3;
   std::string csv = "out/benchmark_gbuffer.csv";
+  std::string only;
   for (int i = 1; i < argc; ++i)
   {
     if (!std::strcmp(argv[i], "--size") && i + 2 < argc)
@@ -62,6 +125,10 @@ int main(int argc, char* argv[])
     {
       frames = std::max(1, std::atoi(argv[++i]));
     }
+    else if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc)
+    {
+      rounds = std::max(1, std::atoi(argv[++i]));
+    }
     else if (!std::strcmp(argv[i], "--copies") && i + 1 < argc)
     {
       copies = std::max(1, std::atoi(argv[++i]));
@@ -70,104 +137,77 @@ int main(int argc, char* argv[])
     {
       csv = argv[++i];
     }
+    else if (!std::strcmp(argv[i], "--configuration") && i + 1 < argc)
+    {
+      only = argv[++i];
+    }
     else
     {
       std::fprintf(stderr,
-        "usage: %s [--size W H] [--frames N] [--copies K] [--csv FILE]\n", argv[0]);
+        "usage: %s [--size W H] [--frames N] [--rounds R] [--copies K] [--csv FILE]\n", argv[0]);
       return EXIT_FAILURE;
     }
   }
-
-  const int all = (1 << vtkGBufferPass::NUMBER_OF_CHANNELS) - 1;
-  struct Setup
+  if (!only.empty())
   {
-    const char* Name;
-    int Channels; // -1: VTK's own forward render, no pass
-    bool Display;
-  };
-  const Setup setups[] = {
-    { "vtk_forward", -1, true },
-    { "gbuffer_all_channels", all, true },
-    { "gbuffer_all_channels_fill_only", all, false },
-    { "gbuffer_albedo_only", 1 << vtkGBufferPass::ALBEDO, true },
-    { "gbuffer_depth_attachment_only_fill", 0, false },
-  };
-
-  std::vector<Configuration> configurations;
-  for (const Setup& setup : setups)
-  {
-    Configuration c;
-    c.Name = setup.Name;
-    c.Window = vtkSmartPointer<vtkOpenGLRenderWindow>::Take(
-      vtkOpenGLRenderWindow::SafeDownCast(vtkRenderWindow::New()));
-    c.Window->SetOffScreenRendering(1);
-    c.Window->SetMultiSamples(0);
-    c.Window->SetSize(width, height);
-    c.Renderer = vtkSmartPointer<vtkRenderer>::New();
-    c.Window->AddRenderer(c.Renderer);
-    for (int k = 0; k < copies * copies; ++k)
+    for (const Setup& setup : Setups)
     {
-      c.Scenes.push_back(vtkDeferredDemo::AddScene(c.Renderer));
-      for (vtkActor* actor : { c.Scenes.back().Isosurface.Get(), c.Scenes.back().Ground.Get(),
-             c.Scenes.back().OpenSphere.Get(), c.Scenes.back().Outline.Get(),
-             c.Scenes.back().Cube.Get() })
+      if (only == setup.Name)
       {
-        actor->AddPosition(36.0 * (k % copies), 36.0 * (k / copies), 0.0);
+        return RunConfiguration(setup, width, height, frames, copies);
       }
     }
-    c.Renderer->ResetCamera();
-    c.Renderer->GetActiveCamera()->Elevation(-30);
-    c.Renderer->ResetCameraClippingRange();
-    if (setup.Channels >= 0)
-    {
-      c.Pass = vtkSmartPointer<vtkGBufferPass>::New();
-      c.Pass->SetChannels(setup.Channels);
-      c.Pass->SetDisplayEnabled(setup.Display);
-      c.Renderer->SetPass(c.Pass);
-    }
-    configurations.push_back(c);
+    std::fprintf(stderr, "unknown configuration %s\n", only.c_str());
+    return EXIT_FAILURE;
   }
 
-  const int warmup = 3;
-  for (int frame = 0; frame < warmup + frames; ++frame)
+  rounds = std::min(rounds, frames);
+  const size_t count = sizeof(Setups) / sizeof(Setups[0]);
+  std::vector<std::vector<double>> milliseconds(count);
+  for (int round = 0; round < rounds; ++round)
   {
-    for (Configuration& c : configurations)
+    const int n = frames / rounds + (round < frames % rounds ? 1 : 0);
+    for (size_t c = 0; c < count; ++c)
     {
-      for (auto& scene : c.Scenes)
+      const std::string command = std::string("\"") + argv[0] + "\" --configuration " +
+        Setups[c].Name + " --frames " + std::to_string(n) + " --copies " +
+        std::to_string(copies) + " --size " + std::to_string(width) + " " +
+        std::to_string(height);
+      FILE* child = popen(command.c_str(), "r");
+      if (!child)
       {
-        scene.Isosurface->RotateZ(2.0);
+        std::fprintf(stderr, "could not run %s\n", command.c_str());
+        return EXIT_FAILURE;
       }
-      const auto start = std::chrono::steady_clock::now();
-      c.Window->Render();
-      c.Window->WaitForCompletion();
-      const auto stop = std::chrono::steady_clock::now();
-      if (frame >= warmup)
+      double value = 0.0;
+      while (std::fscanf(child, "%lf", &value) == 1)
       {
-        c.Milliseconds.push_back(std::chrono::duration<double, std::milli>(stop - start).count());
+        milliseconds[c].push_back(value);
+      }
+      if (pclose(child) != 0)
+      {
+        std::fprintf(stderr, "%s failed\n", command.c_str());
+        return EXIT_FAILURE;
       }
     }
   }
 
-  const double reference = Median(configurations[0].Milliseconds);
+  const double reference = Median(milliseconds[0]);
   std::ofstream out(csv);
   out << "configuration,width,height,frames,actors,median_ms,min_ms,max_ms,ratio_to_vtk_forward\n";
-  std::printf("%dx%d, %d frames each (median), %d actors\n", width, height, frames,
-    5 * copies * copies);
-  std::printf("%-34s %10s %10s %10s %8s\n", "configuration", "median ms", "min ms", "max ms",
+  std::printf("%dx%d, %d frames each in %d rounds (median), %d actors\n", width, height, frames,
+    rounds, 5 * copies * copies);
+  std::printf("%-36s %10s %10s %10s %8s\n", "configuration", "median ms", "min ms", "max ms",
     "ratio");
-  for (Configuration& c : configurations)
+  for (size_t c = 0; c < count; ++c)
   {
-    const double median = Median(c.Milliseconds);
-    const auto range = std::minmax_element(c.Milliseconds.begin(), c.Milliseconds.end());
-    std::printf("%-34s %10.2f %10.2f %10.2f %8.3f\n", c.Name.c_str(), median, *range.first,
+    const double median = Median(milliseconds[c]);
+    const auto range = std::minmax_element(milliseconds[c].begin(), milliseconds[c].end());
+    std::printf("%-36s %10.2f %10.2f %10.2f %8.3f\n", Setups[c].Name, median, *range.first,
       *range.second, median / reference);
-    out << c.Name << "," << width << "," << height << "," << frames << "," << 5 * copies * copies
-        << "," << median << "," << *range.first << "," << *range.second << ","
-        << median / reference << "\n";
-    if (c.Pass)
-    {
-      c.Pass->ReleaseGraphicsResources(c.Window);
-    }
+    out << Setups[c].Name << "," << width << "," << height << "," << milliseconds[c].size() << ","
+        << 5 * copies * copies << "," << median << "," << *range.first << "," << *range.second
+        << "," << median / reference << "\n";
   }
   std::printf("CSV written to %s\n", csv.c_str());
   return EXIT_SUCCESS;
