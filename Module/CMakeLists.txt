@@ -1,8 +1,10 @@
 set(classes
+  vtkDeferredLightingPass
   vtkGBufferPass)
 
 # Shaders are kept as .glsl files and turned into C strings at build time.
 set(shader_files
+  glsl/vtkDeferredLightingFS.glsl
   glsl/vtkGBufferCommon.glsl
   glsl/vtkGBufferDisplayFS.glsl)
 

@@ -1,6 +1,8 @@
 #include "vtkGBufferPass.h"
 
+#include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkDualDepthPeelingPass.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkLightsPass.h"
@@ -8,6 +10,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpaquePass.h"
 #include "vtkOpenGLCamera.h"
+#include "vtkOrderIndependentTranslucentPass.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLPolyDataMapper.h"
@@ -20,6 +23,8 @@
 #include "vtkOverlayPass.h"
 #include "vtkPointData.h"
 #include "vtkProp3D.h"
+#include "vtkPropCollection.h"
+#include "vtkProperty.h"
 #include "vtkRenderPassCollection.h"
 #include "vtkRenderState.h"
 #include "vtkSequencePass.h"
@@ -175,7 +180,10 @@ public:
   std::unique_ptr<vtkOpenGLQuadHelper> DisplayQuad;
 
   vtkSmartPointer<vtkSequencePass> DefaultGeometryPass;
+  vtkSmartPointer<vtkOpaquePass> ForwardOpaquePass;
   vtkSmartPointer<vtkTranslucentPass> TranslucentPass;
+  vtkSmartPointer<vtkOrderIndependentTranslucentPass> BlendedTranslucentPass;
+  vtkSmartPointer<vtkDualDepthPeelingPass> DepthPeelingPass;
   vtkSmartPointer<vtkVolumetricPass> VolumetricPass;
   vtkSmartPointer<vtkOverlayPass> OverlayPass;
 
@@ -189,6 +197,9 @@ public:
   double ClippingRange[2] = { 0.0, 1.0 };
 
   std::unordered_map<vtkProp*, TrackedProp> Tracker;
+  std::vector<vtkProp*> HeldPropArray;    // drawn into the G-buffer this frame
+  std::vector<vtkProp*> ForwardPropArray; // left to VTK's forward path
+  vtkSmartPointer<vtkPropCollection> ForwardProps;
   bool WarnedEmptyViewport = false;
 
   vtkInternals()
@@ -201,6 +212,8 @@ public:
     passes->AddItem(opaque);
     this->DefaultGeometryPass = vtkSmartPointer<vtkSequencePass>::New();
     this->DefaultGeometryPass->SetPasses(passes);
+    this->ForwardOpaquePass = vtkSmartPointer<vtkOpaquePass>::New();
+    this->ForwardProps = vtkSmartPointer<vtkPropCollection>::New();
     this->TranslucentPass = vtkSmartPointer<vtkTranslucentPass>::New();
     this->VolumetricPass = vtkSmartPointer<vtkVolumetricPass>::New();
     this->OverlayPass = vtkSmartPointer<vtkOverlayPass>::New();
@@ -500,18 +513,12 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
   }
   vtkOpenGLState* ostate = renWin->GetState();
 
-  int width = 0;
-  int height = 0;
-  int x = 0;
-  int y = 0;
-  if (s->GetFrameBuffer())
-  {
-    s->GetFrameBuffer()->GetLastSize(width, height);
-  }
-  else
-  {
-    ren->GetTiledSizeAndOrigin(&width, &height, &x, &y);
-  }
+  int viewport[4];
+  vtkGBufferPass::GetRenderViewport(s, viewport);
+  const int x = viewport[0];
+  const int y = viewport[1];
+  const int width = viewport[2];
+  const int height = viewport[3];
   if (width < 1 || height < 1)
   {
     if (!internals.WarnedEmptyViewport)
@@ -589,10 +596,130 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
 }
 
 //------------------------------------------------------------------------------
+void vtkGBufferPass::GetRenderViewport(const vtkRenderState* s, int viewport[4])
+{
+  viewport[0] = viewport[1] = viewport[2] = viewport[3] = 0;
+  if (s->GetFrameBuffer())
+  {
+    s->GetFrameBuffer()->GetLastSize(viewport[2], viewport[3]);
+  }
+  else
+  {
+    s->GetRenderer()->GetTiledSizeAndOrigin(viewport + 2, viewport + 3, viewport, viewport + 1);
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkGBufferPass::RenderNonOpaqueProps(const vtkRenderState* s)
+{
+  vtkInternals& internals = *this->Internals;
+  vtkRenderer* ren = s->GetRenderer();
+  bool translucent = false;
+  for (int i = 0; i < s->GetPropArrayCount() && !translucent; ++i)
+  {
+    translucent = s->GetPropArray()[i]->HasTranslucentPolygonalGeometry() != 0;
+  }
+  int rendered = 0;
+  if (translucent)
+  {
+    // As VTK's renderer does: depth peeling if asked for, otherwise its
+    // order-independent blending, both against the depth written before.
+    vtkRenderPass* pass = nullptr;
+    if (ren->GetUseDepthPeeling())
+    {
+      if (!internals.DepthPeelingPass)
+      {
+        internals.DepthPeelingPass = vtkSmartPointer<vtkDualDepthPeelingPass>::New();
+        internals.DepthPeelingPass->SetTranslucentPass(internals.TranslucentPass);
+      }
+      internals.DepthPeelingPass->SetMaximumNumberOfPeels(ren->GetMaximumNumberOfPeels());
+      internals.DepthPeelingPass->SetOcclusionRatio(ren->GetOcclusionRatio());
+      pass = internals.DepthPeelingPass;
+    }
+    else
+    {
+      if (!internals.BlendedTranslucentPass)
+      {
+        internals.BlendedTranslucentPass =
+          vtkSmartPointer<vtkOrderIndependentTranslucentPass>::New();
+        internals.BlendedTranslucentPass->SetTranslucentPass(internals.TranslucentPass);
+      }
+      pass = internals.BlendedTranslucentPass;
+    }
+    pass->Render(s);
+    rendered += pass->GetNumberOfRenderedProps();
+  }
+  internals.VolumetricPass->Render(s);
+  internals.OverlayPass->Render(s);
+  rendered += internals.VolumetricPass->GetNumberOfRenderedProps() +
+    internals.OverlayPass->GetNumberOfRenderedProps();
+  return rendered;
+}
+
+//------------------------------------------------------------------------------
+bool vtkGBufferPass::CanHold(vtkProp* prop)
+{
+  vtkActor* actor = vtkActor::SafeDownCast(prop);
+  if (!actor || !actor->GetMapper() || actor->GetProperty()->GetInterpolation() == VTK_PBR)
+  {
+    return false;
+  }
+  // Imposter mappers (spheres, sticks) write their own depth and normals
+  // with shaders of their own.
+  vtkMapper* mapper = actor->GetMapper();
+  return vtkOpenGLPolyDataMapper::SafeDownCast(mapper) && !mapper->IsA("vtkOpenGLSphereMapper") &&
+    !mapper->IsA("vtkOpenGLStickMapper");
+}
+
+//------------------------------------------------------------------------------
+vtkPropCollection* vtkGBufferPass::GetForwardProps()
+{
+  return this->Internals->ForwardProps;
+}
+
+//------------------------------------------------------------------------------
+int vtkGBufferPass::RenderForwardProps(const vtkRenderState* s)
+{
+  vtkInternals& internals = *this->Internals;
+  if (internals.ForwardPropArray.empty())
+  {
+    return 0;
+  }
+  vtkRenderState state(s->GetRenderer());
+  state.SetPropArrayAndCount(
+    internals.ForwardPropArray.data(), static_cast<int>(internals.ForwardPropArray.size()));
+  state.SetFrameBuffer(s->GetFrameBuffer());
+  internals.ForwardOpaquePass->Render(&state);
+  return internals.ForwardOpaquePass->GetNumberOfRenderedProps();
+}
+
+//------------------------------------------------------------------------------
 void vtkGBufferPass::RenderGeometry(const vtkRenderState* s)
 {
+  // Props the G-buffer cannot hold keep VTK's forward path (see CanHold()).
+  vtkInternals& internals = *this->Internals;
+  internals.HeldPropArray.clear();
+  internals.ForwardPropArray.clear();
+  internals.ForwardProps->RemoveAllItems();
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkProp* prop = s->GetPropArray()[i];
+    if (this->DelegatePass || vtkGBufferPass::CanHold(prop))
+    {
+      internals.HeldPropArray.push_back(prop);
+    }
+    else
+    {
+      internals.ForwardPropArray.push_back(prop);
+      if (prop->HasOpaqueGeometry())
+      {
+        internals.ForwardProps->AddItem(prop);
+      }
+    }
+  }
   vtkRenderState state(s->GetRenderer());
-  state.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
+  state.SetPropArrayAndCount(
+    internals.HeldPropArray.data(), static_cast<int>(internals.HeldPropArray.size()));
   state.SetFrameBuffer(this->Internals->Framebuffer);
   state.SetRequiredKeys(s->GetRequiredKeys());
 
@@ -666,12 +793,8 @@ void vtkGBufferPass::RenderDisplay(const vtkRenderState* s, int x, int y)
   internals.DepthTexture->Deactivate();
 
   // What the G-buffer does not hold is drawn by VTK, depth tested against it.
-  internals.TranslucentPass->Render(s);
-  internals.VolumetricPass->Render(s);
-  internals.OverlayPass->Render(s);
-  this->NumberOfRenderedProps += internals.TranslucentPass->GetNumberOfRenderedProps() +
-    internals.VolumetricPass->GetNumberOfRenderedProps() +
-    internals.OverlayPass->GetNumberOfRenderedProps();
+  this->NumberOfRenderedProps += this->RenderForwardProps(s);
+  this->NumberOfRenderedProps += this->RenderNonOpaqueProps(s);
 }
 
 //------------------------------------------------------------------------------
@@ -849,7 +972,16 @@ void vtkGBufferPass::ReleaseGraphicsResources(vtkWindow* w)
     this->DelegatePass->ReleaseGraphicsResources(w);
   }
   internals.DefaultGeometryPass->ReleaseGraphicsResources(w);
+  internals.ForwardOpaquePass->ReleaseGraphicsResources(w);
   internals.TranslucentPass->ReleaseGraphicsResources(w);
+  if (internals.BlendedTranslucentPass)
+  {
+    internals.BlendedTranslucentPass->ReleaseGraphicsResources(w);
+  }
+  if (internals.DepthPeelingPass)
+  {
+    internals.DepthPeelingPass->ReleaseGraphicsResources(w);
+  }
   internals.VolumetricPass->ReleaseGraphicsResources(w);
   internals.OverlayPass->ReleaseGraphicsResources(w);
   if (internals.DisplayQuad)

@@ -66,6 +66,7 @@ class vtkOpenGLFramebufferObject;
 class vtkOpenGLQuadHelper;
 class vtkOpenGLRenderWindow;
 class vtkProp;
+class vtkPropCollection;
 class vtkRenderer;
 class vtkTextureObject;
 
@@ -173,6 +174,43 @@ public:
    * Release the G-buffer textures, framebuffer and shaders.
    */
   void ReleaseGraphicsResources(vtkWindow* w) override;
+
+  /**
+   * Whether the G-buffer can hold a prop's opaque geometry: a vtkActor with
+   * a vtkOpenGLPolyDataMapper (not an imposter sphere or stick mapper) and a
+   * non-PBR property. Other props keep VTK's forward path: they are left
+   * out of the G-buffer and drawn by RenderForwardProps().
+   */
+  static bool CanHold(vtkProp* prop);
+
+  /**
+   * The props of the last frame left to VTK's forward path (see CanHold())
+   * that have opaque geometry. Valid until the next Render().
+   */
+  vtkPropCollection* GetForwardProps();
+
+  /**
+   * Draw the opaque geometry of the props left to VTK's forward path into
+   * the framebuffer bound now, depth tested against the depth there.
+   * Returns the number of props drawn.
+   */
+  int RenderForwardProps(const vtkRenderState* s);
+
+  /**
+   * Draw what the G-buffer does not hold, into the framebuffer bound now and
+   * depth tested against the depth there: translucent props (depth peeling
+   * when the renderer asks for it, VTK's order-independent blending
+   * otherwise, as vtkRenderer does), volumes and overlays. Passes that
+   * compose a frame from the G-buffer call this after writing its depth.
+   * Returns the number of props drawn.
+   */
+  int RenderNonOpaqueProps(const vtkRenderState* s);
+
+  /**
+   * The pixel rectangle (x, y, width, height) a render state draws into:
+   * the renderer's tiled viewport, or the whole framebuffer of the state.
+   */
+  static void GetRenderViewport(const vtkRenderState* s, int viewport[4]);
 
   /**
    * Read a channel of the last frame back into `output` as float point data,

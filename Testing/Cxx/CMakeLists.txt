@@ -18,5 +18,6 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestGBufferLargeCoordinates.cxx,NO_VALID
   TestGBufferBadInput.cxx,NO_VALID
   TestGBufferChannels.cxx,NO_VALID
+  TestDeferredLightingParity.cxx,NO_VALID
   )
 vtk_test_cxx_executable(vtkDeferredCxxTests tests RENDERING_FACTORY)

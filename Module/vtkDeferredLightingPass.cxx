@@ -1,0 +1,514 @@
+#include "vtkDeferredLightingPass.h"
+
+#include "vtkCamera.h"
+#include "vtkGBufferPass.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLRenderer.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkPropCollection.h"
+#include "vtkRenderState.h"
+#include "vtkShaderProgram.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
+#include "vtkTransform.h"
+#include "vtk_glew.h"
+
+#include "vtkDeferredLightingFS.h"
+#include "vtkGBufferCommon.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace
+{
+// Light data are four RGBA32F texels per light (one row each).
+constexpr int TexelsPerLight = 4;
+// Row length of the tile index texture.
+constexpr int TileIndexWidth = 4096;
+// A light's contribution is negligible below this fraction of full scale.
+constexpr double NegligibleContribution = 1.0 / 512.0;
+
+struct LightRecord
+{
+  std::array<float, 16> Texels;
+  double Range; // < 0: everywhere
+  double PositionVC[3];
+};
+
+vtkSmartPointer<vtkTextureObject> NewFloatTexture(vtkOpenGLRenderWindow* renWin)
+{
+  auto texture = vtkSmartPointer<vtkTextureObject>::New();
+  texture->SetContext(renWin);
+  texture->SetMinificationFilter(vtkTextureObject::Nearest);
+  texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  return texture;
+}
+
+void Upload(vtkTextureObject* texture, int width, int height, int components, float* data)
+{
+  static const unsigned int formats[5] = { 0, GL_R32F, GL_RG32F, GL_RGB32F, GL_RGBA32F };
+  texture->SetInternalFormat(formats[components]);
+  texture->Create2DFromRaw(width, height, components, VTK_FLOAT, data);
+}
+}
+
+class vtkDeferredLightingPass::vtkInternals
+{
+public:
+  std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+  vtkSmartPointer<vtkTextureObject> LightTexture;
+  vtkSmartPointer<vtkTextureObject> TileTexture;
+  vtkSmartPointer<vtkTextureObject> TileIndexTexture;
+  std::vector<LightRecord> Lights;
+  std::vector<float> LightTexels;
+  std::vector<std::vector<int>> TileLights;
+  std::vector<float> TileRanges;
+  std::vector<float> TileIndices;
+  int Complexity = 0;
+  int TilesX = 0;
+  int TilesY = 0;
+  bool WarnedEmptyViewport = false;
+};
+
+vtkStandardNewMacro(vtkDeferredLightingPass);
+
+//------------------------------------------------------------------------------
+vtkDeferredLightingPass::vtkDeferredLightingPass()
+  : GBufferPass(nullptr)
+  , TileSize(16)
+  , NumberOfLights(0)
+  , NumberOfGlobalLights(0)
+  , NumberOfTiledLights(0)
+  , NumberOfTileEntries(0)
+  , Internals(new vtkInternals)
+{
+  this->GBufferPass = vtkGBufferPass::New();
+}
+
+//------------------------------------------------------------------------------
+vtkDeferredLightingPass::~vtkDeferredLightingPass()
+{
+  if (this->Internals->Quad)
+  {
+    vtkErrorMacro("ReleaseGraphicsResources() was not called before destruction.");
+  }
+  if (this->GBufferPass)
+  {
+    this->GBufferPass->Delete();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredLightingPass::SetGBufferPass(vtkGBufferPass* gbuffer)
+{
+  if (!gbuffer)
+  {
+    vtkWarningMacro("SetGBufferPass(nullptr) ignored: the lighting pass needs a G-buffer.");
+    return;
+  }
+  if (gbuffer != this->GBufferPass)
+  {
+    vtkGBufferPass* old = this->GBufferPass;
+    this->GBufferPass = gbuffer;
+    gbuffer->Register(this);
+    if (old)
+    {
+      old->UnRegister(this);
+    }
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkPropCollection* vtkDeferredLightingPass::GetForwardProps()
+{
+  return this->GBufferPass->GetForwardProps();
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredLightingPass::CanDefer(vtkProp* prop)
+{
+  return vtkGBufferPass::CanHold(prop);
+}
+
+//------------------------------------------------------------------------------
+double vtkDeferredLightingPass::GetLightRange(vtkLight* light)
+{
+  if (!light || !light->GetPositional())
+  {
+    return -1.0;
+  }
+  const double* a = light->GetAttenuationValues();
+  const double* color = light->GetDiffuseColor();
+  const double strength =
+    std::max(0.0, std::max(color[0], std::max(color[1], color[2])) * light->GetIntensity());
+  if (a[0] < 0.0 || a[1] < 0.0 || a[2] < 0.0)
+  {
+    return -1.0; // not a fall-off VTK users mean: keep it everywhere
+  }
+  // Diffuse plus specular at full colour add up to at most 2 x attenuation x
+  // strength; find where attenuation = 1 / (a0 + a1 d + a2 d^2) makes that
+  // fall below the negligible fraction.
+  const double k = 2.0 * strength / NegligibleContribution;
+  if (k <= a[0])
+  {
+    return 0.0; // negligible everywhere
+  }
+  if (a[1] <= 0.0 && a[2] <= 0.0)
+  {
+    return -1.0; // no fall-off with distance
+  }
+  if (a[2] <= 0.0)
+  {
+    return (k - a[0]) / a[1];
+  }
+  const double c = a[0] - k;
+  return (-a[1] + std::sqrt(a[1] * a[1] - 4.0 * a[2] * c)) / (2.0 * a[2]);
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredLightingPass::UpdateLights(vtkRenderer* ren, int width, int height)
+{
+  vtkInternals& internals = *this->Internals;
+  vtkOpenGLRenderer* glRen = vtkOpenGLRenderer::SafeDownCast(ren);
+  internals.Complexity = glRen ? glRen->GetLightingComplexity() : 0;
+
+  // The same quantities VTK's renderer hands its shaders
+  // (vtkOpenGLRenderer::UpdateLightingUniforms), in view coordinates.
+  vtkCamera* camera = ren->GetActiveCamera();
+  vtkTransform* view = camera->GetModelViewTransformObject();
+  vtkTransform* userTransform = glRen ? glRen->GetUserLightTransform() : nullptr;
+  internals.Lights.clear();
+  vtkLightCollection* lights = ren->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    if (light->GetSwitch() <= 0)
+    {
+      continue;
+    }
+    LightRecord record;
+    const double* color = light->GetDiffuseColor();
+    const double intensity = light->GetIntensity();
+    const double* focalPoint = light->GetTransformedFocalPoint();
+    const double* position = light->GetTransformedPosition();
+    double direction[3];
+    vtkMath::Subtract(focalPoint, position, direction);
+    vtkMath::Normalize(direction);
+    double directionVC[3];
+    view->TransformNormal(direction, directionVC);
+    double positionVC[3];
+    view->TransformPoint(position, positionVC);
+    if (!light->LightTypeIsSceneLight() && userTransform)
+    {
+      userTransform->TransformNormal(directionVC, directionVC);
+      userTransform->TransformPoint(positionVC, positionVC);
+    }
+    const double* attenuation = light->GetAttenuationValues();
+    // In VTK's complexity 2 every light is directional.
+    const bool positional = internals.Complexity >= 3 && light->GetPositional();
+    record.Texels = { static_cast<float>(color[0] * intensity),
+      static_cast<float>(color[1] * intensity), static_cast<float>(color[2] * intensity),
+      positional ? 1.f : 0.f, static_cast<float>(directionVC[0]),
+      static_cast<float>(directionVC[1]), static_cast<float>(directionVC[2]),
+      static_cast<float>(light->GetConeAngle()), static_cast<float>(positionVC[0]),
+      static_cast<float>(positionVC[1]), static_cast<float>(positionVC[2]),
+      static_cast<float>(light->GetExponent()), static_cast<float>(attenuation[0]),
+      static_cast<float>(attenuation[1]), static_cast<float>(attenuation[2]), 0.f };
+    record.Range = positional ? vtkDeferredLightingPass::GetLightRange(light) : -1.0;
+    std::copy(positionVC, positionVC + 3, record.PositionVC);
+    internals.Lights.push_back(record);
+  }
+  this->NumberOfLights = static_cast<int>(internals.Lights.size());
+
+  // Global lights first (the shader loops over 0 .. n-1), then the binned
+  // ones; negligible lights are dropped. The headlight shortcut
+  // (complexity 1) reads light 0.
+  const bool tiling = this->TileSize > 0 && internals.Complexity >= 3;
+  std::stable_partition(internals.Lights.begin(), internals.Lights.end(),
+    [&](const LightRecord& l) { return !tiling || l.Range < 0.0; });
+  this->NumberOfGlobalLights = 0;
+  while (this->NumberOfGlobalLights < this->NumberOfLights &&
+    (!tiling || internals.Lights[this->NumberOfGlobalLights].Range < 0.0))
+  {
+    ++this->NumberOfGlobalLights;
+  }
+
+  internals.LightTexels.assign(
+    static_cast<size_t>(std::max<size_t>(internals.Lights.size(), 1)) * 4 * TexelsPerLight, 0.f);
+  for (size_t i = 0; i < internals.Lights.size(); ++i)
+  {
+    std::copy(internals.Lights[i].Texels.begin(), internals.Lights[i].Texels.end(),
+      internals.LightTexels.begin() + i * 4 * TexelsPerLight);
+  }
+
+  // Bin ranged lights into screen tiles by the projected bounds of their
+  // sphere of influence.
+  this->NumberOfTiledLights = 0;
+  this->NumberOfTileEntries = 0;
+  const int tile = std::max(this->TileSize, 1);
+  internals.TilesX = tiling ? (width + tile - 1) / tile : 1;
+  internals.TilesY = tiling ? (height + tile - 1) / tile : 1;
+  internals.TileLights.assign(static_cast<size_t>(internals.TilesX) * internals.TilesY, {});
+  if (tiling)
+  {
+    vtkNew<vtkMatrix4x4> projectionMatrix;
+    this->GBufferPass->GetProjectionMatrix(projectionMatrix);
+    const double* p = projectionMatrix->GetData();
+    double clipping[2];
+    camera->GetClippingRange(clipping);
+    for (int i = this->NumberOfGlobalLights; i < this->NumberOfLights; ++i)
+    {
+      const LightRecord& light = internals.Lights[i];
+      const double r = light.Range;
+      const double* c = light.PositionVC;
+      if (r <= 0.0 || c[2] - r > -clipping[0] || c[2] + r < -clipping[1])
+      {
+        continue; // negligible, or wholly outside the clipping range
+      }
+      int box[4] = { 0, 0, internals.TilesX - 1, internals.TilesY - 1 };
+      if (c[2] + r < -clipping[0])
+      {
+        // In front of the near plane: the projected corners of the bounding
+        // box contain the sphere's projection.
+        double lo[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+        double hi[2] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+        for (int corner = 0; corner < 8; ++corner)
+        {
+          const double v[3] = { c[0] + ((corner & 1) ? r : -r), c[1] + ((corner & 2) ? r : -r),
+            c[2] + ((corner & 4) ? r : -r) };
+          const double w = p[12] * v[0] + p[13] * v[1] + p[14] * v[2] + p[15];
+          for (int k = 0; k < 2; ++k)
+          {
+            const double ndc =
+              (p[4 * k] * v[0] + p[4 * k + 1] * v[1] + p[4 * k + 2] * v[2] + p[4 * k + 3]) / w;
+            lo[k] = std::min(lo[k], ndc);
+            hi[k] = std::max(hi[k], ndc);
+          }
+        }
+        const int size[2] = { width, height };
+        const int tiles[2] = { internals.TilesX, internals.TilesY };
+        bool visible = true;
+        for (int k = 0; k < 2; ++k)
+        {
+          const double first = std::floor((lo[k] * 0.5 + 0.5) * size[k] / tile);
+          const double last = std::floor((hi[k] * 0.5 + 0.5) * size[k] / tile);
+          visible = visible && last >= 0.0 && first < tiles[k];
+          box[k] = static_cast<int>(std::max(first, 0.0));
+          box[k + 2] = static_cast<int>(std::min(last, tiles[k] - 1.0));
+        }
+        if (!visible)
+        {
+          continue;
+        }
+      }
+      ++this->NumberOfTiledLights;
+      for (int ty = box[1]; ty <= box[3]; ++ty)
+      {
+        for (int tx = box[0]; tx <= box[2]; ++tx)
+        {
+          internals.TileLights[static_cast<size_t>(ty) * internals.TilesX + tx].push_back(i);
+        }
+      }
+    }
+  }
+  internals.TileRanges.assign(internals.TileLights.size() * 2, 0.f);
+  internals.TileIndices.clear();
+  for (size_t t = 0; t < internals.TileLights.size(); ++t)
+  {
+    internals.TileRanges[2 * t] = static_cast<float>(internals.TileIndices.size());
+    internals.TileRanges[2 * t + 1] = static_cast<float>(internals.TileLights[t].size());
+    for (int light : internals.TileLights[t])
+    {
+      internals.TileIndices.push_back(static_cast<float>(light));
+    }
+  }
+  this->NumberOfTileEntries = static_cast<int>(internals.TileIndices.size());
+  const size_t rows = std::max<size_t>(1, (internals.TileIndices.size() + TileIndexWidth - 1) / TileIndexWidth);
+  internals.TileIndices.resize(rows * TileIndexWidth, 0.f);
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredLightingPass::Render(const vtkRenderState* s)
+{
+  vtkOpenGLClearErrorMacro();
+  this->NumberOfRenderedProps = 0;
+  vtkInternals& internals = *this->Internals;
+  vtkRenderer* ren = s->GetRenderer();
+  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!renWin)
+  {
+    vtkWarningMacro("vtkDeferredLightingPass needs an OpenGL render window; nothing drawn.");
+    return;
+  }
+  int viewport[4];
+  vtkGBufferPass::GetRenderViewport(s, viewport);
+  if (viewport[2] < 1 || viewport[3] < 1)
+  {
+    if (!internals.WarnedEmptyViewport)
+    {
+      vtkWarningMacro("Renderer viewport is " << viewport[2] << "x" << viewport[3]
+                                              << " pixels; the lighting pass draws nothing.");
+      internals.WarnedEmptyViewport = true;
+    }
+    return;
+  }
+  internals.WarnedEmptyViewport = false;
+
+  vtkGBufferPass* gbuffer = this->GBufferPass;
+  gbuffer->RequestChannel(vtkGBufferPass::ALBEDO);
+  gbuffer->RequestChannel(vtkGBufferPass::NORMAL);
+  gbuffer->RequestChannel(vtkGBufferPass::DEPTH);
+  gbuffer->RequestChannel(vtkGBufferPass::MATERIAL);
+  gbuffer->DisplayEnabledOff();
+  gbuffer->Render(s);
+  this->NumberOfRenderedProps += gbuffer->GetNumberOfRenderedProps();
+  if (gbuffer->GetWidth() != viewport[2] || gbuffer->GetHeight() != viewport[3])
+  {
+    return; // the G-buffer warned
+  }
+  this->UpdateLights(ren, viewport[2], viewport[3]);
+
+  vtkOpenGLState* ostate = renWin->GetState();
+  ostate->vtkglViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+  ostate->vtkglScissor(viewport[0], viewport[1], viewport[2], viewport[3]);
+  ostate->vtkglEnable(GL_SCISSOR_TEST);
+  if (renWin->GetErase() && ren->GetErase())
+  {
+    ren->Clear();
+  }
+
+  if (!internals.Quad)
+  {
+    std::string fs = vtkDeferredLightingFS;
+    vtkShaderProgram::Substitute(fs, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
+    vtkShaderProgram::Substitute(fs, "//VTK::AmbientOcclusion::Dec", "");
+    vtkShaderProgram::Substitute(fs, "//VTK::AmbientOcclusion::Impl", "");
+    internals.Quad.reset(new vtkOpenGLQuadHelper(renWin, nullptr, fs.c_str(), ""));
+    internals.LightTexture = NewFloatTexture(renWin);
+    internals.TileTexture = NewFloatTexture(renWin);
+    internals.TileIndexTexture = NewFloatTexture(renWin);
+  }
+  else
+  {
+    renWin->GetShaderCache()->ReadyShaderProgram(internals.Quad->Program);
+  }
+  vtkShaderProgram* program = internals.Quad->Program;
+  if (!program || !program->GetCompiled())
+  {
+    vtkErrorMacro("Could not build the deferred lighting shader.");
+    return;
+  }
+
+  Upload(internals.LightTexture, TexelsPerLight, std::max(this->NumberOfLights, 1), 4,
+    internals.LightTexels.data());
+  Upload(internals.TileTexture, internals.TilesX, internals.TilesY, 2,
+    internals.TileRanges.data());
+  Upload(internals.TileIndexTexture, TileIndexWidth,
+    static_cast<int>(internals.TileIndices.size() / TileIndexWidth), 1,
+    internals.TileIndices.data());
+
+  struct Binding
+  {
+    const char* Name;
+    vtkTextureObject* Texture;
+  };
+  const Binding bindings[] = {
+    { "gbDepthTexture", gbuffer->GetDepthTexture() },
+    { "gbDiffuseTexture", gbuffer->GetChannelTexture(vtkGBufferPass::ALBEDO, 0) },
+    { "gbAmbientTexture", gbuffer->GetChannelTexture(vtkGBufferPass::ALBEDO, 1) },
+    { "gbNormalTexture", gbuffer->GetChannelTexture(vtkGBufferPass::NORMAL) },
+    { "gbViewDepthTexture", gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH) },
+    { "gbMaterialTexture", gbuffer->GetChannelTexture(vtkGBufferPass::MATERIAL) },
+    { "lightTexture", internals.LightTexture },
+    { "tileTexture", internals.TileTexture },
+    { "tileIndexTexture", internals.TileIndexTexture },
+  };
+  for (const Binding& binding : bindings)
+  {
+    binding.Texture->Activate();
+    program->SetUniformi(binding.Name, binding.Texture->GetTextureUnit());
+  }
+  vtkNew<vtkMatrix4x4> projection;
+  gbuffer->GetProjectionMatrix(projection);
+  for (int row : { 0, 1, 3 })
+  {
+    const float values[4] = { static_cast<float>(projection->GetElement(row, 0)),
+      static_cast<float>(projection->GetElement(row, 1)),
+      static_cast<float>(projection->GetElement(row, 2)),
+      static_cast<float>(projection->GetElement(row, 3)) };
+    program->SetUniform4f(("gbProjRow" + std::to_string(row)).c_str(), values);
+  }
+  const float size[2] = { static_cast<float>(viewport[2]), static_cast<float>(viewport[3]) };
+  program->SetUniform2f("gbSize", size);
+  program->SetUniformi("lightingComplexity", internals.Complexity);
+  program->SetUniformi("numberOfGlobalLights", this->NumberOfGlobalLights);
+  const bool tiled = this->NumberOfTiledLights > 0;
+  program->SetUniformi("tileSize", tiled ? this->TileSize : 0);
+  program->SetUniformi("tileIndexWidth", TileIndexWidth);
+
+  {
+    vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(ostate);
+    vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
+    ostate->vtkglEnable(GL_DEPTH_TEST);
+    ostate->vtkglDepthFunc(GL_ALWAYS);
+    ostate->vtkglDepthMask(GL_TRUE);
+    ostate->vtkglDisable(GL_BLEND);
+    internals.Quad->Render();
+  }
+  for (const Binding& binding : bindings)
+  {
+    binding.Texture->Deactivate();
+  }
+
+  this->NumberOfRenderedProps += gbuffer->RenderForwardProps(s);
+  this->NumberOfRenderedProps += gbuffer->RenderNonOpaqueProps(s);
+  vtkOpenGLCheckErrorMacro("failed after vtkDeferredLightingPass::Render");
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredLightingPass::ReleaseGraphicsResources(vtkWindow* w)
+{
+  vtkInternals& internals = *this->Internals;
+  if (internals.Quad)
+  {
+    internals.Quad->ReleaseGraphicsResources(w);
+    internals.Quad.reset();
+  }
+  for (auto* texture : { &internals.LightTexture, &internals.TileTexture,
+         &internals.TileIndexTexture })
+  {
+    if (*texture)
+    {
+      (*texture)->ReleaseGraphicsResources(w);
+      *texture = nullptr;
+    }
+  }
+  this->GBufferPass->ReleaseGraphicsResources(w);
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredLightingPass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "TileSize: " << this->TileSize << "\n";
+  os << indent << "NumberOfLights: " << this->NumberOfLights << "\n";
+  os << indent << "NumberOfGlobalLights: " << this->NumberOfGlobalLights << "\n";
+  os << indent << "NumberOfTiledLights: " << this->NumberOfTiledLights << "\n";
+  os << indent << "NumberOfTileEntries: " << this->NumberOfTileEntries << "\n";
+  os << indent << "GBufferPass:\n";
+  this->GBufferPass->PrintSelf(os, indent.GetNextIndent());
+}

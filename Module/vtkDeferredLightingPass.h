@@ -1,0 +1,135 @@
+/**
+ * @class   vtkDeferredLightingPass
+ * @brief   Light a renderer's opaque props from the G-buffer, as VTK would.
+ *
+ * vtkDeferredLightingPass draws a whole frame: it fills a vtkGBufferPass
+ * with the opaque props, lights every covered pixel once with the formulas
+ * of VTK's own forward shaders (headlight, camera and scene lights,
+ * directional and positional, spot cones and exponents, attenuation,
+ * intensity, colours, switched-off lights, the automatic headlight), then
+ * lets VTK draw what the G-buffer does not hold: props it cannot represent
+ * (PBR materials, imposter mappers; drawn by VTK's forward path against the
+ * G-buffer depth), translucent props, volumes and overlays. An application
+ * can switch it on without its images changing.
+ *
+ * Cost grows with lights x covered pixels, not lights x objects. Positional
+ * lights whose attenuation falls off get a finite range (where their
+ * contribution drops below 1/512 of full scale, see GetLightRange()); they
+ * are binned per screen tile on the CPU each frame, so a pixel loops only
+ * over the lights that reach its tile. Directional lights and lights
+ * without a finite range reach every pixel.
+ *
+ * VTK 9.1's OpenGL2 mappers do not use the renderer's ambient colour
+ * (vtkRenderer::SetAmbient), so neither does this pass.
+ *
+ * @sa vtkGBufferPass
+ */
+
+#ifndef vtkDeferredLightingPass_h
+#define vtkDeferredLightingPass_h
+
+#include "vtkRenderPass.h"
+#include "vtkRenderingDeferredModule.h" // for export macro
+
+#include <memory> // for std::unique_ptr
+
+class vtkGBufferPass;
+class vtkLight;
+class vtkProp;
+class vtkPropCollection;
+class vtkRenderer;
+
+class VTKRENDERINGDEFERRED_EXPORT vtkDeferredLightingPass : public vtkRenderPass
+{
+public:
+  static vtkDeferredLightingPass* New();
+  vtkTypeMacro(vtkDeferredLightingPass, vtkRenderPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The G-buffer this pass fills and reads. One is created by default; set
+   * another to share it with other passes. The pass requests the channels
+   * it reads (ALBEDO, NORMAL, DEPTH, MATERIAL) and turns the G-buffer's own
+   * display off. Setting nullptr is refused with a warning.
+   */
+  virtual void SetGBufferPass(vtkGBufferPass* gbuffer);
+  vtkGetObjectMacro(GBufferPass, vtkGBufferPass);
+  ///@}
+
+  ///@{
+  /**
+   * Size in pixels of the screen tiles that ranged lights are binned into.
+   * 0 turns tiling off: every light is applied to every pixel (for tests
+   * and comparisons). Default 16.
+   */
+  vtkSetClampMacro(TileSize, int, 0, 256);
+  vtkGetMacro(TileSize, int);
+  ///@}
+
+  /**
+   * Draw the frame; see the class description.
+   */
+  void Render(const vtkRenderState* s) override;
+
+  /**
+   * Release the shaders and textures of this pass and of its G-buffer.
+   */
+  void ReleaseGraphicsResources(vtkWindow* w) override;
+
+  /**
+   * The props of the last frame that were drawn by VTK's forward path
+   * instead of the G-buffer (PBR materials, props without a poly-data
+   * mapper that the G-buffer can rewrite). Valid until the next Render().
+   */
+  vtkPropCollection* GetForwardProps();
+
+  /**
+   * Whether the G-buffer can hold a prop's opaque geometry: a vtkActor with
+   * a vtkOpenGLPolyDataMapper (not an imposter mapper) and a non-PBR
+   * property. Others take VTK's forward path.
+   */
+  static bool CanDefer(vtkProp* prop);
+
+  /**
+   * Distance beyond which a light's contribution stays below 1/512 of full
+   * scale (diffuse plus specular at full colour), or a negative value for a
+   * light that reaches everywhere (directional, or without distance
+   * attenuation). Lights that contribute less than that anywhere get 0.
+   */
+  static double GetLightRange(vtkLight* light);
+
+  ///@{
+  /**
+   * Lights of the last frame: in total, that reach every pixel, and binned
+   * into tiles (with their total number of tile entries).
+   */
+  vtkGetMacro(NumberOfLights, int);
+  vtkGetMacro(NumberOfGlobalLights, int);
+  vtkGetMacro(NumberOfTiledLights, int);
+  vtkGetMacro(NumberOfTileEntries, int);
+  ///@}
+
+protected:
+  vtkDeferredLightingPass();
+  ~vtkDeferredLightingPass() override;
+
+  // Fill the light and tile textures from the renderer's lights.
+  void UpdateLights(vtkRenderer* ren, int width, int height);
+
+  vtkGBufferPass* GBufferPass;
+  int TileSize;
+  int NumberOfLights;
+  int NumberOfGlobalLights;
+  int NumberOfTiledLights;
+  int NumberOfTileEntries;
+
+private:
+  vtkDeferredLightingPass(const vtkDeferredLightingPass&) = delete;
+  void operator=(const vtkDeferredLightingPass&) = delete;
+
+  class vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif

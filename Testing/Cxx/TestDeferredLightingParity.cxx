@@ -1,0 +1,129 @@
+// Deferred lighting against VTK's own forward rendering of the same scene at
+// the same size: mean absolute difference at most 0.5/255 and maximum at
+// most 3/255 per channel over covered pixels, for one light of each kind,
+// mixed lights, lighting off, scalar colours and textures (the demo scene
+// has scalar colouring, a texture, a two-sided surface, lines and an unlit
+// cube).
+#include "vtkDeferredLightingTestUtilities.h"
+
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkPropCollection.h"
+
+namespace
+{
+vtkSmartPointer<vtkLight> MakeLight(int type, bool positional, double r, double g, double b)
+{
+  auto light = vtkSmartPointer<vtkLight>::New();
+  light->SetLightType(type);
+  light->SetPositional(positional);
+  light->SetColor(r, g, b);
+  return light;
+}
+}
+
+int TestDeferredLightingParity(int, char*[])
+{
+  vtkGBufferTest::Checker check;
+  vtkNew<vtkRenderer> renderer;
+  auto window = vtkGBufferTest::MakeWindow(renderer, 300, 200);
+  vtkDeferredDemo::Scene scene = vtkDeferredDemo::AddScene(renderer);
+  vtkNew<vtkDeferredLightingPass> lighting;
+  int expectedForward = 0;
+
+  auto run = [&](const char* label) {
+    const vtkDeferredLightingTest::Difference d =
+      vtkDeferredLightingTest::CompareWithForward(window, renderer, lighting, label);
+    check(d.Covered > 10000, (std::string(label) + ": scene covers the view").c_str());
+    check(d.Mean <= 0.5, (std::string(label) + ": mean difference <= 0.5/255").c_str());
+    check(d.Max <= 3.0, (std::string(label) + ": max difference <= 3/255").c_str());
+    check(d.FrameMax <= 3.0, (std::string(label) + ": whole frame within 3/255").c_str());
+    // The picture must come from the G-buffer, not from a forward fallback.
+    check(lighting->GetGBufferPass()->GetNumberOfGBufferDraws() >= 5,
+      (std::string(label) + ": props drawn into the G-buffer").c_str());
+    check(lighting->GetForwardProps()->GetNumberOfItems() == expectedForward,
+      (std::string(label) + ": forward props as expected").c_str());
+  };
+
+  // VTK's automatic headlight (light complexity 1).
+  run("automatic headlight");
+
+  // One light of each kind.
+  renderer->RemoveAllLights();
+  auto camera = MakeLight(VTK_LIGHT_TYPE_CAMERA_LIGHT, false, 1.0, 0.9, 0.8);
+  camera->SetPosition(0.3, 0.5, 1.0);
+  camera->SetFocalPoint(0, 0, 0);
+  renderer->AddLight(camera);
+  run("camera light");
+
+  renderer->RemoveAllLights();
+  auto sun = MakeLight(VTK_LIGHT_TYPE_SCENE_LIGHT, false, 1.0, 1.0, 0.9);
+  sun->SetPosition(-20, -30, 40);
+  sun->SetFocalPoint(0, 0, 0);
+  sun->SetIntensity(0.9);
+  renderer->AddLight(sun);
+  run("scene directional");
+
+  renderer->RemoveAllLights();
+  auto bulb = MakeLight(VTK_LIGHT_TYPE_SCENE_LIGHT, true, 1.0, 0.8, 0.6);
+  bulb->SetPosition(5, -8, 14);
+  bulb->SetFocalPoint(0, 0, 0);
+  bulb->SetConeAngle(180.0);
+  bulb->SetAttenuationValues(0.5, 0.01, 0.002);
+  renderer->AddLight(bulb);
+  run("positional, attenuated");
+
+  renderer->RemoveAllLights();
+  auto spot = MakeLight(VTK_LIGHT_TYPE_SCENE_LIGHT, true, 0.9, 0.9, 1.0);
+  spot->SetPosition(-6, 6, 30);
+  spot->SetFocalPoint(0, 0, -5);
+  spot->SetConeAngle(25.0);
+  spot->SetExponent(4.0);
+  renderer->AddLight(spot);
+  run("spot light");
+
+  // Mixed: headlight, coloured scene lights, positional, spot, one off.
+  renderer->RemoveAllLights();
+  auto head = MakeLight(VTK_LIGHT_TYPE_HEADLIGHT, false, 1, 1, 1);
+  head->SetIntensity(0.4);
+  renderer->AddLight(head);
+  auto red = MakeLight(VTK_LIGHT_TYPE_SCENE_LIGHT, false, 1.0, 0.2, 0.2);
+  red->SetPosition(30, 0, 10);
+  red->SetIntensity(0.6);
+  renderer->AddLight(red);
+  auto off = MakeLight(VTK_LIGHT_TYPE_SCENE_LIGHT, false, 0, 1, 0);
+  off->SwitchOff();
+  renderer->AddLight(off);
+  renderer->AddLight(bulb);
+  renderer->AddLight(spot);
+  run("mixed lights");
+
+  // A PBR actor takes VTK's forward path, depth tested against the G-buffer.
+  vtkNew<vtkSphereSource> ball;
+  ball->SetCenter(-8, -12, 0);
+  ball->SetRadius(4);
+  vtkNew<vtkPolyDataMapper> ballMapper;
+  ballMapper->SetInputConnection(ball->GetOutputPort());
+  vtkNew<vtkActor> pbr;
+  pbr->SetMapper(ballMapper);
+  pbr->GetProperty()->SetInterpolationToPBR();
+  pbr->GetProperty()->SetMetallic(0.5);
+  pbr->GetProperty()->SetRoughness(0.4);
+  renderer->AddActor(pbr);
+  expectedForward = 1;
+  run("mixed lights + PBR actor");
+  check(lighting->GetForwardProps()->IsItemPresent(pbr) != 0, "the PBR actor took the forward path");
+
+  // Lighting off on every actor.
+  renderer->RemoveActor(pbr);
+  expectedForward = 0;
+  for (vtkActor* actor : { scene.Isosurface.Get(), scene.Ground.Get(), scene.OpenSphere.Get(),
+         scene.Outline.Get(), scene.Cube.Get() })
+  {
+    actor->GetProperty()->LightingOff();
+  }
+  run("lighting off");
+
+  lighting->ReleaseGraphicsResources(window);
+  return check.ExitCode();
+}
