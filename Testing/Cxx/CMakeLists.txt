@@ -10,6 +10,8 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestGBufferVelocity.cxx
   TestGBufferParallel.cxx
   TestGBufferComposite.cxx
+  TestDeferredLightingMixedScene.cxx
+  TestDeferredLightingManyLights.cxx
   TestGBufferVelocityActor.cxx,NO_VALID
   TestGBufferVelocityCamera.cxx,NO_VALID
   TestGBufferTracker.cxx,NO_VALID
@@ -19,5 +21,6 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestGBufferBadInput.cxx,NO_VALID
   TestGBufferChannels.cxx,NO_VALID
   TestDeferredLightingParity.cxx,NO_VALID
+  TestDeferredLightingStability.cxx,NO_VALID
   )
 vtk_test_cxx_executable(vtkDeferredCxxTests tests RENDERING_FACTORY)

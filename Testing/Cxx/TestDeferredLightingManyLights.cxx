@@ -1,0 +1,75 @@
+// Regression image and numbers for many lights: 64 coloured point lights
+// with inverse-square fall-off, just above the demo scene's ground, go
+// through the per-tile culling; the
+// tiled picture matches the untiled one (every light at every pixel) within
+// the 1/512 range cut, and VTK's forward picture (same lights) likewise.
+#include "vtkDeferredLightingTestUtilities.h"
+
+#include "vtkLight.h"
+#include "vtkMinimalStandardRandomSequence.h"
+
+int TestDeferredLightingManyLights(int argc, char* argv[])
+{
+  vtkGBufferTest::Checker check;
+  vtkNew<vtkRenderer> renderer;
+  auto window = vtkGBufferTest::MakeWindow(renderer, 400, 300);
+  vtkDeferredDemo::AddScene(renderer);
+  renderer->RemoveAllLights();
+  vtkNew<vtkLight> head;
+  head->SetLightTypeToHeadlight();
+  head->SetIntensity(0.5);
+  renderer->AddLight(head);
+  vtkNew<vtkMinimalStandardRandomSequence> random;
+  random->SetSeed(3);
+  for (int i = 0; i < 64; ++i)
+  {
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToSceneLight();
+    light->SetPositional(true);
+    light->SetConeAngle(180);
+    const double hue = random->GetNextRangeValue(0, 1);
+    double rgb[3];
+    vtkMath::HSVToRGB(hue, 0.8, 1.0, rgb, rgb + 1, rgb + 2);
+    light->SetColor(rgb);
+    // Pools of light just above the ground: with inverse-square fall-off
+    // a light of intensity 1.5 is negligible (1/512) beyond
+    // sqrt(1536 / 8) = 13.9 units.
+    light->SetPosition(
+      random->GetNextRangeValue(-15, 15), random->GetNextRangeValue(-15, 15), -10.5);
+    light->SetAttenuationValues(0.0, 0.0, 8.0);
+    light->SetIntensity(1.5);
+    renderer->AddLight(light);
+  }
+
+  vtkNew<vtkDeferredLightingPass> lighting;
+  const vtkDeferredLightingTest::Difference forward =
+    vtkDeferredLightingTest::CompareWithForward(window, renderer, lighting, "64 lights, tiled");
+  std::printf("lights %d, global %d, tiled %d, tile entries %d\n", lighting->GetNumberOfLights(),
+    lighting->GetNumberOfGlobalLights(), lighting->GetNumberOfTiledLights(),
+    lighting->GetNumberOfTileEntries());
+  check(lighting->GetNumberOfLights() == 65, "all lights seen");
+  check(lighting->GetNumberOfTiledLights() == 64, "the point lights are binned");
+  check(lighting->GetNumberOfTileEntries() < 64 * (25 * 19) / 2,
+    "culling keeps most lights out of most tiles");
+  check(forward.Mean <= 0.5 && forward.Max <= 3.0, "tiled lighting matches VTK's forward");
+
+  const std::vector<unsigned char> tiled = vtkDeferredLightingTest::Capture(window);
+  lighting->SetTileSize(0);
+  window->Render();
+  const std::vector<unsigned char> untiled = vtkDeferredLightingTest::Capture(window);
+  check(lighting->GetNumberOfGlobalLights() == 65, "without tiles every light is global");
+  double worst = 0.0;
+  for (size_t i = 0; i < tiled.size(); ++i)
+  {
+    worst = std::max(worst, std::abs(double(tiled[i]) - double(untiled[i])));
+  }
+  std::printf("tiled against untiled: max %g/255\n", worst);
+  check(worst <= 3.0, "tiled and untiled pictures agree within the parity bound");
+
+  lighting->SetTileSize(16);
+  window->Render();
+  const int result = vtkRegressionTestImage(window);
+  check(result != vtkRegressionTester::FAILED, "regression image");
+  lighting->ReleaseGraphicsResources(window);
+  return check.ExitCode();
+}
