@@ -24,7 +24,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   FiltersCore FiltersSources FiltersGeneral FiltersModeling
   ImagingCore ImagingSources IOImage
   TestingCore TestingRendering
-  ChartsCore ViewsContext2D RenderingContextOpenGL2
+  ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2
   OPTIONAL_COMPONENTS WrappingPythonCore)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")

@@ -46,6 +46,51 @@ struct LightRecord
   double PositionVC[3];
 };
 
+// Normalized device x and y bounds of the projection of a sphere (centre c,
+// radius r, view coordinates, in front of the camera) by VTK's projection p
+// (row-major). For a perspective projection the extremes of x / -z lie on
+// the tangents from the eye to the sphere's outline in the xz plane (and
+// likewise for y), which is tighter than projecting a bounding box.
+void SphereBounds(const double* p, const double* c, double r, double lo[2], double hi[2])
+{
+  const bool perspective = p[14] != 0.0;
+  for (int k = 0; k < 2; ++k)
+  {
+    const double scale = p[5 * k];    // P00 or P11
+    const double shear = p[4 * k + 2]; // P02 or P12 (off-axis projections)
+    if (!perspective)
+    {
+      const double centre = scale * c[k] + shear * c[2] + p[4 * k + 3];
+      const double extent = std::abs(scale) * r + std::abs(shear) * r;
+      lo[k] = centre - extent;
+      hi[k] = centre + extent;
+      continue;
+    }
+    const double a = c[k];
+    const double b = c[2];
+    const double d = std::sqrt(a * a + b * b);
+    lo[k] = -VTK_DOUBLE_MAX;
+    hi[k] = VTK_DOUBLE_MAX;
+    if (d <= r)
+    {
+      continue; // the eye is inside: everything
+    }
+    const double alpha = std::asin(r / d);
+    const double theta = std::atan2(a, -b); // angle from the view axis (-z)
+    const double halfPi = 2.0 * std::atan(1.0);
+    // Tangent directions at theta -/+ alpha; beyond 90 degrees the bound is
+    // unlimited on that side.
+    if (theta - alpha > -halfPi)
+    {
+      lo[k] = scale * std::tan(theta - alpha) - shear;
+    }
+    if (theta + alpha < halfPi)
+    {
+      hi[k] = scale * std::tan(theta + alpha) - shear;
+    }
+  }
+}
+
 vtkSmartPointer<vtkTextureObject> NewFloatTexture(vtkOpenGLRenderWindow* renWin)
 {
   auto texture = vtkSmartPointer<vtkTextureObject>::New();
@@ -76,6 +121,7 @@ public:
   std::vector<float> TileRanges;
   std::vector<float> TileIndices;
   int Complexity = 0;
+  int QuadVariant = -1;
   int TilesX = 0;
   int TilesY = 0;
   bool WarnedEmptyViewport = false;
@@ -281,23 +327,10 @@ void vtkDeferredLightingPass::UpdateLights(vtkRenderer* ren, int width, int heig
       int box[4] = { 0, 0, internals.TilesX - 1, internals.TilesY - 1 };
       if (c[2] + r < -clipping[0])
       {
-        // In front of the near plane: the projected corners of the bounding
-        // box contain the sphere's projection.
-        double lo[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
-        double hi[2] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-        for (int corner = 0; corner < 8; ++corner)
-        {
-          const double v[3] = { c[0] + ((corner & 1) ? r : -r), c[1] + ((corner & 2) ? r : -r),
-            c[2] + ((corner & 4) ? r : -r) };
-          const double w = p[12] * v[0] + p[13] * v[1] + p[14] * v[2] + p[15];
-          for (int k = 0; k < 2; ++k)
-          {
-            const double ndc =
-              (p[4 * k] * v[0] + p[4 * k + 1] * v[1] + p[4 * k + 2] * v[2] + p[4 * k + 3]) / w;
-            lo[k] = std::min(lo[k], ndc);
-            hi[k] = std::max(hi[k], ndc);
-          }
-        }
+        // In front of the near plane: exact bounds of the projected sphere.
+        double lo[2];
+        double hi[2];
+        SphereBounds(p, c, r, lo, hi);
         const int size[2] = { width, height };
         const int tiles[2] = { internals.TilesX, internals.TilesY };
         bool visible = true;
@@ -390,16 +423,24 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
     ren->Clear();
   }
 
+  const bool tiled = this->NumberOfTiledLights > 0;
+  const int variant = 2 * internals.Complexity + (tiled ? 1 : 0);
+  if (internals.Quad && internals.QuadVariant != variant)
+  {
+    // The shader cache keeps the other variant's program.
+    internals.Quad.reset();
+  }
   if (!internals.Quad)
   {
     std::string fs = vtkDeferredLightingFS;
+    vtkShaderProgram::Substitute(fs, "//VTK::LightingConfig::Dec",
+      "#define GB_LIGHTING_COMPLEXITY " + std::to_string(internals.Complexity) +
+        "\n#define GB_TILED " + (tiled ? "1" : "0") + "\n");
     vtkShaderProgram::Substitute(fs, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
     vtkShaderProgram::Substitute(fs, "//VTK::AmbientOcclusion::Dec", "");
     vtkShaderProgram::Substitute(fs, "//VTK::AmbientOcclusion::Impl", "");
     internals.Quad.reset(new vtkOpenGLQuadHelper(renWin, nullptr, fs.c_str(), ""));
-    internals.LightTexture = NewFloatTexture(renWin);
-    internals.TileTexture = NewFloatTexture(renWin);
-    internals.TileIndexTexture = NewFloatTexture(renWin);
+    internals.QuadVariant = variant;
   }
   else
   {
@@ -412,6 +453,12 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
     return;
   }
 
+  if (!internals.LightTexture)
+  {
+    internals.LightTexture = NewFloatTexture(renWin);
+    internals.TileTexture = NewFloatTexture(renWin);
+    internals.TileIndexTexture = NewFloatTexture(renWin);
+  }
   Upload(internals.LightTexture, TexelsPerLight, std::max(this->NumberOfLights, 1), 4,
     internals.LightTexels.data());
   Upload(internals.TileTexture, internals.TilesX, internals.TilesY, 2,
@@ -453,10 +500,8 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
   }
   const float size[2] = { static_cast<float>(viewport[2]), static_cast<float>(viewport[3]) };
   program->SetUniform2f("gbSize", size);
-  program->SetUniformi("lightingComplexity", internals.Complexity);
   program->SetUniformi("numberOfGlobalLights", this->NumberOfGlobalLights);
-  const bool tiled = this->NumberOfTiledLights > 0;
-  program->SetUniformi("tileSize", tiled ? this->TileSize : 0);
+  program->SetUniformi("tileSize", std::max(this->TileSize, 1));
   program->SetUniformi("tileIndexWidth", TileIndexWidth);
 
   {

@@ -6,6 +6,12 @@
 
 //VTK::Output::Dec
 
+// Set by vtkDeferredLightingPass: VTK's light complexity (0 none, 1 headlight,
+// 2 directional, 3 positional) and whether ranged lights are tiled. The
+// shader is specialised on them because software rasterizers run both sides
+// of a branch.
+//VTK::LightingConfig::Dec
+
 in vec2 texCoord;
 
 uniform sampler2D gbDepthTexture;
@@ -23,7 +29,6 @@ uniform vec4 gbProjRow3;
 // (colour * intensity, positional), (direction, cone angle),
 // (position, exponent), (attenuation, range).
 uniform sampler2D lightTexture;
-uniform int lightingComplexity;   // VTK's: 0 none, 1 headlight, 2 directional, 3 positional
 uniform int numberOfGlobalLights; // lights 0 .. n-1 reach every pixel
 // Tiled culling of ranged lights: per tile (first index, count) into the
 // index texture, which holds light numbers row by row.
@@ -83,26 +88,21 @@ void main()
   float ambientFactor = 1.0;
   float diffuseFactor = 1.0;
   //VTK::AmbientOcclusion::Impl
-  vec3 color;
-  if (material.a < 0.0 || lightingComplexity == 0)
-  {
-    color = ambientFactor * ambientColor + diffuseFactor * diffuseColor.rgb; // unlit
-  }
-  else
+  vec3 color = ambientFactor * ambientColor + diffuseFactor * diffuseColor.rgb; // unlit
+#if GB_LIGHTING_COMPLEXITY > 0
+  if (material.a >= 0.0)
   {
     vec3 normal = gbDecodeNormal(texelFetch(gbNormalTexture, pixel, 0).rg);
     float power = material.a;
     vec3 diffuse = vec3(0.0);
     vec3 specular = vec3(0.0);
-    if (lightingComplexity == 1)
-    {
-      // VTK's headlight shortcut: light and eye along +z.
-      vec3 lightColor = texelFetch(lightTexture, ivec2(0, 0), 0).rgb;
-      float df = max(0.0, normal.z);
-      diffuse = df * lightColor;
-      specular = pow(df, power) * lightColor;
-    }
-    else
+#if GB_LIGHTING_COMPLEXITY == 1
+    // VTK's headlight shortcut: light and eye along +z.
+    vec3 lightColor = texelFetch(lightTexture, ivec2(0, 0), 0).rgb;
+    float df = max(0.0, normal.z);
+    diffuse = df * lightColor;
+    specular = pow(df, power) * lightColor;
+#else
     {
       float viewDepth = texelFetch(gbViewDepthTexture, pixel, 0).r;
       vec2 ndc = (vec2(pixel) + 0.5) / gbSize * 2.0 - 1.0;
@@ -113,7 +113,7 @@ void main()
       {
         gbAddLight(i, position, normal, toEye, power, diffuse, specular);
       }
-      if (tileSize > 0)
+#if GB_TILED
       {
         vec2 range = texelFetch(tileTexture, pixel / tileSize, 0).rg;
         int first = int(range.x);
@@ -125,10 +125,13 @@ void main()
           gbAddLight(light, position, normal, toEye, power, diffuse, specular);
         }
       }
+#endif
     }
+#endif
     color = ambientFactor * ambientColor + diffuseFactor * diffuse * diffuseColor.rgb +
       specular * material.rgb;
   }
+#endif
   gl_FragData[0] = vec4(color, diffuseColor.a);
   gl_FragDepth = depth;
 }

@@ -7,3 +7,13 @@ target_link_libraries(BenchmarkGBuffer PRIVATE
   VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS BenchmarkGBuffer
   MODULES vtkDeferred::RenderingDeferred VTK::RenderingOpenGL2)
+
+add_executable(BenchmarkLighting BenchmarkLighting.cxx)
+target_link_libraries(BenchmarkLighting PRIVATE
+  vtkDeferred::RenderingDeferred
+  VTK::ChartsCore VTK::CommonDataModel VTK::FiltersSources VTK::IOImage
+  VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::RenderingCore
+  VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::ViewsContext2D)
+vtk_module_autoinit(TARGETS BenchmarkLighting
+  MODULES vtkDeferred::RenderingDeferred VTK::RenderingContextOpenGL2 VTK::RenderingFreeType
+          VTK::RenderingOpenGL2)

@@ -1,0 +1,389 @@
+// BenchmarkLighting: frame time of deferred lighting against VTK's forward
+// lighting, against the number of lights and the number of objects.
+//
+//   BenchmarkLighting [--size W H] [--frames N] [--rounds R] [--out DIR]
+//                     [--forward-lights L1,L2,...] [--deferred-lights L1,L2,...]
+//                     [--objects N1,N2,...] [--fixed-lights L]
+//
+// The scene: a ground plane of 120 x 120 units carrying a grid of spheres
+// (as many as asked for, 100 by default), lit by a dim headlight plus
+// coloured point lights with inverse-square fall-off spread over the ground
+// (ranged: each reaches about 5 units before its contribution drops below
+// 1/512). Each configuration renders in a process of its own and the
+// processes take turns in rounds, so machine noise hits all alike; frames
+// are timed until the GPU is done. VTK's forward path compiles one shader
+// with every light unrolled, so it is measured only up to the light counts
+// given for it. Writes DIR/benchmark_lighting.csv and
+// DIR/benchmark_lighting.png (VTK charts: time against lights, time against
+// objects).
+#include "vtkActor.h"
+#include "vtkAxis.h"
+#include "vtkCamera.h"
+#include "vtkChartXY.h"
+#include "vtkContextScene.h"
+#include "vtkContextView.h"
+#include "vtkDeferredLightingPass.h"
+#include "vtkFloatArray.h"
+#include "vtkLight.h"
+#include "vtkMath.h"
+#include "vtkMinimalStandardRandomSequence.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPen.h"
+#include "vtkPlaneSource.h"
+#include "vtkPlot.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSphereSource.h"
+#include "vtkTable.h"
+#include "vtkTextProperty.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+std::vector<int> ParseList(const char* text)
+{
+  std::vector<int> values;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ','))
+  {
+    values.push_back(std::max(1, std::atoi(item.c_str())));
+  }
+  return values;
+}
+
+double Median(std::vector<double> values)
+{
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  return n == 0 ? 0.0 : (n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]));
+}
+
+// The child process: one configuration, prints one time (ms) per line.
+int RunConfiguration(
+  bool deferred, int lights, int objects, int width, int height, int frames)
+{
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(width, height);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.1, 0.1, 0.12);
+  window->AddRenderer(renderer);
+
+  const double extent = 60.0;
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(-extent, -extent, 0);
+  plane->SetPoint1(extent, -extent, 0);
+  plane->SetPoint2(-extent, extent, 0);
+  plane->SetResolution(16, 16);
+  vtkNew<vtkPolyDataMapper> planeMapper;
+  planeMapper->SetInputConnection(plane->GetOutputPort());
+  vtkNew<vtkActor> ground;
+  ground->SetMapper(planeMapper);
+  ground->GetProperty()->SetColor(0.8, 0.8, 0.8);
+  renderer->AddActor(ground);
+
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(1.0);
+  sphere->SetThetaResolution(24);
+  sphere->SetPhiResolution(12);
+  vtkNew<vtkPolyDataMapper> sphereMapper;
+  sphereMapper->SetInputConnection(sphere->GetOutputPort());
+  const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(objects))));
+  for (int k = 0; k < objects; ++k)
+  {
+    vtkNew<vtkActor> ball;
+    ball->SetMapper(sphereMapper);
+    const double step = 2.0 * extent / (side + 1);
+    ball->SetPosition(-extent + step * (1 + k % side), -extent + step * (1 + k / side), 1.0);
+    ball->GetProperty()->SetSpecular(0.4);
+    ball->GetProperty()->SetSpecularPower(30);
+    renderer->AddActor(ball);
+  }
+
+  renderer->RemoveAllLights();
+  vtkNew<vtkLight> head;
+  head->SetLightTypeToHeadlight();
+  head->SetIntensity(0.2);
+  renderer->AddLight(head);
+  vtkNew<vtkMinimalStandardRandomSequence> random;
+  random->SetSeed(11);
+  for (int i = 1; i < lights; ++i)
+  {
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToSceneLight();
+    light->SetPositional(true);
+    light->SetConeAngle(180);
+    double rgb[3];
+    vtkMath::HSVToRGB(random->GetNextRangeValue(0, 1), 0.7, 1.0, rgb, rgb + 1, rgb + 2);
+    light->SetColor(rgb);
+    light->SetPosition(random->GetNextRangeValue(-extent, extent),
+      random->GetNextRangeValue(-extent, extent), random->GetNextRangeValue(1.5, 4.0));
+    light->SetAttenuationValues(0.0, 0.0, 40.0);
+    renderer->AddLight(light);
+  }
+
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(0, -1.25 * extent, 1.0 * extent);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 0, 1);
+  camera->SetViewAngle(50);
+  renderer->ResetCameraClippingRange();
+
+  vtkNew<vtkDeferredLightingPass> lighting;
+  if (deferred)
+  {
+    renderer->SetPass(lighting);
+  }
+
+  const int settle = 2; // the first frames compile shaders
+  for (int frame = 0; frame < settle + frames; ++frame)
+  {
+    camera->Azimuth(0.5);
+    renderer->ResetCameraClippingRange();
+    const auto start = std::chrono::steady_clock::now();
+    window->Render();
+    window->WaitForCompletion();
+    const auto stop = std::chrono::steady_clock::now();
+    if (frame >= settle)
+    {
+      std::printf("%.4f\n", std::chrono::duration<double, std::milli>(stop - start).count());
+    }
+  }
+  lighting->ReleaseGraphicsResources(window);
+  return EXIT_SUCCESS;
+}
+
+struct Series
+{
+  std::string Name;
+  std::vector<double> X;
+  std::vector<double> Y;
+};
+
+// One chart of lines, drawn with VTK's charts into a PNG.
+void AddChart(vtkContextView* view, const char* title, const char* xTitle,
+  const std::vector<Series>& series, float x0, float y0, float x1, float y1)
+{
+  vtkNew<vtkChartXY> chart;
+  chart->SetTitle(title);
+  chart->SetShowLegend(true);
+  chart->SetAutoSize(false);
+  chart->SetSize(vtkRectf(x0, y0, x1 - x0, y1 - y0));
+  chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(xTitle);
+  chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
+  chart->GetAxis(vtkAxis::LEFT)->SetTitle("median ms per frame");
+  chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
+  const unsigned char colors[2][3] = { { 200, 60, 40 }, { 40, 90, 200 } };
+  int index = 0;
+  for (const Series& s : series)
+  {
+    if (s.X.empty())
+    {
+      continue;
+    }
+    vtkNew<vtkTable> table;
+    vtkNew<vtkFloatArray> x;
+    x->SetName(xTitle);
+    vtkNew<vtkFloatArray> y;
+    y->SetName(s.Name.c_str());
+    for (size_t i = 0; i < s.X.size(); ++i)
+    {
+      x->InsertNextValue(static_cast<float>(s.X[i]));
+      y->InsertNextValue(static_cast<float>(s.Y[i]));
+    }
+    table->AddColumn(x);
+    table->AddColumn(y);
+    vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+    line->SetInputData(table, 0, 1);
+    line->SetColor(colors[index % 2][0], colors[index % 2][1], colors[index % 2][2], 255);
+    line->SetWidth(2.5);
+    ++index;
+  }
+  view->GetScene()->AddItem(chart);
+}
+}
+
+int main(int argc, char* argv[])
+{
+  int width = 1280, height = 720, frames = 10, rounds = 2, fixedLights = 64;
+  std::string out = "out";
+  std::vector<int> forwardLights = { 1, 8, 64, 256 };
+  std::vector<int> deferredLights = { 1, 8, 64, 512, 1024, 4096 };
+  std::vector<int> objects = { 10, 100, 1000 };
+  int childMode = -1, childLights = 0, childObjects = 100;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    const bool more = i + 1 < argc;
+    if (arg == "--size" && i + 2 < argc)
+    {
+      width = std::atoi(argv[++i]);
+      height = std::atoi(argv[++i]);
+    }
+    else if (arg == "--frames" && more)
+    {
+      frames = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (arg == "--rounds" && more)
+    {
+      rounds = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (arg == "--out" && more)
+    {
+      out = argv[++i];
+    }
+    else if (arg == "--forward-lights" && more)
+    {
+      forwardLights = ParseList(argv[++i]);
+    }
+    else if (arg == "--deferred-lights" && more)
+    {
+      deferredLights = ParseList(argv[++i]);
+    }
+    else if (arg == "--objects" && more)
+    {
+      objects = ParseList(argv[++i]);
+    }
+    else if (arg == "--fixed-lights" && more)
+    {
+      fixedLights = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (arg == "--child" && i + 3 < argc)
+    {
+      childMode = std::atoi(argv[++i]);
+      childLights = std::atoi(argv[++i]);
+      childObjects = std::atoi(argv[++i]);
+    }
+    else
+    {
+      std::fprintf(stderr,
+        "usage: %s [--size W H] [--frames N] [--rounds R] [--out DIR] [--forward-lights "
+        "L,...] [--deferred-lights L,...] [--objects N,...] [--fixed-lights L]\n",
+        argv[0]);
+      return EXIT_FAILURE;
+    }
+  }
+  if (childMode >= 0)
+  {
+    return RunConfiguration(childMode == 1, childLights, childObjects, width, height, frames);
+  }
+
+  struct Run
+  {
+    std::string Study; // "lights" or "objects"
+    bool Deferred;
+    int Lights;
+    int Objects;
+    std::vector<double> Milliseconds;
+    bool Failed = false;
+  };
+  std::vector<Run> runs;
+  for (int l : forwardLights)
+  {
+    runs.push_back({ "lights", false, l, 100, {} });
+  }
+  for (int l : deferredLights)
+  {
+    runs.push_back({ "lights", true, l, 100, {} });
+  }
+  for (int n : objects)
+  {
+    runs.push_back({ "objects", false, fixedLights, n, {} });
+    runs.push_back({ "objects", true, fixedLights, n, {} });
+  }
+
+  rounds = std::min(rounds, frames);
+  for (int round = 0; round < rounds; ++round)
+  {
+    const int n = frames / rounds + (round < frames % rounds ? 1 : 0);
+    for (Run& run : runs)
+    {
+      if (run.Failed)
+      {
+        continue;
+      }
+      const std::string command = std::string("\"") + argv[0] + "\" --child " +
+        (run.Deferred ? "1 " : "0 ") + std::to_string(run.Lights) + " " +
+        std::to_string(run.Objects) + " --frames " + std::to_string(n) + " --size " +
+        std::to_string(width) + " " + std::to_string(height) + " 2>/dev/null";
+      FILE* child = popen(command.c_str(), "r");
+      double value = 0.0;
+      while (child && std::fscanf(child, "%lf", &value) == 1)
+      {
+        run.Milliseconds.push_back(value);
+      }
+      if (!child || pclose(child) != 0 || run.Milliseconds.empty())
+      {
+        run.Failed = true; // e.g. VTK's forward shader did not compile
+      }
+    }
+  }
+
+  const std::string csvPath = out + "/benchmark_lighting.csv";
+  std::ofstream csv(csvPath);
+  csv << "study,method,lights,objects,width,height,frames,median_ms,min_ms,max_ms\n";
+  std::printf("%dx%d, median of %d frames in %d rounds\n", width, height, frames, rounds);
+  std::printf("%-8s %-9s %7s %8s %10s %10s\n", "study", "method", "lights", "objects",
+    "median ms", "min ms");
+  std::map<std::string, Series> series;
+  for (const Run& run : runs)
+  {
+    const char* method = run.Deferred ? "deferred" : "forward";
+    if (run.Failed)
+    {
+      std::printf("%-8s %-9s %7d %8d %10s\n", run.Study.c_str(), method, run.Lights, run.Objects,
+        "failed");
+      csv << run.Study << "," << method << "," << run.Lights << "," << run.Objects << ","
+          << width << "," << height << ",0,,,\n";
+      continue;
+    }
+    const double median = Median(run.Milliseconds);
+    const auto range = std::minmax_element(run.Milliseconds.begin(), run.Milliseconds.end());
+    std::printf("%-8s %-9s %7d %8d %10.2f %10.2f\n", run.Study.c_str(), method, run.Lights,
+      run.Objects, median, *range.first);
+    csv << run.Study << "," << method << "," << run.Lights << "," << run.Objects << "," << width
+        << "," << height << "," << run.Milliseconds.size() << "," << median << ","
+        << *range.first << "," << *range.second << "\n";
+    Series& s = series[run.Study + method];
+    s.Name = method;
+    s.X.push_back(run.Study == "lights" ? run.Lights : run.Objects);
+    s.Y.push_back(median);
+  }
+
+  // The plot.
+  vtkNew<vtkContextView> view;
+  view->GetRenderWindow()->SetOffScreenRendering(1);
+  view->GetRenderWindow()->SetSize(1200, 500);
+  view->GetRenderer()->SetBackground(1, 1, 1);
+  AddChart(view, "Frame time against lights (100 objects)", "lights",
+    { series["lightsforward"], series["lightsdeferred"] }, 10, 10, 595, 490);
+  AddChart(view,
+    ("Frame time against objects (" + std::to_string(fixedLights) + " lights)").c_str(),
+    "objects", { series["objectsforward"], series["objectsdeferred"] }, 605, 10, 1190, 490);
+  view->GetRenderWindow()->Render();
+  vtkNew<vtkWindowToImageFilter> capture;
+  capture->SetInput(view->GetRenderWindow());
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputConnection(capture->GetOutputPort());
+  const std::string pngPath = out + "/benchmark_lighting.png";
+  writer->SetFileName(pngPath.c_str());
+  writer->Write();
+  std::printf("CSV: %s\nplot: %s\n", csvPath.c_str(), pngPath.c_str());
+  return EXIT_SUCCESS;
+}
