@@ -1,13 +1,17 @@
-// vtkDeferredDemo: the G-buffer channels of the demo scene side by side.
+// vtkDeferredDemo: the demo scene lit by 64 coloured lights, drawn by VTK's
+// forward rendering and by vtkDeferredLightingPass, next to the G-buffer's
+// channels.
 //
 //   vtkDeferredDemo [output.png] [width height]
 //
-// Six viewports share one camera: VTK's own forward rendering for reference,
-// then the albedo, normal, depth, material and velocity channels of
-// vtkGBufferPass. The isosurface turns and the camera orbits between
-// frames, so the velocity channel shows motion. Renders offscreen and writes
-// a PNG (default out/demo.png).
+// Six viewports share one camera: VTK's own forward rendering, the deferred
+// lighting (the same picture, lit once per pixel with tiled light culling),
+// then the albedo, normal, depth and velocity channels of vtkGBufferPass.
+// The isosurface turns and the camera orbits between frames, so the
+// velocity channel shows motion. Renders offscreen and writes a PNG
+// (default out/demo.png).
 #include "vtkCallbackCommand.h"
+#include "vtkDeferredLightingPass.h"
 #include "vtkGBufferPass.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
@@ -33,10 +37,12 @@ int main(int argc, char* argv[])
   window->SetMultiSamples(0);
   window->SetSize(width, height);
 
-  const char* titles[6] = { "VTK forward", "albedo", "normal", "depth", "material",
-    "velocity" };
+  const char* titles[6] = { "VTK forward, 64 lights", "deferred lighting, 64 lights", "albedo",
+    "normal", "depth", "velocity" };
+  const int channels[6] = { -1, -1, vtkGBufferPass::ALBEDO, vtkGBufferPass::NORMAL,
+    vtkGBufferPass::DEPTH, vtkGBufferPass::VELOCITY };
   std::vector<vtkSmartPointer<vtkRenderer>> renderers;
-  std::vector<vtkSmartPointer<vtkGBufferPass>> passes;
+  std::vector<vtkSmartPointer<vtkRenderPass>> passes;
   std::vector<vtkDeferredDemo::Scene> scenes;
   for (int k = 0; k < 6; ++k)
   {
@@ -45,11 +51,22 @@ int main(int argc, char* argv[])
     const double y = (k < 3) ? 0.5 : 0.0;
     renderer->SetViewport(x, y, x + 1.0 / 3.0, y + 0.5);
     scenes.push_back(vtkDeferredDemo::AddScene(renderer));
+    // Wide pools of coloured light over the ground.
+    vtkDeferredDemo::AddColouredLights(renderer, 64, 0.35, 1.5, 0.8, 1.0);
     if (k > 0)
     {
       renderer->SetActiveCamera(renderers[0]->GetActiveCamera());
+    }
+    if (k == 1)
+    {
+      auto lighting = vtkSmartPointer<vtkDeferredLightingPass>::New();
+      renderer->SetPass(lighting);
+      passes.push_back(lighting);
+    }
+    else if (k > 1)
+    {
       auto gbuffer = vtkSmartPointer<vtkGBufferPass>::New();
-      gbuffer->SetDisplayChannel(k - 1); // ALBEDO, NORMAL, DEPTH, MATERIAL, VELOCITY
+      gbuffer->SetDisplayChannel(channels[k]);
       gbuffer->SetVelocityDisplayScale(4.0);
       renderer->SetPass(gbuffer);
       passes.push_back(gbuffer);
@@ -90,9 +107,9 @@ int main(int argc, char* argv[])
   writer->SetFileName(output.c_str());
   writer->Write();
 
-  for (auto& gbuffer : passes)
+  for (auto& pass : passes)
   {
-    gbuffer->ReleaseGraphicsResources(window);
+    pass->ReleaseGraphicsResources(window);
   }
   std::printf("%s\n", output.c_str());
   return EXIT_SUCCESS;

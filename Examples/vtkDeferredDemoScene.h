@@ -11,7 +11,10 @@
 #include "vtkCubeSource.h"
 #include "vtkElevationFilter.h"
 #include "vtkImageData.h"
+#include "vtkLight.h"
 #include "vtkLookupTable.h"
+#include "vtkMath.h"
+#include "vtkMinimalStandardRandomSequence.h"
 #include "vtkNew.h"
 #include "vtkOutlineFilter.h"
 #include "vtkPlaneSource.h"
@@ -61,6 +64,39 @@ inline vtkSmartPointer<vtkTexture> MakeCheckerTexture(int n = 8)
   texture->SetInputData(image);
   texture->InterpolateOff();
   return texture;
+}
+
+/// Replace the renderer's lights by a dim headlight and `count` coloured
+/// point lights with inverse-square fall-off (attenuation (0, 0,
+/// `quadratic`)) at `height` above the ground: pools of light. A light is
+/// negligible (below 1/512) beyond sqrt(1024 * intensity / quadratic); the
+/// defaults give small pools that reach 14 units.
+inline void AddColouredLights(vtkRenderer* renderer, int count, double headlight = 0.5,
+  double height = 0.5, double quadratic = 8.0, double intensity = 1.5)
+{
+  renderer->RemoveAllLights();
+  vtkNew<vtkLight> head;
+  head->SetLightTypeToHeadlight();
+  head->SetIntensity(headlight);
+  renderer->AddLight(head);
+  vtkNew<vtkMinimalStandardRandomSequence> random;
+  random->SetSeed(3);
+  for (int i = 0; i < count; ++i)
+  {
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToSceneLight();
+    light->SetPositional(true);
+    light->SetConeAngle(180);
+    const double hue = random->GetNextRangeValue(0, 1);
+    double rgb[3];
+    vtkMath::HSVToRGB(hue, 0.8, 1.0, rgb, rgb + 1, rgb + 2);
+    light->SetColor(rgb);
+    light->SetPosition(
+      random->GetNextRangeValue(-15, 15), random->GetNextRangeValue(-15, 15), -11.0 + height);
+    light->SetAttenuationValues(0.0, 0.0, quadratic);
+    light->SetIntensity(intensity);
+    renderer->AddLight(light);
+  }
 }
 
 /// Add the scene to `renderer` and frame the camera on it.

@@ -5,8 +5,6 @@
 // the 1/512 range cut, and VTK's forward picture (same lights) likewise.
 #include "vtkDeferredLightingTestUtilities.h"
 
-#include "vtkLight.h"
-#include "vtkMinimalStandardRandomSequence.h"
 
 int TestDeferredLightingManyLights(int argc, char* argv[])
 {
@@ -14,32 +12,7 @@ int TestDeferredLightingManyLights(int argc, char* argv[])
   vtkNew<vtkRenderer> renderer;
   auto window = vtkGBufferTest::MakeWindow(renderer, 400, 300);
   vtkDeferredDemo::AddScene(renderer);
-  renderer->RemoveAllLights();
-  vtkNew<vtkLight> head;
-  head->SetLightTypeToHeadlight();
-  head->SetIntensity(0.5);
-  renderer->AddLight(head);
-  vtkNew<vtkMinimalStandardRandomSequence> random;
-  random->SetSeed(3);
-  for (int i = 0; i < 64; ++i)
-  {
-    vtkNew<vtkLight> light;
-    light->SetLightTypeToSceneLight();
-    light->SetPositional(true);
-    light->SetConeAngle(180);
-    const double hue = random->GetNextRangeValue(0, 1);
-    double rgb[3];
-    vtkMath::HSVToRGB(hue, 0.8, 1.0, rgb, rgb + 1, rgb + 2);
-    light->SetColor(rgb);
-    // Pools of light just above the ground: with inverse-square fall-off
-    // a light of intensity 1.5 is negligible (1/512) beyond
-    // sqrt(1536 / 8) = 13.9 units.
-    light->SetPosition(
-      random->GetNextRangeValue(-15, 15), random->GetNextRangeValue(-15, 15), -10.5);
-    light->SetAttenuationValues(0.0, 0.0, 8.0);
-    light->SetIntensity(1.5);
-    renderer->AddLight(light);
-  }
+  vtkDeferredDemo::AddColouredLights(renderer, 64);
 
   vtkNew<vtkDeferredLightingPass> lighting;
   const vtkDeferredLightingTest::Difference forward =
