@@ -1,0 +1,91 @@
+"""Python use of vtkDeferredLightingPass: the deferred picture of a lit scene
+matches VTK's forward one, a PBR actor is reported as taking the forward
+path, and the G-buffer is reachable."""
+import sys
+
+from vtkmodules.vtkFiltersSources import vtkPlaneSource, vtkSphereSource
+from vtkmodules.vtkRenderingCore import (vtkActor, vtkLight, vtkPolyDataMapper,
+                                         vtkRenderer, vtkRenderWindow)
+from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+from vtkdeferred import vtkDeferredLightingPass, vtkGBufferPass
+
+failures = []
+
+
+def check(ok, what):
+    if not ok:
+        failures.append(what)
+        print("FAILED:", what)
+
+
+renderer = vtkRenderer()
+window = vtkRenderWindow()
+window.SetOffScreenRendering(1)
+window.SetMultiSamples(0)
+window.SetSize(160, 120)
+window.AddRenderer(renderer)
+
+plane = vtkPlaneSource()
+plane.SetOrigin(-5, -5, 0)
+plane.SetPoint1(5, -5, 0)
+plane.SetPoint2(-5, 5, 0)
+plane.SetResolution(8, 8)
+for source, colour, pbr in ((plane, (0.7, 0.7, 0.7), False),
+                            (vtkSphereSource(), (0.9, 0.5, 0.2), False),
+                            (vtkSphereSource(), (0.3, 0.6, 0.9), True)):
+    if isinstance(source, vtkSphereSource):
+        source.SetCenter(-2.5 if pbr else 1.5, 0, 1)
+        source.SetThetaResolution(32)
+        source.SetPhiResolution(16)
+    mapper = vtkPolyDataMapper()
+    mapper.SetInputConnection(source.GetOutputPort())
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetColor(*colour)
+    actor.GetProperty().SetSpecular(0.4)
+    actor.GetProperty().SetSpecularPower(20)
+    if pbr:
+        actor.GetProperty().SetInterpolationToPBR()
+        pbrActor = actor
+    renderer.AddActor(actor)
+
+lamp = vtkLight()
+lamp.SetLightTypeToSceneLight()
+lamp.SetPositional(True)
+lamp.SetConeAngle(180)
+lamp.SetPosition(0, -2, 4)
+lamp.SetAttenuationValues(0.2, 0.05, 0.02)
+renderer.AddLight(lamp)
+renderer.GetActiveCamera().SetPosition(0, -12, 9)
+renderer.GetActiveCamera().SetFocalPoint(0, 0, 0)
+renderer.ResetCameraClippingRange()
+
+
+def capture():
+    pixels = vtkUnsignedCharArray()
+    window.GetPixelData(0, 0, 159, 119, 0, pixels, 0)
+    return vtk_to_numpy(pixels).astype(int)
+
+
+window.Render()
+forward = capture()
+lighting = vtkDeferredLightingPass()
+check(isinstance(lighting.GetGBufferPass(), vtkGBufferPass), "owns a G-buffer")
+renderer.SetPass(lighting)
+window.Render()
+deferred = capture()
+difference = abs(forward - deferred)
+print("max difference %d/255, mean %.4f/255" % (difference.max(), difference.mean()))
+check(difference.max() <= 3, "deferred picture within 3/255 of VTK's")
+check(difference.mean() <= 0.5, "mean difference within 0.5/255")
+check(lighting.GetForwardProps().GetNumberOfItems() == 1, "one forward prop")
+check(lighting.GetForwardProps().IsItemPresent(pbrActor) != 0, "the PBR actor is forward")
+check(lighting.GetNumberOfLights() == 1, "one light")
+check(vtkDeferredLightingPass.GetLightRange(lamp) > 0, "the attenuated lamp has a range")
+
+lighting.ReleaseGraphicsResources(window)
+print("all checks passed" if not failures else "%d checks failed" % len(failures))
+sys.exit(1 if failures else 0)
