@@ -72,17 +72,18 @@ struct TargetFormat
   std::array<float, 4> Clear;
 };
 
-// Sized for bandwidth, which is what filling the G-buffer costs (measured on
-// llvmpipe: time follows bytes per pixel). Diffuse and ambient colours are
-// coefficients times 8-bit colours in [0,1], so RGBA8 loses at most half a
-// step (nothing when the coefficient is 1). Specular power needs more than
-// 8 bits, hence RGBA16F (RGBA rather than RGB: RGB16F is not required to be
-// colour-renderable). Half-float velocity keeps 0.05 px up to 100 px/frame.
+// Diffuse and ambient colours are coefficients (at most 1) times colours in
+// [0,1], so RGBA16 unorm holds them: exactly for VTK's 8-bit colours
+// (n/255 = 257n/65535), within 1/65535 for property colours such as 0.7
+// (8 bits would round those by half a step, visible as 1/255 differences
+// from VTK's picture on a quarter of the pixels). Specular power exceeds 1,
+// hence RGBA16F for the material (RGBA: RGB16F is not required to be
+// colour-renderable).
 const TargetFormat TargetFormats[NUMBER_OF_TARGETS] = {
-  { vtkGBufferPass::ALBEDO, "diffuse", GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, VTK_UNSIGNED_CHAR,
-    { { 0.f, 0.f, 0.f, 0.f } } },
-  { vtkGBufferPass::ALBEDO, "ambient", GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, VTK_UNSIGNED_CHAR,
-    { { 0.f, 0.f, 0.f, 0.f } } },
+  { vtkGBufferPass::ALBEDO, "diffuse", GL_RGBA16, GL_RGBA, GL_UNSIGNED_SHORT, 4,
+    VTK_UNSIGNED_SHORT, { { 0.f, 0.f, 0.f, 0.f } } },
+  { vtkGBufferPass::ALBEDO, "ambient", GL_RGBA16, GL_RGBA, GL_UNSIGNED_SHORT, 4,
+    VTK_UNSIGNED_SHORT, { { 0.f, 0.f, 0.f, 0.f } } },
   // (0.5, 0.5) decodes to (0,0,1): background and unlit fragments face the camera.
   { vtkGBufferPass::NORMAL, "normal", GL_RG16, GL_RG, GL_UNSIGNED_SHORT, 2, VTK_UNSIGNED_SHORT,
     { { 0.5f, 0.5f, 0.f, 0.f } } },

@@ -18,9 +18,8 @@
  * - ALBEDO: diffuse colour (diffuse coefficient times diffuse colour, after
  *   lookup tables and textures) and ambient colour (ambient coefficient times
  *   ambient colour, after lookup tables and textures): what VTK's lighting
- *   adds as `ambientColor + diffuseColor * diffuseLight`. Both in RGBA8:
- *   the coefficients are at most 1 and VTK's colours 8-bit, so this loses at
- *   most half a step, and nothing when the coefficient is 1.
+ *   adds as `ambientColor + diffuseColor * diffuseLight`. Both in RGBA16
+ *   (unorm: exact for VTK's 8-bit colours).
  * - NORMAL: the view-space normal VTK lights with (after the two-sided flip),
  *   octahedral encoded in RG16 (angular error below 0.005 degree).
  *   Props without a usable normal store (0,0,1).
@@ -39,8 +38,7 @@
  *   view and projection and each prop's previous model matrix, all composed
  *   on the CPU in double precision and applied to the view-space position,
  *   so it is immune to VTK's coordinate shift/scale and to huge offsets.
- *   Stored as RG16F: within 0.05 px up to 100 px per frame (relative
- *   precision 1/2048 beyond). A prop's first frame has zero velocity.
+ *   Stored as RG32F. A prop's first frame has zero velocity.
  *
  * Only opaque geometry goes into the G-buffer. After filling it, the pass
  * shows one channel (SetDisplayChannel()) in the renderer's viewport and
