@@ -223,7 +223,7 @@ int main(int argc, char* argv[])
 {
   int width = 1280, height = 720, frames = 10, rounds = 2, fixedLights = 64;
   std::string out = "out";
-  std::vector<int> forwardLights = { 1, 8, 64, 256 };
+  std::vector<int> forwardLights = { 1, 8, 64, 256, 512 };
   std::vector<int> deferredLights = { 1, 8, 64, 512, 1024, 4096 };
   std::vector<int> objects = { 10, 100, 1000 };
   int childMode = -1, childLights = 0, childObjects = 100;
