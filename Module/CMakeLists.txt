@@ -1,12 +1,17 @@
 set(classes
   vtkDeferredLightingPass
+  vtkDeferredSSAOPass
   vtkGBufferPass)
 
 # Shaders are kept as .glsl files and turned into C strings at build time.
 set(shader_files
   glsl/vtkDeferredLightingFS.glsl
   glsl/vtkGBufferCommon.glsl
-  glsl/vtkGBufferDisplayFS.glsl)
+  glsl/vtkGBufferDisplayFS.glsl
+  glsl/vtkSSAOBlurFS.glsl
+  glsl/vtkSSAODisplayFS.glsl
+  glsl/vtkSSAOFS.glsl
+  glsl/vtkSSAOSampleFS.glsl)
 
 set(shader_sources)
 set(shader_headers)

@@ -1,6 +1,7 @@
 #include "vtkDeferredLightingPass.h"
 
 #include "vtkCamera.h"
+#include "vtkDeferredSSAOPass.h"
 #include "vtkGBufferPass.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
@@ -128,10 +129,12 @@ public:
 };
 
 vtkStandardNewMacro(vtkDeferredLightingPass);
+vtkCxxSetObjectMacro(vtkDeferredLightingPass, AmbientOcclusionPass, vtkDeferredSSAOPass);
 
 //------------------------------------------------------------------------------
 vtkDeferredLightingPass::vtkDeferredLightingPass()
   : GBufferPass(nullptr)
+  , AmbientOcclusionPass(nullptr)
   , TileSize(16)
   , NumberOfLights(0)
   , NumberOfGlobalLights(0)
@@ -153,6 +156,7 @@ vtkDeferredLightingPass::~vtkDeferredLightingPass()
   {
     this->GBufferPass->Delete();
   }
+  this->SetAmbientOcclusionPass(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -413,6 +417,11 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
     return; // the G-buffer warned
   }
   this->UpdateLights(ren, viewport[2], viewport[3]);
+  vtkDeferredSSAOPass* ssao = this->AmbientOcclusionPass;
+  if (ssao && !ssao->ComputeAmbientOcclusion(s, gbuffer))
+  {
+    ssao = nullptr;
+  }
 
   vtkOpenGLState* ostate = renWin->GetState();
   ostate->vtkglViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
@@ -424,7 +433,8 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
   }
 
   const bool tiled = this->NumberOfTiledLights > 0;
-  const int variant = 2 * internals.Complexity + (tiled ? 1 : 0);
+  const int occlusion = ssao ? (ssao->GetDarkenWholeColor() ? 2 : 1) : 0;
+  const int variant = 2 * (3 * internals.Complexity + occlusion) + (tiled ? 1 : 0);
   if (internals.Quad && internals.QuadVariant != variant)
   {
     // The shader cache keeps the other variant's program.
@@ -437,8 +447,11 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
       "#define GB_LIGHTING_COMPLEXITY " + std::to_string(internals.Complexity) +
         "\n#define GB_TILED " + (tiled ? "1" : "0") + "\n");
     vtkShaderProgram::Substitute(fs, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
-    vtkShaderProgram::Substitute(fs, "//VTK::AmbientOcclusion::Dec", "");
-    vtkShaderProgram::Substitute(fs, "//VTK::AmbientOcclusion::Impl", "");
+    vtkShaderProgram::Substitute(fs, "//VTK::AmbientOcclusion::Dec",
+      occlusion ? vtkDeferredSSAOPass::GetSampleShaderCode() : std::string());
+    vtkShaderProgram::Substitute(fs, "//VTK::AmbientOcclusion::Impl",
+      occlusion == 1 ? "ambientFactor = diffuseFactor = gbAmbientOcclusion(pixel);"
+                     : (occlusion == 2 ? "colorFactor = gbAmbientOcclusion(pixel);" : ""));
     internals.Quad.reset(new vtkOpenGLQuadHelper(renWin, nullptr, fs.c_str(), ""));
     internals.QuadVariant = variant;
   }
@@ -488,6 +501,10 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
     binding.Texture->Activate();
     program->SetUniformi(binding.Name, binding.Texture->GetTextureUnit());
   }
+  if (ssao)
+  {
+    ssao->SetSampleShaderParameters(program);
+  }
   vtkNew<vtkMatrix4x4> projection;
   gbuffer->GetProjectionMatrix(projection);
   for (int row : { 0, 1, 3 })
@@ -518,6 +535,10 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
   {
     binding.Texture->Deactivate();
   }
+  if (ssao)
+  {
+    ssao->DeactivateSampleTextures();
+  }
 
   this->NumberOfRenderedProps += gbuffer->RenderForwardProps(s);
   this->NumberOfRenderedProps += gbuffer->RenderNonOpaqueProps(s);
@@ -543,6 +564,10 @@ void vtkDeferredLightingPass::ReleaseGraphicsResources(vtkWindow* w)
     }
   }
   this->GBufferPass->ReleaseGraphicsResources(w);
+  if (this->AmbientOcclusionPass)
+  {
+    this->AmbientOcclusionPass->ReleaseGraphicsResources(w);
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -33,6 +33,7 @@
 
 #include <memory> // for std::unique_ptr
 
+class vtkDeferredSSAOPass;
 class vtkGBufferPass;
 class vtkLight;
 class vtkProp;
@@ -55,6 +56,16 @@ public:
    */
   virtual void SetGBufferPass(vtkGBufferPass* gbuffer);
   vtkGetObjectMacro(GBufferPass, vtkGBufferPass);
+  ///@}
+
+  ///@{
+  /**
+   * Ambient occlusion applied where the light is computed (nullptr: none,
+   * the default). It reads this pass's G-buffer and darkens the ambient and
+   * diffuse light, or the whole colour (see vtkDeferredSSAOPass).
+   */
+  virtual void SetAmbientOcclusionPass(vtkDeferredSSAOPass* ssao);
+  vtkGetObjectMacro(AmbientOcclusionPass, vtkDeferredSSAOPass);
   ///@}
 
   ///@{
@@ -118,6 +129,7 @@ protected:
   void UpdateLights(vtkRenderer* ren, int width, int height);
 
   vtkGBufferPass* GBufferPass;
+  vtkDeferredSSAOPass* AmbientOcclusionPass;
   int TileSize;
   int NumberOfLights;
   int NumberOfGlobalLights;

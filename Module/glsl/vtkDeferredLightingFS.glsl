@@ -87,6 +87,7 @@ void main()
   vec4 material = texelFetch(gbMaterialTexture, pixel, 0);
   float ambientFactor = 1.0;
   float diffuseFactor = 1.0;
+  float colorFactor = 1.0;
   //VTK::AmbientOcclusion::Impl
   vec3 color = ambientFactor * ambientColor + diffuseFactor * diffuseColor.rgb; // unlit
 #if GB_LIGHTING_COMPLEXITY > 0
@@ -132,6 +133,6 @@ void main()
       specular * material.rgb;
   }
 #endif
-  gl_FragData[0] = vec4(color, diffuseColor.a);
+  gl_FragData[0] = vec4(colorFactor * color, diffuseColor.a);
   gl_FragDepth = depth;
 }

@@ -1,0 +1,25 @@
+//VTK::System::Dec
+// vtkSSAODisplayFS.glsl: the ambient occlusion factor as a grey image
+// (1 = unoccluded), with the G-buffer depth written for what comes after.
+
+//VTK::Output::Dec
+
+in vec2 texCoord;
+
+uniform sampler2D gbDepthTexture;
+uniform vec2 gbSize;
+
+//VTK::AmbientOcclusion::Dec
+
+void main()
+{
+  ivec2 pixel = ivec2(texCoord * gbSize);
+  float depth = texelFetch(gbDepthTexture, pixel, 0).r;
+  if (depth >= 1.0)
+  {
+    discard;
+  }
+  float ao = gbAmbientOcclusion(pixel);
+  gl_FragData[0] = vec4(vec3(ao), 1.0);
+  gl_FragDepth = depth;
+}

@@ -1,0 +1,517 @@
+#include "vtkDeferredSSAOPass.h"
+
+#include "vtkFloatArray.h"
+#include "vtkGBufferPass.h"
+#include "vtkImageData.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkPointData.h"
+#include "vtkRenderState.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include "vtkGBufferCommon.h"
+#include "vtkSSAOBlurFS.h"
+#include "vtkSSAODisplayFS.h"
+#include "vtkSSAOFS.h"
+#include "vtkSSAOSampleFS.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace
+{
+// A full-screen program, built on first use from a fragment shader source.
+vtkShaderProgram* ReadyQuad(
+  std::unique_ptr<vtkOpenGLQuadHelper>& quad, vtkOpenGLRenderWindow* renWin, const std::string& fs)
+{
+  if (!quad)
+  {
+    quad.reset(new vtkOpenGLQuadHelper(renWin, nullptr, fs.c_str(), ""));
+  }
+  else
+  {
+    renWin->GetShaderCache()->ReadyShaderProgram(quad->Program);
+  }
+  return (quad->Program && quad->Program->GetCompiled()) ? quad->Program : nullptr;
+}
+
+void SetProjectionRows(vtkShaderProgram* program, vtkGBufferPass* gbuffer)
+{
+  vtkNew<vtkMatrix4x4> projection;
+  gbuffer->GetProjectionMatrix(projection);
+  for (int row : { 0, 1, 3 })
+  {
+    const float values[4] = { static_cast<float>(projection->GetElement(row, 0)),
+      static_cast<float>(projection->GetElement(row, 1)),
+      static_cast<float>(projection->GetElement(row, 2)),
+      static_cast<float>(projection->GetElement(row, 3)) };
+    program->SetUniform4f(("gbProjRow" + std::to_string(row)).c_str(), values);
+  }
+}
+}
+
+class vtkDeferredSSAOPass::vtkInternals
+{
+public:
+  vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
+  vtkSmartPointer<vtkTextureObject> Targets[2]; // (visibility, view depth); result in 0
+  std::unique_ptr<vtkOpenGLQuadHelper> OcclusionQuad;
+  std::unique_ptr<vtkOpenGLQuadHelper> BlurQuad;
+  std::unique_ptr<vtkOpenGLQuadHelper> DisplayQuad;
+  int Size[2] = { 0, 0 };         // AO target
+  int GBufferSize[2] = { 0, 0 };  // G-buffer of the last computation
+  vtkGBufferPass* LastGBuffer = nullptr;
+  bool WarnedEmptyViewport = false;
+};
+
+vtkStandardNewMacro(vtkDeferredSSAOPass);
+
+//------------------------------------------------------------------------------
+vtkDeferredSSAOPass::vtkDeferredSSAOPass()
+  : GBufferPass(vtkGBufferPass::New())
+  , Radius(0.05)
+  , RadiusRelativeToScene(true)
+  , WorldRadius(0.0)
+  , Intensity(1.0)
+  , NumberOfDirections(4)
+  , NumberOfSteps(6)
+  , BlurRadius(3)
+  , HalfResolution(false)
+  , DarkenWholeColor(false)
+  , MaximumPixelRadius(256.0)
+  , Internals(new vtkInternals)
+{
+}
+
+//------------------------------------------------------------------------------
+vtkDeferredSSAOPass::~vtkDeferredSSAOPass()
+{
+  if (this->Internals->Framebuffer)
+  {
+    vtkErrorMacro("ReleaseGraphicsResources() was not called before destruction.");
+  }
+  this->GBufferPass->Delete();
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredSSAOPass::SetRadius(double radius)
+{
+  if (!(radius >= 0.0))
+  {
+    vtkWarningMacro("SetRadius(" << radius << ") refused: the radius must be 0 or more.");
+    return;
+  }
+  if (radius != this->Radius)
+  {
+    this->Radius = radius;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredSSAOPass::SetGBufferPass(vtkGBufferPass* gbuffer)
+{
+  if (!gbuffer)
+  {
+    vtkWarningMacro("SetGBufferPass(nullptr) ignored: the pass needs a G-buffer.");
+    return;
+  }
+  if (gbuffer != this->GBufferPass)
+  {
+    gbuffer->Register(this);
+    this->GBufferPass->UnRegister(this);
+    this->GBufferPass = gbuffer;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredSSAOPass::ComputeAmbientOcclusion(const vtkRenderState* s, vtkGBufferPass* gbuffer)
+{
+  vtkInternals& internals = *this->Internals;
+  vtkRenderer* ren = s->GetRenderer();
+  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  vtkTextureObject* viewDepth = gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH);
+  vtkTextureObject* normals = gbuffer->GetChannelTexture(vtkGBufferPass::NORMAL);
+  const int width = gbuffer->GetWidth();
+  const int height = gbuffer->GetHeight();
+  if (!renWin || !viewDepth || !normals || width < 1 || height < 1)
+  {
+    vtkWarningMacro("ComputeAmbientOcclusion needs a rendered G-buffer with NORMAL and DEPTH.");
+    return false;
+  }
+  internals.LastGBuffer = gbuffer;
+  internals.GBufferSize[0] = width;
+  internals.GBufferSize[1] = height;
+  const int aoWidth = this->HalfResolution ? (width + 1) / 2 : width;
+  const int aoHeight = this->HalfResolution ? (height + 1) / 2 : height;
+
+  // The radius in world units.
+  this->WorldRadius = this->Radius;
+  if (this->RadiusRelativeToScene)
+  {
+    double bounds[6];
+    ren->ComputeVisiblePropBounds(bounds);
+    const double diagonal = vtkMath::AreBoundsInitialized(bounds)
+      ? std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+          (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+          (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]))
+      : 0.0;
+    this->WorldRadius = this->Radius * diagonal;
+  }
+
+  for (auto& target : internals.Targets)
+  {
+    if (!target)
+    {
+      target = vtkSmartPointer<vtkTextureObject>::New();
+      target->SetContext(renWin);
+      target->SetInternalFormat(GL_RG32F);
+      target->SetFormat(GL_RG);
+      target->SetDataType(GL_FLOAT);
+      target->SetMinificationFilter(vtkTextureObject::Nearest);
+      target->SetMagnificationFilter(vtkTextureObject::Nearest);
+      target->SetWrapS(vtkTextureObject::ClampToEdge);
+      target->SetWrapT(vtkTextureObject::ClampToEdge);
+      target->Allocate2D(aoWidth, aoHeight, 2, VTK_FLOAT);
+    }
+    else if (static_cast<int>(target->GetWidth()) != aoWidth ||
+      static_cast<int>(target->GetHeight()) != aoHeight)
+    {
+      target->Resize(aoWidth, aoHeight);
+    }
+  }
+  internals.Size[0] = aoWidth;
+  internals.Size[1] = aoHeight;
+  if (!internals.Framebuffer)
+  {
+    internals.Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    internals.Framebuffer->SetContext(renWin);
+  }
+
+  std::string occlusionFS = vtkSSAOFS;
+  vtkShaderProgram::Substitute(occlusionFS, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
+  // Each program is made current right before its uniforms are set.
+  vtkShaderProgram* occlusion = ReadyQuad(internals.OcclusionQuad, renWin, occlusionFS);
+  if (!occlusion)
+  {
+    vtkErrorMacro("Could not build the ambient occlusion shader.");
+    return false;
+  }
+
+  vtkOpenGLState* ostate = renWin->GetState();
+  ostate->PushFramebufferBindings();
+  vtkOpenGLState::ScopedglViewport savedViewport(ostate);
+  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable savedScissor(ostate, GL_SCISSOR_TEST);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDisable(GL_BLEND);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  ostate->vtkglViewport(0, 0, aoWidth, aoHeight);
+  vtkOpenGLFramebufferObject* fbo = internals.Framebuffer;
+  fbo->Bind(GL_FRAMEBUFFER);
+
+  // Occlusion into target 0.
+  fbo->AddColorAttachment(0, internals.Targets[0]);
+  fbo->ActivateDrawBuffers(1);
+  vtkTextureObject* depth = gbuffer->GetDepthTexture();
+  depth->Activate();
+  viewDepth->Activate();
+  normals->Activate();
+  occlusion->SetUniformi("gbDepthTexture", depth->GetTextureUnit());
+  occlusion->SetUniformi("gbViewDepthTexture", viewDepth->GetTextureUnit());
+  occlusion->SetUniformi("gbNormalTexture", normals->GetTextureUnit());
+  const float gbSize[2] = { static_cast<float>(width), static_cast<float>(height) };
+  const float aoSize[2] = { static_cast<float>(aoWidth), static_cast<float>(aoHeight) };
+  occlusion->SetUniform2f("gbSize", gbSize);
+  occlusion->SetUniform2f("aoSize", aoSize);
+  SetProjectionRows(occlusion, gbuffer);
+  vtkNew<vtkMatrix4x4> projection;
+  gbuffer->GetProjectionMatrix(projection);
+  const bool parallel = projection->GetElement(3, 2) == 0.0;
+  occlusion->SetUniformi("parallelProjection", parallel ? 1 : 0);
+  occlusion->SetUniformf("radius", static_cast<float>(this->WorldRadius));
+  occlusion->SetUniformf(
+    "pixelsPerUnit", static_cast<float>(0.5 * height * projection->GetElement(1, 1)));
+  occlusion->SetUniformf("maximumPixelRadius", static_cast<float>(this->MaximumPixelRadius));
+  occlusion->SetUniformi("directions", this->NumberOfDirections);
+  occlusion->SetUniformi("steps", this->NumberOfSteps);
+  internals.OcclusionQuad->Render();
+  normals->Deactivate();
+  viewDepth->Deactivate();
+  depth->Deactivate();
+
+  // Separable blur: 0 -> 1 horizontally, 1 -> 0 vertically.
+  vtkShaderProgram* blur =
+    this->BlurRadius > 0 ? ReadyQuad(internals.BlurQuad, renWin, vtkSSAOBlurFS) : nullptr;
+  if (blur)
+  {
+    const int directions[2][2] = { { 1, 0 }, { 0, 1 } };
+    for (int pass = 0; pass < 2; ++pass)
+    {
+      vtkTextureObject* source = internals.Targets[pass];
+      fbo->AddColorAttachment(0, internals.Targets[1 - pass]);
+      fbo->ActivateDrawBuffers(1);
+      source->Activate();
+      blur->SetUniformi("aoTexture", source->GetTextureUnit());
+      blur->SetUniform2f("aoSize", aoSize);
+      blur->SetUniform2i("blurDirection", directions[pass]);
+      blur->SetUniformi("blurRadius", this->BlurRadius);
+      blur->SetUniformf("depthSharpness", 20.0f);
+      internals.BlurQuad->Render();
+      source->Deactivate();
+    }
+  }
+  fbo->RemoveColorAttachments(1);
+  ostate->PopFramebufferBindings();
+  vtkOpenGLCheckErrorMacro("failed after vtkDeferredSSAOPass::ComputeAmbientOcclusion");
+  return true;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkDeferredSSAOPass::GetSampleShaderCode()
+{
+  return vtkSSAOSampleFS;
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredSSAOPass::SetSampleShaderParameters(vtkShaderProgram* program)
+{
+  vtkInternals& internals = *this->Internals;
+  vtkTextureObject* ao = internals.Targets[0];
+  ao->Activate();
+  program->SetUniformi("aoTexture", ao->GetTextureUnit());
+  const float scale[2] = {
+    static_cast<float>(internals.Size[0]) / std::max(internals.GBufferSize[0], 1),
+    static_cast<float>(internals.Size[1]) / std::max(internals.GBufferSize[1], 1)
+  };
+  program->SetUniform2f("aoScale", scale);
+  program->SetUniformf("aoIntensity", static_cast<float>(this->Intensity));
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredSSAOPass::DeactivateSampleTextures()
+{
+  if (this->Internals->Targets[0])
+  {
+    this->Internals->Targets[0]->Deactivate();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredSSAOPass::Render(const vtkRenderState* s)
+{
+  vtkOpenGLClearErrorMacro();
+  this->NumberOfRenderedProps = 0;
+  vtkInternals& internals = *this->Internals;
+  vtkRenderer* ren = s->GetRenderer();
+  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  int viewport[4];
+  vtkGBufferPass::GetRenderViewport(s, viewport);
+  if (!renWin || viewport[2] < 1 || viewport[3] < 1)
+  {
+    if (!internals.WarnedEmptyViewport)
+    {
+      vtkWarningMacro("Nothing to draw into (viewport " << viewport[2] << "x" << viewport[3]
+                                                        << ").");
+      internals.WarnedEmptyViewport = true;
+    }
+    return;
+  }
+  internals.WarnedEmptyViewport = false;
+
+  vtkGBufferPass* gbuffer = this->GBufferPass;
+  gbuffer->RequestChannel(vtkGBufferPass::NORMAL);
+  gbuffer->RequestChannel(vtkGBufferPass::DEPTH);
+  gbuffer->DisplayEnabledOff();
+  gbuffer->Render(s);
+  this->NumberOfRenderedProps = gbuffer->GetNumberOfRenderedProps();
+  if (!this->ComputeAmbientOcclusion(s, gbuffer))
+  {
+    return;
+  }
+
+  vtkOpenGLState* ostate = renWin->GetState();
+  ostate->vtkglViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+  ostate->vtkglScissor(viewport[0], viewport[1], viewport[2], viewport[3]);
+  ostate->vtkglEnable(GL_SCISSOR_TEST);
+  if (renWin->GetErase() && ren->GetErase())
+  {
+    ren->Clear();
+  }
+  std::string fs = vtkSSAODisplayFS;
+  vtkShaderProgram::Substitute(fs, "//VTK::AmbientOcclusion::Dec",
+    "uniform sampler2D gbViewDepthTexture;\n" + vtkDeferredSSAOPass::GetSampleShaderCode());
+  vtkShaderProgram* program = ReadyQuad(internals.DisplayQuad, renWin, fs);
+  if (!program)
+  {
+    vtkErrorMacro("Could not build the ambient occlusion display shader.");
+    return;
+  }
+  vtkTextureObject* depth = gbuffer->GetDepthTexture();
+  vtkTextureObject* viewDepth = gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH);
+  depth->Activate();
+  viewDepth->Activate();
+  program->SetUniformi("gbDepthTexture", depth->GetTextureUnit());
+  program->SetUniformi("gbViewDepthTexture", viewDepth->GetTextureUnit());
+  const float size[2] = { static_cast<float>(viewport[2]), static_cast<float>(viewport[3]) };
+  program->SetUniform2f("gbSize", size);
+  this->SetSampleShaderParameters(program);
+  {
+    vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(ostate);
+    vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
+    ostate->vtkglEnable(GL_DEPTH_TEST);
+    ostate->vtkglDepthFunc(GL_ALWAYS);
+    ostate->vtkglDepthMask(GL_TRUE);
+    ostate->vtkglDisable(GL_BLEND);
+    internals.DisplayQuad->Render();
+  }
+  this->DeactivateSampleTextures();
+  viewDepth->Deactivate();
+  depth->Deactivate();
+  vtkOpenGLCheckErrorMacro("failed after vtkDeferredSSAOPass::Render");
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredSSAOPass::ReadAmbientOcclusion(vtkImageData* output)
+{
+  vtkInternals& internals = *this->Internals;
+  if (!output || !internals.Targets[0] || !internals.LastGBuffer)
+  {
+    vtkWarningMacro("ReadAmbientOcclusion: nothing computed yet.");
+    return false;
+  }
+  vtkOpenGLRenderWindow* renWin =
+    vtkOpenGLRenderWindow::SafeDownCast(internals.Targets[0]->GetContext());
+  renWin->MakeCurrent();
+  vtkOpenGLState* ostate = renWin->GetState();
+  const int aoWidth = internals.Size[0];
+  const int aoHeight = internals.Size[1];
+  std::vector<float> ao(static_cast<size_t>(aoWidth) * aoHeight * 2);
+  ostate->PushFramebufferBindings();
+  internals.Framebuffer->Bind(GL_FRAMEBUFFER);
+  internals.Framebuffer->AddColorAttachment(0, internals.Targets[0]);
+  internals.Framebuffer->ActivateReadBuffer(0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, aoWidth, aoHeight, GL_RG, GL_FLOAT, ao.data());
+  internals.Framebuffer->RemoveColorAttachments(1);
+  ostate->PopFramebufferBindings();
+
+  vtkNew<vtkImageData> depthImage;
+  if (!internals.LastGBuffer->ReadChannel(vtkGBufferPass::DEPTH, depthImage))
+  {
+    return false;
+  }
+  vtkDataArray* viewDepth = depthImage->GetPointData()->GetScalars();
+  vtkDataArray* windowDepth = depthImage->GetPointData()->GetArray("WindowDepth");
+  const int width = internals.GBufferSize[0];
+  const int height = internals.GBufferSize[1];
+  vtkNew<vtkFloatArray> values;
+  values->SetName("AmbientOcclusion");
+  values->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
+  // The CPU twin of gbAmbientOcclusion() in vtkSSAOSampleFS.glsl.
+  const double scale[2] = { static_cast<double>(aoWidth) / width,
+    static_cast<double>(aoHeight) / height };
+  for (int j = 0; j < height; ++j)
+  {
+    for (int i = 0; i < width; ++i)
+    {
+      const vtkIdType k = static_cast<vtkIdType>(j) * width + i;
+      float visibility = 1.f;
+      if (windowDepth->GetComponent(k, 0) < 1.0)
+      {
+        if (scale[0] >= 1.0)
+        {
+          visibility = ao[2 * k];
+        }
+        else
+        {
+          const double d = viewDepth->GetComponent(k, 0);
+          const int bx = static_cast<int>(std::floor((i + 0.5) * scale[0] - 0.5));
+          const int by = static_cast<int>(std::floor((j + 0.5) * scale[1] - 0.5));
+          double best = VTK_DOUBLE_MAX;
+          for (int n = 0; n < 4; ++n)
+          {
+            const int x = std::min(std::max(bx + (n & 1), 0), aoWidth - 1);
+            const int y = std::min(std::max(by + (n >> 1), 0), aoHeight - 1);
+            const size_t t = 2 * (static_cast<size_t>(y) * aoWidth + x);
+            const double difference = std::abs(ao[t + 1] - d);
+            if (difference < best)
+            {
+              best = difference;
+              visibility = ao[t];
+            }
+          }
+        }
+        visibility = static_cast<float>(
+          std::pow(std::min(std::max(visibility, 0.f), 1.f), this->Intensity));
+      }
+      values->SetValue(k, visibility);
+    }
+  }
+  output->Initialize();
+  output->SetDimensions(width, height, 1);
+  output->GetPointData()->SetScalars(values);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredSSAOPass::ReleaseGraphicsResources(vtkWindow* w)
+{
+  vtkInternals& internals = *this->Internals;
+  for (auto* quad : { &internals.OcclusionQuad, &internals.BlurQuad, &internals.DisplayQuad })
+  {
+    if (*quad)
+    {
+      (*quad)->ReleaseGraphicsResources(w);
+      quad->reset();
+    }
+  }
+  for (auto& target : internals.Targets)
+  {
+    if (target)
+    {
+      target->ReleaseGraphicsResources(w);
+      target = nullptr;
+    }
+  }
+  if (internals.Framebuffer)
+  {
+    internals.Framebuffer->ReleaseGraphicsResources(w);
+    internals.Framebuffer = nullptr;
+  }
+  internals.LastGBuffer = nullptr;
+  this->GBufferPass->ReleaseGraphicsResources(w);
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredSSAOPass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Radius: " << this->Radius
+     << (this->RadiusRelativeToScene ? " (of the scene diagonal)" : " (world units)") << "\n";
+  os << indent << "WorldRadius: " << this->WorldRadius << "\n";
+  os << indent << "Intensity: " << this->Intensity << "\n";
+  os << indent << "NumberOfDirections: " << this->NumberOfDirections << "\n";
+  os << indent << "NumberOfSteps: " << this->NumberOfSteps << "\n";
+  os << indent << "BlurRadius: " << this->BlurRadius << "\n";
+  os << indent << "HalfResolution: " << this->HalfResolution << "\n";
+  os << indent << "DarkenWholeColor: " << this->DarkenWholeColor << "\n";
+  os << indent << "MaximumPixelRadius: " << this->MaximumPixelRadius << "\n";
+}

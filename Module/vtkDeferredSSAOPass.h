@@ -1,0 +1,197 @@
+/**
+ * @class   vtkDeferredSSAOPass
+ * @brief   Screen-space ambient occlusion from the G-buffer.
+ *
+ * vtkDeferredSSAOPass estimates, for every covered pixel, the cosine-weighted
+ * fraction of the hemisphere above the surface that is not blocked within a
+ * world-space radius, from the G-buffer's view depth and normals. It uses a
+ * horizon-based estimator (after GTAO, Jimenez et al. 2016): a few
+ * screen-space slices around the view vector, per-pixel rotation noise, the
+ * visible arc of each slice integrated analytically, then a depth-aware
+ * separable blur; optionally at half resolution with depth-aware
+ * upsampling. The quantity is the one a ray tracer measures with the same
+ * radius (a hit closer than the radius occludes), which is how the project
+ * checks it (Testing/Reference).
+ *
+ * Use:
+ * - `lighting->SetAmbientOcclusionPass(ssao)` applies it inside
+ *   vtkDeferredLightingPass, sharing its G-buffer: it darkens the ambient
+ *   and diffuse light, or the whole colour (SetDarkenWholeColor()), as
+ *   vtkSSAOPass does.
+ * - `renderer->SetPass(ssao)` alone draws the occlusion as a grey image
+ *   (1 = unoccluded), from a G-buffer of its own: for debugging and for
+ *   the error reports.
+ *
+ * The radius is in world units, by default a fraction of the visible props'
+ * bounding-box diagonal (SetRadiusRelativeToScene()), so data in
+ * micrometres and in kilometres look alike without tuning.
+ *
+ * @sa vtkDeferredLightingPass vtkGBufferPass
+ */
+
+#ifndef vtkDeferredSSAOPass_h
+#define vtkDeferredSSAOPass_h
+
+#include "vtkRenderPass.h"
+#include "vtkRenderingDeferredModule.h" // for export macro
+
+#include <memory> // for std::unique_ptr
+#include <string> // for std::string
+
+class vtkGBufferPass;
+class vtkImageData;
+class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
+class vtkTextureObject;
+
+class VTKRENDERINGDEFERRED_EXPORT vtkDeferredSSAOPass : public vtkRenderPass
+{
+public:
+  static vtkDeferredSSAOPass* New();
+  vtkTypeMacro(vtkDeferredSSAOPass, vtkRenderPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Occlusion radius. With RadiusRelativeToScene on (default) it is a
+   * fraction of the diagonal of the visible props' bounds (default 0.05);
+   * off, it is in world units. 0 gives exactly no occlusion. A negative
+   * value is refused with a warning.
+   */
+  virtual void SetRadius(double radius);
+  vtkGetMacro(Radius, double);
+  vtkSetMacro(RadiusRelativeToScene, bool);
+  vtkGetMacro(RadiusRelativeToScene, bool);
+  vtkBooleanMacro(RadiusRelativeToScene, bool);
+  ///@}
+
+  /**
+   * The radius in world units used by the last frame.
+   */
+  vtkGetMacro(WorldRadius, double);
+
+  ///@{
+  /**
+   * Exponent applied to the visibility (1: the physical quantity; larger
+   * darkens). Default 1.
+   */
+  vtkSetClampMacro(Intensity, double, 0.01, 16.0);
+  vtkGetMacro(Intensity, double);
+  ///@}
+
+  ///@{
+  /**
+   * Slice directions per pixel and horizon samples per side of a slice.
+   * Defaults 4 and 6 (48 depth samples a pixel).
+   */
+  vtkSetClampMacro(NumberOfDirections, int, 1, 32);
+  vtkGetMacro(NumberOfDirections, int);
+  vtkSetClampMacro(NumberOfSteps, int, 1, 64);
+  vtkGetMacro(NumberOfSteps, int);
+  ///@}
+
+  ///@{
+  /**
+   * Half-width in AO pixels of the depth-aware blur (0: none). Default 3.
+   */
+  vtkSetClampMacro(BlurRadius, int, 0, 16);
+  vtkGetMacro(BlurRadius, int);
+  ///@}
+
+  ///@{
+  /**
+   * Compute the occlusion at half resolution and upsample it by depth.
+   * Default off.
+   */
+  vtkSetMacro(HalfResolution, bool);
+  vtkGetMacro(HalfResolution, bool);
+  vtkBooleanMacro(HalfResolution, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Inside the lighting pass, darken the whole lit colour (as vtkSSAOPass
+   * does) instead of the ambient and diffuse light only. Default off.
+   */
+  vtkSetMacro(DarkenWholeColor, bool);
+  vtkGetMacro(DarkenWholeColor, bool);
+  vtkBooleanMacro(DarkenWholeColor, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Longest screen-space search, in pixels, however large the radius
+   * (keeps a huge radius finite in cost). Default 256.
+   */
+  vtkSetClampMacro(MaximumPixelRadius, double, 1.0, 4096.0);
+  vtkGetMacro(MaximumPixelRadius, double);
+  ///@}
+
+  ///@{
+  /**
+   * The G-buffer used when the pass draws on its own (one is created by
+   * default). Inside a lighting pass the lighting pass's G-buffer is used.
+   */
+  virtual void SetGBufferPass(vtkGBufferPass* gbuffer);
+  vtkGetObjectMacro(GBufferPass, vtkGBufferPass);
+  ///@}
+
+  /**
+   * Draw the occlusion as a grey image from the pass's own G-buffer.
+   */
+  void Render(const vtkRenderState* s) override;
+
+  /**
+   * Release the shaders and textures.
+   */
+  void ReleaseGraphicsResources(vtkWindow* w) override;
+
+  /**
+   * Compute the occlusion of the G-buffer's last frame into the AO texture
+   * (for passes that apply it). The G-buffer must hold NORMAL and DEPTH.
+   * Returns false if nothing could be computed.
+   */
+  bool ComputeAmbientOcclusion(const vtkRenderState* s, vtkGBufferPass* gbuffer);
+
+  /**
+   * GLSL that defines `float gbAmbientOcclusion(ivec2 gbufferPixel)` for a
+   * full-screen pass (needs `uniform sampler2D gbViewDepthTexture`), and
+   * sets its uniforms and textures on a program.
+   */
+  static std::string GetSampleShaderCode();
+  void SetSampleShaderParameters(vtkShaderProgram* program);
+  void DeactivateSampleTextures();
+
+  /**
+   * Read the occlusion (visibility, 1 = open) of the last frame at the
+   * G-buffer's size into `output` (scalars "AmbientOcclusion", float,
+   * pixel (0,0) at the bottom left; background pixels 1). Returns false
+   * before the first frame.
+   */
+  bool ReadAmbientOcclusion(vtkImageData* output);
+
+protected:
+  vtkDeferredSSAOPass();
+  ~vtkDeferredSSAOPass() override;
+
+  vtkGBufferPass* GBufferPass;
+  double Radius;
+  bool RadiusRelativeToScene;
+  double WorldRadius;
+  double Intensity;
+  int NumberOfDirections;
+  int NumberOfSteps;
+  int BlurRadius;
+  bool HalfResolution;
+  bool DarkenWholeColor;
+  double MaximumPixelRadius;
+
+private:
+  vtkDeferredSSAOPass(const vtkDeferredSSAOPass&) = delete;
+  void operator=(const vtkDeferredSSAOPass&) = delete;
+
+  class vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif
