@@ -11,7 +11,10 @@
  * separable blur; optionally at half resolution with depth-aware
  * upsampling. The quantity is the one a ray tracer measures with the same
  * radius (a hit closer than the radius occludes), which is how the project
- * checks it (Testing/Reference).
+ * checks it (Testing/Reference, Testing/Benchmarks/ReportSSAO). Since the
+ * depth buffer only holds the front of what is seen, a sampled occluder
+ * keeps full weight up to one radius and fades out by two: the hidden
+ * underside of a sphere on a floor is closer than its visible front.
  *
  * Use:
  * - `lighting->SetAmbientOcclusionPass(ssao)` applies it inside

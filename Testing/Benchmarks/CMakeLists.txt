@@ -17,3 +17,13 @@ target_link_libraries(BenchmarkLighting PRIVATE
 vtk_module_autoinit(TARGETS BenchmarkLighting
   MODULES vtkDeferred::RenderingDeferred VTK::RenderingContextOpenGL2 VTK::RenderingFreeType
           VTK::RenderingOpenGL2)
+
+add_executable(ReportSSAO ReportSSAO.cxx)
+target_link_libraries(ReportSSAO PRIVATE
+  vtkDeferred::RenderingDeferred vtkDeferredReference
+  VTK::ChartsCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOImage
+  VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::RenderingCore
+  VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::ViewsContext2D)
+vtk_module_autoinit(TARGETS ReportSSAO
+  MODULES vtkDeferred::RenderingDeferred VTK::RenderingContextOpenGL2 VTK::RenderingFreeType
+          VTK::RenderingOpenGL2)

@@ -22,5 +22,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestGBufferChannels.cxx,NO_VALID
   TestDeferredLightingParity.cxx,NO_VALID
   TestDeferredLightingStability.cxx,NO_VALID
+  TestSSAOReference.cxx,NO_VALID
   )
 vtk_test_cxx_executable(vtkDeferredCxxTests tests RENDERING_FACTORY)
+target_link_libraries(vtkDeferredCxxTests PRIVATE vtkDeferredReference)

@@ -1,0 +1,345 @@
+// ReportSSAO: ambient occlusion error against run time, for
+// vtkDeferredSSAOPass at several sample counts and VTK's vtkSSAOPass at
+// kernel sizes 8 to 256, against ray-traced ambient occlusion (Embree) at
+// the same surface points with the same radius.
+//
+//   ReportSSAO [--size W H] [--frames N] [--rays R] [--out DIR] [--scenes a,b,...]
+//
+// For each scene (isosurface, spheres, molecule, terrain) the occlusion is
+// rendered alone (AO only: vtkDeferredSSAOPass's grey output; for
+// vtkSSAOPass, white ambient-only materials, so the picture is its
+// occlusion factor). Frame times are medians of N frames (after two that
+// build shaders), timed until the GPU is done; errors are RMSE and mean
+// absolute error over covered pixels. Writes DIR/report_ssao.csv,
+// DIR/report_ssao.png (error against milliseconds, VTK charts) and, per
+// scene, the reference, both estimates and their differences as PNGs.
+#include "vtkActor.h"
+#include "vtkActorCollection.h"
+#include "vtkAxis.h"
+#include "vtkChartXY.h"
+#include "vtkContextScene.h"
+#include "vtkContextView.h"
+#include "vtkDeferredSSAOPass.h"
+#include "vtkFloatArray.h"
+#include "vtkGBufferPass.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPlot.h"
+#include "vtkPointData.h"
+#include "vtkProperty.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSSAOPass.h"
+#include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkWindowToImageFilter.h"
+
+#include "vtkAmbientOcclusionScenes.h"
+#include "vtkReferenceAmbientOcclusion.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+double Median(std::vector<double> values)
+{
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  return n == 0 ? 0.0 : (n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]));
+}
+
+double TimeFrames(vtkRenderWindow* window, int frames)
+{
+  std::vector<double> times;
+  for (int frame = 0; frame < frames + 2; ++frame)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    window->Render();
+    window->WaitForCompletion();
+    const auto stop = std::chrono::steady_clock::now();
+    if (frame >= 2)
+    {
+      times.push_back(std::chrono::duration<double, std::milli>(stop - start).count());
+    }
+  }
+  return Median(times);
+}
+
+void WriteGrey(const std::string& path, const std::vector<float>& values, int w, int h,
+  double scale = 1.0)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(w, h, 1);
+  vtkNew<vtkUnsignedCharArray> grey;
+  grey->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
+  for (size_t k = 0; k < values.size(); ++k)
+  {
+    grey->SetValue(static_cast<vtkIdType>(k),
+      static_cast<unsigned char>(std::min(255.0, std::max(0.0, values[k] * scale * 255.0 + 0.5))));
+  }
+  image->GetPointData()->SetScalars(grey);
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(path.c_str());
+  writer->Write();
+}
+
+std::vector<float> Difference(const std::vector<float>& a, const std::vector<float>& b)
+{
+  std::vector<float> d(a.size());
+  for (size_t k = 0; k < a.size(); ++k)
+  {
+    d[k] = std::abs(a[k] - b[k]);
+  }
+  return d;
+}
+
+struct Row
+{
+  std::string Scene;
+  std::string Method;
+  std::string Setting;
+  int Samples;
+  double Milliseconds;
+  double RMSE;
+  double MAE;
+};
+}
+
+int main(int argc, char* argv[])
+{
+  int width = 1280, height = 720, frames = 10, rays = 512;
+  std::string out = "out/ssao";
+  std::vector<std::string> scenes = vtkAmbientOcclusionScenes::Names();
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    if (arg == "--size" && i + 2 < argc)
+    {
+      width = std::atoi(argv[++i]);
+      height = std::atoi(argv[++i]);
+    }
+    else if (arg == "--frames" && i + 1 < argc)
+    {
+      frames = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (arg == "--rays" && i + 1 < argc)
+    {
+      rays = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (arg == "--out" && i + 1 < argc)
+    {
+      out = argv[++i];
+    }
+    else if (arg == "--scenes" && i + 1 < argc)
+    {
+      scenes.clear();
+      std::stringstream list(argv[++i]);
+      std::string item;
+      while (std::getline(list, item, ','))
+      {
+        scenes.push_back(item);
+      }
+    }
+    else
+    {
+      std::fprintf(stderr,
+        "usage: %s [--size W H] [--frames N] [--rays R] [--out DIR] [--scenes a,b,...]\n", argv[0]);
+      return EXIT_FAILURE;
+    }
+  }
+  if (std::system(("mkdir -p \"" + out + "\"").c_str()) != 0)
+  {
+    return EXIT_FAILURE;
+  }
+
+  // Directions, steps, half resolution.
+  const int settings[][3] = { { 2, 3, 1 }, { 4, 6, 1 }, { 2, 3, 0 }, { 3, 4, 0 }, { 4, 6, 0 },
+    { 8, 8, 0 }, { 12, 12, 0 } };
+  const int kernels[] = { 8, 16, 32, 64, 128, 256 };
+  std::vector<Row> rows;
+  for (const std::string& name : scenes)
+  {
+    vtkNew<vtkRenderWindow> window;
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+    window->SetSize(width, height);
+    vtkNew<vtkRenderer> renderer;
+    window->AddRenderer(renderer);
+    if (!vtkAmbientOcclusionScenes::AddScene(renderer, name))
+    {
+      std::fprintf(stderr, "unknown scene %s\n", name.c_str());
+      return EXIT_FAILURE;
+    }
+    // White, ambient-only materials: vtkSSAOPass's picture is then its
+    // occlusion factor (vtkDeferredSSAOPass ignores materials in AO mode).
+    vtkActorCollection* actors = renderer->GetActors();
+    vtkCollectionSimpleIterator it;
+    actors->InitTraversal(it);
+    while (vtkActor* actor = actors->GetNextActor(it))
+    {
+      actor->GetProperty()->SetColor(1, 1, 1);
+      actor->GetProperty()->SetAmbient(1.0);
+      actor->GetProperty()->SetDiffuse(0.0);
+      actor->GetProperty()->SetSpecular(0.0);
+    }
+
+    vtkNew<vtkDeferredSSAOPass> ssao;
+    renderer->SetPass(ssao);
+    window->Render();
+    const double radius = ssao->GetWorldRadius();
+    std::vector<float> reference;
+    std::vector<unsigned char> covered;
+    const auto start = std::chrono::steady_clock::now();
+    vtkReferenceAmbientOcclusion::Compute(
+      renderer, ssao->GetGBufferPass(), radius, rays, reference, covered);
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("%s: radius %g, reference with %d rays per pixel in %.1f s\n", name.c_str(),
+      radius, rays, seconds);
+    WriteGrey(out + "/" + name + "_reference.png", reference, width, height);
+
+    auto readOurs = [&]() {
+      vtkNew<vtkImageData> image;
+      ssao->ReadAmbientOcclusion(image);
+      vtkDataArray* values = image->GetPointData()->GetScalars();
+      std::vector<float> v(values->GetNumberOfTuples());
+      for (vtkIdType k = 0; k < values->GetNumberOfTuples(); ++k)
+      {
+        v[k] = static_cast<float>(values->GetComponent(k, 0));
+      }
+      return v;
+    };
+    for (const auto& setting : settings)
+    {
+      ssao->SetNumberOfDirections(setting[0]);
+      ssao->SetNumberOfSteps(setting[1]);
+      ssao->SetHalfResolution(setting[2] != 0);
+      const double ms = TimeFrames(window, frames);
+      const std::vector<float> ours = readOurs();
+      Row row{ name, "vtkDeferredSSAOPass",
+        std::to_string(setting[0]) + "x" + std::to_string(setting[1]) +
+          (setting[2] ? " half" : ""),
+        2 * setting[0] * setting[1], ms, 0, 0 };
+      vtkReferenceAmbientOcclusion::Compare(ours, reference, covered, row.RMSE, row.MAE);
+      rows.push_back(row);
+      if (setting[0] == 4 && setting[1] == 6 && !setting[2])
+      {
+        WriteGrey(out + "/" + name + "_deferred_ssao.png", ours, width, height);
+        WriteGrey(out + "/" + name + "_deferred_ssao_difference_x4.png",
+          Difference(ours, reference), width, height, 4.0);
+      }
+    }
+    ssao->ReleaseGraphicsResources(window);
+
+    vtkNew<vtkRenderStepsPass> steps;
+    vtkNew<vtkSSAOPass> vtkssao;
+    vtkssao->SetDelegatePass(steps);
+    vtkssao->SetRadius(radius);
+    vtkssao->SetBias(0.01 * radius);
+    vtkssao->BlurOn();
+    renderer->SetPass(vtkssao);
+    for (int kernel : kernels)
+    {
+      vtkssao->SetKernelSize(kernel);
+      const double ms = TimeFrames(window, frames);
+      vtkNew<vtkUnsignedCharArray> pixels;
+      window->GetPixelData(0, 0, width - 1, height - 1, 0, pixels);
+      std::vector<float> theirs(static_cast<size_t>(width) * height);
+      for (size_t k = 0; k < theirs.size(); ++k)
+      {
+        theirs[k] = pixels->GetValue(static_cast<vtkIdType>(3 * k)) / 255.f;
+      }
+      Row row{ name, "vtkSSAOPass", "kernel " + std::to_string(kernel), kernel, ms, 0, 0 };
+      vtkReferenceAmbientOcclusion::Compare(theirs, reference, covered, row.RMSE, row.MAE);
+      rows.push_back(row);
+      if (kernel == 32)
+      {
+        WriteGrey(out + "/" + name + "_vtkssaopass.png", theirs, width, height);
+        WriteGrey(out + "/" + name + "_vtkssaopass_difference_x4.png",
+          Difference(theirs, reference), width, height, 4.0);
+      }
+    }
+    vtkssao->ReleaseGraphicsResources(window);
+    renderer->SetPass(nullptr);
+  }
+
+  std::ofstream csv(out + "/report_ssao.csv");
+  csv << "scene,method,setting,samples,width,height,median_ms,rmse,mae\n";
+  std::printf("%dx%d, median of %d frames, reference %d rays per pixel\n", width, height, frames,
+    rays);
+  std::printf("%-11s %-20s %-12s %8s %10s %8s %8s\n", "scene", "method", "setting", "samples",
+    "median ms", "RMSE", "MAE");
+  for (const Row& row : rows)
+  {
+    std::printf("%-11s %-20s %-12s %8d %10.2f %8.4f %8.4f\n", row.Scene.c_str(),
+      row.Method.c_str(), row.Setting.c_str(), row.Samples, row.Milliseconds, row.RMSE, row.MAE);
+    csv << row.Scene << "," << row.Method << "," << row.Setting << "," << row.Samples << ","
+        << width << "," << height << "," << row.Milliseconds << "," << row.RMSE << "," << row.MAE
+        << "\n";
+  }
+
+  // Error against milliseconds, one chart per scene.
+  vtkNew<vtkContextView> view;
+  view->GetRenderWindow()->SetOffScreenRendering(1);
+  const int columns = 2;
+  const int chartRows = static_cast<int>((scenes.size() + 1) / 2);
+  view->GetRenderWindow()->SetSize(1200, 450 * chartRows);
+  view->GetRenderer()->SetBackground(1, 1, 1);
+  for (size_t s = 0; s < scenes.size(); ++s)
+  {
+    vtkNew<vtkChartXY> chart;
+    chart->SetTitle(("Ambient occlusion error against time: " + scenes[s]).c_str());
+    chart->SetShowLegend(true);
+    chart->SetAutoSize(false);
+    const float x0 = 10.f + 595.f * (s % columns);
+    const float y0 = 10.f + 450.f * (chartRows - 1 - static_cast<int>(s / columns));
+    chart->SetSize(vtkRectf(x0, y0, 580, 430));
+    chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("median ms per frame (1280x720)");
+    chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
+    chart->GetAxis(vtkAxis::LEFT)->SetTitle("RMSE against ray-traced AO");
+    const char* methods[2] = { "vtkDeferredSSAOPass", "vtkSSAOPass" };
+    const unsigned char colors[2][3] = { { 40, 90, 200 }, { 200, 60, 40 } };
+    for (int m = 0; m < 2; ++m)
+    {
+      vtkNew<vtkTable> table;
+      vtkNew<vtkFloatArray> x;
+      x->SetName("ms");
+      vtkNew<vtkFloatArray> y;
+      y->SetName(methods[m]);
+      for (const Row& row : rows)
+      {
+        if (row.Scene == scenes[s] && row.Method == methods[m])
+        {
+          x->InsertNextValue(static_cast<float>(row.Milliseconds));
+          y->InsertNextValue(static_cast<float>(row.RMSE));
+        }
+      }
+      table->AddColumn(x);
+      table->AddColumn(y);
+      vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+      line->SetInputData(table, 0, 1);
+      line->SetColor(colors[m][0], colors[m][1], colors[m][2], 255);
+      line->SetWidth(2.5);
+    }
+    view->GetScene()->AddItem(chart);
+  }
+  view->GetRenderWindow()->Render();
+  vtkNew<vtkWindowToImageFilter> capture;
+  capture->SetInput(view->GetRenderWindow());
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputConnection(capture->GetOutputPort());
+  writer->SetFileName((out + "/report_ssao.png").c_str());
+  writer->Write();
+  std::printf("CSV: %s/report_ssao.csv\nplot: %s/report_ssao.png\n", out.c_str(), out.c_str());
+  return EXIT_SUCCESS;
+}
