@@ -12,6 +12,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestGBufferComposite.cxx
   TestDeferredLightingMixedScene.cxx
   TestDeferredLightingManyLights.cxx
+  TestSSAOImages.cxx
   TestGBufferVelocityActor.cxx,NO_VALID
   TestGBufferVelocityCamera.cxx,NO_VALID
   TestGBufferTracker.cxx,NO_VALID
@@ -23,6 +24,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestDeferredLightingParity.cxx,NO_VALID
   TestDeferredLightingStability.cxx,NO_VALID
   TestSSAOReference.cxx,NO_VALID
+  TestSSAOStability.cxx,NO_VALID
   )
 vtk_test_cxx_executable(vtkDeferredCxxTests tests RENDERING_FACTORY)
 target_link_libraries(vtkDeferredCxxTests PRIVATE vtkDeferredReference)
