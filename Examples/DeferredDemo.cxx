@@ -1,17 +1,20 @@
 // vtkDeferredDemo: the demo scene lit by 64 coloured lights, drawn by VTK's
-// forward rendering and by vtkDeferredLightingPass, next to the G-buffer's
-// channels.
+// forward rendering and by vtkDeferredLightingPass, with and without
+// screen-space ambient occlusion, next to the G-buffer's channels.
 //
 //   vtkDeferredDemo [output.png] [width height]
 //
-// Six viewports share one camera: VTK's own forward rendering, the deferred
-// lighting (the same picture, lit once per pixel with tiled light culling),
-// then the albedo, normal, depth and velocity channels of vtkGBufferPass.
+// Eight viewports share one camera: VTK's own forward rendering, the
+// deferred lighting (the same picture, lit once per pixel with tiled light
+// culling), the deferred lighting with vtkDeferredSSAOPass, the occlusion
+// alone, then the albedo, normal, depth and velocity channels of
+// vtkGBufferPass.
 // The isosurface turns and the camera orbits between frames, so the
 // velocity channel shows motion. Renders offscreen and writes a PNG
 // (default out/demo.png).
 #include "vtkCallbackCommand.h"
 #include "vtkDeferredLightingPass.h"
+#include "vtkDeferredSSAOPass.h"
 #include "vtkGBufferPass.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
@@ -29,7 +32,7 @@
 int main(int argc, char* argv[])
 {
   const std::string output = argc > 1 ? argv[1] : "out/demo.png";
-  const int width = argc > 3 ? std::atoi(argv[2]) : 1200;
+  const int width = argc > 3 ? std::atoi(argv[2]) : 1600;
   const int height = argc > 3 ? std::atoi(argv[3]) : 600;
 
   vtkNew<vtkRenderWindow> window;
@@ -37,19 +40,20 @@ int main(int argc, char* argv[])
   window->SetMultiSamples(0);
   window->SetSize(width, height);
 
-  const char* titles[6] = { "VTK forward, 64 lights", "deferred lighting, 64 lights", "albedo",
-    "normal", "depth", "velocity" };
-  const int channels[6] = { -1, -1, vtkGBufferPass::ALBEDO, vtkGBufferPass::NORMAL,
+  const int panels = 8;
+  const char* titles[panels] = { "VTK forward, 64 lights", "deferred lighting, 64 lights",
+    "deferred lighting + SSAO", "ambient occlusion", "albedo", "normal", "depth", "velocity" };
+  const int channels[panels] = { -1, -1, -1, -1, vtkGBufferPass::ALBEDO, vtkGBufferPass::NORMAL,
     vtkGBufferPass::DEPTH, vtkGBufferPass::VELOCITY };
   std::vector<vtkSmartPointer<vtkRenderer>> renderers;
   std::vector<vtkSmartPointer<vtkRenderPass>> passes;
   std::vector<vtkDeferredDemo::Scene> scenes;
-  for (int k = 0; k < 6; ++k)
+  for (int k = 0; k < panels; ++k)
   {
     auto renderer = vtkSmartPointer<vtkRenderer>::New();
-    const double x = (k % 3) / 3.0;
-    const double y = (k < 3) ? 0.5 : 0.0;
-    renderer->SetViewport(x, y, x + 1.0 / 3.0, y + 0.5);
+    const double x = (k % 4) / 4.0;
+    const double y = (k < 4) ? 0.5 : 0.0;
+    renderer->SetViewport(x, y, x + 0.25, y + 0.5);
     scenes.push_back(vtkDeferredDemo::AddScene(renderer));
     // Wide pools of coloured light over the ground.
     vtkDeferredDemo::AddColouredLights(renderer, 64, 0.35, 1.5, 0.8, 1.0);
@@ -57,13 +61,26 @@ int main(int argc, char* argv[])
     {
       renderer->SetActiveCamera(renderers[0]->GetActiveCamera());
     }
-    if (k == 1)
+    if (k == 1 || k == 2)
     {
       auto lighting = vtkSmartPointer<vtkDeferredLightingPass>::New();
+      if (k == 2)
+      {
+        vtkNew<vtkDeferredSSAOPass> ssao;
+        ssao->SetRadius(0.08);
+        lighting->SetAmbientOcclusionPass(ssao);
+      }
       renderer->SetPass(lighting);
       passes.push_back(lighting);
     }
-    else if (k > 1)
+    else if (k == 3)
+    {
+      auto ssao = vtkSmartPointer<vtkDeferredSSAOPass>::New();
+      ssao->SetRadius(0.08);
+      renderer->SetPass(ssao);
+      passes.push_back(ssao);
+    }
+    else if (k > 3)
     {
       auto gbuffer = vtkSmartPointer<vtkGBufferPass>::New();
       gbuffer->SetDisplayChannel(channels[k]);

@@ -90,7 +90,7 @@ vtkDeferredSSAOPass::vtkDeferredSSAOPass()
   , NumberOfDirections(4)
   , NumberOfSteps(6)
   , BlurRadius(3)
-  , HalfResolution(false)
+  , HalfResolution(true)
   , DarkenWholeColor(false)
   , MaximumPixelRadius(256.0)
   , Internals(new vtkInternals)
@@ -385,6 +385,9 @@ void vtkDeferredSSAOPass::Render(const vtkRenderState* s)
   this->DeactivateSampleTextures();
   viewDepth->Deactivate();
   depth->Deactivate();
+  // Like the G-buffer's own display: what it does not hold still appears.
+  this->NumberOfRenderedProps += gbuffer->RenderForwardProps(s);
+  this->NumberOfRenderedProps += gbuffer->RenderNonOpaqueProps(s);
   vtkOpenGLCheckErrorMacro("failed after vtkDeferredSSAOPass::Render");
 }
 
@@ -425,7 +428,8 @@ bool vtkDeferredSSAOPass::ReadAmbientOcclusion(vtkImageData* output)
   vtkNew<vtkFloatArray> values;
   values->SetName("AmbientOcclusion");
   values->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
-  // The CPU twin of gbAmbientOcclusion() in vtkSSAOSampleFS.glsl.
+  // The CPU twin of gbAmbientOcclusion() in vtkSSAOSampleFS.glsl (in double,
+  // so it may differ from the GPU's by float rounding).
   const double scale[2] = { static_cast<double>(aoWidth) / width,
     static_cast<double>(aoHeight) / height };
   for (int j = 0; j < height; ++j)
@@ -443,21 +447,27 @@ bool vtkDeferredSSAOPass::ReadAmbientOcclusion(vtkImageData* output)
         else
         {
           const double d = viewDepth->GetComponent(k, 0);
-          const int bx = static_cast<int>(std::floor((i + 0.5) * scale[0] - 0.5));
-          const int by = static_cast<int>(std::floor((j + 0.5) * scale[1] - 0.5));
-          double best = VTK_DOUBLE_MAX;
+          const double px = (i + 0.5) * scale[0] - 0.5;
+          const double py = (j + 0.5) * scale[1] - 0.5;
+          const double bx = std::floor(px);
+          const double by = std::floor(py);
+          const double f[2] = { px - bx, py - by };
+          double sum = 0.0;
+          double weights = 0.0;
           for (int n = 0; n < 4; ++n)
           {
-            const int x = std::min(std::max(bx + (n & 1), 0), aoWidth - 1);
-            const int y = std::min(std::max(by + (n >> 1), 0), aoHeight - 1);
+            const int cx = n & 1;
+            const int cy = n >> 1;
+            const int x = std::min(std::max(static_cast<int>(bx) + cx, 0), aoWidth - 1);
+            const int y = std::min(std::max(static_cast<int>(by) + cy, 0), aoHeight - 1);
             const size_t t = 2 * (static_cast<size_t>(y) * aoWidth + x);
-            const double difference = std::abs(ao[t + 1] - d);
-            if (difference < best)
-            {
-              best = difference;
-              visibility = ao[t];
-            }
+            const double bilinear = (cx ? f[0] : 1.0 - f[0]) * (cy ? f[1] : 1.0 - f[1]);
+            const double relative = std::abs(ao[t + 1] - d) / std::max(d, 1e-30);
+            const double weight = bilinear * (std::max(0.0, 1.0 - 20.0 * relative) + 1e-4);
+            sum += weight * ao[t];
+            weights += weight;
           }
+          visibility = static_cast<float>(weights > 0.0 ? sum / weights : 1.0);
         }
         visibility = static_cast<float>(
           std::pow(std::min(std::max(visibility, 0.f), 1.f), this->Intensity));

@@ -14,25 +14,29 @@ float gbAmbientOcclusion(ivec2 pixel)
   }
   else
   {
-    // Depth-aware upsampling: of the four nearest low-resolution texels,
-    // take the one whose depth is closest to this pixel's.
+    // Joint bilateral upsampling: bilinear weights of the four nearest
+    // low-resolution texels, cut down by their relative depth difference.
+    // The weights are continuous in the depths, so scaling the scene does
+    // not change which surface a pixel takes its occlusion from.
     float viewDepth = texelFetch(gbViewDepthTexture, pixel, 0).r;
     vec2 position = (vec2(pixel) + 0.5) * aoScale - 0.5;
-    ivec2 base = ivec2(floor(position));
+    vec2 base = floor(position);
+    vec2 f = position - base;
     ivec2 limit = ivec2(textureSize(aoTexture, 0)) - 1;
-    float best = 1e30;
-    visibility = 1.0;
+    float sum = 0.0;
+    float weights = 0.0;
     for (int k = 0; k < 4; ++k)
     {
-      ivec2 texel = clamp(base + ivec2(k & 1, k >> 1), ivec2(0), limit);
+      ivec2 corner = ivec2(k & 1, k >> 1);
+      ivec2 texel = clamp(ivec2(base) + corner, ivec2(0), limit);
       vec2 value = texelFetch(aoTexture, texel, 0).rg;
-      float difference = abs(value.g - viewDepth);
-      if (difference < best)
-      {
-        best = difference;
-        visibility = value.r;
-      }
+      float bilinear = (corner.x == 1 ? f.x : 1.0 - f.x) * (corner.y == 1 ? f.y : 1.0 - f.y);
+      float relative = abs(value.g - viewDepth) / max(viewDepth, 1e-30);
+      float weight = bilinear * (max(0.0, 1.0 - 20.0 * relative) + 1e-4);
+      sum += weight * value.r;
+      weights += weight;
     }
+    visibility = weights > 0.0 ? sum / weights : 1.0;
   }
   return pow(clamp(visibility, 0.0, 1.0), aoIntensity);
 }

@@ -316,17 +316,27 @@ int main(int argc, char* argv[])
       x->SetName("ms");
       vtkNew<vtkFloatArray> y;
       y->SetName(methods[m]);
+      std::vector<std::pair<double, double>> points; // (ms, RMSE), drawn in time order
       for (const Row& row : rows)
       {
         if (row.Scene == scenes[s] && row.Method == methods[m])
         {
-          x->InsertNextValue(static_cast<float>(row.Milliseconds));
-          y->InsertNextValue(static_cast<float>(row.RMSE));
+          points.emplace_back(row.Milliseconds, row.RMSE);
         }
+      }
+      std::sort(points.begin(), points.end());
+      for (const auto& point : points)
+      {
+        x->InsertNextValue(static_cast<float>(point.first));
+        y->InsertNextValue(static_cast<float>(point.second));
       }
       table->AddColumn(x);
       table->AddColumn(y);
       vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+      vtkPlot* marks = chart->AddPlot(vtkChart::POINTS);
+      marks->SetInputData(table, 0, 1);
+      marks->SetColor(colors[m][0], colors[m][1], colors[m][2], 255);
+      marks->SetLegendVisibility(false);
       line->SetInputData(table, 0, 1);
       line->SetColor(colors[m][0], colors[m][1], colors[m][2], 255);
       line->SetWidth(2.5);

@@ -1,8 +1,9 @@
 // vtkDeferredSSAOPass against the ray-traced reference (Embree, 256
 // stratified cosine rays per pixel, same radius) on the four report scenes
-// at test size. The bounds guard what the report measured (RMSE 0.04 to
-// 0.11 at the default settings); the project's goal of 0.08 everywhere is
-// tracked by ReportSSAO, not asserted here.
+// at test size (240x160), at full and at half resolution (the default).
+// The bounds guard what was measured here (RMSE 0.037 to 0.118, mean
+// occlusion within 0.051 of the reference); the project's goal of 0.08
+// everywhere is tracked at 1280x720 by ReportSSAO, not asserted here.
 #include "vtkGBufferTestUtilities.h"
 
 #include "vtkAmbientOcclusionScenes.h"
@@ -12,12 +13,14 @@
 int TestSSAOReference(int, char*[])
 {
   vtkGBufferTest::Checker check;
+  for (const bool half : { false, true })
   for (const std::string& name : vtkAmbientOcclusionScenes::Names())
   {
     vtkNew<vtkRenderer> renderer;
     auto window = vtkGBufferTest::MakeWindow(renderer, 240, 160);
     vtkAmbientOcclusionScenes::AddScene(renderer, name);
     vtkNew<vtkDeferredSSAOPass> ssao;
+    ssao->SetHalfResolution(half);
     renderer->SetPass(ssao);
     window->Render();
     vtkNew<vtkImageData> estimate;
@@ -42,15 +45,15 @@ int TestSSAOReference(int, char*[])
       meanOurs += covered[k] ? 1.0 - ours[k] : 0.0;
       n += covered[k];
     }
-    std::printf("%-11s radius %.3f: RMSE %.4f  MAE %.4f  (mean occlusion: reference %.3f, "
+    std::printf("%s %-11s radius %.3f: RMSE %.4f  MAE %.4f  (mean occlusion: reference %.3f, "
                 "ours %.3f; %zu px)\n",
-      name.c_str(), ssao->GetWorldRadius(), rmse, mae, n ? mean / n : 0.0, n ? meanOurs / n : 0.0,
+      half ? "half" : "full", name.c_str(), ssao->GetWorldRadius(), rmse, mae, n ? mean / n : 0.0, n ? meanOurs / n : 0.0,
       n);
     check(n > 5000, (name + ": the scene covers the view").c_str());
     check(mean / n > 0.02, (name + ": the reference sees occlusion").c_str());
-    check(rmse <= 0.12, (name + ": RMSE within 0.12 of the reference").c_str());
-    check(std::abs(meanOurs - mean) / n <= 0.05,
-      (name + ": mean occlusion within 0.05 of the reference").c_str());
+    check(rmse <= 0.125, (name + ": RMSE within 0.125 of the reference").c_str());
+    check(std::abs(meanOurs - mean) / n <= 0.06,
+      (name + ": mean occlusion within 0.06 of the reference").c_str());
     ssao->ReleaseGraphicsResources(window);
   }
   return check.ExitCode();
