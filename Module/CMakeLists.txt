@@ -1,13 +1,16 @@
 set(classes
   vtkDeferredLightingPass
   vtkDeferredSSAOPass
-  vtkGBufferPass)
+  vtkGBufferPass
+  vtkRadiusMotionBlurPass)
 
 # Shaders are kept as .glsl files and turned into C strings at build time.
 set(shader_files
   glsl/vtkDeferredLightingFS.glsl
   glsl/vtkGBufferCommon.glsl
   glsl/vtkGBufferDisplayFS.glsl
+  glsl/vtkMotionBlurFS.glsl
+  glsl/vtkMotionBlurTileMaxFS.glsl
   glsl/vtkSSAOBlurFS.glsl
   glsl/vtkSSAODisplayFS.glsl
   glsl/vtkSSAOFS.glsl

@@ -135,6 +135,7 @@ vtkCxxSetObjectMacro(vtkDeferredLightingPass, AmbientOcclusionPass, vtkDeferredS
 vtkDeferredLightingPass::vtkDeferredLightingPass()
   : GBufferPass(nullptr)
   , AmbientOcclusionPass(nullptr)
+  , DrawNonOpaqueProps(true)
   , TileSize(16)
   , NumberOfLights(0)
   , NumberOfGlobalLights(0)
@@ -541,7 +542,10 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
   }
 
   this->NumberOfRenderedProps += gbuffer->RenderForwardProps(s);
-  this->NumberOfRenderedProps += gbuffer->RenderNonOpaqueProps(s);
+  if (this->DrawNonOpaqueProps)
+  {
+    this->NumberOfRenderedProps += gbuffer->RenderNonOpaqueProps(s);
+  }
   vtkOpenGLCheckErrorMacro("failed after vtkDeferredLightingPass::Render");
 }
 

@@ -70,6 +70,17 @@ public:
 
   ///@{
   /**
+   * Whether the pass also draws translucent props, volumes and overlays
+   * after the opaque frame (default on). A post-process that must not smear
+   * them (motion blur) turns this off and draws them after itself.
+   */
+  vtkSetMacro(DrawNonOpaqueProps, bool);
+  vtkGetMacro(DrawNonOpaqueProps, bool);
+  vtkBooleanMacro(DrawNonOpaqueProps, bool);
+  ///@}
+
+  ///@{
+  /**
    * Size in pixels of the screen tiles that ranged lights are binned into.
    * 0 turns tiling off: every light is applied to every pixel (for tests
    * and comparisons). Default 16.
@@ -130,6 +141,7 @@ protected:
 
   vtkGBufferPass* GBufferPass;
   vtkDeferredSSAOPass* AmbientOcclusionPass;
+  bool DrawNonOpaqueProps;
   int TileSize;
   int NumberOfLights;
   int NumberOfGlobalLights;

@@ -498,6 +498,39 @@ void vtkGBufferPass::UpdateCameraMatrices(vtkRenderer* ren)
 }
 
 //------------------------------------------------------------------------------
+bool vtkGBufferPass::PredictMotion(const vtkRenderState* s)
+{
+  vtkInternals& internals = *this->Internals;
+  if (this->FrameCount == 0)
+  {
+    return false;
+  }
+  vtkRenderer* ren = s->GetRenderer();
+  vtkOpenGLCamera* camera = vtkOpenGLCamera::SafeDownCast(ren->GetActiveCamera());
+  vtkMatrix4x4* wcvc = nullptr;
+  vtkMatrix3x3* normalMatrix = nullptr;
+  vtkMatrix4x4* vcdc = nullptr;
+  vtkMatrix4x4* wcdc = nullptr;
+  camera->GetKeyMatrices(ren, wcvc, normalMatrix, vcdc, wcdc);
+  if (Transposed(ToArray(wcvc)) != internals.View || Transposed(ToArray(vcdc)) != internals.Projection)
+  {
+    return true;
+  }
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkProp* prop = s->GetPropArray()[i];
+    auto it = internals.Tracker.find(prop);
+    vtkProp3D* prop3D = vtkProp3D::SafeDownCast(prop);
+    if (it != internals.Tracker.end() && it->second.Prop == prop && prop3D &&
+      it->second.Frame == this->FrameCount && ToArray(prop3D->GetMatrix()) != it->second.Model)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
 void vtkGBufferPass::Render(const vtkRenderState* s)
 {
   vtkOpenGLClearErrorMacro();

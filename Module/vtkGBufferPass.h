@@ -286,6 +286,14 @@ public:
   ///@}
 
   /**
+   * Whether the next Render() of this state would show motion: the camera's
+   * matrices differ from the last frame's, or a prop drawn in the last frame
+   * has another model matrix now. Costs no rendering, so a motion blur pass
+   * can skip a static frame entirely. False before the second frame.
+   */
+  bool PredictMotion(const vtkRenderState* s);
+
+  /**
    * Whether anything moved on screen in the last frame: the camera, or a
    * tracked prop's model matrix. False on a static frame and on the first
    * frame. Motion blur uses this to skip static frames.

@@ -1,0 +1,167 @@
+//VTK::System::Dec
+// vtkMotionBlurFS.glsl: motion blur of a rendered frame from the G-buffer's
+// velocity and view depth. MOTION_BLUR_METHOD picks the method:
+//   0 RADIUS: the radius gather of the design notes, corrected (see
+//     vtkRadiusMotionBlurPass.h): a pixel averages the neighbours whose
+//     motion streak passes through it, never from a deeper neighbour.
+//   1 CAMERA_ONLY: GPU Gems 3, chapter 27: the camera's motion from the
+//     depth buffer and last frame's view-projection, averaged along it.
+//   2 RECONSTRUCTION: McGuire et al. 2012, "A Reconstruction Filter for
+//     Plausible Motion Blur": neighbourhood maximum, soft depth comparison,
+//     cone and cylinder weights, jittered samples.
+// Tiles whose neighbourhood does not move are copied untouched. Writes the
+// frame's depth, so what is drawn afterwards is depth tested.
+
+//VTK::Output::Dec
+
+//VTK::MotionBlurConfig::Dec
+
+in vec2 texCoord;
+
+uniform sampler2D colorTexture;
+uniform sampler2D depthTexture;      // the frame's depth attachment
+uniform sampler2D velocityTexture;   // G-buffer velocity (pixels per frame)
+uniform sampler2D viewDepthTexture;  // G-buffer view depth (0 on the background)
+uniform sampler2D neighbourMaxTexture;
+uniform vec2 size;
+uniform int tileSize;
+uniform int samples;
+uniform float shutter;
+uniform float maximumRadius;
+uniform float softDepth;             // world units over which depth order fades
+uniform mat4 cameraPrevVCToClip;     // CAMERA_ONLY
+uniform vec4 gbProjRow0;
+uniform vec4 gbProjRow1;
+uniform vec4 gbProjRow3;
+
+//VTK::GBufferCommon::Dec
+
+vec2 gbBlurVector(vec2 velocity)
+{
+  vec2 v = 0.5 * shutter * velocity;
+  float length2 = dot(v, v);
+  if (!(length2 >= 0.0) || !(length2 < 1e30))
+  {
+    return vec2(0.0);
+  }
+  float speed = sqrt(length2);
+  return speed > maximumRadius ? v * (maximumRadius / speed) : v;
+}
+
+float gbDepth(ivec2 pixel)
+{
+  float z = texelFetch(viewDepthTexture, pixel, 0).r;
+  return z > 0.0 ? z : 1e30; // background is farthest
+}
+
+float gbNoise(vec2 pixel)
+{
+  return fract(52.9829189 * fract(dot(pixel, vec2(0.06711056, 0.00583715))));
+}
+
+void main()
+{
+  ivec2 pixel = ivec2(texCoord * size);
+  vec4 centre = texelFetch(colorTexture, pixel, 0);
+  float depth = texelFetch(depthTexture, pixel, 0).r;
+  gl_FragDepth = depth;
+  vec2 neighbourMax = texelFetch(neighbourMaxTexture, pixel / tileSize, 0).rg;
+  if (dot(neighbourMax, neighbourMax) < 0.25)
+  {
+    gl_FragData[0] = centre; // nothing here moves by half a pixel
+    return;
+  }
+  ivec2 limit = ivec2(size) - 1;
+  float jitter = gbNoise(vec2(pixel)) - 0.5;
+#if MOTION_BLUR_METHOD == 0
+  // Neighbours within the radius |neighbourMax| whose streak covers this
+  // pixel. Only neighbours near the line of the neighbourhood's dominant
+  // motion can pass the test below, so the bounded samples are spread along
+  // it (with a perpendicular jitter of up to a pixel) rather than over the
+  // whole N x N disk of the design notes.
+  float zP = gbDepth(pixel);
+  vec2 dominant = normalize(neighbourMax);
+  vec2 perpendicular = vec2(-dominant.y, dominant.x);
+  vec4 sum = centre;
+  float count = 1.0; // the pixel itself: never zero successes
+  for (int i = 0; i < samples; ++i)
+  {
+    float t = mix(-1.0, 1.0, (float(i) + 0.5 + jitter) / float(samples));
+    float sideways = fract(jitter * 13.7 + float(i) * 0.618034) - 0.5;
+    ivec2 q = clamp(pixel + ivec2(round(t * neighbourMax + sideways * perpendicular)),
+      ivec2(0), limit);
+    if (q == pixel)
+    {
+      continue;
+    }
+    vec2 vQ = gbBlurVector(texelFetch(velocityTexture, q, 0).rg);
+    float speed = length(vQ);
+    if (speed < 0.5)
+    {
+      continue; // no direction to test against (and normalize(0) is undefined)
+    }
+    vec2 direction = vQ / speed;
+    vec2 d = vec2(pixel - q);
+    float along = dot(d, direction);
+    float across = abs(d.x * direction.y - d.y * direction.x);
+    // The neighbour's streak covers p: along its own velocity, within the
+    // velocity's length either way; and it is not behind p.
+    if (abs(along) <= speed && across <= 0.75 && gbDepth(q) <= zP + softDepth)
+    {
+      sum += texelFetch(colorTexture, q, 0);
+      count += 1.0;
+    }
+  }
+  gl_FragData[0] = sum / count;
+#elif MOTION_BLUR_METHOD == 1
+  float viewDepth = texelFetch(viewDepthTexture, pixel, 0).r;
+  if (!(viewDepth > 0.0))
+  {
+    gl_FragData[0] = centre;
+    return;
+  }
+  vec2 ndc = (vec2(pixel) + 0.5) / size * 2.0 - 1.0;
+  vec3 position = gbReconstructPositionVC(ndc, viewDepth, gbProjRow0, gbProjRow1, gbProjRow3);
+  vec4 previous = cameraPrevVCToClip * vec4(position, 1.0);
+  vec2 velocity = abs(previous.w) > 1e-30
+    ? (vec2(pixel) + 0.5) - (previous.xy / previous.w * 0.5 + 0.5) * size
+    : vec2(0.0);
+  vec2 v = gbBlurVector(velocity);
+  vec4 sum = vec4(0.0);
+  for (int i = 0; i < samples; ++i)
+  {
+    float t = (float(i) + 0.5 + jitter) / float(samples) * 2.0 - 1.0;
+    sum += texelFetch(colorTexture, clamp(pixel + ivec2(round(t * v)), ivec2(0), limit), 0);
+  }
+  gl_FragData[0] = sum / float(samples);
+#else
+  vec2 vP = gbBlurVector(texelFetch(velocityTexture, pixel, 0).rg);
+  float speedP = max(length(vP), 0.5);
+  float zP = gbDepth(pixel);
+  float weights = 1.0 / speedP;
+  vec4 sum = centre * weights;
+  for (int i = 0; i < samples; ++i)
+  {
+    if (2 * i + 1 == samples)
+    {
+      continue; // t = 0 is the centre itself
+    }
+    float t = mix(-1.0, 1.0, (float(i) + jitter + 1.0) / float(samples + 1));
+    ivec2 q = clamp(pixel + ivec2(round(t * neighbourMax)), ivec2(0), limit);
+    float distance = length(vec2(q - pixel));
+    float zQ = gbDepth(q);
+    vec2 vQ = gbBlurVector(texelFetch(velocityTexture, q, 0).rg);
+    float speedQ = max(length(vQ), 0.5);
+    float front = clamp(1.0 + (zP - zQ) / softDepth, 0.0, 1.0); // q in front of p
+    float back = clamp(1.0 + (zQ - zP) / softDepth, 0.0, 1.0);  // q behind p
+    float coneQ = clamp(1.0 - distance / speedQ, 0.0, 1.0);
+    float coneP = clamp(1.0 - distance / speedP, 0.0, 1.0);
+    float cylinder = (1.0 - smoothstep(0.95 * speedQ, 1.05 * speedQ, distance)) *
+      (1.0 - smoothstep(0.95 * speedP, 1.05 * speedP, distance));
+    float weight = front * coneQ + back * coneP + 2.0 * cylinder;
+    sum += weight * texelFetch(colorTexture, q, 0);
+    weights += weight;
+  }
+  gl_FragData[0] = sum / weights;
+#endif
+}

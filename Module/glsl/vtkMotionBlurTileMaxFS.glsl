@@ -1,0 +1,71 @@
+//VTK::System::Dec
+// vtkMotionBlurTileMaxFS.glsl: the largest blur vector of a tile of the
+// velocity buffer (mode 0), or of a tile and its eight neighbours (mode 1).
+// Blur vectors are half the shutter-scaled velocity (the streak reaches that
+// far on either side), clamped to the maximum blur radius; NaN counts as 0.
+
+//VTK::Output::Dec
+
+in vec2 texCoord;
+
+uniform sampler2D sourceTexture; // mode 0: G-buffer velocity; mode 1: tile maxima
+uniform int mode;
+uniform ivec2 sourceSize;
+uniform ivec2 targetSize;
+uniform int tileSize;
+uniform float shutter;
+uniform float maximumRadius;
+
+vec2 gbBlurVector(vec2 velocity)
+{
+  vec2 v = 0.5 * shutter * velocity;
+  float length2 = dot(v, v);
+  if (!(length2 >= 0.0) || !(length2 < 1e30))
+  {
+    return vec2(0.0); // NaN or infinite velocity
+  }
+  float speed = sqrt(length2);
+  return speed > maximumRadius ? v * (maximumRadius / speed) : v;
+}
+
+void main()
+{
+  ivec2 tile = ivec2(texCoord * vec2(targetSize));
+  vec2 best = vec2(0.0);
+  float bestLength = 0.0;
+  if (mode == 0)
+  {
+    ivec2 first = tile * tileSize;
+    for (int j = 0; j < tileSize; ++j)
+    {
+      for (int i = 0; i < tileSize; ++i)
+      {
+        ivec2 pixel = min(first + ivec2(i, j), sourceSize - 1);
+        vec2 v = gbBlurVector(texelFetch(sourceTexture, pixel, 0).rg);
+        float l = dot(v, v);
+        if (l > bestLength)
+        {
+          best = v;
+          bestLength = l;
+        }
+      }
+    }
+  }
+  else
+  {
+    for (int j = -1; j <= 1; ++j)
+    {
+      for (int i = -1; i <= 1; ++i)
+      {
+        vec2 v = texelFetch(sourceTexture, clamp(tile + ivec2(i, j), ivec2(0), sourceSize - 1), 0).rg;
+        float l = dot(v, v);
+        if (l > bestLength)
+        {
+          best = v;
+          bestLength = l;
+        }
+      }
+    }
+  }
+  gl_FragData[0] = vec4(best, 0.0, 1.0);
+}

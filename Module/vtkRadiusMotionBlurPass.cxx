@@ -1,0 +1,415 @@
+#include "vtkRadiusMotionBlurPass.h"
+
+#include "vtkCamera.h"
+#include "vtkDeferredLightingPass.h"
+#include "vtkGBufferPass.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkRenderState.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include "vtkGBufferCommon.h"
+#include "vtkMotionBlurFS.h"
+#include "vtkMotionBlurTileMaxFS.h"
+
+#include <algorithm>
+#include <string>
+
+namespace
+{
+vtkSmartPointer<vtkTextureObject> NewTarget(vtkOpenGLRenderWindow* renWin)
+{
+  auto texture = vtkSmartPointer<vtkTextureObject>::New();
+  texture->SetContext(renWin);
+  texture->SetMinificationFilter(vtkTextureObject::Nearest);
+  texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  return texture;
+}
+
+// Allocate (or resize) a 2D colour target of the given format.
+void Reserve(vtkSmartPointer<vtkTextureObject>& texture, vtkOpenGLRenderWindow* renWin, int w,
+  int h, unsigned int internalFormat, unsigned int format, int components, int vtkType,
+  unsigned int glType)
+{
+  if (!texture)
+  {
+    texture = NewTarget(renWin);
+    texture->SetInternalFormat(internalFormat);
+    texture->SetFormat(format);
+    texture->SetDataType(glType);
+    texture->Allocate2D(w, h, components, vtkType);
+  }
+  else if (static_cast<int>(texture->GetWidth()) != w ||
+    static_cast<int>(texture->GetHeight()) != h)
+  {
+    texture->Resize(w, h);
+  }
+}
+
+vtkShaderProgram* ReadyQuad(
+  std::unique_ptr<vtkOpenGLQuadHelper>& quad, vtkOpenGLRenderWindow* renWin, const std::string& fs)
+{
+  if (!quad)
+  {
+    quad.reset(new vtkOpenGLQuadHelper(renWin, nullptr, fs.c_str(), ""));
+  }
+  else
+  {
+    renWin->GetShaderCache()->ReadyShaderProgram(quad->Program);
+  }
+  return (quad->Program && quad->Program->GetCompiled()) ? quad->Program : nullptr;
+}
+}
+
+class vtkRadiusMotionBlurPass::vtkInternals
+{
+public:
+  vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
+  vtkSmartPointer<vtkTextureObject> Color;
+  vtkSmartPointer<vtkTextureObject> Depth;
+  vtkSmartPointer<vtkTextureObject> TileMax;
+  vtkSmartPointer<vtkTextureObject> NeighbourMax;
+  std::unique_ptr<vtkOpenGLQuadHelper> TileQuad;
+  std::unique_ptr<vtkOpenGLQuadHelper> BlurQuad;
+  int BlurQuadMethod = -1;
+};
+
+vtkStandardNewMacro(vtkRadiusMotionBlurPass);
+vtkCxxSetObjectMacro(vtkRadiusMotionBlurPass, DelegatePass, vtkRenderPass);
+
+//------------------------------------------------------------------------------
+vtkRadiusMotionBlurPass::vtkRadiusMotionBlurPass()
+  : DelegatePass(nullptr)
+  , GBufferPass(vtkGBufferPass::New())
+  , Method(RADIUS)
+  , Shutter(0.5)
+  , MaximumRadius(16)
+  , NumberOfSamples(16)
+  , BlurNonOpaqueProps(false)
+  , BlurApplied(false)
+  , Internals(new vtkInternals)
+{
+}
+
+//------------------------------------------------------------------------------
+vtkRadiusMotionBlurPass::~vtkRadiusMotionBlurPass()
+{
+  if (this->Internals->Framebuffer)
+  {
+    vtkErrorMacro("ReleaseGraphicsResources() was not called before destruction.");
+  }
+  this->SetDelegatePass(nullptr);
+  this->GBufferPass->Delete();
+}
+
+//------------------------------------------------------------------------------
+void vtkRadiusMotionBlurPass::SetMethod(int method)
+{
+  if (method < RADIUS || method > RECONSTRUCTION)
+  {
+    vtkWarningMacro("SetMethod(" << method << ") refused: use RADIUS, CAMERA_ONLY or "
+                                            "RECONSTRUCTION.");
+    return;
+  }
+  if (method != this->Method)
+  {
+    this->Method = method;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkRadiusMotionBlurPass::SetGBufferPass(vtkGBufferPass* gbuffer)
+{
+  if (!gbuffer)
+  {
+    vtkWarningMacro("SetGBufferPass(nullptr) ignored: the pass needs a G-buffer.");
+    return;
+  }
+  if (gbuffer != this->GBufferPass)
+  {
+    gbuffer->Register(this);
+    this->GBufferPass->UnRegister(this);
+    this->GBufferPass = gbuffer;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
+{
+  vtkOpenGLClearErrorMacro();
+  this->NumberOfRenderedProps = 0;
+  this->BlurApplied = false;
+  vtkInternals& internals = *this->Internals;
+  if (!this->DelegatePass)
+  {
+    vtkWarningMacro("No delegate pass: nothing to blur.");
+    return;
+  }
+  vtkRenderer* ren = s->GetRenderer();
+  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  int viewport[4];
+  vtkGBufferPass::GetRenderViewport(s, viewport);
+  const int w = viewport[2];
+  const int h = viewport[3];
+  vtkDeferredLightingPass* lighting = vtkDeferredLightingPass::SafeDownCast(this->DelegatePass);
+  vtkGBufferPass* gbuffer = lighting ? lighting->GetGBufferPass() : this->GBufferPass;
+  gbuffer->RequestChannel(vtkGBufferPass::VELOCITY);
+  gbuffer->RequestChannel(vtkGBufferPass::DEPTH);
+
+  // A static frame: the delegate draws straight into the target, untouched.
+  // (The own G-buffer is still filled, so that its tracker stays current.)
+  const bool motion = renWin && w > 0 && h > 0 && gbuffer->PredictMotion(s);
+  if (!lighting)
+  {
+    gbuffer->DisplayEnabledOff();
+    gbuffer->Render(s);
+  }
+  if (!motion)
+  {
+    this->DelegatePass->Render(s);
+    this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
+    return;
+  }
+
+  // The delegate's frame into textures.
+  Reserve(internals.Color, renWin, w, h, GL_RGBA8, GL_RGBA, 4, VTK_UNSIGNED_CHAR, GL_UNSIGNED_BYTE);
+  if (!internals.Depth)
+  {
+    internals.Depth = NewTarget(renWin);
+    internals.Depth->AllocateDepth(w, h, vtkTextureObject::Float32);
+  }
+  else if (static_cast<int>(internals.Depth->GetWidth()) != w ||
+    static_cast<int>(internals.Depth->GetHeight()) != h)
+  {
+    internals.Depth->Resize(w, h);
+  }
+  if (!internals.Framebuffer)
+  {
+    internals.Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    internals.Framebuffer->SetContext(renWin);
+  }
+  vtkOpenGLState* ostate = renWin->GetState();
+  vtkOpenGLFramebufferObject* fbo = internals.Framebuffer;
+  const bool drewNonOpaque = lighting ? lighting->GetDrawNonOpaqueProps() : true;
+  ostate->PushFramebufferBindings();
+  fbo->Bind(GL_FRAMEBUFFER);
+  fbo->AddColorAttachment(0, internals.Color);
+  fbo->AddDepthAttachment(internals.Depth);
+  fbo->ActivateDrawBuffers(1);
+  {
+    vtkRenderState frame(ren);
+    frame.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
+    frame.SetFrameBuffer(fbo);
+    frame.SetRequiredKeys(s->GetRequiredKeys());
+    if (lighting)
+    {
+      lighting->SetDrawNonOpaqueProps(this->BlurNonOpaqueProps);
+    }
+    this->DelegatePass->Render(&frame);
+    this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
+    if (lighting)
+    {
+      lighting->SetDrawNonOpaqueProps(drewNonOpaque);
+    }
+  }
+
+  // Tile maxima of the blur vectors, then their 3 x 3 neighbourhood maxima.
+  const int tile = this->MaximumRadius;
+  const int tw = (w + tile - 1) / tile;
+  const int th = (h + tile - 1) / tile;
+  Reserve(internals.TileMax, renWin, tw, th, GL_RG32F, GL_RG, 2, VTK_FLOAT, GL_FLOAT);
+  Reserve(internals.NeighbourMax, renWin, tw, th, GL_RG32F, GL_RG, 2, VTK_FLOAT, GL_FLOAT);
+  vtkTextureObject* velocity = gbuffer->GetChannelTexture(vtkGBufferPass::VELOCITY);
+  vtkTextureObject* viewDepth = gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH);
+  vtkShaderProgram* tileProgram = ReadyQuad(internals.TileQuad, renWin, vtkMotionBlurTileMaxFS);
+  if (!tileProgram || !velocity || !viewDepth)
+  {
+    ostate->PopFramebufferBindings();
+    vtkErrorMacro("Could not set up the motion blur (shader or G-buffer missing).");
+    return;
+  }
+  {
+    vtkOpenGLState::ScopedglViewport savedViewport(ostate);
+    vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable savedScissor(ostate, GL_SCISSOR_TEST);
+    ostate->vtkglDisable(GL_DEPTH_TEST);
+    ostate->vtkglDisable(GL_BLEND);
+    ostate->vtkglDisable(GL_SCISSOR_TEST);
+    ostate->vtkglViewport(0, 0, tw, th);
+    fbo->RemoveDepthAttachment();
+    const int sizes[2][2] = { { w, h }, { tw, th } };
+    vtkTextureObject* sources[2] = { velocity, internals.TileMax };
+    vtkTextureObject* targets[2] = { internals.TileMax, internals.NeighbourMax };
+    const int targetSize[2] = { tw, th };
+    for (int mode = 0; mode < 2; ++mode)
+    {
+      fbo->AddColorAttachment(0, targets[mode]);
+      fbo->ActivateDrawBuffers(1);
+      sources[mode]->Activate();
+      tileProgram->SetUniformi("sourceTexture", sources[mode]->GetTextureUnit());
+      tileProgram->SetUniformi("mode", mode);
+      tileProgram->SetUniform2i("sourceSize", sizes[mode]);
+      tileProgram->SetUniform2i("targetSize", targetSize);
+      tileProgram->SetUniformi("tileSize", tile);
+      tileProgram->SetUniformf("shutter", static_cast<float>(this->Shutter));
+      tileProgram->SetUniformf("maximumRadius", static_cast<float>(this->MaximumRadius));
+      internals.TileQuad->Render();
+      sources[mode]->Deactivate();
+    }
+    fbo->RemoveColorAttachments(1);
+  }
+  ostate->PopFramebufferBindings();
+
+  // The blurred frame into the target, with the frame's depth.
+  if (internals.BlurQuad && internals.BlurQuadMethod != this->Method)
+  {
+    internals.BlurQuad.reset(); // the shader cache keeps the other method's program
+  }
+  std::string fs = vtkMotionBlurFS;
+  vtkShaderProgram::Substitute(fs, "//VTK::MotionBlurConfig::Dec",
+    "#define MOTION_BLUR_METHOD " + std::to_string(this->Method) + "\n");
+  vtkShaderProgram::Substitute(fs, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
+  vtkShaderProgram* blur = ReadyQuad(internals.BlurQuad, renWin, fs);
+  internals.BlurQuadMethod = this->Method;
+  if (!blur)
+  {
+    vtkErrorMacro("Could not build the motion blur shader.");
+    return;
+  }
+  struct Binding
+  {
+    const char* Name;
+    vtkTextureObject* Texture;
+  };
+  const Binding bindings[] = { { "colorTexture", internals.Color },
+    { "depthTexture", internals.Depth }, { "velocityTexture", velocity },
+    { "viewDepthTexture", viewDepth }, { "neighbourMaxTexture", internals.NeighbourMax } };
+  for (const Binding& binding : bindings)
+  {
+    binding.Texture->Activate();
+    blur->SetUniformi(binding.Name, binding.Texture->GetTextureUnit());
+  }
+  const float size[2] = { static_cast<float>(w), static_cast<float>(h) };
+  blur->SetUniform2f("size", size);
+  blur->SetUniformi("tileSize", tile);
+  blur->SetUniformi("samples", this->NumberOfSamples);
+  blur->SetUniformf("shutter", static_cast<float>(this->Shutter));
+  blur->SetUniformf("maximumRadius", static_cast<float>(this->MaximumRadius));
+  vtkNew<vtkMatrix4x4> projection;
+  vtkNew<vtkMatrix4x4> view;
+  vtkNew<vtkMatrix4x4> previousProjection;
+  vtkNew<vtkMatrix4x4> previousView;
+  gbuffer->GetProjectionMatrix(projection);
+  gbuffer->GetViewMatrix(view);
+  gbuffer->GetPreviousProjectionMatrix(previousProjection);
+  gbuffer->GetPreviousViewMatrix(previousView);
+  // Depth order fades over 1 % of the view depth range in front.
+  double clipping[2];
+  ren->GetActiveCamera()->GetClippingRange(clipping);
+  blur->SetUniformf("softDepth", static_cast<float>(0.01 * (clipping[1] - clipping[0])));
+  for (int row : { 0, 1, 3 })
+  {
+    const float values[4] = { static_cast<float>(projection->GetElement(row, 0)),
+      static_cast<float>(projection->GetElement(row, 1)),
+      static_cast<float>(projection->GetElement(row, 2)),
+      static_cast<float>(projection->GetElement(row, 3)) };
+    blur->SetUniform4f(("gbProjRow" + std::to_string(row)).c_str(), values);
+  }
+  // CAMERA_ONLY: this frame's view coordinates to last frame's clip, for
+  // static geometry: previous projection x previous view x inverse view.
+  vtkNew<vtkMatrix4x4> inverseView;
+  vtkMatrix4x4::Invert(view, inverseView);
+  vtkNew<vtkMatrix4x4> cameraMotion;
+  vtkMatrix4x4::Multiply4x4(previousView, inverseView, cameraMotion);
+  vtkMatrix4x4::Multiply4x4(previousProjection, cameraMotion, cameraMotion);
+  vtkNew<vtkMatrix4x4> glMatrix;
+  vtkMatrix4x4::Transpose(cameraMotion, glMatrix);
+  blur->SetUniformMatrix("cameraPrevVCToClip", glMatrix);
+
+  ostate->vtkglViewport(viewport[0], viewport[1], w, h);
+  ostate->vtkglScissor(viewport[0], viewport[1], w, h);
+  ostate->vtkglEnable(GL_SCISSOR_TEST);
+  {
+    vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(ostate);
+    vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
+    ostate->vtkglEnable(GL_DEPTH_TEST);
+    ostate->vtkglDepthFunc(GL_ALWAYS);
+    ostate->vtkglDepthMask(GL_TRUE);
+    ostate->vtkglDisable(GL_BLEND);
+    internals.BlurQuad->Render();
+  }
+  for (const Binding& binding : bindings)
+  {
+    binding.Texture->Deactivate();
+  }
+  if (lighting && !this->BlurNonOpaqueProps && drewNonOpaque)
+  {
+    this->NumberOfRenderedProps += gbuffer->RenderNonOpaqueProps(s);
+  }
+  this->BlurApplied = true;
+  vtkOpenGLCheckErrorMacro("failed after vtkRadiusMotionBlurPass::Render");
+}
+
+//------------------------------------------------------------------------------
+void vtkRadiusMotionBlurPass::ReleaseGraphicsResources(vtkWindow* w)
+{
+  vtkInternals& internals = *this->Internals;
+  for (auto* quad : { &internals.TileQuad, &internals.BlurQuad })
+  {
+    if (*quad)
+    {
+      (*quad)->ReleaseGraphicsResources(w);
+      quad->reset();
+    }
+  }
+  for (auto* texture :
+    { &internals.Color, &internals.Depth, &internals.TileMax, &internals.NeighbourMax })
+  {
+    if (*texture)
+    {
+      (*texture)->ReleaseGraphicsResources(w);
+      *texture = nullptr;
+    }
+  }
+  if (internals.Framebuffer)
+  {
+    internals.Framebuffer->ReleaseGraphicsResources(w);
+    internals.Framebuffer = nullptr;
+  }
+  if (this->DelegatePass)
+  {
+    this->DelegatePass->ReleaseGraphicsResources(w);
+  }
+  this->GBufferPass->ReleaseGraphicsResources(w);
+}
+
+//------------------------------------------------------------------------------
+void vtkRadiusMotionBlurPass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  const char* methods[3] = { "RADIUS", "CAMERA_ONLY", "RECONSTRUCTION" };
+  os << indent << "Method: " << methods[this->Method] << "\n";
+  os << indent << "Shutter: " << this->Shutter << "\n";
+  os << indent << "MaximumRadius: " << this->MaximumRadius << "\n";
+  os << indent << "NumberOfSamples: " << this->NumberOfSamples << "\n";
+  os << indent << "BlurNonOpaqueProps: " << this->BlurNonOpaqueProps << "\n";
+  os << indent << "BlurApplied: " << this->BlurApplied << "\n";
+  os << indent << "DelegatePass: " << this->DelegatePass << "\n";
+}

@@ -1,0 +1,170 @@
+/**
+ * @class   vtkRadiusMotionBlurPass
+ * @brief   Motion blur as a post-process from the G-buffer's velocity.
+ *
+ * vtkRadiusMotionBlurPass blurs the frame its delegate draws with the
+ * screen-space velocity and view depth of a vtkGBufferPass: moving actors
+ * and a moving camera are smeared along their motion without rendering the
+ * scene several times and without masking objects.
+ *
+ * Use: `blur->SetDelegatePass(lighting); renderer->SetPass(blur);`. With a
+ * vtkDeferredLightingPass delegate the pass reads the lighting pass's
+ * G-buffer (asking it for VELOCITY) and draws translucent props, volumes and
+ * overlays after the blur, so they are not smeared (SetBlurNonOpaqueProps()
+ * to smear them too). With any other delegate (vtkRenderStepsPass) it fills
+ * a G-buffer of its own for velocity and depth (SetGBufferPass() shares
+ * one), and blurs the whole frame.
+ *
+ * Methods (SetMethod()):
+ * - RADIUS (default): the radius gather of the design notes ("Deferred
+ *   Lighting and Screen-Space Post Processing"): a pixel averages the
+ *   neighbours within a radius whose velocity line passes through it,
+ *   within the velocity's length either way, and never takes colour from a
+ *   deeper neighbour. Defects of the notes' pseudocode fixed here: the
+ *   direction is compared with the neighbour's velocity (not with the
+ *   centre pixel's position); the length test keeps neighbours whose
+ *   streak reaches the pixel (it was inverted); neighbours slower than half
+ *   a pixel, the centre included, are never normalized (normalize(0) is
+ *   undefined); the centre always counts, so there is never a division by
+ *   zero successes. Its cost, the notes' N x N gather, is bounded: per-tile
+ *   maximum velocity and its 3 x 3 neighbourhood let static tiles do no
+ *   work and set the gather radius to the local motion, and a fixed number
+ *   of samples (SetNumberOfSamples()) is spread along the neighbourhood's
+ *   dominant motion, where the neighbours that can pass the test lie. The
+ *   streak test allows 0.75 pixel across.
+ * - CAMERA_ONLY: GPU Gems 3, chapter 27: last frame's view-projection
+ *   applied to the depth buffer; camera motion only.
+ * - RECONSTRUCTION: McGuire et al. 2012, "A Reconstruction Filter for
+ *   Plausible Motion Blur": tile and neighbour maxima, soft depth
+ *   comparison, cone and cylinder weights, jittered samples.
+ *
+ * The shutter is a fraction of the frame interval (default 0.5); blur
+ * vectors are clamped to the maximum radius. A frame in which nothing moved
+ * (camera and prop matrices unchanged, see vtkGBufferPass::PredictMotion)
+ * is drawn by the delegate straight into the target, bit-identical to an
+ * unblurred frame and at no extra cost; GetBlurApplied() tells.
+ */
+
+#ifndef vtkRadiusMotionBlurPass_h
+#define vtkRadiusMotionBlurPass_h
+
+#include "vtkRenderPass.h"
+#include "vtkRenderingDeferredModule.h" // for export macro
+
+#include <memory> // for std::unique_ptr
+
+class vtkGBufferPass;
+
+class VTKRENDERINGDEFERRED_EXPORT vtkRadiusMotionBlurPass : public vtkRenderPass
+{
+public:
+  static vtkRadiusMotionBlurPass* New();
+  vtkTypeMacro(vtkRadiusMotionBlurPass, vtkRenderPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Method
+  {
+    RADIUS = 0,
+    CAMERA_ONLY = 1,
+    RECONSTRUCTION = 2
+  };
+
+  ///@{
+  /**
+   * The blur method; see the class description. Default RADIUS. An unknown
+   * value is refused with a warning.
+   */
+  virtual void SetMethod(int method);
+  vtkGetMacro(Method, int);
+  ///@}
+
+  ///@{
+  /**
+   * The pass that draws the frame to blur (nullptr: nothing is drawn).
+   */
+  virtual void SetDelegatePass(vtkRenderPass* delegatePass);
+  vtkGetObjectMacro(DelegatePass, vtkRenderPass);
+  ///@}
+
+  ///@{
+  /**
+   * The G-buffer whose velocity and depth are used when the delegate is not
+   * a vtkDeferredLightingPass (one is created by default).
+   */
+  virtual void SetGBufferPass(vtkGBufferPass* gbuffer);
+  vtkGetObjectMacro(GBufferPass, vtkGBufferPass);
+  ///@}
+
+  ///@{
+  /**
+   * Fraction of the frame interval the shutter is open. Default 0.5.
+   */
+  vtkSetClampMacro(Shutter, double, 0.0, 1.0);
+  vtkGetMacro(Shutter, double);
+  ///@}
+
+  ///@{
+  /**
+   * Largest blur radius in pixels (half a streak); faster motion is
+   * clamped. Also the tile size of the velocity maxima. Default 16.
+   */
+  vtkSetClampMacro(MaximumRadius, int, 1, 64);
+  vtkGetMacro(MaximumRadius, int);
+  ///@}
+
+  ///@{
+  /**
+   * Samples per pixel in moving tiles. Default 16.
+   */
+  vtkSetClampMacro(NumberOfSamples, int, 1, 128);
+  vtkGetMacro(NumberOfSamples, int);
+  ///@}
+
+  ///@{
+  /**
+   * Also smear translucent props, volumes and overlays (only with a
+   * vtkDeferredLightingPass delegate; others draw them inside the blurred
+   * frame anyway). Default off.
+   */
+  vtkSetMacro(BlurNonOpaqueProps, bool);
+  vtkGetMacro(BlurNonOpaqueProps, bool);
+  vtkBooleanMacro(BlurNonOpaqueProps, bool);
+  ///@}
+
+  /**
+   * Whether the last Render() blurred (false on a static frame).
+   */
+  vtkGetMacro(BlurApplied, bool);
+
+  /**
+   * Draw the delegate's frame, blurred; see the class description.
+   */
+  void Render(const vtkRenderState* s) override;
+
+  /**
+   * Release textures, framebuffers and shaders (and the delegate's).
+   */
+  void ReleaseGraphicsResources(vtkWindow* w) override;
+
+protected:
+  vtkRadiusMotionBlurPass();
+  ~vtkRadiusMotionBlurPass() override;
+
+  vtkRenderPass* DelegatePass;
+  vtkGBufferPass* GBufferPass;
+  int Method;
+  double Shutter;
+  int MaximumRadius;
+  int NumberOfSamples;
+  bool BlurNonOpaqueProps;
+  bool BlurApplied;
+
+private:
+  vtkRadiusMotionBlurPass(const vtkRadiusMotionBlurPass&) = delete;
+  void operator=(const vtkRadiusMotionBlurPass&) = delete;
+
+  class vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif
