@@ -13,6 +13,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestDeferredLightingMixedScene.cxx
   TestDeferredLightingManyLights.cxx
   TestSSAOImages.cxx
+  TestMotionBlurSlideCases.cxx
   TestGBufferVelocityActor.cxx,NO_VALID
   TestGBufferVelocityCamera.cxx,NO_VALID
   TestGBufferTracker.cxx,NO_VALID
@@ -25,6 +26,8 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestDeferredLightingStability.cxx,NO_VALID
   TestSSAOReference.cxx,NO_VALID
   TestSSAOStability.cxx,NO_VALID
+  TestMotionBlurStatic.cxx,NO_VALID
+  TestMotionBlurStability.cxx,NO_VALID
   )
 vtk_test_cxx_executable(vtkDeferredCxxTests tests RENDERING_FACTORY)
 target_link_libraries(vtkDeferredCxxTests PRIVATE vtkDeferredReference)
