@@ -13,11 +13,15 @@
 int TestSSAOReference(int, char*[])
 {
   vtkGBufferTest::Checker check;
+  // One window for every case: X servers do not like many windows a process.
+  vtkSmartPointer<vtkRenderer> renderer = vtkSmartPointer<vtkRenderer>::New();
+  auto window = vtkGBufferTest::MakeWindow(renderer, 240, 160);
   for (const bool half : { false, true })
   for (const std::string& name : vtkAmbientOcclusionScenes::Names())
   {
-    vtkNew<vtkRenderer> renderer;
-    auto window = vtkGBufferTest::MakeWindow(renderer, 240, 160);
+    window->RemoveRenderer(renderer);
+    renderer = vtkSmartPointer<vtkRenderer>::New();
+    window->AddRenderer(renderer);
     vtkAmbientOcclusionScenes::AddScene(renderer, name);
     vtkNew<vtkDeferredSSAOPass> ssao;
     ssao->SetHalfResolution(half);

@@ -11,11 +11,26 @@
 
 namespace
 {
+// One window for every case (X servers do not like many windows a process).
+vtkRenderWindow* SharedWindow()
+{
+  static vtkSmartPointer<vtkRenderWindow> window;
+  if (!window)
+  {
+    window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetMultiSamples(0);
+    window->OffScreenRenderingOn();
+  }
+  return window;
+}
+
 std::vector<float> Occlusion(double scale, double offset, double radius, bool parallel,
   int width = 200, int height = 150, bool* finite = nullptr)
 {
   vtkNew<vtkRenderer> renderer;
-  auto window = vtkGBufferTest::MakeWindow(renderer, width, height);
+  vtkRenderWindow* window = SharedWindow();
+  window->SetSize(width, height);
+  window->AddRenderer(renderer);
   vtkAmbientOcclusionScenes::AddScene(renderer, "spheres");
   vtkActorCollection* actors = renderer->GetActors();
   vtkCollectionSimpleIterator it;
@@ -50,6 +65,7 @@ std::vector<float> Occlusion(double scale, double offset, double radius, bool pa
     *finite = allFinite;
   }
   ssao->ReleaseGraphicsResources(window);
+  window->RemoveRenderer(renderer);
   return result;
 }
 
