@@ -6,4 +6,6 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/setup.sh
 cd build
-xvfb-run -a -s "-screen 0 1920x1080x24" ctest --output-on-failure -j"$(nproc)" "$@"
+# Serially: with two test processes opening windows at once, Xvfb now and
+# then refuses a connection ("bad X server connection").
+xvfb-run -a -s "-screen 0 1920x1080x24" ctest --output-on-failure "$@"
