@@ -1,0 +1,414 @@
+// ReportMotionBlur: motion blur error against run time, for the three
+// methods of vtkRadiusMotionBlurPass and VTK's vtkSimpleMotionBlurPass
+// (2 to 32 subframes), against the temporal integral over the shutter
+// (256 stratified subframes, transforms interpolated).
+//
+//   ReportMotionBlur [--size W H] [--frames N] [--subframes S] [--out DIR]
+//
+// Scenes: a model turning in front of a static camera and the camera
+// orbiting a focal object (the design notes' two cases), a fast sphere
+// crossing a textured background, a thin fast rod, and a near sphere moving
+// over a far textured square moving the other way. Every method draws with
+// vtkDeferredLightingPass (vtkSimpleMotionBlurPass: VTK's own rendering,
+// within 1/255 of it). Milliseconds are medians of N blurred frames
+// (vtkSimpleMotionBlurPass: the K renders one blurred picture needs); RMSE
+// over all pixels in [0, 1]. Writes DIR/report_motion_blur.csv, .png (VTK
+// charts) and, per scene, the reference and the pictures of each method.
+#include "vtkActor.h"
+#include "vtkAxis.h"
+#include "vtkCamera.h"
+#include "vtkChartXY.h"
+#include "vtkContextScene.h"
+#include "vtkContextView.h"
+#include "vtkCylinderSource.h"
+#include "vtkPlaneSource.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkSphereSource.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkDeferredLightingPass.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPlot.h"
+#include "vtkPointData.h"
+#include "vtkProperty.h"
+#include "vtkRadiusMotionBlurPass.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSimpleMotionBlurPass.h"
+#include "vtkTable.h"
+#include "vtkWindowToImageFilter.h"
+
+#include "vtkDeferredDemoScene.h"
+#include "vtkReferenceMotionBlur.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace
+{
+double Median(std::vector<double> values)
+{
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  return n == 0 ? 0.0 : (n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]));
+}
+
+double Timed(vtkRenderWindow* window)
+{
+  const auto start = std::chrono::steady_clock::now();
+  window->Render();
+  window->WaitForCompletion();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+    .count();
+}
+
+void WritePicture(const std::string& path, const std::vector<float>& rgb, int w, int h)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(w, h, 1);
+  vtkNew<vtkUnsignedCharArray> colors;
+  colors->SetNumberOfComponents(3);
+  colors->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
+  for (size_t k = 0; k < rgb.size(); ++k)
+  {
+    colors->SetValue(static_cast<vtkIdType>(k),
+      static_cast<unsigned char>(std::min(255.f, std::max(0.f, rgb[k] * 255.f + 0.5f))));
+  }
+  image->GetPointData()->SetScalars(colors);
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(path.c_str());
+  writer->Write();
+}
+
+vtkSmartPointer<vtkActor> AddActor(vtkRenderer* renderer, vtkAlgorithmOutput* port)
+{
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(port);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  renderer->AddActor(actor);
+  return actor;
+}
+
+vtkSmartPointer<vtkActor> AddTexturedSquare(vtkRenderer* renderer, double size, double z)
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(-size / 2, -size / 2, z);
+  plane->SetPoint1(size / 2, -size / 2, z);
+  plane->SetPoint2(-size / 2, size / 2, z);
+  auto actor = AddActor(renderer, plane->GetOutputPort());
+  actor->SetTexture(vtkDeferredDemo::MakeCheckerTexture(16));
+  return actor;
+}
+
+// Build scene `name` into the renderer; returns its time function.
+std::function<void(double)> BuildScene(const std::string& name, vtkRenderer* renderer)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  if (name == "turning_model" || name == "camera_orbit")
+  {
+    auto scene = std::make_shared<vtkDeferredDemo::Scene>(vtkDeferredDemo::AddScene(renderer));
+    auto start = vtkSmartPointer<vtkCamera>::New();
+    if (name == "camera_orbit")
+    {
+      double p[3], f[3];
+      camera->GetPosition(p);
+      camera->GetFocalPoint(f);
+      const double centre[3] = { 0.5 * (p[0] + f[0]), 0.5 * (p[1] + f[1]), 0.5 * (p[2] + f[2]) };
+      camera->SetFocalPoint(centre);
+      vtkNew<vtkSphereSource> ball;
+      ball->SetCenter(centre);
+      ball->SetRadius(1.2);
+      ball->SetThetaResolution(32);
+      ball->SetPhiResolution(16);
+      AddActor(renderer, ball->GetOutputPort())->GetProperty()->SetColor(0.9, 0.9, 0.2);
+    }
+    start->DeepCopy(camera);
+    const bool orbit = name == "camera_orbit";
+    return [renderer, scene, start, orbit](double t) {
+      if (orbit)
+      {
+        renderer->GetActiveCamera()->DeepCopy(start);
+        renderer->GetActiveCamera()->Azimuth(8.0 * t);
+      }
+      else
+      {
+        scene->Isosurface->SetOrientation(0, 0, 20.0 * t);
+      }
+      renderer->ResetCameraClippingRange();
+    };
+  }
+  camera->SetPosition(0, 0, 20);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetViewAngle(30);
+  camera->SetClippingRange(1, 100);
+  renderer->SetBackground(0.15, 0.16, 0.2);
+  if (name == "fast_object" || name == "thin_object")
+  {
+    AddTexturedSquare(renderer, 20.0, -2.0);
+    vtkSmartPointer<vtkActor> mover;
+    if (name == "fast_object")
+    {
+      vtkNew<vtkSphereSource> ball;
+      ball->SetRadius(1.5);
+      ball->SetThetaResolution(32);
+      ball->SetPhiResolution(16);
+      mover = AddActor(renderer, ball->GetOutputPort());
+    }
+    else
+    {
+      vtkNew<vtkCylinderSource> rod;
+      rod->SetRadius(0.08);
+      rod->SetHeight(6.0);
+      rod->SetResolution(16);
+      mover = AddActor(renderer, rod->GetOutputPort());
+    }
+    mover->GetProperty()->SetColor(1.0, 0.55, 0.2);
+    return [mover](double t) { mover->SetPosition(-4.0 + 2.0 * t, 0, 1); };
+  }
+  // opposing: a near sphere right, a far textured square left.
+  auto far = AddTexturedSquare(renderer, 8.0, -3.0);
+  vtkNew<vtkSphereSource> ball;
+  ball->SetRadius(1.5);
+  ball->SetThetaResolution(32);
+  ball->SetPhiResolution(16);
+  auto near = AddActor(renderer, ball->GetOutputPort());
+  near->GetProperty()->SetColor(1.0, 0.55, 0.2);
+  return [near, far](double t) {
+    near->SetPosition(-1.5 + 1.5 * t, 0, 2);
+    far->SetPosition(1.5 - 1.5 * t, 0, 0);
+  };
+}
+
+struct Row
+{
+  std::string Scene;
+  std::string Method;
+  std::string Setting;
+  double Milliseconds;
+  double RMSE;
+};
+}
+
+int main(int argc, char* argv[])
+{
+  int width = 1280, height = 720, frames = 5, subframes = 256;
+  std::string out = "out/motion_blur";
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    if (arg == "--size" && i + 2 < argc)
+    {
+      width = std::atoi(argv[++i]);
+      height = std::atoi(argv[++i]);
+    }
+    else if (arg == "--frames" && i + 1 < argc)
+    {
+      frames = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (arg == "--subframes" && i + 1 < argc)
+    {
+      subframes = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (arg == "--out" && i + 1 < argc)
+    {
+      out = argv[++i];
+    }
+    else
+    {
+      std::fprintf(stderr, "usage: %s [--size W H] [--frames N] [--subframes S] [--out DIR]\n",
+        argv[0]);
+      return EXIT_FAILURE;
+    }
+  }
+  if (std::system(("mkdir -p \"" + out + "\"").c_str()) != 0)
+  {
+    return EXIT_FAILURE;
+  }
+  const double shutter = 0.5;
+  const std::vector<std::string> scenes = { "turning_model", "camera_orbit", "fast_object",
+    "thin_object", "opposing" };
+  const char* methodNames[3] = { "RADIUS", "CAMERA_ONLY", "RECONSTRUCTION" };
+  std::vector<Row> rows;
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(width, height);
+  for (const std::string& name : scenes)
+  {
+    vtkNew<vtkRenderer> renderer;
+    window->AddRenderer(renderer);
+    const std::function<void(double)> setTime = BuildScene(name, renderer);
+    vtkNew<vtkDeferredLightingPass> lighting;
+    renderer->SetPass(lighting);
+    const std::vector<float> reference =
+      vtkReferenceMotionBlur::Accumulate(window, setTime, shutter, subframes);
+    WritePicture(out + "/" + name + "_reference.png", reference, width, height);
+    setTime(1.0);
+    const double sharpMs = Timed(window);
+    const std::vector<float> sharp = vtkReferenceMotionBlur::Capture(window);
+    rows.push_back({ name, "sharp frame", "-", sharpMs, vtkReferenceMotionBlur::RMSE(reference, sharp) });
+
+    for (int method = 0; method < 3; ++method)
+    {
+      for (int radius : { 16, 32 })
+      {
+        for (int samples : { 8, 16, 32 })
+        {
+          vtkNew<vtkRadiusMotionBlurPass> blur;
+          blur->SetDelegatePass(lighting);
+          blur->SetMethod(method);
+          blur->SetShutter(shutter);
+          blur->SetMaximumRadius(radius);
+          blur->SetNumberOfSamples(samples);
+          renderer->SetPass(blur);
+          std::vector<double> times;
+          for (int frame = 0; frame < frames + 1; ++frame)
+          {
+            setTime(0.0);
+            window->Render();
+            setTime(1.0);
+            const double ms = Timed(window);
+            if (frame > 0)
+            {
+              times.push_back(ms);
+            }
+          }
+          const std::vector<float> picture = vtkReferenceMotionBlur::Capture(window);
+          rows.push_back({ name, methodNames[method],
+            "radius " + std::to_string(radius) + ", " + std::to_string(samples) + " samples",
+            Median(times), vtkReferenceMotionBlur::RMSE(reference, picture) });
+          if (radius == 32 && samples == 16)
+          {
+            WritePicture(
+              out + "/" + name + "_" + methodNames[method] + ".png", picture, width, height);
+          }
+          renderer->SetPass(lighting);
+          blur->SetDelegatePass(nullptr);
+          blur->ReleaseGraphicsResources(window);
+        }
+      }
+    }
+
+    for (int k : { 2, 4, 8, 16, 32 })
+    {
+      // vtkSimpleMotionBlurPass hands its delegate no framebuffer in the
+      // render state, which VTK's own passes expect (the lighting pass
+      // draws nothing there); VTK's forward rendering differs from the
+      // deferred lighting by at most 1/255.
+      vtkNew<vtkRenderStepsPass> steps;
+      vtkNew<vtkSimpleMotionBlurPass> simple;
+      simple->SetDelegatePass(steps);
+      simple->SetSubFrames(k);
+      renderer->SetPass(simple);
+      std::vector<double> times;
+      std::vector<float> picture;
+      for (int frame = 0; frame < std::max(1, frames / 2); ++frame)
+      {
+        double total = 0.0;
+        for (int i = 0; i < k; ++i)
+        {
+          setTime(1.0 + shutter * ((i + 0.5) / k - 0.5));
+          total += Timed(window);
+        }
+        times.push_back(total);
+      }
+      picture = vtkReferenceMotionBlur::Capture(window);
+      rows.push_back({ name, "vtkSimpleMotionBlurPass", std::to_string(k) + " subframes",
+        Median(times), vtkReferenceMotionBlur::RMSE(reference, picture) });
+      if (k == 8)
+      {
+        WritePicture(out + "/" + name + "_vtkSimpleMotionBlurPass.png", picture, width, height);
+      }
+      renderer->SetPass(lighting);
+      simple->SetDelegatePass(nullptr);
+      simple->ReleaseGraphicsResources(window);
+    }
+    lighting->ReleaseGraphicsResources(window);
+    window->RemoveRenderer(renderer);
+  }
+
+  std::ofstream csv(out + "/report_motion_blur.csv");
+  csv << "scene,method,setting,width,height,median_ms,rmse\n";
+  std::printf("%dx%d, reference %d subframes, shutter %.2f\n", width, height, subframes, shutter);
+  std::printf("%-14s %-24s %-26s %10s %8s\n", "scene", "method", "setting", "median ms", "RMSE");
+  for (const Row& row : rows)
+  {
+    std::printf("%-14s %-24s %-26s %10.2f %8.4f\n", row.Scene.c_str(), row.Method.c_str(),
+      row.Setting.c_str(), row.Milliseconds, row.RMSE);
+    csv << row.Scene << "," << row.Method << "," << row.Setting << "," << width << "," << height
+        << "," << row.Milliseconds << "," << row.RMSE << "\n";
+  }
+
+  vtkNew<vtkContextView> view;
+  view->GetRenderWindow()->SetOffScreenRendering(1);
+  view->GetRenderWindow()->SetSize(1500, 800);
+  view->GetRenderer()->SetBackground(1, 1, 1);
+  const char* methods[5] = { "RADIUS", "CAMERA_ONLY", "RECONSTRUCTION", "vtkSimpleMotionBlurPass",
+    "sharp frame" };
+  const unsigned char colors[5][3] = { { 40, 90, 200 }, { 60, 160, 60 }, { 130, 50, 170 },
+    { 200, 60, 40 }, { 90, 90, 90 } };
+  for (size_t s = 0; s < scenes.size(); ++s)
+  {
+    vtkNew<vtkChartXY> chart;
+    chart->SetTitle(scenes[s].c_str());
+    chart->SetShowLegend(s == 0);
+    chart->SetAutoSize(false);
+    chart->SetSize(vtkRectf(10.f + 495.f * (s % 3), 10.f + 395.f * (1 - s / 3), 480, 380));
+    chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("ms per blurred frame");
+    chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
+    chart->GetAxis(vtkAxis::LEFT)->SetTitle("RMSE against accumulation");
+    for (int m = 0; m < 5; ++m)
+    {
+      std::vector<std::pair<double, double>> points;
+      for (const Row& row : rows)
+      {
+        if (row.Scene == scenes[s] && row.Method == methods[m])
+        {
+          points.emplace_back(row.Milliseconds, row.RMSE);
+        }
+      }
+      std::sort(points.begin(), points.end());
+      vtkNew<vtkTable> table;
+      vtkNew<vtkFloatArray> x;
+      x->SetName("ms");
+      vtkNew<vtkFloatArray> y;
+      y->SetName(methods[m]);
+      for (const auto& point : points)
+      {
+        x->InsertNextValue(static_cast<float>(point.first));
+        y->InsertNextValue(static_cast<float>(point.second));
+      }
+      table->AddColumn(x);
+      table->AddColumn(y);
+      vtkPlot* plot = chart->AddPlot(m == 4 ? vtkChart::POINTS : vtkChart::LINE);
+      plot->SetInputData(table, 0, 1);
+      plot->SetColor(colors[m][0], colors[m][1], colors[m][2], 255);
+      plot->SetWidth(2.0);
+    }
+    view->GetScene()->AddItem(chart);
+  }
+  view->GetRenderWindow()->Render();
+  vtkNew<vtkWindowToImageFilter> capture;
+  capture->SetInput(view->GetRenderWindow());
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputConnection(capture->GetOutputPort());
+  writer->SetFileName((out + "/report_motion_blur.png").c_str());
+  writer->Write();
+  std::printf("CSV: %s/report_motion_blur.csv\nplot: %s/report_motion_blur.png\n", out.c_str(),
+    out.c_str());
+  return EXIT_SUCCESS;
+}
