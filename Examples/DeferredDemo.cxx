@@ -7,14 +7,15 @@
 // Eight viewports share one camera: VTK's own forward rendering, the
 // deferred lighting (the same picture, lit once per pixel with tiled light
 // culling), the deferred lighting with vtkDeferredSSAOPass, the occlusion
-// alone, then the albedo, normal, depth and velocity channels of
-// vtkGBufferPass.
+// alone, then the albedo and normal channels of vtkGBufferPass, the
+// turntable blurred by vtkRadiusMotionBlurPass, and the velocity channel.
 // The isosurface turns and the camera orbits between frames, so the
 // velocity channel shows motion. Renders offscreen and writes a PNG
 // (default out/demo.png).
 #include "vtkCallbackCommand.h"
 #include "vtkDeferredLightingPass.h"
 #include "vtkDeferredSSAOPass.h"
+#include "vtkRadiusMotionBlurPass.h"
 #include "vtkGBufferPass.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
@@ -42,7 +43,8 @@ int main(int argc, char* argv[])
 
   const int panels = 8;
   const char* titles[panels] = { "VTK forward, 64 lights", "deferred lighting, 64 lights",
-    "deferred lighting + SSAO", "ambient occlusion", "albedo", "normal", "depth", "velocity" };
+    "deferred lighting + SSAO", "ambient occlusion", "albedo", "normal",
+    "motion blur (turntable)", "velocity" };
   const int channels[panels] = { -1, -1, -1, -1, vtkGBufferPass::ALBEDO, vtkGBufferPass::NORMAL,
     vtkGBufferPass::DEPTH, vtkGBufferPass::VELOCITY };
   std::vector<vtkSmartPointer<vtkRenderer>> renderers;
@@ -80,6 +82,16 @@ int main(int argc, char* argv[])
       renderer->SetPass(ssao);
       passes.push_back(ssao);
     }
+    else if (k == 6)
+    {
+      // The turntable, blurred by the reconstruction filter.
+      auto blur = vtkSmartPointer<vtkRadiusMotionBlurPass>::New();
+      blur->SetMethod(vtkRadiusMotionBlurPass::RECONSTRUCTION);
+      blur->SetShutter(1.0);
+      blur->SetDelegatePass(vtkSmartPointer<vtkDeferredLightingPass>::New());
+      renderer->SetPass(blur);
+      passes.push_back(blur);
+    }
     else if (k > 3)
     {
       auto gbuffer = vtkSmartPointer<vtkGBufferPass>::New();
@@ -104,7 +116,7 @@ int main(int argc, char* argv[])
   turn->SetCallback([](vtkObject*, unsigned long, void* data, void*) {
     for (auto& scene : *static_cast<std::vector<vtkDeferredDemo::Scene>*>(data))
     {
-      scene.Isosurface->RotateZ(4.0);
+      scene.Isosurface->RotateZ(8.0);
     }
   });
   window->AddObserver(vtkCommand::StartEvent, turn);

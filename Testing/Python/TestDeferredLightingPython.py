@@ -10,7 +10,8 @@ from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
-from vtkdeferred import vtkDeferredLightingPass, vtkGBufferPass
+from vtkdeferred import (vtkDeferredLightingPass, vtkDeferredSSAOPass,
+                         vtkGBufferPass, vtkRadiusMotionBlurPass)
 
 failures = []
 
@@ -86,6 +87,26 @@ check(lighting.GetForwardProps().IsItemPresent(pbrActor) != 0, "the PBR actor is
 check(lighting.GetNumberOfLights() == 1, "one light")
 check(vtkDeferredLightingPass.GetLightRange(lamp) > 0, "the attenuated lamp has a range")
 
-lighting.ReleaseGraphicsResources(window)
+# The other passes of the module, through the same pipeline.
+ssao = vtkDeferredSSAOPass()
+lighting.SetAmbientOcclusionPass(ssao)
+window.Render()
+occluded = capture()
+check(abs(occluded - deferred).max() > 0, "ambient occlusion changes the picture")
+blur = vtkRadiusMotionBlurPass()
+check([vtkRadiusMotionBlurPass.RADIUS, vtkRadiusMotionBlurPass.CAMERA_ONLY,
+       vtkRadiusMotionBlurPass.RECONSTRUCTION] == [0, 1, 2], "blur methods reachable")
+blur.SetMethod(vtkRadiusMotionBlurPass.RECONSTRUCTION)
+blur.SetDelegatePass(lighting)
+renderer.SetPass(blur)
+window.Render()
+window.Render()
+check(not blur.GetBlurApplied(), "a static frame is not blurred")
+renderer.GetActiveCamera().Azimuth(5)
+renderer.ResetCameraClippingRange()
+window.Render()
+check(blur.GetBlurApplied(), "a moving camera is blurred")
+
+blur.ReleaseGraphicsResources(window)
 print("all checks passed" if not failures else "%d checks failed" % len(failures))
 sys.exit(1 if failures else 0)
