@@ -9,6 +9,7 @@ set(shader_files
   glsl/vtkDeferredLightingFS.glsl
   glsl/vtkGBufferCommon.glsl
   glsl/vtkGBufferDisplayFS.glsl
+  glsl/vtkMotionBlurCommon.glsl
   glsl/vtkMotionBlurFS.glsl
   glsl/vtkMotionBlurTileMaxFS.glsl
   glsl/vtkSSAOBlurFS.glsl
@@ -32,4 +33,4 @@ endforeach ()
 vtk_module_add_module(vtkDeferred::RenderingDeferred
   CLASSES         ${classes}
   SOURCES         ${shader_sources}
-  PRIVATE_HEADERS ${shader_headers})
+  PRIVATE_HEADERS ${shader_headers} vtkDeferredPassUtilities.h)

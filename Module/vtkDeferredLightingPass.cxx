@@ -1,5 +1,7 @@
 #include "vtkDeferredLightingPass.h"
 
+#include "vtkDeferredPassUtilities.h"
+
 #include "vtkCamera.h"
 #include "vtkDeferredSSAOPass.h"
 #include "vtkGBufferPass.h"
@@ -90,15 +92,6 @@ void SphereBounds(const double* p, const double* c, double r, double lo[2], doub
       hi[k] = scale * std::tan(theta + alpha) - shear;
     }
   }
-}
-
-vtkSmartPointer<vtkTextureObject> NewFloatTexture(vtkOpenGLRenderWindow* renWin)
-{
-  auto texture = vtkSmartPointer<vtkTextureObject>::New();
-  texture->SetContext(renWin);
-  texture->SetMinificationFilter(vtkTextureObject::Nearest);
-  texture->SetMagnificationFilter(vtkTextureObject::Nearest);
-  return texture;
 }
 
 void Upload(vtkTextureObject* texture, int width, int height, int components, float* data)
@@ -469,9 +462,9 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
 
   if (!internals.LightTexture)
   {
-    internals.LightTexture = NewFloatTexture(renWin);
-    internals.TileTexture = NewFloatTexture(renWin);
-    internals.TileIndexTexture = NewFloatTexture(renWin);
+    internals.LightTexture = vtkDeferredPassUtilities::NewNearestTexture(renWin);
+    internals.TileTexture = vtkDeferredPassUtilities::NewNearestTexture(renWin);
+    internals.TileIndexTexture = vtkDeferredPassUtilities::NewNearestTexture(renWin);
   }
   Upload(internals.LightTexture, TexelsPerLight, std::max(this->NumberOfLights, 1), 4,
     internals.LightTexels.data());
@@ -506,16 +499,7 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
   {
     ssao->SetSampleShaderParameters(program);
   }
-  vtkNew<vtkMatrix4x4> projection;
-  gbuffer->GetProjectionMatrix(projection);
-  for (int row : { 0, 1, 3 })
-  {
-    const float values[4] = { static_cast<float>(projection->GetElement(row, 0)),
-      static_cast<float>(projection->GetElement(row, 1)),
-      static_cast<float>(projection->GetElement(row, 2)),
-      static_cast<float>(projection->GetElement(row, 3)) };
-    program->SetUniform4f(("gbProjRow" + std::to_string(row)).c_str(), values);
-  }
+  vtkDeferredPassUtilities::SetProjectionRows(program, gbuffer);
   const float size[2] = { static_cast<float>(viewport[2]), static_cast<float>(viewport[3]) };
   program->SetUniform2f("gbSize", size);
   program->SetUniformi("numberOfGlobalLights", this->NumberOfGlobalLights);

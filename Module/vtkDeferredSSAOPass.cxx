@@ -1,5 +1,7 @@
 #include "vtkDeferredSSAOPass.h"
 
+#include "vtkDeferredPassUtilities.h"
+
 #include "vtkFloatArray.h"
 #include "vtkGBufferPass.h"
 #include "vtkImageData.h"
@@ -32,37 +34,8 @@
 #include <string>
 #include <vector>
 
-namespace
-{
-// A full-screen program, built on first use from a fragment shader source.
-vtkShaderProgram* ReadyQuad(
-  std::unique_ptr<vtkOpenGLQuadHelper>& quad, vtkOpenGLRenderWindow* renWin, const std::string& fs)
-{
-  if (!quad)
-  {
-    quad.reset(new vtkOpenGLQuadHelper(renWin, nullptr, fs.c_str(), ""));
-  }
-  else
-  {
-    renWin->GetShaderCache()->ReadyShaderProgram(quad->Program);
-  }
-  return (quad->Program && quad->Program->GetCompiled()) ? quad->Program : nullptr;
-}
-
-void SetProjectionRows(vtkShaderProgram* program, vtkGBufferPass* gbuffer)
-{
-  vtkNew<vtkMatrix4x4> projection;
-  gbuffer->GetProjectionMatrix(projection);
-  for (int row : { 0, 1, 3 })
-  {
-    const float values[4] = { static_cast<float>(projection->GetElement(row, 0)),
-      static_cast<float>(projection->GetElement(row, 1)),
-      static_cast<float>(projection->GetElement(row, 2)),
-      static_cast<float>(projection->GetElement(row, 3)) };
-    program->SetUniform4f(("gbProjRow" + std::to_string(row)).c_str(), values);
-  }
-}
-}
+using vtkDeferredPassUtilities::ReadyQuad;
+using vtkDeferredPassUtilities::SetProjectionRows;
 
 class vtkDeferredSSAOPass::vtkInternals
 {
@@ -176,24 +149,8 @@ bool vtkDeferredSSAOPass::ComputeAmbientOcclusion(const vtkRenderState* s, vtkGB
 
   for (auto& target : internals.Targets)
   {
-    if (!target)
-    {
-      target = vtkSmartPointer<vtkTextureObject>::New();
-      target->SetContext(renWin);
-      target->SetInternalFormat(GL_RG32F);
-      target->SetFormat(GL_RG);
-      target->SetDataType(GL_FLOAT);
-      target->SetMinificationFilter(vtkTextureObject::Nearest);
-      target->SetMagnificationFilter(vtkTextureObject::Nearest);
-      target->SetWrapS(vtkTextureObject::ClampToEdge);
-      target->SetWrapT(vtkTextureObject::ClampToEdge);
-      target->Allocate2D(aoWidth, aoHeight, 2, VTK_FLOAT);
-    }
-    else if (static_cast<int>(target->GetWidth()) != aoWidth ||
-      static_cast<int>(target->GetHeight()) != aoHeight)
-    {
-      target->Resize(aoWidth, aoHeight);
-    }
+    vtkDeferredPassUtilities::ReserveTarget(
+      target, renWin, aoWidth, aoHeight, GL_RG32F, GL_RG, GL_FLOAT, 2, VTK_FLOAT);
   }
   internals.Size[0] = aoWidth;
   internals.Size[1] = aoHeight;

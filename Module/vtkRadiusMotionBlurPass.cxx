@@ -1,5 +1,7 @@
 #include "vtkRadiusMotionBlurPass.h"
 
+#include "vtkDeferredPassUtilities.h"
+
 #include "vtkCamera.h"
 #include "vtkDeferredLightingPass.h"
 #include "vtkGBufferPass.h"
@@ -20,59 +22,14 @@
 #include "vtk_glew.h"
 
 #include "vtkGBufferCommon.h"
+#include "vtkMotionBlurCommon.h"
 #include "vtkMotionBlurFS.h"
 #include "vtkMotionBlurTileMaxFS.h"
 
 #include <algorithm>
 #include <string>
 
-namespace
-{
-vtkSmartPointer<vtkTextureObject> NewTarget(vtkOpenGLRenderWindow* renWin)
-{
-  auto texture = vtkSmartPointer<vtkTextureObject>::New();
-  texture->SetContext(renWin);
-  texture->SetMinificationFilter(vtkTextureObject::Nearest);
-  texture->SetMagnificationFilter(vtkTextureObject::Nearest);
-  texture->SetWrapS(vtkTextureObject::ClampToEdge);
-  texture->SetWrapT(vtkTextureObject::ClampToEdge);
-  return texture;
-}
-
-// Allocate (or resize) a 2D colour target of the given format.
-void Reserve(vtkSmartPointer<vtkTextureObject>& texture, vtkOpenGLRenderWindow* renWin, int w,
-  int h, unsigned int internalFormat, unsigned int format, int components, int vtkType,
-  unsigned int glType)
-{
-  if (!texture)
-  {
-    texture = NewTarget(renWin);
-    texture->SetInternalFormat(internalFormat);
-    texture->SetFormat(format);
-    texture->SetDataType(glType);
-    texture->Allocate2D(w, h, components, vtkType);
-  }
-  else if (static_cast<int>(texture->GetWidth()) != w ||
-    static_cast<int>(texture->GetHeight()) != h)
-  {
-    texture->Resize(w, h);
-  }
-}
-
-vtkShaderProgram* ReadyQuad(
-  std::unique_ptr<vtkOpenGLQuadHelper>& quad, vtkOpenGLRenderWindow* renWin, const std::string& fs)
-{
-  if (!quad)
-  {
-    quad.reset(new vtkOpenGLQuadHelper(renWin, nullptr, fs.c_str(), ""));
-  }
-  else
-  {
-    renWin->GetShaderCache()->ReadyShaderProgram(quad->Program);
-  }
-  return (quad->Program && quad->Program->GetCompiled()) ? quad->Program : nullptr;
-}
-}
+using vtkDeferredPassUtilities::ReadyQuad;
 
 class vtkRadiusMotionBlurPass::vtkInternals
 {
@@ -187,10 +144,11 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   }
 
   // The delegate's frame into textures.
-  Reserve(internals.Color, renWin, w, h, GL_RGBA8, GL_RGBA, 4, VTK_UNSIGNED_CHAR, GL_UNSIGNED_BYTE);
+  vtkDeferredPassUtilities::ReserveTarget(
+    internals.Color, renWin, w, h, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, VTK_UNSIGNED_CHAR);
   if (!internals.Depth)
   {
-    internals.Depth = NewTarget(renWin);
+    internals.Depth = vtkDeferredPassUtilities::NewNearestTexture(renWin);
     internals.Depth->AllocateDepth(w, h, vtkTextureObject::Float32);
   }
   else if (static_cast<int>(internals.Depth->GetWidth()) != w ||
@@ -232,11 +190,16 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   const int tile = this->MaximumRadius;
   const int tw = (w + tile - 1) / tile;
   const int th = (h + tile - 1) / tile;
-  Reserve(internals.TileMax, renWin, tw, th, GL_RG32F, GL_RG, 2, VTK_FLOAT, GL_FLOAT);
-  Reserve(internals.NeighbourMax, renWin, tw, th, GL_RG32F, GL_RG, 2, VTK_FLOAT, GL_FLOAT);
+  for (auto* target : { &internals.TileMax, &internals.NeighbourMax })
+  {
+    vtkDeferredPassUtilities::ReserveTarget(
+      *target, renWin, tw, th, GL_RG32F, GL_RG, GL_FLOAT, 2, VTK_FLOAT);
+  }
   vtkTextureObject* velocity = gbuffer->GetChannelTexture(vtkGBufferPass::VELOCITY);
   vtkTextureObject* viewDepth = gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH);
-  vtkShaderProgram* tileProgram = ReadyQuad(internals.TileQuad, renWin, vtkMotionBlurTileMaxFS);
+  std::string tileFS = vtkMotionBlurTileMaxFS;
+  vtkShaderProgram::Substitute(tileFS, "//VTK::MotionBlurCommon::Dec", vtkMotionBlurCommon);
+  vtkShaderProgram* tileProgram = ReadyQuad(internals.TileQuad, renWin, tileFS);
   if (!tileProgram || !velocity || !viewDepth)
   {
     ostate->PopFramebufferBindings();
@@ -285,6 +248,7 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   vtkShaderProgram::Substitute(fs, "//VTK::MotionBlurConfig::Dec",
     "#define MOTION_BLUR_METHOD " + std::to_string(this->Method) + "\n");
   vtkShaderProgram::Substitute(fs, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
+  vtkShaderProgram::Substitute(fs, "//VTK::MotionBlurCommon::Dec", vtkMotionBlurCommon);
   vtkShaderProgram* blur = ReadyQuad(internals.BlurQuad, renWin, fs);
   internals.BlurQuadMethod = this->Method;
   if (!blur)
@@ -323,14 +287,7 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   double clipping[2];
   ren->GetActiveCamera()->GetClippingRange(clipping);
   blur->SetUniformf("softDepth", static_cast<float>(0.01 * (clipping[1] - clipping[0])));
-  for (int row : { 0, 1, 3 })
-  {
-    const float values[4] = { static_cast<float>(projection->GetElement(row, 0)),
-      static_cast<float>(projection->GetElement(row, 1)),
-      static_cast<float>(projection->GetElement(row, 2)),
-      static_cast<float>(projection->GetElement(row, 3)) };
-    blur->SetUniform4f(("gbProjRow" + std::to_string(row)).c_str(), values);
-  }
+  vtkDeferredPassUtilities::SetProjectionRows(blur, gbuffer);
   // CAMERA_ONLY: this frame's view coordinates to last frame's clip, for
   // static geometry: previous projection x previous view x inverse view.
   vtkNew<vtkMatrix4x4> inverseView;

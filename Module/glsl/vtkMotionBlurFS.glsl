@@ -36,17 +36,7 @@ uniform vec4 gbProjRow3;
 
 //VTK::GBufferCommon::Dec
 
-vec2 gbBlurVector(vec2 velocity)
-{
-  vec2 v = 0.5 * shutter * velocity;
-  float length2 = dot(v, v);
-  if (!(length2 >= 0.0) || !(length2 < 1e30))
-  {
-    return vec2(0.0);
-  }
-  float speed = sqrt(length2);
-  return speed > maximumRadius ? v * (maximumRadius / speed) : v;
-}
+//VTK::MotionBlurCommon::Dec
 
 float gbDepth(ivec2 pixel)
 {

@@ -16,17 +16,7 @@ uniform int tileSize;
 uniform float shutter;
 uniform float maximumRadius;
 
-vec2 gbBlurVector(vec2 velocity)
-{
-  vec2 v = 0.5 * shutter * velocity;
-  float length2 = dot(v, v);
-  if (!(length2 >= 0.0) || !(length2 < 1e30))
-  {
-    return vec2(0.0); // NaN or infinite velocity
-  }
-  float speed = sqrt(length2);
-  return speed > maximumRadius ? v * (maximumRadius / speed) : v;
-}
+//VTK::MotionBlurCommon::Dec
 
 void main()
 {

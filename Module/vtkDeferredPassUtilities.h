@@ -1,0 +1,86 @@
+// vtkDeferredPassUtilities.h: small helpers shared by the full-screen passes
+// of vtkDeferred (not installed).
+#ifndef vtkDeferredPassUtilities_h
+#define vtkDeferredPassUtilities_h
+
+#include "vtkGBufferPass.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkShaderProgram.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
+
+#include <memory>
+#include <string>
+
+namespace vtkDeferredPassUtilities
+{
+/// Make a full-screen program current, building it on first use.
+/// Returns nullptr if it does not compile.
+inline vtkShaderProgram* ReadyQuad(
+  std::unique_ptr<vtkOpenGLQuadHelper>& quad, vtkOpenGLRenderWindow* renWin, const std::string& fs)
+{
+  if (!quad)
+  {
+    quad.reset(new vtkOpenGLQuadHelper(renWin, nullptr, fs.c_str(), ""));
+  }
+  else
+  {
+    renWin->GetShaderCache()->ReadyShaderProgram(quad->Program);
+  }
+  return (quad->Program && quad->Program->GetCompiled()) ? quad->Program : nullptr;
+}
+
+/// Rows 0, 1 and 3 of the G-buffer's projection, as gbReconstructPositionVC()
+/// in vtkGBufferCommon.glsl takes them (uniforms gbProjRow0/1/3).
+inline void SetProjectionRows(vtkShaderProgram* program, vtkGBufferPass* gbuffer)
+{
+  vtkNew<vtkMatrix4x4> projection;
+  gbuffer->GetProjectionMatrix(projection);
+  for (int row : { 0, 1, 3 })
+  {
+    const float values[4] = { static_cast<float>(projection->GetElement(row, 0)),
+      static_cast<float>(projection->GetElement(row, 1)),
+      static_cast<float>(projection->GetElement(row, 2)),
+      static_cast<float>(projection->GetElement(row, 3)) };
+    program->SetUniform4f(("gbProjRow" + std::to_string(row)).c_str(), values);
+  }
+}
+
+/// A texture read texel by texel: nearest filtering, clamped at the edges.
+inline vtkSmartPointer<vtkTextureObject> NewNearestTexture(vtkOpenGLRenderWindow* renWin)
+{
+  auto texture = vtkSmartPointer<vtkTextureObject>::New();
+  texture->SetContext(renWin);
+  texture->SetMinificationFilter(vtkTextureObject::Nearest);
+  texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  return texture;
+}
+
+/// Allocate a colour target of the given formats, or resize it.
+inline void ReserveTarget(vtkSmartPointer<vtkTextureObject>& texture,
+  vtkOpenGLRenderWindow* renWin, int width, int height, unsigned int internalFormat,
+  unsigned int format, unsigned int glType, int components, int vtkType)
+{
+  if (!texture)
+  {
+    texture = NewNearestTexture(renWin);
+    texture->SetInternalFormat(internalFormat);
+    texture->SetFormat(format);
+    texture->SetDataType(glType);
+    texture->Allocate2D(width, height, components, vtkType);
+  }
+  else if (static_cast<int>(texture->GetWidth()) != width ||
+    static_cast<int>(texture->GetHeight()) != height)
+  {
+    texture->Resize(width, height);
+  }
+}
+}
+
+#endif
