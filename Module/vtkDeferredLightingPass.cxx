@@ -418,13 +418,7 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
   }
 
   vtkOpenGLState* ostate = renWin->GetState();
-  ostate->vtkglViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-  ostate->vtkglScissor(viewport[0], viewport[1], viewport[2], viewport[3]);
-  ostate->vtkglEnable(GL_SCISSOR_TEST);
-  if (renWin->GetErase() && ren->GetErase())
-  {
-    ren->Clear();
-  }
+  vtkDeferredPassUtilities::BeginViewport(renWin, ren, viewport);
 
   const bool tiled = this->NumberOfTiledLights > 0;
   const int occlusion = ssao ? (ssao->GetDarkenWholeColor() ? 2 : 1) : 0;
@@ -506,16 +500,7 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
   program->SetUniformi("tileSize", std::max(this->TileSize, 1));
   program->SetUniformi("tileIndexWidth", TileIndexWidth);
 
-  {
-    vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(ostate);
-    vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
-    ostate->vtkglEnable(GL_DEPTH_TEST);
-    ostate->vtkglDepthFunc(GL_ALWAYS);
-    ostate->vtkglDepthMask(GL_TRUE);
-    ostate->vtkglDisable(GL_BLEND);
-    internals.Quad->Render();
-  }
+  vtkDeferredPassUtilities::RenderWithDepth(renWin, internals.Quad.get());
   for (const Binding& binding : bindings)
   {
     binding.Texture->Deactivate();

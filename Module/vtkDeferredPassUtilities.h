@@ -9,9 +9,12 @@
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
+#include "vtk_glew.h"
 
 #include <memory>
 #include <string>
@@ -60,6 +63,37 @@ inline vtkSmartPointer<vtkTextureObject> NewNearestTexture(vtkOpenGLRenderWindow
   texture->SetWrapS(vtkTextureObject::ClampToEdge);
   texture->SetWrapT(vtkTextureObject::ClampToEdge);
   return texture;
+}
+
+/// Draw a full-screen quad whose fragment shader writes gl_FragDepth: every
+/// fragment lands (depth test "always", depth writes on, no blending); the
+/// previous state is restored.
+inline void RenderWithDepth(vtkOpenGLRenderWindow* renWin, vtkOpenGLQuadHelper* quad)
+{
+  vtkOpenGLState* ostate = renWin->GetState();
+  vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(ostate);
+  vtkOpenGLState::ScopedglDepthMask savedDepthMask(ostate);
+  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_ALWAYS);
+  ostate->vtkglDepthMask(GL_TRUE);
+  ostate->vtkglDisable(GL_BLEND);
+  quad->Render();
+}
+
+/// Set the viewport and scissor to a pass's pixel rectangle and clear it as
+/// the renderer would (background, or depth only for a layered renderer).
+inline void BeginViewport(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, const int viewport[4])
+{
+  vtkOpenGLState* ostate = renWin->GetState();
+  ostate->vtkglViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+  ostate->vtkglScissor(viewport[0], viewport[1], viewport[2], viewport[3]);
+  ostate->vtkglEnable(GL_SCISSOR_TEST);
+  if (renWin->GetErase() && ren->GetErase())
+  {
+    ren->Clear();
+  }
 }
 
 /// Allocate a colour target of the given formats, or resize it.

@@ -304,13 +304,7 @@ void vtkDeferredSSAOPass::Render(const vtkRenderState* s)
   }
 
   vtkOpenGLState* ostate = renWin->GetState();
-  ostate->vtkglViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-  ostate->vtkglScissor(viewport[0], viewport[1], viewport[2], viewport[3]);
-  ostate->vtkglEnable(GL_SCISSOR_TEST);
-  if (renWin->GetErase() && ren->GetErase())
-  {
-    ren->Clear();
-  }
+  vtkDeferredPassUtilities::BeginViewport(renWin, ren, viewport);
   std::string fs = vtkSSAODisplayFS;
   vtkShaderProgram::Substitute(fs, "//VTK::AmbientOcclusion::Dec",
     "uniform sampler2D gbViewDepthTexture;\n" + vtkDeferredSSAOPass::GetSampleShaderCode());
@@ -329,16 +323,7 @@ void vtkDeferredSSAOPass::Render(const vtkRenderState* s)
   const float size[2] = { static_cast<float>(viewport[2]), static_cast<float>(viewport[3]) };
   program->SetUniform2f("gbSize", size);
   this->SetSampleShaderParameters(program);
-  {
-    vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(ostate);
-    vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
-    ostate->vtkglEnable(GL_DEPTH_TEST);
-    ostate->vtkglDepthFunc(GL_ALWAYS);
-    ostate->vtkglDepthMask(GL_TRUE);
-    ostate->vtkglDisable(GL_BLEND);
-    internals.DisplayQuad->Render();
-  }
+  vtkDeferredPassUtilities::RenderWithDepth(renWin, internals.DisplayQuad.get());
   this->DeactivateSampleTextures();
   viewDepth->Deactivate();
   depth->Deactivate();

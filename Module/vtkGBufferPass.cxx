@@ -1,5 +1,7 @@
 #include "vtkGBufferPass.h"
 
+#include "vtkDeferredPassUtilities.h"
+
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkDualDepthPeelingPass.h"
@@ -773,13 +775,8 @@ void vtkGBufferPass::RenderDisplay(const vtkRenderState* s, int x, int y)
   vtkOpenGLRenderWindow* renWin = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow());
   vtkOpenGLState* ostate = renWin->GetState();
 
-  ostate->vtkglViewport(x, y, this->Size[0], this->Size[1]);
-  ostate->vtkglScissor(x, y, this->Size[0], this->Size[1]);
-  ostate->vtkglEnable(GL_SCISSOR_TEST);
-  if (renWin->GetErase() && ren->GetErase())
-  {
-    ren->Clear();
-  }
+  const int viewport[4] = { x, y, this->Size[0], this->Size[1] };
+  vtkDeferredPassUtilities::BeginViewport(renWin, ren, viewport);
 
   if (!internals.DisplayQuad)
   {
@@ -812,17 +809,7 @@ void vtkGBufferPass::RenderDisplay(const vtkRenderState* s, int x, int y)
   program->SetUniform2f("gbDepthRange", depthRange);
   program->SetUniformf("gbVelocityScale", static_cast<float>(this->VelocityDisplayScale));
 
-  {
-    vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(ostate);
-    vtkOpenGLState::ScopedglDepthMask savedDepthMask(ostate);
-    vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
-    ostate->vtkglEnable(GL_DEPTH_TEST);
-    ostate->vtkglDepthFunc(GL_ALWAYS);
-    ostate->vtkglDepthMask(GL_TRUE);
-    ostate->vtkglDisable(GL_BLEND);
-    internals.DisplayQuad->Render();
-  }
+  vtkDeferredPassUtilities::RenderWithDepth(renWin, internals.DisplayQuad.get());
   channelTexture->Deactivate();
   internals.DepthTexture->Deactivate();
 

@@ -302,16 +302,7 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   ostate->vtkglViewport(viewport[0], viewport[1], w, h);
   ostate->vtkglScissor(viewport[0], viewport[1], w, h);
   ostate->vtkglEnable(GL_SCISSOR_TEST);
-  {
-    vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(ostate);
-    vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
-    ostate->vtkglEnable(GL_DEPTH_TEST);
-    ostate->vtkglDepthFunc(GL_ALWAYS);
-    ostate->vtkglDepthMask(GL_TRUE);
-    ostate->vtkglDisable(GL_BLEND);
-    internals.BlurQuad->Render();
-  }
+  vtkDeferredPassUtilities::RenderWithDepth(renWin, internals.BlurQuad.get());
   for (const Binding& binding : bindings)
   {
     binding.Texture->Deactivate();
