@@ -38,12 +38,17 @@
  *   view and projection and each prop's previous model matrix, all composed
  *   on the CPU in double precision and applied to the view-space position,
  *   so it is immune to VTK's coordinate shift/scale and to huge offsets.
- *   Stored as RG32F. A prop's first frame has zero velocity.
+ *   A prop's first frame (and its first after being hidden or removed) has
+ *   zero velocity.
  *
- * Only opaque geometry goes into the G-buffer. After filling it, the pass
+ * Only opaque geometry of props the G-buffer can hold (CanHold(): actors
+ * with VTK's poly-data mappers and non-PBR materials) goes into it; the
+ * others keep VTK's forward path. After filling the G-buffer, the pass
  * shows one channel (SetDisplayChannel()) in the renderer's viewport and
- * writes the G-buffer depth there, then lets VTK draw translucent props,
- * volumes and overlays on top, so they are not lost.
+ * writes the G-buffer depth there, then lets VTK draw the forward props,
+ * translucent props, volumes and overlays on top, so nothing is lost.
+ * Passes that compose the frame themselves (vtkDeferredLightingPass) turn
+ * the display off.
  *
  * Textures: VTK multiplies the whole lit colour by an actor texture after
  * lighting (without clamping). The G-buffer folds that factor into the

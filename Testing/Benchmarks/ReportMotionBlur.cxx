@@ -8,7 +8,8 @@
 // Scenes: a model turning in front of a static camera and the camera
 // orbiting a focal object (the design notes' two cases), a fast sphere
 // crossing a textured background, a thin fast rod, and a near sphere moving
-// over a far textured square moving the other way. Every method draws with
+// over a far textured square moving the other way; and nine copies of the
+// turning model (45 actors), where a subframe costs more. Every method draws with
 // vtkDeferredLightingPass (vtkSimpleMotionBlurPass: VTK's own rendering,
 // within 1/255 of it). Milliseconds are medians of N blurred frames
 // (vtkSimpleMotionBlurPass: the K renders one blurred picture needs); RMSE
@@ -149,6 +150,31 @@ std::function<void(double)> BuildScene(const std::string& name, vtkRenderer* ren
       renderer->ResetCameraClippingRange();
     };
   }
+  if (name == "heavy_scene")
+  {
+    // Nine copies of the demo scene (45 actors): rendering a subframe costs
+    // more, blurring one does not.
+    auto scenes = std::make_shared<std::vector<vtkDeferredDemo::Scene>>();
+    for (int k = 0; k < 9; ++k)
+    {
+      scenes->push_back(vtkDeferredDemo::AddScene(renderer));
+      const vtkDeferredDemo::Scene& scene = scenes->back();
+      for (vtkActor* actor : { scene.Isosurface.Get(), scene.Ground.Get(), scene.OpenSphere.Get(),
+             scene.Outline.Get(), scene.Cube.Get() })
+      {
+        actor->AddPosition(36.0 * (k % 3), 36.0 * (k / 3), 0.0);
+      }
+    }
+    renderer->ResetCamera();
+    camera->Elevation(-30);
+    renderer->ResetCameraClippingRange();
+    return [renderer, scenes](double t) {
+      for (auto& scene : *scenes)
+      {
+        scene.Isosurface->SetOrientation(0, 0, 20.0 * t);
+      }
+    };
+  }
   camera->SetPosition(0, 0, 20);
   camera->SetFocalPoint(0, 0, 0);
   camera->SetViewUp(0, 1, 0);
@@ -239,7 +265,7 @@ int main(int argc, char* argv[])
   }
   const double shutter = 0.5;
   const std::vector<std::string> scenes = { "turning_model", "camera_orbit", "fast_object",
-    "thin_object", "opposing" };
+    "thin_object", "opposing", "heavy_scene" };
   const char* methodNames[3] = { "RADIUS", "CAMERA_ONLY", "RECONSTRUCTION" };
   std::vector<Row> rows;
 
