@@ -533,6 +533,28 @@ bool vtkGBufferPass::PredictMotion(const vtkRenderState* s)
 }
 
 //------------------------------------------------------------------------------
+void vtkGBufferPass::MarkStaticFrame()
+{
+  vtkInternals& internals = *this->Internals;
+  if (this->FrameCount == 0)
+  {
+    return; // nothing tracked yet: the next Render() is a first frame anyway
+  }
+  ++this->FrameCount;
+  internals.PreviousView = internals.View;
+  internals.PreviousProjection = internals.Projection;
+  internals.CameraMoved = false;
+  this->MotionDetected = false;
+  for (auto& entry : internals.Tracker)
+  {
+    if (entry.second.Frame + 1 == this->FrameCount)
+    {
+      entry.second.Frame = this->FrameCount; // still where it was
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkGBufferPass::Render(const vtkRenderState* s)
 {
   vtkOpenGLClearErrorMacro();

@@ -299,6 +299,14 @@ public:
   bool PredictMotion(const vtkRenderState* s);
 
   /**
+   * Count a frame in which nothing moved (PredictMotion() said so) without
+   * drawing it: the camera and the tracked props keep their matrices, so
+   * the next frame's velocities are as if this one had been drawn. Lets a
+   * pass skip the G-buffer on static frames.
+   */
+  void MarkStaticFrame();
+
+  /**
    * Whether anything moved on screen in the last frame: the camera, or a
    * tracked prop's model matrix. False on a static frame and on the first
    * frame. Motion blur uses this to skip static frames.

@@ -128,13 +128,21 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   gbuffer->RequestChannel(vtkGBufferPass::VELOCITY);
   gbuffer->RequestChannel(vtkGBufferPass::DEPTH);
 
-  // A static frame: the delegate draws straight into the target, untouched.
-  // (The own G-buffer is still filled, so that its tracker stays current.)
+  // A static frame: the delegate draws straight into the target, untouched,
+  // and an own G-buffer is not drawn at all (its tracker just counts the
+  // frame).
   const bool motion = renWin && w > 0 && h > 0 && gbuffer->PredictMotion(s);
   if (!lighting)
   {
-    gbuffer->DisplayEnabledOff();
-    gbuffer->Render(s);
+    if (motion || gbuffer->GetFrameCount() == 0)
+    {
+      gbuffer->DisplayEnabledOff();
+      gbuffer->Render(s);
+    }
+    else
+    {
+      gbuffer->MarkStaticFrame();
+    }
   }
   if (!motion)
   {

@@ -42,7 +42,8 @@
  * vectors are clamped to the maximum radius. A frame in which nothing moved
  * (camera and prop matrices unchanged, see vtkGBufferPass::PredictMotion)
  * is drawn by the delegate straight into the target, bit-identical to an
- * unblurred frame and at no extra cost; GetBlurApplied() tells.
+ * unblurred frame and at no extra cost (an own G-buffer is not drawn
+ * either); GetBlurApplied() tells.
  */
 
 #ifndef vtkRadiusMotionBlurPass_h

@@ -38,6 +38,15 @@ int TestMotionBlurStatic(int, char*[])
     check(vtkMotionBlurTest::MaxDifference(alone, still) == 0,
       "static frame bit-identical to the delegate alone");
 
+    if (!lightingDelegate)
+    {
+      // The own G-buffer skips static frames but keeps counting them; the
+      // moving frame below then still gets its velocity (it is blurred).
+      const vtkTypeUInt64 frames = blur->GetGBufferPass()->GetFrameCount();
+      window->Render();
+      check(blur->GetGBufferPass()->GetFrameCount() == frames + 1,
+        "a static frame is counted by the own G-buffer");
+    }
     scene.Isosurface->RotateZ(10.0);
     window->Render();
     const std::vector<unsigned char> moving = vtkDeferredLightingTest::Capture(window);
