@@ -156,21 +156,9 @@ vtkDeferredLightingPass::~vtkDeferredLightingPass()
 //------------------------------------------------------------------------------
 void vtkDeferredLightingPass::SetGBufferPass(vtkGBufferPass* gbuffer)
 {
-  if (!gbuffer)
+  if (!vtkDeferredPassUtilities::SwapGBuffer(this, this->GBufferPass, gbuffer))
   {
     vtkWarningMacro("SetGBufferPass(nullptr) ignored: the lighting pass needs a G-buffer.");
-    return;
-  }
-  if (gbuffer != this->GBufferPass)
-  {
-    vtkGBufferPass* old = this->GBufferPass;
-    this->GBufferPass = gbuffer;
-    gbuffer->Register(this);
-    if (old)
-    {
-      old->UnRegister(this);
-    }
-    this->Modified();
   }
 }
 

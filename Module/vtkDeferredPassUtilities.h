@@ -21,6 +21,27 @@
 
 namespace vtkDeferredPassUtilities
 {
+/// Replace the G-buffer a pass holds a reference to. Returns false for
+/// nullptr (passes always need one; the caller warns).
+inline bool SwapGBuffer(vtkObject* owner, vtkGBufferPass*& member, vtkGBufferPass* gbuffer)
+{
+  if (!gbuffer)
+  {
+    return false;
+  }
+  if (gbuffer != member)
+  {
+    gbuffer->Register(owner);
+    if (member)
+    {
+      member->UnRegister(owner);
+    }
+    member = gbuffer;
+    owner->Modified();
+  }
+  return true;
+}
+
 /// Make a full-screen program current, building it on first use.
 /// Returns nullptr if it does not compile.
 inline vtkShaderProgram* ReadyQuad(

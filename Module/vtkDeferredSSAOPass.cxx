@@ -98,17 +98,9 @@ void vtkDeferredSSAOPass::SetRadius(double radius)
 //------------------------------------------------------------------------------
 void vtkDeferredSSAOPass::SetGBufferPass(vtkGBufferPass* gbuffer)
 {
-  if (!gbuffer)
+  if (!vtkDeferredPassUtilities::SwapGBuffer(this, this->GBufferPass, gbuffer))
   {
     vtkWarningMacro("SetGBufferPass(nullptr) ignored: the pass needs a G-buffer.");
-    return;
-  }
-  if (gbuffer != this->GBufferPass)
-  {
-    gbuffer->Register(this);
-    this->GBufferPass->UnRegister(this);
-    this->GBufferPass = gbuffer;
-    this->Modified();
   }
 }
 

@@ -91,17 +91,9 @@ void vtkRadiusMotionBlurPass::SetMethod(int method)
 //------------------------------------------------------------------------------
 void vtkRadiusMotionBlurPass::SetGBufferPass(vtkGBufferPass* gbuffer)
 {
-  if (!gbuffer)
+  if (!vtkDeferredPassUtilities::SwapGBuffer(this, this->GBufferPass, gbuffer))
   {
     vtkWarningMacro("SetGBufferPass(nullptr) ignored: the pass needs a G-buffer.");
-    return;
-  }
-  if (gbuffer != this->GBufferPass)
-  {
-    gbuffer->Register(this);
-    this->GBufferPass->UnRegister(this);
-    this->GBufferPass = gbuffer;
-    this->Modified();
   }
 }
 
