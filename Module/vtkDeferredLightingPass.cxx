@@ -169,12 +169,6 @@ vtkPropCollection* vtkDeferredLightingPass::GetForwardProps()
 }
 
 //------------------------------------------------------------------------------
-bool vtkDeferredLightingPass::CanDefer(vtkProp* prop)
-{
-  return vtkGBufferPass::CanHold(prop);
-}
-
-//------------------------------------------------------------------------------
 double vtkDeferredLightingPass::GetLightRange(vtkLight* light)
 {
   if (!light || !light->GetPositional())

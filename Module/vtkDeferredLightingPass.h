@@ -36,7 +36,6 @@
 class vtkDeferredSSAOPass;
 class vtkGBufferPass;
 class vtkLight;
-class vtkProp;
 class vtkPropCollection;
 class vtkRenderer;
 
@@ -101,17 +100,11 @@ public:
 
   /**
    * The props of the last frame that were drawn by VTK's forward path
-   * instead of the G-buffer (PBR materials, props without a poly-data
-   * mapper that the G-buffer can rewrite). Valid until the next Render().
+   * instead of the G-buffer (see vtkGBufferPass::CanHold(): PBR materials,
+   * imposter mappers, props that are not poly-data actors). Valid until the
+   * next Render().
    */
   vtkPropCollection* GetForwardProps();
-
-  /**
-   * Whether the G-buffer can hold a prop's opaque geometry: a vtkActor with
-   * a vtkOpenGLPolyDataMapper (not an imposter mapper) and a non-PBR
-   * property. Others take VTK's forward path.
-   */
-  static bool CanDefer(vtkProp* prop);
 
   /**
    * Distance beyond which a light's contribution stays below 1/512 of full

@@ -152,8 +152,12 @@ bool vtkDeferredSSAOPass::ComputeAmbientOcclusion(const vtkRenderState* s, vtkGB
     internals.Framebuffer->SetContext(renWin);
   }
 
-  std::string occlusionFS = vtkSSAOFS;
-  vtkShaderProgram::Substitute(occlusionFS, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
+  std::string occlusionFS; // the source is needed only to build the program
+  if (!internals.OcclusionQuad)
+  {
+    occlusionFS = vtkSSAOFS;
+    vtkShaderProgram::Substitute(occlusionFS, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
+  }
   // Each program is made current right before its uniforms are set.
   vtkShaderProgram* occlusion = ReadyQuad(internals.OcclusionQuad, renWin, occlusionFS);
   if (!occlusion)
@@ -297,9 +301,13 @@ void vtkDeferredSSAOPass::Render(const vtkRenderState* s)
 
   vtkOpenGLState* ostate = renWin->GetState();
   vtkDeferredPassUtilities::BeginViewport(renWin, ren, viewport);
-  std::string fs = vtkSSAODisplayFS;
-  vtkShaderProgram::Substitute(fs, "//VTK::AmbientOcclusion::Dec",
-    "uniform sampler2D gbViewDepthTexture;\n" + vtkDeferredSSAOPass::GetSampleShaderCode());
+  std::string fs;
+  if (!internals.DisplayQuad)
+  {
+    fs = vtkSSAODisplayFS;
+    vtkShaderProgram::Substitute(fs, "//VTK::AmbientOcclusion::Dec",
+      "uniform sampler2D gbViewDepthTexture;\n" + vtkDeferredSSAOPass::GetSampleShaderCode());
+  }
   vtkShaderProgram* program = ReadyQuad(internals.DisplayQuad, renWin, fs);
   if (!program)
   {

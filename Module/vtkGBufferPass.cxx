@@ -155,6 +155,20 @@ struct TrackedProp
   bool Moving = false;                 // moved on screen since last frame
 };
 
+// The very view and projection matrices VTK's mappers use (row-major; VTK
+// hands them transposed for GL).
+void CameraMatrices(vtkRenderer* ren, Matrix& view, Matrix& projection)
+{
+  vtkOpenGLCamera* camera = vtkOpenGLCamera::SafeDownCast(ren->GetActiveCamera());
+  vtkMatrix4x4* wcvc = nullptr;
+  vtkMatrix3x3* normalMatrix = nullptr;
+  vtkMatrix4x4* vcdc = nullptr;
+  vtkMatrix4x4* wcdc = nullptr;
+  camera->GetKeyMatrices(ren, wcvc, normalMatrix, vcdc, wcdc);
+  view = Transposed(ToArray(wcvc));
+  projection = Transposed(ToArray(vcdc));
+}
+
 void InsertBeforeMain(std::string& source, const std::string& declarations)
 {
   const std::string::size_type pos = source.find("void main()");
@@ -478,15 +492,9 @@ bool vtkGBufferPass::UpdateTargets(vtkOpenGLRenderWindow* renWin, int width, int
 void vtkGBufferPass::UpdateCameraMatrices(vtkRenderer* ren)
 {
   vtkInternals& internals = *this->Internals;
-  vtkOpenGLCamera* camera = vtkOpenGLCamera::SafeDownCast(ren->GetActiveCamera());
-  vtkMatrix4x4* wcvc = nullptr;
-  vtkMatrix3x3* normalMatrix = nullptr;
-  vtkMatrix4x4* vcdc = nullptr;
-  vtkMatrix4x4* wcdc = nullptr;
-  // The very matrices VTK's mappers use (they come transposed for GL).
-  camera->GetKeyMatrices(ren, wcvc, normalMatrix, vcdc, wcdc);
-  const Matrix view = Transposed(ToArray(wcvc));
-  const Matrix projection = Transposed(ToArray(vcdc));
+  Matrix view;
+  Matrix projection;
+  CameraMatrices(ren, view, projection);
 
   internals.HasPreviousCamera = this->FrameCount > 1; // counted already
   internals.PreviousView = internals.HasPreviousCamera ? internals.View : view;
@@ -496,7 +504,7 @@ void vtkGBufferPass::UpdateCameraMatrices(vtkRenderer* ren)
   internals.InverseView = Inverted(view);
   internals.CameraMoved = internals.HasPreviousCamera &&
     (internals.PreviousView != view || internals.PreviousProjection != projection);
-  camera->GetClippingRange(internals.ClippingRange);
+  ren->GetActiveCamera()->GetClippingRange(internals.ClippingRange);
 }
 
 //------------------------------------------------------------------------------
@@ -507,14 +515,10 @@ bool vtkGBufferPass::PredictMotion(const vtkRenderState* s)
   {
     return false;
   }
-  vtkRenderer* ren = s->GetRenderer();
-  vtkOpenGLCamera* camera = vtkOpenGLCamera::SafeDownCast(ren->GetActiveCamera());
-  vtkMatrix4x4* wcvc = nullptr;
-  vtkMatrix3x3* normalMatrix = nullptr;
-  vtkMatrix4x4* vcdc = nullptr;
-  vtkMatrix4x4* wcdc = nullptr;
-  camera->GetKeyMatrices(ren, wcvc, normalMatrix, vcdc, wcdc);
-  if (Transposed(ToArray(wcvc)) != internals.View || Transposed(ToArray(vcdc)) != internals.Projection)
+  Matrix view;
+  Matrix projection;
+  CameraMatrices(s->GetRenderer(), view, projection);
+  if (view != internals.View || projection != internals.Projection)
   {
     return true;
   }

@@ -197,8 +197,12 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   }
   vtkTextureObject* velocity = gbuffer->GetChannelTexture(vtkGBufferPass::VELOCITY);
   vtkTextureObject* viewDepth = gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH);
-  std::string tileFS = vtkMotionBlurTileMaxFS;
-  vtkShaderProgram::Substitute(tileFS, "//VTK::MotionBlurCommon::Dec", vtkMotionBlurCommon);
+  std::string tileFS; // the sources are needed only to build the programs
+  if (!internals.TileQuad)
+  {
+    tileFS = vtkMotionBlurTileMaxFS;
+    vtkShaderProgram::Substitute(tileFS, "//VTK::MotionBlurCommon::Dec", vtkMotionBlurCommon);
+  }
   vtkShaderProgram* tileProgram = ReadyQuad(internals.TileQuad, renWin, tileFS);
   if (!tileProgram || !velocity || !viewDepth)
   {
@@ -244,11 +248,15 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   {
     internals.BlurQuad.reset(); // the shader cache keeps the other method's program
   }
-  std::string fs = vtkMotionBlurFS;
-  vtkShaderProgram::Substitute(fs, "//VTK::MotionBlurConfig::Dec",
-    "#define MOTION_BLUR_METHOD " + std::to_string(this->Method) + "\n");
-  vtkShaderProgram::Substitute(fs, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
-  vtkShaderProgram::Substitute(fs, "//VTK::MotionBlurCommon::Dec", vtkMotionBlurCommon);
+  std::string fs;
+  if (!internals.BlurQuad)
+  {
+    fs = vtkMotionBlurFS;
+    vtkShaderProgram::Substitute(fs, "//VTK::MotionBlurConfig::Dec",
+      "#define MOTION_BLUR_METHOD " + std::to_string(this->Method) + "\n");
+    vtkShaderProgram::Substitute(fs, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
+    vtkShaderProgram::Substitute(fs, "//VTK::MotionBlurCommon::Dec", vtkMotionBlurCommon);
+  }
   vtkShaderProgram* blur = ReadyQuad(internals.BlurQuad, renWin, fs);
   internals.BlurQuadMethod = this->Method;
   if (!blur)

@@ -3,7 +3,7 @@
 // pixels (clamped: nothing changes farther than two blur radii from the
 // geometry's edges), an actor's first frame, an actor scaled to zero, a
 // 180 degree turn in one frame, a blur radius of 1, a 1x1 window; nothing
-// crashes and every frame is finite.
+// crashes and no pixel turns black.
 #include "vtkMotionBlurTestUtilities.h"
 
 #include "vtkTestErrorObserver.h"
@@ -98,13 +98,25 @@ int TestMotionBlurStability(int, char*[])
     window->Render();
     setup.Ball->RotateZ(180.0);
     window->Render();
-    const std::vector<unsigned char> turned = vtkDeferredLightingTest::Capture(window);
-    check(turned.size() == sharp.size(), "frames after stiff motion render");
+    // The background is not black and the square is lit: a black pixel
+    // could only come from NaN or a division by zero in the blur.
+    auto blackPixels = [](const std::vector<unsigned char>& rgb) {
+      int black = 0;
+      for (size_t k = 0; k + 2 < rgb.size(); k += 3)
+      {
+        black += (rgb[k] == 0 && rgb[k + 1] == 0 && rgb[k + 2] == 0) ? 1 : 0;
+      }
+      return black;
+    };
+    check(setup.Blur->GetBlurApplied(), "the 180 degree turn is blurred");
+    check(blackPixels(vtkDeferredLightingTest::Capture(window)) == 0,
+      "no black pixels after a new actor, a zero scale and a 180 degree turn");
 
     setup.Blur->SetMaximumRadius(1);
     setup.Ball->AddPosition(0.5, 0, 0);
     window->Render();
-    check(setup.Blur->GetBlurApplied() || true, "radius 1 renders");
+    check(setup.Blur->GetBlurApplied(), "radius 1 blurs");
+    check(blackPixels(vtkDeferredLightingTest::Capture(window)) == 0, "radius 1: no black pixels");
     setup.Blur->ReleaseGraphicsResources(window);
 
     Setup tiny = MakeSetup(method, 1, 1);
