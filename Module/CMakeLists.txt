@@ -12,6 +12,7 @@ set(shader_files
   glsl/vtkMotionBlurCommon.glsl
   glsl/vtkMotionBlurFS.glsl
   glsl/vtkMotionBlurTileMaxFS.glsl
+  glsl/vtkMotionBlurTilesVS.glsl
   glsl/vtkSSAOBlurFS.glsl
   glsl/vtkSSAODisplayFS.glsl
   glsl/vtkSSAOFS.glsl

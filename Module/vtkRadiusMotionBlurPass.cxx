@@ -14,6 +14,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexArrayObject.h"
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
@@ -25,6 +26,7 @@
 #include "vtkMotionBlurCommon.h"
 #include "vtkMotionBlurFS.h"
 #include "vtkMotionBlurTileMaxFS.h"
+#include "vtkMotionBlurTilesVS.h"
 
 #include <algorithm>
 #include <string>
@@ -36,12 +38,12 @@ class vtkRadiusMotionBlurPass::vtkInternals
 public:
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   vtkSmartPointer<vtkTextureObject> Color;
-  vtkSmartPointer<vtkTextureObject> Depth;
   vtkSmartPointer<vtkTextureObject> TileMax;
   vtkSmartPointer<vtkTextureObject> NeighbourMax;
   std::unique_ptr<vtkOpenGLQuadHelper> TileQuad;
-  std::unique_ptr<vtkOpenGLQuadHelper> BlurQuad;
-  int BlurQuadMethod = -1;
+  vtkShaderProgram* BlurProgram = nullptr; // owned by the window's shader cache
+  int BlurProgramMethod = -1;
+  vtkSmartPointer<vtkOpenGLVertexArrayObject> TileArray;
 };
 
 vtkStandardNewMacro(vtkRadiusMotionBlurPass);
@@ -120,9 +122,8 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   gbuffer->RequestChannel(vtkGBufferPass::VELOCITY);
   gbuffer->RequestChannel(vtkGBufferPass::DEPTH);
 
-  // A static frame: the delegate draws straight into the target, untouched,
-  // and an own G-buffer is not drawn at all (its tracker just counts the
-  // frame).
+  // On a static frame an own G-buffer is not drawn at all (its tracker just
+  // counts the frame), and the delegate's frame is left untouched.
   const bool motion = renWin && w > 0 && h > 0 && gbuffer->PredictMotion(s);
   if (!lighting)
   {
@@ -136,65 +137,49 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
       gbuffer->MarkStaticFrame();
     }
   }
+
+  // The delegate draws into the target, blurred or not; on a moving frame
+  // translucent props and overlays of a lighting delegate wait until after
+  // the blur.
+  const bool drewNonOpaque = lighting ? lighting->GetDrawNonOpaqueProps() : true;
+  if (lighting && motion)
+  {
+    lighting->SetDrawNonOpaqueProps(this->BlurNonOpaqueProps);
+  }
+  this->DelegatePass->Render(s);
+  this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
+  if (lighting)
+  {
+    lighting->SetDrawNonOpaqueProps(drewNonOpaque);
+  }
   if (!motion)
   {
-    this->DelegatePass->Render(s);
-    this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
     return;
   }
+  vtkOpenGLState* ostate = renWin->GetState();
+  int target = 0;
+  int targetBuffer = GL_BACK;
+  ostate->vtkglGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+  ostate->vtkglGetIntegerv(GL_DRAW_BUFFER0, &targetBuffer);
 
-  // The delegate's frame into textures.
+  // Its colour is copied into a texture for the gather (a blit also
+  // resolves a multisampled target); its depth stays in the target.
   vtkDeferredPassUtilities::ReserveTarget(
     internals.Color, renWin, w, h, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, VTK_UNSIGNED_CHAR);
-  if (!internals.Depth)
+  const int tile = this->MaximumRadius;
+  const int tw = (w + tile - 1) / tile;
+  const int th = (h + tile - 1) / tile;
+  for (auto* maxima : { &internals.TileMax, &internals.NeighbourMax })
   {
-    internals.Depth = vtkDeferredPassUtilities::NewNearestTexture(renWin);
-    internals.Depth->AllocateDepth(w, h, vtkTextureObject::Float32);
-  }
-  else if (static_cast<int>(internals.Depth->GetWidth()) != w ||
-    static_cast<int>(internals.Depth->GetHeight()) != h)
-  {
-    internals.Depth->Resize(w, h);
+    vtkDeferredPassUtilities::ReserveTarget(
+      *maxima, renWin, tw, th, GL_RG32F, GL_RG, GL_FLOAT, 2, VTK_FLOAT);
   }
   if (!internals.Framebuffer)
   {
     internals.Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
     internals.Framebuffer->SetContext(renWin);
   }
-  vtkOpenGLState* ostate = renWin->GetState();
   vtkOpenGLFramebufferObject* fbo = internals.Framebuffer;
-  const bool drewNonOpaque = lighting ? lighting->GetDrawNonOpaqueProps() : true;
-  ostate->PushFramebufferBindings();
-  fbo->Bind(GL_FRAMEBUFFER);
-  fbo->AddColorAttachment(0, internals.Color);
-  fbo->AddDepthAttachment(internals.Depth);
-  fbo->ActivateDrawBuffers(1);
-  {
-    vtkRenderState frame(ren);
-    frame.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
-    frame.SetFrameBuffer(fbo);
-    frame.SetRequiredKeys(s->GetRequiredKeys());
-    if (lighting)
-    {
-      lighting->SetDrawNonOpaqueProps(this->BlurNonOpaqueProps);
-    }
-    this->DelegatePass->Render(&frame);
-    this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
-    if (lighting)
-    {
-      lighting->SetDrawNonOpaqueProps(drewNonOpaque);
-    }
-  }
-
-  // Tile maxima of the blur vectors, then their 3 x 3 neighbourhood maxima.
-  const int tile = this->MaximumRadius;
-  const int tw = (w + tile - 1) / tile;
-  const int th = (h + tile - 1) / tile;
-  for (auto* target : { &internals.TileMax, &internals.NeighbourMax })
-  {
-    vtkDeferredPassUtilities::ReserveTarget(
-      *target, renWin, tw, th, GL_RG32F, GL_RG, GL_FLOAT, 2, VTK_FLOAT);
-  }
   vtkTextureObject* velocity = gbuffer->GetChannelTexture(vtkGBufferPass::VELOCITY);
   vtkTextureObject* viewDepth = gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH);
   std::string tileFS; // the sources are needed only to build the programs
@@ -206,7 +191,6 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   vtkShaderProgram* tileProgram = ReadyQuad(internals.TileQuad, renWin, tileFS);
   if (!tileProgram || !velocity || !viewDepth)
   {
-    ostate->PopFramebufferBindings();
     vtkErrorMacro("Could not set up the motion blur (shader or G-buffer missing).");
     return;
   }
@@ -217,9 +201,18 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
     vtkOpenGLState::ScopedglEnableDisable savedScissor(ostate, GL_SCISSOR_TEST);
     ostate->vtkglDisable(GL_DEPTH_TEST);
     ostate->vtkglDisable(GL_BLEND);
-    ostate->vtkglDisable(GL_SCISSOR_TEST);
+    ostate->vtkglDisable(GL_SCISSOR_TEST); // the blit is scissored too
+    ostate->PushFramebufferBindings();
+    fbo->Bind(GL_FRAMEBUFFER);
+    fbo->AddColorAttachment(0, internals.Color);
+    fbo->ActivateDrawBuffers(1);
+    ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<unsigned int>(target));
+    ostate->vtkglReadBuffer(static_cast<unsigned int>(targetBuffer));
+    glBlitFramebuffer(viewport[0], viewport[1], viewport[0] + w, viewport[1] + h, 0, 0, w, h,
+      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+
+    // Tile maxima of the blur vectors, then their 3 x 3 neighbourhood maxima.
     ostate->vtkglViewport(0, 0, tw, th);
-    fbo->RemoveDepthAttachment();
     const int sizes[2][2] = { { w, h }, { tw, th } };
     vtkTextureObject* sources[2] = { velocity, internals.TileMax };
     vtkTextureObject* targets[2] = { internals.TileMax, internals.NeighbourMax };
@@ -240,27 +233,30 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
       sources[mode]->Deactivate();
     }
     fbo->RemoveColorAttachments(1);
+    ostate->PopFramebufferBindings();
   }
-  ostate->PopFramebufferBindings();
 
-  // The blurred frame into the target, with the frame's depth.
-  if (internals.BlurQuad && internals.BlurQuadMethod != this->Method)
+  // The blur, drawn over the moving tiles only, onto the delegate's frame.
+  vtkShaderProgram* blur = nullptr;
+  if (internals.BlurProgram && internals.BlurProgramMethod == this->Method)
   {
-    internals.BlurQuad.reset(); // the shader cache keeps the other method's program
+    blur = internals.BlurProgram;
+    renWin->GetShaderCache()->ReadyShaderProgram(blur);
   }
-  std::string fs;
-  if (!internals.BlurQuad)
+  else
   {
-    fs = vtkMotionBlurFS;
+    std::string fs = vtkMotionBlurFS;
     vtkShaderProgram::Substitute(fs, "//VTK::MotionBlurConfig::Dec",
       "#define MOTION_BLUR_METHOD " + std::to_string(this->Method) + "\n");
     vtkShaderProgram::Substitute(fs, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
     vtkShaderProgram::Substitute(fs, "//VTK::MotionBlurCommon::Dec", vtkMotionBlurCommon);
+    blur = renWin->GetShaderCache()->ReadyShaderProgram(vtkMotionBlurTilesVS, fs.c_str(), "");
+    internals.BlurProgram = blur;
+    internals.BlurProgramMethod = this->Method;
   }
-  vtkShaderProgram* blur = ReadyQuad(internals.BlurQuad, renWin, fs);
-  internals.BlurQuadMethod = this->Method;
-  if (!blur)
+  if (!blur || !blur->GetCompiled())
   {
+    internals.BlurProgram = nullptr;
     vtkErrorMacro("Could not build the motion blur shader.");
     return;
   }
@@ -270,27 +266,21 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
     vtkTextureObject* Texture;
   };
   const Binding bindings[] = { { "colorTexture", internals.Color },
-    { "depthTexture", internals.Depth }, { "velocityTexture", velocity },
-    { "viewDepthTexture", viewDepth }, { "neighbourMaxTexture", internals.NeighbourMax } };
+    { "velocityTexture", velocity }, { "viewDepthTexture", viewDepth },
+    { "neighbourMaxTexture", internals.NeighbourMax } };
   for (const Binding& binding : bindings)
   {
     binding.Texture->Activate();
     blur->SetUniformi(binding.Name, binding.Texture->GetTextureUnit());
   }
   const float size[2] = { static_cast<float>(w), static_cast<float>(h) };
+  const int tiles[2] = { tw, th };
   blur->SetUniform2f("size", size);
+  blur->SetUniform2i("tiles", tiles);
   blur->SetUniformi("tileSize", tile);
   blur->SetUniformi("samples", this->NumberOfSamples);
   blur->SetUniformf("shutter", static_cast<float>(this->Shutter));
   blur->SetUniformf("maximumRadius", static_cast<float>(this->MaximumRadius));
-  vtkNew<vtkMatrix4x4> projection;
-  vtkNew<vtkMatrix4x4> view;
-  vtkNew<vtkMatrix4x4> previousProjection;
-  vtkNew<vtkMatrix4x4> previousView;
-  gbuffer->GetProjectionMatrix(projection);
-  gbuffer->GetViewMatrix(view);
-  gbuffer->GetPreviousProjectionMatrix(previousProjection);
-  gbuffer->GetPreviousViewMatrix(previousView);
   // Depth order fades over 1 % of the view depth range in front.
   double clipping[2];
   ren->GetActiveCamera()->GetClippingRange(clipping);
@@ -298,6 +288,12 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   vtkDeferredPassUtilities::SetProjectionRows(blur, gbuffer);
   // CAMERA_ONLY: this frame's view coordinates to last frame's clip, for
   // static geometry: previous projection x previous view x inverse view.
+  vtkNew<vtkMatrix4x4> view;
+  vtkNew<vtkMatrix4x4> previousProjection;
+  vtkNew<vtkMatrix4x4> previousView;
+  gbuffer->GetViewMatrix(view);
+  gbuffer->GetPreviousProjectionMatrix(previousProjection);
+  gbuffer->GetPreviousViewMatrix(previousView);
   vtkNew<vtkMatrix4x4> inverseView;
   vtkMatrix4x4::Invert(view, inverseView);
   vtkNew<vtkMatrix4x4> cameraMotion;
@@ -306,11 +302,22 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   vtkNew<vtkMatrix4x4> glMatrix;
   vtkMatrix4x4::Transpose(cameraMotion, glMatrix);
   blur->SetUniformMatrix("cameraPrevVCToClip", glMatrix);
-
-  ostate->vtkglViewport(viewport[0], viewport[1], w, h);
-  ostate->vtkglScissor(viewport[0], viewport[1], w, h);
-  ostate->vtkglEnable(GL_SCISSOR_TEST);
-  vtkDeferredPassUtilities::RenderWithDepth(renWin, internals.BlurQuad.get());
+  {
+    vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
+    ostate->vtkglDisable(GL_DEPTH_TEST);
+    ostate->vtkglDisable(GL_BLEND);
+    ostate->vtkglViewport(viewport[0], viewport[1], w, h);
+    ostate->vtkglScissor(viewport[0], viewport[1], w, h);
+    ostate->vtkglEnable(GL_SCISSOR_TEST);
+    if (!internals.TileArray)
+    {
+      internals.TileArray = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+    }
+    internals.TileArray->Bind(); // no attributes: the shader works from gl_VertexID
+    glDrawArrays(GL_TRIANGLES, 0, 6 * tw * th);
+    internals.TileArray->Release();
+  }
   for (const Binding& binding : bindings)
   {
     binding.Texture->Deactivate();
@@ -327,16 +334,18 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
 void vtkRadiusMotionBlurPass::ReleaseGraphicsResources(vtkWindow* w)
 {
   vtkInternals& internals = *this->Internals;
-  for (auto* quad : { &internals.TileQuad, &internals.BlurQuad })
+  if (internals.TileQuad)
   {
-    if (*quad)
-    {
-      (*quad)->ReleaseGraphicsResources(w);
-      quad->reset();
-    }
+    internals.TileQuad->ReleaseGraphicsResources(w);
+    internals.TileQuad.reset();
   }
-  for (auto* texture :
-    { &internals.Color, &internals.Depth, &internals.TileMax, &internals.NeighbourMax })
+  internals.BlurProgram = nullptr; // the shader cache releases it with the window
+  if (internals.TileArray)
+  {
+    internals.TileArray->ReleaseGraphicsResources();
+    internals.TileArray = nullptr;
+  }
+  for (auto* texture : { &internals.Color, &internals.TileMax, &internals.NeighbourMax })
   {
     if (*texture)
     {

@@ -3,28 +3,27 @@
 // velocity and view depth. MOTION_BLUR_METHOD picks the method:
 //   0 RADIUS: the radius gather of the design notes, corrected (see
 //     vtkRadiusMotionBlurPass.h): a pixel averages the neighbours whose
-//     motion streak passes through it, never from a deeper neighbour.
+//     motion streak passes through it, never from a deeper neighbour, each
+//     weighted by the share of the shutter its streak spends on the pixel.
 //   1 CAMERA_ONLY: GPU Gems 3, chapter 27: the camera's motion from the
 //     depth buffer and last frame's view-projection, averaged along it.
 //   2 RECONSTRUCTION: McGuire et al. 2012, "A Reconstruction Filter for
 //     Plausible Motion Blur": neighbourhood maximum, soft depth comparison,
 //     cone and cylinder weights, jittered samples.
-// Tiles whose neighbourhood does not move are copied untouched. Writes the
-// frame's depth, so what is drawn afterwards is depth tested.
+// Drawn only over tiles whose neighbourhood moves (vtkMotionBlurTilesVS),
+// on top of the delegate's frame, whose depth stays as it is.
 
 //VTK::Output::Dec
 
 //VTK::MotionBlurConfig::Dec
 
 in vec2 texCoord;
+flat in vec2 tileMotion;             // largest blur vector around this tile
 
-uniform sampler2D colorTexture;
-uniform sampler2D depthTexture;      // the frame's depth attachment
+uniform sampler2D colorTexture;      // the delegate's frame
 uniform sampler2D velocityTexture;   // G-buffer velocity (pixels per frame)
 uniform sampler2D viewDepthTexture;  // G-buffer view depth (0 on the background)
-uniform sampler2D neighbourMaxTexture;
 uniform vec2 size;
-uniform int tileSize;
 uniform int samples;
 uniform float shutter;
 uniform float maximumRadius;
@@ -38,10 +37,12 @@ uniform vec4 gbProjRow3;
 
 //VTK::MotionBlurCommon::Dec
 
-float gbDepth(ivec2 pixel)
+// Blur vector (xy) and view depth (z, the background farthest) of a pixel.
+vec3 gbMotion(ivec2 pixel)
 {
+  vec2 v = texelFetch(velocityTexture, pixel, 0).rg;
   float z = texelFetch(viewDepthTexture, pixel, 0).r;
-  return z > 0.0 ? z : 1e30; // background is farthest
+  return vec3(gbBlurVector(v), z > 0.0 ? z : 1e30);
 }
 
 float gbNoise(vec2 pixel)
@@ -53,14 +54,7 @@ void main()
 {
   ivec2 pixel = ivec2(texCoord * size);
   vec4 centre = texelFetch(colorTexture, pixel, 0);
-  float depth = texelFetch(depthTexture, pixel, 0).r;
-  gl_FragDepth = depth;
-  vec2 neighbourMax = texelFetch(neighbourMaxTexture, pixel / tileSize, 0).rg;
-  if (dot(neighbourMax, neighbourMax) < 0.25)
-  {
-    gl_FragData[0] = centre; // nothing here moves by half a pixel
-    return;
-  }
+  vec2 neighbourMax = tileMotion;
   ivec2 limit = ivec2(size) - 1;
   float jitter = gbNoise(vec2(pixel)) - 0.5;
 #if MOTION_BLUR_METHOD == 0
@@ -69,11 +63,20 @@ void main()
   // motion can pass the test below, so the bounded samples are spread along
   // it (with a perpendicular jitter of up to a pixel) rather than over the
   // whole N x N disk of the design notes.
-  float zP = gbDepth(pixel);
+  //
+  // The notes' plain average counts every neighbour whose streak passes
+  // once, so next to a moving object nearly all the colour is the object's
+  // and the object looks grown by the radius, opaque. Here a neighbour
+  // counts for the share of the shutter its streak spends on this pixel:
+  // one pixel of a streak 2|v| long, times the length of line a sample
+  // stands for. The pixel itself fills what the neighbours leave; where
+  // they cover more than all of it (streaks crossing), they are averaged.
+  vec3 motionP = gbMotion(pixel);
   vec2 dominant = normalize(neighbourMax);
   vec2 perpendicular = vec2(-dominant.y, dominant.x);
-  vec4 sum = centre;
-  float count = 1.0; // the pixel itself: never zero successes
+  float spacing = 2.0 * length(neighbourMax) / float(samples); // line per sample
+  vec4 sum = vec4(0.0);
+  float covered = 0.0;
   for (int i = 0; i < samples; ++i)
   {
     float t = mix(-1.0, 1.0, (float(i) + 0.5 + jitter) / float(samples));
@@ -82,9 +85,10 @@ void main()
       ivec2(0), limit);
     if (q == pixel)
     {
-      continue;
+      continue; // the pixel's own share is what is left below
     }
-    vec2 vQ = gbBlurVector(texelFetch(velocityTexture, q, 0).rg);
+    vec3 motionQ = gbMotion(q);
+    vec2 vQ = motionQ.xy;
     float speed = length(vQ);
     if (speed < 0.5)
     {
@@ -95,14 +99,21 @@ void main()
     float along = dot(d, direction);
     float across = abs(d.x * direction.y - d.y * direction.x);
     // The neighbour's streak covers p: along its own velocity, within the
-    // velocity's length either way; and it is not behind p.
-    if (abs(along) <= speed && across <= 0.75 && gbDepth(q) <= zP + softDepth)
+    // velocity's length either way; and it is not behind p. A neighbour on
+    // the surface p is on, moving with it, is not hidden by p however its
+    // depth runs (a curved surface turns away), so it counts too.
+    vec2 relative = vQ - motionP.xy;
+    bool withP = dot(relative, relative) <= 0.0625 * speed * speed;
+    if (abs(along) <= speed && across <= 0.75 && (motionQ.z <= motionP.z + softDepth || withP))
     {
-      sum += texelFetch(colorTexture, q, 0);
-      count += 1.0;
+      float share = spacing / (2.0 * speed);
+      sum += share * texelFetch(colorTexture, q, 0);
+      covered += share;
     }
   }
-  gl_FragData[0] = sum / count;
+  // Covered for the whole shutter: the neighbours alone, averaged (covered
+  // is then at least 1, never a division by zero).
+  gl_FragData[0] = covered < 1.0 ? sum + (1.0 - covered) * centre : sum / covered;
 #elif MOTION_BLUR_METHOD == 1
   float viewDepth = texelFetch(viewDepthTexture, pixel, 0).r;
   if (!(viewDepth > 0.0))
@@ -125,9 +136,9 @@ void main()
   }
   gl_FragData[0] = sum / float(samples);
 #else
-  vec2 vP = gbBlurVector(texelFetch(velocityTexture, pixel, 0).rg);
-  float speedP = max(length(vP), 0.5);
-  float zP = gbDepth(pixel);
+  vec3 motionP = gbMotion(pixel);
+  float speedP = max(length(motionP.xy), 0.5);
+  float zP = motionP.z;
   float weights = 1.0 / speedP;
   vec4 sum = centre * weights;
   for (int i = 0; i < samples; ++i)
@@ -139,9 +150,9 @@ void main()
     float t = mix(-1.0, 1.0, (float(i) + jitter + 1.0) / float(samples + 1));
     ivec2 q = clamp(pixel + ivec2(round(t * neighbourMax)), ivec2(0), limit);
     float distance = length(vec2(q - pixel));
-    float zQ = gbDepth(q);
-    vec2 vQ = gbBlurVector(texelFetch(velocityTexture, q, 0).rg);
-    float speedQ = max(length(vQ), 0.5);
+    vec3 motionQ = gbMotion(q);
+    float zQ = motionQ.z;
+    float speedQ = max(length(motionQ.xy), 0.5);
     float front = clamp(1.0 + (zP - zQ) / softDepth, 0.0, 1.0); // q in front of p
     float back = clamp(1.0 + (zQ - zP) / softDepth, 0.0, 1.0);  // q behind p
     float coneQ = clamp(1.0 - distance / speedQ, 0.0, 1.0);

@@ -25,21 +25,23 @@ void main()
   float bestLength = 0.0;
   if (mode == 0)
   {
+    // The largest raw velocity first (scaling and clamping keep the order);
+    // NaN fails the comparison and infinity the bound, so neither wins.
     ivec2 first = tile * tileSize;
     for (int j = 0; j < tileSize; ++j)
     {
       for (int i = 0; i < tileSize; ++i)
       {
-        ivec2 pixel = min(first + ivec2(i, j), sourceSize - 1);
-        vec2 v = gbBlurVector(texelFetch(sourceTexture, pixel, 0).rg);
+        vec2 v = texelFetch(sourceTexture, min(first + ivec2(i, j), sourceSize - 1), 0).rg;
         float l = dot(v, v);
-        if (l > bestLength)
+        if (l > bestLength && l < 1e30)
         {
           best = v;
           bestLength = l;
         }
       }
     }
+    best = gbBlurVector(best);
   }
   else
   {
