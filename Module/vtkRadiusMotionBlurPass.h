@@ -25,21 +25,40 @@
  *   centre pixel's position); the length test keeps neighbours whose
  *   streak reaches the pixel (it was inverted); neighbours slower than half
  *   a pixel, the centre included, are never normalized (normalize(0) is
- *   undefined); the centre always counts, so there is never a division by
- *   zero successes. Its cost, the notes' N x N gather, is bounded: per-tile
- *   maximum velocity and its 3 x 3 neighbourhood let static tiles do no
- *   work and set the gather radius to the local motion, and a fixed number
- *   of samples (SetNumberOfSamples()) is spread along the neighbourhood's
- *   dominant motion, where the neighbours that can pass the test lie. The
- *   streak test allows 0.75 pixel across.
+ *   undefined); the pixel's own colour fills what its neighbours leave, and
+ *   it is divided only by a coverage of at least 1, never by zero
+ *   successes. Two more corrections, measured against accumulated
+ *   subframes: (1) the notes' plain average counts every passing neighbour
+ *   once, so next to a moving object almost all the colour is the
+ *   object's and it looks grown by the radius, opaque (worse than no blur
+ *   on a thin rod and on a camera orbit); here each neighbour counts for
+ *   the share of the shutter its streak spends on the pixel (one pixel of
+ *   a streak 2|v| long), and the pixel's own colour fills the rest. (2) A
+ *   neighbour on the surface the pixel is on, moving with it (velocities
+ *   within 25 %), is not "deeper" in the notes' sense even where a curved
+ *   surface turns away, so it counts; otherwise the inside of a moving
+ *   object would stay sharp. Its cost, the notes' N x N gather, is
+ *   bounded: per-tile maximum velocity and its 3 x 3 neighbourhood set the
+ *   gather radius to the local motion, and a fixed number of samples
+ *   (SetNumberOfSamples()) is spread along the neighbourhood's dominant
+ *   motion, where the neighbours that can pass the test lie. The streak
+ *   test allows 0.75 pixel across.
  * - CAMERA_ONLY: GPU Gems 3, chapter 27: last frame's view-projection
  *   applied to the depth buffer; camera motion only.
  * - RECONSTRUCTION: McGuire et al. 2012, "A Reconstruction Filter for
  *   Plausible Motion Blur": tile and neighbour maxima, soft depth
  *   comparison, cone and cylinder weights, jittered samples.
  *
+ * Cost: the delegate draws into the target as usual; its colour is copied
+ * into a texture (one blit), and the blur is drawn as one quad per tile of
+ * the velocity maxima, with tiles whose neighbourhood moves by less than
+ * half a pixel left out, so still parts of a moving frame cost nothing
+ * (rather than an early return in the shader, which a software rasteriser
+ * does not skip). The target's depth is the delegate's.
+ *
  * The shutter is a fraction of the frame interval (default 0.5); blur
- * vectors are clamped to the maximum radius. A frame in which nothing moved
+ * vectors are clamped to the maximum radius; NaN and infinite velocities
+ * count as no motion. A frame in which nothing moved
  * (camera and prop matrices unchanged, see vtkGBufferPass::PredictMotion)
  * is drawn by the delegate straight into the target, bit-identical to an
  * unblurred frame and at no extra cost (an own G-buffer is not drawn

@@ -1,10 +1,11 @@
 // Motion blur against accumulated subframes (256, stratified over the
 // shutter) on a model turning 20 degrees a frame and a camera orbiting 8
-// degrees a frame. CAMERA_ONLY (orbit) and RECONSTRUCTION must come closer
-// to the temporal integral than the sharp frame. RADIUS, the design notes'
-// method, is measured and printed: it was closer for the turning model and
-// farther for the orbit when this test was written, so only finiteness is
-// asserted for it.
+// degrees a frame. Every method (CAMERA_ONLY on the orbit only) must come
+// 10 % closer to the temporal integral than the sharp frame. Measured when
+// this was written (RMSE / sharp frame's): turning model RADIUS 0.79,
+// RECONSTRUCTION 0.64; orbit RADIUS 0.86, CAMERA_ONLY 0.70, RECONSTRUCTION
+// 0.85. (RADIUS with the notes' plain average was farther than the sharp
+// frame on the orbit.)
 #include "vtkMotionBlurTestUtilities.h"
 
 #include "vtkReferenceMotionBlur.h"
@@ -60,10 +61,7 @@ int TestMotionBlurReference(int, char*[])
         orbit ? "camera orbit" : "turning model", method, error, sharp);
       check(blur->GetBlurApplied(), "blur applied");
       check(std::isfinite(error), "finite picture");
-      if (method != vtkRadiusMotionBlurPass::RADIUS)
-      {
-        check(error < 0.9 * sharp, "closer to the temporal integral than the sharp frame");
-      }
+      check(error < 0.9 * sharp, "closer to the temporal integral than the sharp frame");
       renderer->SetPass(lighting);
       blur->SetDelegatePass(nullptr);
       blur->ReleaseGraphicsResources(window);
