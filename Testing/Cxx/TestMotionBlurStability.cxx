@@ -2,14 +2,65 @@
 // (skipped: identical to the sharp frame), a camera jump of thousands of
 // pixels (clamped: nothing changes farther than two blur radii from the
 // geometry's edges), an actor's first frame, an actor scaled to zero, a
-// 180 degree turn in one frame, a blur radius of 1, a 1x1 window; nothing
-// crashes and no pixel turns black.
+// 180 degree turn in one frame, a blur radius of 1, a 1x1 window, NaN and
+// infinite velocities; nothing crashes and no pixel turns black.
 #include "vtkMotionBlurTestUtilities.h"
 
+#include "vtkObjectFactory.h"
+#include "vtkRenderStepsPass.h"
 #include "vtkTestErrorObserver.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <limits>
 
 namespace
 {
+// A G-buffer whose velocity channel gets NaN and infinities written into
+// it after it is filled, as a broken matrix upstream would leave it: rows
+// [Begin, End) get NaN, +inf and -inf in turn (all rows when Begin = 0 and
+// End = the height).
+class vtkPoisonedGBufferPass : public vtkGBufferPass
+{
+public:
+  static vtkPoisonedGBufferPass* New();
+  vtkTypeMacro(vtkPoisonedGBufferPass, vtkGBufferPass);
+  int Begin = 0;
+  int End = 0;
+  void Render(const vtkRenderState* s) override
+  {
+    this->Superclass::Render(s);
+    vtkTextureObject* velocity = this->GetChannelTexture(VELOCITY);
+    if (!velocity || this->End <= this->Begin)
+    {
+      return;
+    }
+    const float bad[3] = { std::numeric_limits<float>::quiet_NaN(),
+      std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity() };
+    const int w = static_cast<int>(velocity->GetWidth());
+    const int rows = this->End - this->Begin;
+    std::vector<float> values(2 * static_cast<size_t>(w) * rows);
+    for (size_t k = 0; k < values.size(); ++k)
+    {
+      values[k] = bad[(k / (2 * w)) % 3];
+    }
+    velocity->Activate();
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, this->Begin, w, rows, GL_RG, GL_FLOAT, values.data());
+    velocity->Deactivate();
+  }
+};
+vtkStandardNewMacro(vtkPoisonedGBufferPass);
+
+int BlackPixels(const std::vector<unsigned char>& rgb)
+{
+  int black = 0;
+  for (size_t k = 0; k + 2 < rgb.size(); k += 3)
+  {
+    black += (rgb[k] == 0 && rgb[k + 1] == 0 && rgb[k + 2] == 0) ? 1 : 0;
+  }
+  return black;
+}
+
 struct Setup
 {
   vtkSmartPointer<vtkRenderer> Renderer;
@@ -100,23 +151,15 @@ int TestMotionBlurStability(int, char*[])
     window->Render();
     // The background is not black and the square is lit: a black pixel
     // could only come from NaN or a division by zero in the blur.
-    auto blackPixels = [](const std::vector<unsigned char>& rgb) {
-      int black = 0;
-      for (size_t k = 0; k + 2 < rgb.size(); k += 3)
-      {
-        black += (rgb[k] == 0 && rgb[k + 1] == 0 && rgb[k + 2] == 0) ? 1 : 0;
-      }
-      return black;
-    };
     check(setup.Blur->GetBlurApplied(), "the 180 degree turn is blurred");
-    check(blackPixels(vtkDeferredLightingTest::Capture(window)) == 0,
+    check(BlackPixels(vtkDeferredLightingTest::Capture(window)) == 0,
       "no black pixels after a new actor, a zero scale and a 180 degree turn");
 
     setup.Blur->SetMaximumRadius(1);
     setup.Ball->AddPosition(0.5, 0, 0);
     window->Render();
     check(setup.Blur->GetBlurApplied(), "radius 1 blurs");
-    check(blackPixels(vtkDeferredLightingTest::Capture(window)) == 0, "radius 1: no black pixels");
+    check(BlackPixels(vtkDeferredLightingTest::Capture(window)) == 0, "radius 1: no black pixels");
     setup.Blur->ReleaseGraphicsResources(window);
 
     Setup tiny = MakeSetup(method, 1, 1);
@@ -125,6 +168,39 @@ int TestMotionBlurStability(int, char*[])
     tiny.Window->Render();
     check(vtkDeferredLightingTest::Capture(tiny.Window).size() == 3, "1x1 window renders");
     tiny.Blur->ReleaseGraphicsResources(tiny.Window);
+
+    // NaN and infinite velocities, in a plain delegate's G-buffer: every
+    // pixel of the moving square (rows 40 to 110 of 150) but a band of
+    // rows 60 to 90, then the whole frame.
+    Setup poisoned = MakeSetup(method, 200, 150);
+    vtkNew<vtkRenderStepsPass> steps;
+    vtkNew<vtkPoisonedGBufferPass> gbuffer;
+    poisoned.Blur->SetDelegatePass(steps);
+    poisoned.Blur->SetGBufferPass(gbuffer);
+    poisoned.Window->Render();
+    for (int whole = 0; whole < 2; ++whole)
+    {
+      gbuffer->Begin = whole ? 0 : 60;
+      gbuffer->End = whole ? 150 : 90;
+      poisoned.Renderer->SetPass(poisoned.Blur);
+      poisoned.Renderer->GetActiveCamera()->Azimuth(whole ? -4.0 : 2.0);
+      poisoned.Ball->AddPosition(whole ? -0.4 : 0.2, 0, 0);
+      poisoned.Window->Render();
+      const std::vector<unsigned char> picture = vtkDeferredLightingTest::Capture(poisoned.Window);
+      check(poisoned.Blur->GetBlurApplied(), "motion with NaN velocities goes through the blur");
+      check(BlackPixels(picture) == 0, "NaN and infinite velocities: no black pixels");
+      // The same frame unblurred: where velocities are usable the blur
+      // changes it; where none is, nothing may be smeared at all.
+      poisoned.Renderer->SetPass(steps);
+      poisoned.Window->Render();
+      const int difference =
+        vtkMotionBlurTest::MaxDifference(picture, vtkDeferredLightingTest::Capture(poisoned.Window));
+      check(whole ? difference == 0 : difference > 0,
+        whole ? "only NaN and infinite velocities: the frame stays sharp"
+              : "the pixels with usable velocities still blur");
+    }
+    poisoned.Blur->ReleaseGraphicsResources(poisoned.Window);
+    steps->ReleaseGraphicsResources(poisoned.Window);
   }
 
   vtkNew<vtkRadiusMotionBlurPass> blur;
