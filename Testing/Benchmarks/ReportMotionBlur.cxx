@@ -4,14 +4,21 @@
 // (256 stratified subframes, transforms interpolated).
 //
 //   ReportMotionBlur [--size W H] [--frames N] [--subframes S] [--out DIR]
+//                    [--scenes a,b,...] [--quick]
+//
+// --quick measures only radius 32 with 16 samples and 2 and 8 subframes
+// (for trying a change; the committed results use the full grid).
 //
 // Scenes: a model turning in front of a static camera and the camera
 // orbiting a focal object (the design notes' two cases), a fast sphere
 // crossing a textured background, a thin fast rod, and a near sphere moving
 // over a far textured square moving the other way; and nine copies of the
-// turning model (45 actors), where a subframe costs more. Every method draws with
-// vtkDeferredLightingPass (vtkSimpleMotionBlurPass: VTK's own rendering,
-// within 1/255 of it). Milliseconds are medians of N blurred frames
+// turning model (45 actors), where a subframe costs more. Every method blurs
+// vtkDeferredLightingPass's frame (sharing its G-buffer) and, marked
+// "(forward)", VTK's own rendering (vtkRenderStepsPass, with a G-buffer of
+// its own for velocity and depth), which is what vtkSimpleMotionBlurPass
+// accumulates; the two differ by at most 1/255. CAMERA_ONLY (forward) is in
+// the CSV, not the plot. Milliseconds are medians of N blurred frames
 // (vtkSimpleMotionBlurPass: the K renders one blurred picture needs); RMSE
 // over all pixels in [0, 1]. Writes DIR/report_motion_blur.csv, .png (VTK
 // charts) and, per scene, the reference and the pictures of each method.
@@ -232,6 +239,10 @@ int main(int argc, char* argv[])
 {
   int width = 1280, height = 720, frames = 5, subframes = 256;
   std::string out = "out/motion_blur";
+  const std::vector<std::string> allScenes = { "turning_model", "camera_orbit", "fast_object",
+    "thin_object", "opposing", "heavy_scene" };
+  std::vector<std::string> chosen = allScenes;
+  bool quick = false;
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
@@ -252,9 +263,26 @@ int main(int argc, char* argv[])
     {
       out = argv[++i];
     }
+    else if (arg == "--scenes" && i + 1 < argc)
+    {
+      chosen.clear();
+      std::string list = argv[++i];
+      for (size_t start = 0; start <= list.size();)
+      {
+        const size_t end = std::min(list.find(',', start), list.size());
+        chosen.push_back(list.substr(start, end - start));
+        start = end + 1;
+      }
+    }
+    else if (arg == "--quick")
+    {
+      quick = true;
+    }
     else
     {
-      std::fprintf(stderr, "usage: %s [--size W H] [--frames N] [--subframes S] [--out DIR]\n",
+      std::fprintf(stderr,
+        "usage: %s [--size W H] [--frames N] [--subframes S] [--out DIR] [--scenes a,b,...] "
+        "[--quick]\n",
         argv[0]);
       return EXIT_FAILURE;
     }
@@ -264,8 +292,21 @@ int main(int argc, char* argv[])
     return EXIT_FAILURE;
   }
   const double shutter = 0.5;
-  const std::vector<std::string> scenes = { "turning_model", "camera_orbit", "fast_object",
-    "thin_object", "opposing", "heavy_scene" };
+  std::vector<std::string> scenes;
+  for (const std::string& name : chosen)
+  {
+    if (std::find(allScenes.begin(), allScenes.end(), name) == allScenes.end())
+    {
+      std::fprintf(stderr, "unknown scene %s\n", name.c_str());
+      return EXIT_FAILURE;
+    }
+    scenes.push_back(name);
+  }
+  const std::vector<int> radii = quick ? std::vector<int>{ 32 } : std::vector<int>{ 16, 32 };
+  const std::vector<int> sampleCounts =
+    quick ? std::vector<int>{ 16 } : std::vector<int>{ 8, 16, 32 };
+  const std::vector<int> subframeCounts =
+    quick ? std::vector<int>{ 2, 8 } : std::vector<int>{ 2, 4, 8, 16, 32 };
   const char* methodNames[3] = { "RADIUS", "CAMERA_ONLY", "RECONSTRUCTION" };
   std::vector<Row> rows;
 
@@ -283,19 +324,43 @@ int main(int argc, char* argv[])
     const std::vector<float> reference =
       vtkReferenceMotionBlur::Accumulate(window, setTime, shutter, subframes);
     WritePicture(out + "/" + name + "_reference.png", reference, width, height);
-    setTime(1.0);
-    const double sharpMs = Timed(window);
-    const std::vector<float> sharp = vtkReferenceMotionBlur::Capture(window);
-    rows.push_back({ name, "sharp frame", "-", sharpMs, vtkReferenceMotionBlur::RMSE(reference, sharp) });
-
-    for (int method = 0; method < 3; ++method)
+    // The sharp frame, drawn by the lighting pass and by VTK's own
+    // rendering (the delegate vtkSimpleMotionBlurPass is given).
+    vtkNew<vtkRenderStepsPass> forwardSteps;
+    for (int forward = 0; forward < 2; ++forward)
     {
-      for (int radius : { 16, 32 })
+      renderer->SetPass(forward ? static_cast<vtkRenderPass*>(forwardSteps) : lighting);
+      setTime(1.0);
+      std::vector<double> times;
+      for (int frame = 0; frame < frames + 1; ++frame)
       {
-        for (int samples : { 8, 16, 32 })
+        const double ms = Timed(window);
+        if (frame > 0)
+        {
+          times.push_back(ms);
+        }
+      }
+      const std::vector<float> sharp = vtkReferenceMotionBlur::Capture(window);
+      rows.push_back({ name, forward ? "sharp frame (forward)" : "sharp frame", "-", Median(times),
+        vtkReferenceMotionBlur::RMSE(reference, sharp) });
+    }
+    renderer->SetPass(lighting);
+
+    // Each method over the lighting pass (sharing its G-buffer) and over
+    // VTK's own rendering (with a G-buffer of its own for velocity and depth).
+    for (int variant = 0; variant < 6; ++variant)
+    {
+      const int method = variant % 3;
+      const bool forward = variant >= 3;
+      const std::string methodName =
+        std::string(methodNames[method]) + (forward ? " (forward)" : "");
+      for (int radius : radii)
+      {
+        for (int samples : sampleCounts)
         {
           vtkNew<vtkRadiusMotionBlurPass> blur;
-          blur->SetDelegatePass(lighting);
+          vtkNew<vtkRenderStepsPass> steps;
+          blur->SetDelegatePass(forward ? static_cast<vtkRenderPass*>(steps) : lighting);
           blur->SetMethod(method);
           blur->SetShutter(shutter);
           blur->SetMaximumRadius(radius);
@@ -314,22 +379,23 @@ int main(int argc, char* argv[])
             }
           }
           const std::vector<float> picture = vtkReferenceMotionBlur::Capture(window);
-          rows.push_back({ name, methodNames[method],
+          rows.push_back({ name, methodName,
             "radius " + std::to_string(radius) + ", " + std::to_string(samples) + " samples",
             Median(times), vtkReferenceMotionBlur::RMSE(reference, picture) });
-          if (radius == 32 && samples == 16)
+          if (radius == 32 && samples == 16 && !forward)
           {
             WritePicture(
               out + "/" + name + "_" + methodNames[method] + ".png", picture, width, height);
           }
           renderer->SetPass(lighting);
-          blur->SetDelegatePass(nullptr);
           blur->ReleaseGraphicsResources(window);
+          blur->SetDelegatePass(nullptr);
         }
       }
     }
+    forwardSteps->ReleaseGraphicsResources(window);
 
-    for (int k : { 2, 4, 8, 16, 32 })
+    for (int k : subframeCounts)
     {
       // vtkSimpleMotionBlurPass hands its delegate no framebuffer in the
       // render state, which VTK's own passes expect (the lighting pass
@@ -342,7 +408,7 @@ int main(int argc, char* argv[])
       renderer->SetPass(simple);
       std::vector<double> times;
       std::vector<float> picture;
-      for (int frame = 0; frame < std::max(1, frames / 2); ++frame)
+      for (int frame = 0; frame < frames + 1; ++frame)
       {
         double total = 0.0;
         for (int i = 0; i < k; ++i)
@@ -350,7 +416,10 @@ int main(int argc, char* argv[])
           setTime(1.0 + shutter * ((i + 0.5) / k - 0.5));
           total += Timed(window);
         }
-        times.push_back(total);
+        if (frame > 0) // the first builds the programs
+        {
+          times.push_back(total);
+        }
       }
       picture = vtkReferenceMotionBlur::Capture(window);
       rows.push_back({ name, "vtkSimpleMotionBlurPass", std::to_string(k) + " subframes",
@@ -383,10 +452,12 @@ int main(int argc, char* argv[])
   view->GetRenderWindow()->SetOffScreenRendering(1);
   view->GetRenderWindow()->SetSize(1500, 800);
   view->GetRenderer()->SetBackground(1, 1, 1);
-  const char* methods[5] = { "RADIUS", "CAMERA_ONLY", "RECONSTRUCTION", "vtkSimpleMotionBlurPass",
-    "sharp frame" };
-  const unsigned char colors[5][3] = { { 40, 90, 200 }, { 60, 160, 60 }, { 130, 50, 170 },
-    { 200, 60, 40 }, { 90, 90, 90 } };
+  const int series = 8;
+  const char* methods[series] = { "RADIUS", "CAMERA_ONLY", "RECONSTRUCTION",
+    "vtkSimpleMotionBlurPass", "sharp frame", "RADIUS (forward)", "RECONSTRUCTION (forward)",
+    "sharp frame (forward)" };
+  const unsigned char colors[series][3] = { { 40, 90, 200 }, { 60, 160, 60 }, { 130, 50, 170 },
+    { 200, 60, 40 }, { 90, 90, 90 }, { 120, 170, 240 }, { 200, 140, 230 }, { 170, 170, 170 } };
   for (size_t s = 0; s < scenes.size(); ++s)
   {
     vtkNew<vtkChartXY> chart;
@@ -397,7 +468,7 @@ int main(int argc, char* argv[])
     chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("ms per blurred frame");
     chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
     chart->GetAxis(vtkAxis::LEFT)->SetTitle("RMSE against accumulation");
-    for (int m = 0; m < 5; ++m)
+    for (int m = 0; m < series; ++m)
     {
       std::vector<std::pair<double, double>> points;
       for (const Row& row : rows)
@@ -420,7 +491,9 @@ int main(int argc, char* argv[])
       }
       table->AddColumn(x);
       table->AddColumn(y);
-      vtkPlot* plot = chart->AddPlot(m == 4 ? vtkChart::POINTS : vtkChart::LINE);
+      // Settings of one method (radius x samples) do not lie on one curve:
+      // points; vtkSimpleMotionBlurPass's subframe counts do: a line.
+      vtkPlot* plot = chart->AddPlot(m == 3 ? vtkChart::LINE : vtkChart::POINTS);
       plot->SetInputData(table, 0, 1);
       plot->SetColor(colors[m][0], colors[m][1], colors[m][2], 255);
       plot->SetWidth(2.0);
