@@ -444,7 +444,8 @@ int main(int argc, char* argv[])
   {
     std::printf("%-14s %-24s %-26s %10.2f %8.4f\n", row.Scene.c_str(), row.Method.c_str(),
       row.Setting.c_str(), row.Milliseconds, row.RMSE);
-    csv << row.Scene << "," << row.Method << "," << row.Setting << "," << width << "," << height
+    // Settings hold commas ("radius 16, 8 samples"): quoted.
+    csv << row.Scene << "," << row.Method << ",\"" << row.Setting << "\"," << width << "," << height
         << "," << row.Milliseconds << "," << row.RMSE << "\n";
   }
 
