@@ -601,6 +601,15 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
     this->MotionDetected = true;
   }
 
+  // Every prop of the frame is tracked, whether or not velocity is written
+  // this frame: a motion blur pass leaves the velocity channel out on
+  // static frames, and the first moving frame after them still needs last
+  // frame's matrices (the draws below find their entry already computed).
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    internals.Track(s->GetPropArray()[i], this->FrameCount, this->MotionDetected);
+  }
+
   ostate->PushFramebufferBindings();
   if (!this->UpdateTargets(renWin, width, height))
   {

@@ -39,7 +39,8 @@
  *   on the CPU in double precision and applied to the view-space position,
  *   so it is immune to VTK's coordinate shift/scale and to huge offsets.
  *   A prop's first frame (and its first after being hidden or removed) has
- *   zero velocity.
+ *   zero velocity. Props are tracked on every Render(), with or without this
+ *   channel, so a pass can request it on the first moving frame only.
  *
  * Only opaque geometry of props the G-buffer can hold (CanHold(): actors
  * with VTK's poly-data mappers and non-PBR materials) goes into it; the

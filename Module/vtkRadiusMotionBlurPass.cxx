@@ -20,6 +20,7 @@
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
+#include "vtkWeakPointer.h"
 #include "vtk_glew.h"
 
 #include "vtkGBufferCommon.h"
@@ -44,6 +45,9 @@ public:
   vtkShaderProgram* BlurProgram = nullptr; // owned by the window's shader cache
   int BlurProgramMethod = -1;
   vtkSmartPointer<vtkOpenGLVertexArrayObject> TileArray;
+  // The G-buffer this pass added the velocity channel to (and may remove it
+  // from again); one that had it already keeps it.
+  vtkWeakPointer<vtkGBufferPass> VelocityRequestedFrom;
 };
 
 vtkStandardNewMacro(vtkRadiusMotionBlurPass);
@@ -119,12 +123,25 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   const int h = viewport[3];
   vtkDeferredLightingPass* lighting = vtkDeferredLightingPass::SafeDownCast(this->DelegatePass);
   vtkGBufferPass* gbuffer = lighting ? lighting->GetGBufferPass() : this->GBufferPass;
-  gbuffer->RequestChannel(vtkGBufferPass::VELOCITY);
   gbuffer->RequestChannel(vtkGBufferPass::DEPTH);
 
   // On a static frame an own G-buffer is not drawn at all (its tracker just
-  // counts the frame), and the delegate's frame is left untouched.
+  // counts the frame), and the delegate's frame is left untouched. The
+  // velocity channel is asked for only on moving frames, and given back on
+  // static ones unless somebody else asked for it too, so a still scene
+  // allocates and writes no velocity (the G-buffer tracks props without it).
   const bool motion = renWin && w > 0 && h > 0 && gbuffer->PredictMotion(s);
+  if (motion && !gbuffer->HasChannel(vtkGBufferPass::VELOCITY))
+  {
+    gbuffer->RequestChannel(vtkGBufferPass::VELOCITY);
+    internals.VelocityRequestedFrom = gbuffer;
+  }
+  else if (!motion && internals.VelocityRequestedFrom == gbuffer)
+  {
+    gbuffer->SetChannels(
+      gbuffer->GetChannels() & ~vtkGBufferPass::GetChannelBit(vtkGBufferPass::VELOCITY));
+    internals.VelocityRequestedFrom = nullptr;
+  }
   if (!lighting)
   {
     if (motion || gbuffer->GetFrameCount() == 0)

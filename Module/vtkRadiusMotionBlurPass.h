@@ -62,7 +62,10 @@
  * (camera and prop matrices unchanged, see vtkGBufferPass::PredictMotion)
  * is drawn by the delegate straight into the target, bit-identical to an
  * unblurred frame and at no extra cost (an own G-buffer is not drawn
- * either); GetBlurApplied() tells.
+ * either); GetBlurApplied() tells. The G-buffer's velocity channel is
+ * requested on moving frames only and dropped again on static ones (unless
+ * something else requested it), so a still scene allocates and writes no
+ * velocity.
  */
 
 #ifndef vtkRadiusMotionBlurPass_h

@@ -1,7 +1,8 @@
 // A static frame is not blurred: the delegate draws straight into the
-// target, bit-identical to the delegate alone, and the pass says it did not
-// run; a moving frame is blurred. With a plain VTK delegate and with the
-// deferred lighting pass.
+// target, bit-identical to the delegate alone, the pass says it did not
+// run, and no velocity target is allocated; the first moving frame after
+// static ones is blurred (it differs from the delegate's sharp frame). With
+// a plain VTK delegate and with the deferred lighting pass.
 #include "vtkMotionBlurTestUtilities.h"
 
 #include "vtkRenderStepsPass.h"
@@ -37,6 +38,12 @@ int TestMotionBlurStatic(int, char*[])
     check(!blur->GetBlurApplied(), "static frame not blurred");
     check(vtkMotionBlurTest::MaxDifference(alone, still) == 0,
       "static frame bit-identical to the delegate alone");
+    vtkGBufferPass* gbuffer = lightingDelegate
+      ? vtkDeferredLightingPass::SafeDownCast(delegate)->GetGBufferPass()
+      : blur->GetGBufferPass();
+    check(!gbuffer->HasChannel(vtkGBufferPass::VELOCITY) &&
+        !gbuffer->GetChannelTexture(vtkGBufferPass::VELOCITY),
+      "a static scene has no velocity target");
 
     if (!lightingDelegate)
     {
@@ -50,12 +57,27 @@ int TestMotionBlurStatic(int, char*[])
     scene.Isosurface->RotateZ(10.0);
     window->Render();
     const std::vector<unsigned char> moving = vtkDeferredLightingTest::Capture(window);
-    int differing = 0;
-    vtkMotionBlurTest::MaxDifference(still, moving, &differing);
     check(blur->GetBlurApplied(), "moving frame blurred");
-    check(differing > 100, "the moving frame changed");
+    check(gbuffer->GetChannelTexture(vtkGBufferPass::VELOCITY) != nullptr,
+      "a moving frame has velocity");
+    renderer->SetPass(delegate);
+    window->Render();
+    int differing = 0;
+    vtkMotionBlurTest::MaxDifference(vtkDeferredLightingTest::Capture(window), moving, &differing);
+    check(differing > 100, "the first moving frame differs from its sharp picture");
     std::printf("%s delegate: static identical, moving frame blurred (%d values differ)\n",
       lightingDelegate ? "lighting" : "VTK", differing);
+    renderer->SetPass(blur);
+    window->Render(); // static again: velocity given back
+    check(!blur->GetBlurApplied() && !gbuffer->HasChannel(vtkGBufferPass::VELOCITY),
+      "static again: no blur, no velocity written");
+    if (lightingDelegate)
+    {
+      // (An own G-buffer is not drawn on static frames, so it frees the
+      // target when it is next drawn.)
+      check(!gbuffer->GetChannelTexture(vtkGBufferPass::VELOCITY),
+        "static again: the lighting pass's G-buffer released its velocity target");
+    }
     blur->ReleaseGraphicsResources(window);
   }
   return check.ExitCode();
