@@ -39,6 +39,7 @@ class vtkRadiusMotionBlurPass::vtkInternals
 public:
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   vtkSmartPointer<vtkTextureObject> Color;
+  bool ColorIsFloat = false;
   vtkSmartPointer<vtkTextureObject> TileMax;
   vtkSmartPointer<vtkTextureObject> NeighbourMax;
   std::unique_ptr<vtkOpenGLQuadHelper> TileQuad;
@@ -180,9 +181,32 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   ostate->vtkglGetIntegerv(GL_DRAW_BUFFER0, &targetBuffer);
 
   // Its colour is copied into a texture for the gather (a blit also
-  // resolves a multisampled target); its depth stays in the target.
-  vtkDeferredPassUtilities::ReserveTarget(
-    internals.Color, renWin, w, h, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, VTK_UNSIGNED_CHAR);
+  // resolves a multisampled target); its depth stays in the target. A float
+  // target (inside vtkToneMappingPass, say) is copied as float, so bright
+  // values are not clipped at 1 before tone mapping.
+  int componentType = GL_UNSIGNED_NORMALIZED;
+  if (target != 0)
+  {
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, static_cast<GLenum>(targetBuffer),
+      GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &componentType);
+  }
+  const bool floatTarget = componentType == GL_FLOAT;
+  if (internals.Color && internals.ColorIsFloat != floatTarget)
+  {
+    internals.Color->ReleaseGraphicsResources(renWin);
+    internals.Color = nullptr;
+  }
+  internals.ColorIsFloat = floatTarget;
+  if (floatTarget)
+  {
+    vtkDeferredPassUtilities::ReserveTarget(
+      internals.Color, renWin, w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT);
+  }
+  else
+  {
+    vtkDeferredPassUtilities::ReserveTarget(
+      internals.Color, renWin, w, h, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, VTK_UNSIGNED_CHAR);
+  }
   const int tile = this->MaximumRadius;
   const int tw = (w + tile - 1) / tile;
   const int th = (h + tile - 1) / tile;

@@ -29,6 +29,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestMotionBlurStatic.cxx,NO_VALID
   TestMotionBlurStability.cxx,NO_VALID
   TestMotionBlurReference.cxx,NO_VALID
+  TestMotionBlurTargets.cxx,NO_VALID
   )
 vtk_test_cxx_executable(vtkDeferredCxxTests tests RENDERING_FACTORY)
 target_link_libraries(vtkDeferredCxxTests PRIVATE vtkDeferredReference)
