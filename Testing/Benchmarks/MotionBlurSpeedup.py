@@ -35,7 +35,7 @@ def main(path):
             for row in mine if row["method"] == "vtkSimpleMotionBlurPass")
         best = None
         for row in mine:
-            if row["method"].startswith(("vtkSimpleMotionBlurPass", "sharp frame")):
+            if row["method"].startswith(("vtkSimpleMotionBlurPass", "sharp frame", "static frame")):
                 continue
             cost = accumulation_cost(curve, float(row["rmse"]))
             if cost is not None:

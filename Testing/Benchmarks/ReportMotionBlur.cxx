@@ -344,6 +344,28 @@ int main(int argc, char* argv[])
       rows.push_back({ name, forward ? "sharp frame (forward)" : "sharp frame", "-", Median(times),
         vtkReferenceMotionBlur::RMSE(reference, sharp) });
     }
+    {
+      // A still frame through the blur pass: drawn straight through, no
+      // velocity written; it should cost what the lighting pass alone does.
+      vtkNew<vtkRadiusMotionBlurPass> blur;
+      blur->SetDelegatePass(lighting);
+      renderer->SetPass(blur);
+      setTime(1.0);
+      std::vector<double> times;
+      for (int frame = 0; frame < frames + 2; ++frame)
+      {
+        const double ms = Timed(window);
+        if (frame > 1) // the first two set up the tracking
+        {
+          times.push_back(ms);
+        }
+      }
+      rows.push_back({ name, "static frame (blur pass)", "-", Median(times),
+        vtkReferenceMotionBlur::RMSE(reference, vtkReferenceMotionBlur::Capture(window)) });
+      renderer->SetPass(lighting);
+      blur->SetDelegatePass(nullptr);
+      blur->ReleaseGraphicsResources(window);
+    }
     renderer->SetPass(lighting);
 
     // Each method over the lighting pass (sharing its G-buffer) and over
