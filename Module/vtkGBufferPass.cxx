@@ -153,6 +153,7 @@ struct TrackedProp
   Matrix PreviousModel;
   std::array<float, 16> PrevVCToClip; // for this frame, GL column-major
   bool Moving = false;                 // moved on screen since last frame
+  bool TopLevel = false; // one of the render state's props (else a part, an LOD's own actor)
 };
 
 // The very view and projection matrices VTK's mappers use (row-major; VTK
@@ -259,6 +260,10 @@ TrackedProp& vtkGBufferPass::vtkInternals::Track(
   entry.HasPrevious = continuing && this->HasPreviousCamera;
   entry.PreviousModel = continuing ? entry.Model : model;
   entry.Model = model;
+  if (entry.Prop != prop)
+  {
+    entry.TopLevel = false;
+  }
   entry.Prop = prop;
   entry.Frame = frame;
 
@@ -607,7 +612,7 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
   // frame's matrices (the draws below find their entry already computed).
   for (int i = 0; i < s->GetPropArrayCount(); ++i)
   {
-    internals.Track(s->GetPropArray()[i], this->FrameCount, this->MotionDetected);
+    internals.Track(s->GetPropArray()[i], this->FrameCount, this->MotionDetected).TopLevel = true;
   }
 
   ostate->PushFramebufferBindings();
@@ -647,9 +652,19 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
   ostate->PopFramebufferBindings();
 
   // Props not drawn this frame (removed, hidden, deleted) leave the tracker.
+  // Without velocity, what the mappers draw is not looked at: the parts of
+  // assemblies and the actors LOD props draw (tracked only when drawn with
+  // velocity) keep last frame's entry, as on a frame MarkStaticFrame()
+  // counts, so the next frame with velocity still finds their matrices.
+  const bool velocityWritten = internals.Attachment[TARGET_VELOCITY] >= 0;
   for (auto it = internals.Tracker.begin(); it != internals.Tracker.end();)
   {
-    if (it->second.Frame != this->FrameCount || !it->second.Prop)
+    TrackedProp& entry = it->second;
+    if (entry.Prop && !velocityWritten && !entry.TopLevel && entry.Frame + 1 == this->FrameCount)
+    {
+      entry.Frame = this->FrameCount;
+    }
+    if (entry.Frame != this->FrameCount || !entry.Prop)
     {
       it = internals.Tracker.erase(it);
     }

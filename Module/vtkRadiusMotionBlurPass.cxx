@@ -49,10 +49,29 @@ public:
   // The G-buffer this pass added the velocity channel to (and may remove it
   // from again); one that had it already keeps it.
   vtkWeakPointer<vtkGBufferPass> VelocityRequestedFrom;
+  int StillFrames = 0; // consecutive frames without motion
+
+  // Take back a velocity channel this pass added.
+  void GiveBackVelocity()
+  {
+    if (this->VelocityRequestedFrom)
+    {
+      this->VelocityRequestedFrom->SetChannels(this->VelocityRequestedFrom->GetChannels() &
+        ~vtkGBufferPass::GetChannelBit(vtkGBufferPass::VELOCITY));
+    }
+    this->VelocityRequestedFrom = nullptr;
+  }
 };
 
+namespace
+{
+// Still frames after which velocity is given back: changing the G-buffer's
+// channels makes every mapper rebuild its shader, which should not happen
+// at each pause of an interaction.
+const int StillFramesKeepingVelocity = 8;
+}
+
 vtkStandardNewMacro(vtkRadiusMotionBlurPass);
-vtkCxxSetObjectMacro(vtkRadiusMotionBlurPass, DelegatePass, vtkRenderPass);
 
 //------------------------------------------------------------------------------
 vtkRadiusMotionBlurPass::vtkRadiusMotionBlurPass()
@@ -76,7 +95,28 @@ vtkRadiusMotionBlurPass::~vtkRadiusMotionBlurPass()
     vtkErrorMacro("ReleaseGraphicsResources() was not called before destruction.");
   }
   this->SetDelegatePass(nullptr);
+  this->Internals->GiveBackVelocity();
   this->GBufferPass->Delete();
+}
+
+//------------------------------------------------------------------------------
+void vtkRadiusMotionBlurPass::SetDelegatePass(vtkRenderPass* delegatePass)
+{
+  if (delegatePass == this->DelegatePass)
+  {
+    return;
+  }
+  this->Internals->GiveBackVelocity(); // the G-buffer it was taken from may go with it
+  if (this->DelegatePass)
+  {
+    this->DelegatePass->UnRegister(this);
+  }
+  this->DelegatePass = delegatePass;
+  if (this->DelegatePass)
+  {
+    this->DelegatePass->Register(this);
+  }
+  this->Modified();
 }
 
 //------------------------------------------------------------------------------
@@ -98,6 +138,10 @@ void vtkRadiusMotionBlurPass::SetMethod(int method)
 //------------------------------------------------------------------------------
 void vtkRadiusMotionBlurPass::SetGBufferPass(vtkGBufferPass* gbuffer)
 {
+  if (gbuffer && gbuffer != this->GBufferPass)
+  {
+    this->Internals->GiveBackVelocity();
+  }
   if (!vtkDeferredPassUtilities::SwapGBuffer(this, this->GBufferPass, gbuffer))
   {
     vtkWarningMacro("SetGBufferPass(nullptr) ignored: the pass needs a G-buffer.");
@@ -128,20 +172,19 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
 
   // On a static frame an own G-buffer is not drawn at all (its tracker just
   // counts the frame), and the delegate's frame is left untouched. The
-  // velocity channel is asked for only on moving frames, and given back on
-  // static ones unless somebody else asked for it too, so a still scene
+  // velocity channel is asked for on moving frames, and given back after a
+  // few still ones unless somebody else had asked for it, so a still scene
   // allocates and writes no velocity (the G-buffer tracks props without it).
   const bool motion = renWin && w > 0 && h > 0 && gbuffer->PredictMotion(s);
+  internals.StillFrames = motion ? 0 : internals.StillFrames + 1;
   if (motion && !gbuffer->HasChannel(vtkGBufferPass::VELOCITY))
   {
     gbuffer->RequestChannel(vtkGBufferPass::VELOCITY);
     internals.VelocityRequestedFrom = gbuffer;
   }
-  else if (!motion && internals.VelocityRequestedFrom == gbuffer)
+  else if (internals.StillFrames >= StillFramesKeepingVelocity)
   {
-    gbuffer->SetChannels(
-      gbuffer->GetChannels() & ~vtkGBufferPass::GetChannelBit(vtkGBufferPass::VELOCITY));
-    internals.VelocityRequestedFrom = nullptr;
+    internals.GiveBackVelocity();
   }
   if (!lighting)
   {
@@ -207,7 +250,10 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
     vtkDeferredPassUtilities::ReserveTarget(
       internals.Color, renWin, w, h, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, VTK_UNSIGNED_CHAR);
   }
-  const int tile = this->MaximumRadius;
+  // A tile is at least as wide as the largest blur radius, so its 3 x 3
+  // neighbourhood holds every pixel whose streak can reach it; at least 8
+  // pixels, so that small radii do not make a quad of every pixel.
+  const int tile = std::max(this->MaximumRadius, 8);
   const int tw = (w + tile - 1) / tile;
   const int th = (h + tile - 1) / tile;
   for (auto* maxima : { &internals.TileMax, &internals.NeighbourMax })
@@ -248,9 +294,12 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
     fbo->AddColorAttachment(0, internals.Color);
     fbo->ActivateDrawBuffers(1);
     ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<unsigned int>(target));
+    int targetReadBuffer = GL_NONE;
+    ostate->vtkglGetIntegerv(GL_READ_BUFFER, &targetReadBuffer);
     ostate->vtkglReadBuffer(static_cast<unsigned int>(targetBuffer));
     glBlitFramebuffer(viewport[0], viewport[1], viewport[0] + w, viewport[1] + h, 0, 0, w, h,
       GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    ostate->vtkglReadBuffer(static_cast<unsigned int>(targetReadBuffer)); // the target's own state
 
     // Tile maxima of the blur vectors, then their 3 x 3 neighbourhood maxima.
     ostate->vtkglViewport(0, 0, tw, th);
@@ -344,13 +393,14 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   vtkMatrix4x4::Transpose(cameraMotion, glMatrix);
   blur->SetUniformMatrix("cameraPrevVCToClip", glMatrix);
   {
+    // The renderer's scissor (its viewport, or the camera's scissor
+    // rectangle) is kept; the quads are clipped to the viewport.
+    vtkOpenGLState::ScopedglViewport savedViewport(ostate);
     vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
     vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
     ostate->vtkglDisable(GL_DEPTH_TEST);
     ostate->vtkglDisable(GL_BLEND);
     ostate->vtkglViewport(viewport[0], viewport[1], w, h);
-    ostate->vtkglScissor(viewport[0], viewport[1], w, h);
-    ostate->vtkglEnable(GL_SCISSOR_TEST);
     if (!internals.TileArray)
     {
       internals.TileArray = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
@@ -399,6 +449,7 @@ void vtkRadiusMotionBlurPass::ReleaseGraphicsResources(vtkWindow* w)
     internals.Framebuffer->ReleaseGraphicsResources(w);
     internals.Framebuffer = nullptr;
   }
+  internals.GiveBackVelocity();
   if (this->DelegatePass)
   {
     this->DelegatePass->ReleaseGraphicsResources(w);

@@ -63,9 +63,13 @@
  * is drawn by the delegate straight into the target, bit-identical to an
  * unblurred frame and at no extra cost (an own G-buffer is not drawn
  * either); GetBlurApplied() tells. The G-buffer's velocity channel is
- * requested on moving frames only and dropped again on static ones (unless
- * something else requested it), so a still scene allocates and writes no
- * velocity.
+ * requested on moving frames only, and dropped again after 8 still frames
+ * (a change of channels makes the mappers rebuild their shaders, which
+ * should not happen at every pause of an interaction), when the delegate
+ * or G-buffer changes, and in ReleaseGraphicsResources(); a still scene
+ * allocates and writes no velocity. A channel that was requested before
+ * this pass asked is left alone (requests are a mask: one made after this
+ * pass's is not told apart from it).
  */
 
 #ifndef vtkRadiusMotionBlurPass_h
@@ -129,7 +133,8 @@ public:
   ///@{
   /**
    * Largest blur radius in pixels (half a streak); faster motion is
-   * clamped. Also the tile size of the velocity maxima. Default 16.
+   * clamped. Also the tile size of the velocity maxima (8 at the least).
+   * Default 16.
    */
   vtkSetClampMacro(MaximumRadius, int, 1, 64);
   vtkGetMacro(MaximumRadius, int);

@@ -26,7 +26,8 @@ void main()
   if (mode == 0)
   {
     // The largest raw velocity first (scaling and clamping keep the order);
-    // NaN fails the comparison and infinity the bound, so neither wins.
+    // NaN fails the comparison and infinity the bound (gbBlurVector's, on
+    // the scaled length), so neither wins.
     ivec2 first = tile * tileSize;
     for (int j = 0; j < tileSize; ++j)
     {
@@ -34,7 +35,7 @@ void main()
       {
         vec2 v = texelFetch(sourceTexture, min(first + ivec2(i, j), sourceSize - 1), 0).rg;
         float l = dot(v, v);
-        if (l > bestLength && l < 1e30)
+        if (l > bestLength && 0.25 * shutter * shutter * l < 1e30)
         {
           best = v;
           bestLength = l;

@@ -8,8 +8,10 @@
 #include "vtkMotionBlurTestUtilities.h"
 
 #include "vtkLight.h"
-#include "vtkTestErrorObserver.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkToneMappingPass.h"
+#include "vtk_glew.h"
 
 int TestMotionBlurTargets(int, char*[])
 {
@@ -35,8 +37,6 @@ int TestMotionBlurTargets(int, char*[])
     vtkNew<vtkRadiusMotionBlurPass> blur;
     blur->SetDelegatePass(lighting);
     blur->SetMethod(vtkRadiusMotionBlurPass::RECONSTRUCTION);
-    vtkNew<vtkTest::ErrorObserver> errors;
-    blur->AddObserver(vtkCommand::ErrorEvent, errors);
     vtkNew<vtkToneMappingPass> toneMapping;
     toneMapping->SetToneMappingType(vtkToneMappingPass::Reinhard);
     toneMapping->SetDelegatePass(blur);
@@ -44,11 +44,23 @@ int TestMotionBlurTargets(int, char*[])
     renderer->SetPass(blurred);
     window->Render();
     window->Render();
+    vtkOpenGLRenderWindow* glWindow = vtkOpenGLRenderWindow::SafeDownCast(window);
+    if (!toneMapped)
+    {
+      check(glWindow->GetRenderFramebuffer()->GetMultiSamples() > 1,
+        "the window's render framebuffer is multisampled");
+    }
     square->AddPosition(0.3, 0, 0); // about 8 pixels a frame
+    glWindow->MakeCurrent();
+    while (glGetError() != GL_NO_ERROR)
+    {
+    }
     window->Render();
+    // (Release builds do not check GL errors inside VTK: ask GL itself.)
+    glWindow->MakeCurrent();
+    check(glGetError() == GL_NO_ERROR, "no GL errors");
     const std::vector<unsigned char> picture = vtkDeferredLightingTest::Capture(window);
     check(blur->GetBlurApplied(), "the moving square is blurred");
-    check(errors->GetError() == 0, "no GL or other errors");
     // The sharp frame of the same state, through the same target.
     blur->SetDelegatePass(nullptr);
     toneMapping->SetDelegatePass(lighting);
