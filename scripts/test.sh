@@ -6,6 +6,8 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/setup.sh
 cd build
-# Serially: with two test processes opening windows at once, Xvfb now and
-# then refuses a connection ("bad X server connection").
-xvfb-run -a -s "-screen 0 1920x1080x24" ctest --output-on-failure "$@"
+# -noreset: by default Xvfb resets itself whenever its last client leaves,
+# and refuses connections while it does, so a test that closed its last
+# window and opens the next one now and then died with "bad X server
+# connection" (12 of 60 runs of TestMotionBlurStatic; 0 of 60 with it).
+xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" ctest -j2 --output-on-failure "$@"
