@@ -86,7 +86,7 @@ int main(int argc, char* argv[])
     {
       // The turntable, blurred by the reconstruction filter.
       auto blur = vtkSmartPointer<vtkRadiusMotionBlurPass>::New();
-      blur->SetMethod(vtkRadiusMotionBlurPass::RECONSTRUCTION);
+      blur->SetMethod(vtkRadiusMotionBlurPass::COVERAGE);
       blur->SetShutter(1.0);
       blur->SetDelegatePass(vtkSmartPointer<vtkDeferredLightingPass>::New());
       renderer->SetPass(blur);

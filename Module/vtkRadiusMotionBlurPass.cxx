@@ -122,10 +122,10 @@ void vtkRadiusMotionBlurPass::SetDelegatePass(vtkRenderPass* delegatePass)
 //------------------------------------------------------------------------------
 void vtkRadiusMotionBlurPass::SetMethod(int method)
 {
-  if (method < RADIUS || method > RECONSTRUCTION)
+  if (method < RADIUS || method > COVERAGE)
   {
-    vtkWarningMacro("SetMethod(" << method << ") refused: use RADIUS, CAMERA_ONLY or "
-                                            "RECONSTRUCTION.");
+    vtkWarningMacro("SetMethod(" << method << ") refused: use RADIUS, CAMERA_ONLY, "
+                                            "RECONSTRUCTION or COVERAGE.");
     return;
   }
   if (method != this->Method)
@@ -461,7 +461,7 @@ void vtkRadiusMotionBlurPass::ReleaseGraphicsResources(vtkWindow* w)
 void vtkRadiusMotionBlurPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  const char* methods[3] = { "RADIUS", "CAMERA_ONLY", "RECONSTRUCTION" };
+  const char* methods[4] = { "RADIUS", "CAMERA_ONLY", "RECONSTRUCTION", "COVERAGE" };
   os << indent << "Method: " << methods[this->Method] << "\n";
   os << indent << "Shutter: " << this->Shutter << "\n";
   os << indent << "MaximumRadius: " << this->MaximumRadius << "\n";

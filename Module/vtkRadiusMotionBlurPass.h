@@ -47,7 +47,23 @@
  *   applied to the depth buffer; camera motion only.
  * - RECONSTRUCTION: McGuire et al. 2012, "A Reconstruction Filter for
  *   Plausible Motion Blur": tile and neighbour maxima, soft depth
- *   comparison, cone and cylinder weights, jittered samples.
+ *   comparison, cone and cylinder weights, jittered samples. Its weights
+ *   favour the moving surface over what lies behind it (same-depth samples
+ *   weigh about three times a background one), so a moving object's own
+ *   edges stay nearly opaque.
+ * - COVERAGE: this module's method, the most accurate of the four against
+ *   accumulated subframes (see ReportMotionBlur). The samples along the
+ *   neighbourhood's motion are sorted into three layers against the pixel:
+ *   in front of it, on its surface (near its depth or moving with it),
+ *   behind it. The front layer covers the pixel for the share of the
+ *   shutter each of its streaks spends there (as RADIUS counts
+ *   neighbours); under it the pixel's surface shows the colours its own
+ *   streak sweeps over, for the fraction of that streak that lies on the
+ *   surface, and the layer behind (the deeper samples within the streak)
+ *   shows through the rest. So the edges of a moving object turn
+ *   see-through over the background they uncover, as under a real
+ *   shutter, which a gather that never takes colour from deeper pixels
+ *   cannot show. Same cost as RECONSTRUCTION.
  *
  * Cost: the delegate draws into the target as usual; its colour is copied
  * into a texture (one blit), and the blur is drawn as one quad per tile of
@@ -93,13 +109,15 @@ public:
   {
     RADIUS = 0,
     CAMERA_ONLY = 1,
-    RECONSTRUCTION = 2
+    RECONSTRUCTION = 2,
+    COVERAGE = 3
   };
 
   ///@{
   /**
-   * The blur method; see the class description. Default RADIUS. An unknown
-   * value is refused with a warning.
+   * The blur method; see the class description. Default RADIUS (the design
+   * notes' method); COVERAGE is the most accurate. An unknown value is
+   * refused with a warning.
    */
   virtual void SetMethod(int method);
   vtkGetMacro(Method, int);

@@ -10,6 +10,8 @@
 //   2 RECONSTRUCTION: McGuire et al. 2012, "A Reconstruction Filter for
 //     Plausible Motion Blur": neighbourhood maximum, soft depth comparison,
 //     cone and cylinder weights, jittered samples.
+//   3 COVERAGE: shares of the shutter in three depth layers (in front, on
+//     the pixel's surface, behind), composited front to back.
 // Drawn only over tiles whose neighbourhood moves (vtkMotionBlurTilesVS),
 // on top of the delegate's frame, whose depth stays as it is.
 
@@ -50,6 +52,42 @@ float gbNoise(vec2 pixel)
   return fract(52.9829189 * fract(dot(pixel, vec2(0.06711056, 0.00583715))));
 }
 
+// Sample i of `samples` along the neighbourhood's motion `line`: jittered
+// along it, and by up to half a pixel across it (`across`, unit length).
+ivec2 gbSampleOnLine(ivec2 pixel, int i, vec2 line, vec2 across, float jitter)
+{
+  float t = mix(-1.0, 1.0, (float(i) + 0.5 + jitter) / float(samples));
+  float sideways = fract(jitter * 13.7 + float(i) * 0.618034) - 0.5;
+  return clamp(pixel + ivec2(round(t * line + sideways * across)), ivec2(0), ivec2(size) - 1);
+}
+
+// The share of the shutter that the streak of a neighbour (blur vector v,
+// offset d from it to the pixel) spends on the pixel: one pixel of a streak
+// 2|v| long, times the length of line a sample stands for (spacing). 0 when
+// the streak passes farther than 0.75 pixel from the pixel or ends short of
+// it, or when the neighbour moves less than half a pixel (no direction to
+// test against, and normalize(0) is undefined).
+float gbStreakShare(vec2 d, vec2 v, float spacing)
+{
+  float speed = length(v);
+  if (speed < 0.5)
+  {
+    return 0.0;
+  }
+  vec2 direction = v / speed;
+  float along = dot(d, direction);
+  float across = abs(d.x * direction.y - d.y * direction.x);
+  return (abs(along) <= speed && across <= 0.75) ? spacing / (2.0 * speed) : 0.0;
+}
+
+// Whether two blur vectors belong to one moving surface: within 25 % of the
+// faster (a curved surface turns away in depth, but moves along).
+bool gbMovesWith(vec2 a, vec2 b)
+{
+  vec2 relative = a - b;
+  return dot(relative, relative) <= 0.0625 * max(max(dot(a, a), dot(b, b)), 0.25);
+}
+
 void main()
 {
   ivec2 pixel = ivec2(texCoord * size);
@@ -79,34 +117,19 @@ void main()
   float covered = 0.0;
   for (int i = 0; i < samples; ++i)
   {
-    float t = mix(-1.0, 1.0, (float(i) + 0.5 + jitter) / float(samples));
-    float sideways = fract(jitter * 13.7 + float(i) * 0.618034) - 0.5;
-    ivec2 q = clamp(pixel + ivec2(round(t * neighbourMax + sideways * perpendicular)),
-      ivec2(0), limit);
+    ivec2 q = gbSampleOnLine(pixel, i, neighbourMax, perpendicular, jitter);
     if (q == pixel)
     {
       continue; // the pixel's own share is what is left below
     }
     vec3 motionQ = gbMotion(q);
-    vec2 vQ = motionQ.xy;
-    float speed = length(vQ);
-    if (speed < 0.5)
-    {
-      continue; // no direction to test against (and normalize(0) is undefined)
-    }
-    vec2 direction = vQ / speed;
-    vec2 d = vec2(pixel - q);
-    float along = dot(d, direction);
-    float across = abs(d.x * direction.y - d.y * direction.x);
     // The neighbour's streak covers p: along its own velocity, within the
     // velocity's length either way; and it is not behind p. A neighbour on
     // the surface p is on, moving with it, is not hidden by p however its
     // depth runs (a curved surface turns away), so it counts too.
-    vec2 relative = vQ - motionP.xy;
-    bool withP = dot(relative, relative) <= 0.0625 * speed * speed;
-    if (abs(along) <= speed && across <= 0.75 && (motionQ.z <= motionP.z + softDepth || withP))
+    float share = gbStreakShare(vec2(pixel - q), motionQ.xy, spacing);
+    if (share > 0.0 && (motionQ.z <= motionP.z + softDepth || gbMovesWith(motionQ.xy, motionP.xy)))
     {
-      float share = spacing / (2.0 * speed);
       sum += share * texelFetch(colorTexture, q, 0);
       covered += share;
     }
@@ -135,6 +158,63 @@ void main()
     sum += texelFetch(colorTexture, clamp(pixel + ivec2(round(t * v)), ivec2(0), limit), 0);
   }
   gl_FragData[0] = sum / float(samples);
+#elif MOTION_BLUR_METHOD == 3
+  // Coverage in depth layers. The samples along the neighbourhood's motion
+  // fall in three layers against p: in front of p, on p's surface (near its
+  // depth, or moving with it), behind p. The front layer covers p with the
+  // share of the shutter each of its streaks spends on p (as in RADIUS).
+  // p's surface shows, under it, the colours its own streak sweeps over p,
+  // but only for the share of that streak that lies on the surface: beyond
+  // the surface's edge the streak uncovers the layer behind, whose colour
+  // the deeper samples within the streak give. So a moving object's own
+  // edges turn see-through, as under a real shutter, which a gather that
+  // never takes colour from deeper pixels cannot show.
+  vec3 motionP = gbMotion(pixel);
+  float reach = length(motionP.xy); // p's half streak
+  vec2 dominant = normalize(neighbourMax);
+  vec2 perpendicular = vec2(-dominant.y, dominant.x);
+  float spacing = 2.0 * length(neighbourMax) / float(samples); // line per sample
+  vec4 front = vec4(0.0);
+  float frontCover = 0.0;
+  vec4 surface = centre;
+  float surfaceCount = 1.0;
+  vec4 behind = vec4(0.0);
+  float behindCount = 0.0;
+  for (int i = 0; i < samples; ++i)
+  {
+    ivec2 q = gbSampleOnLine(pixel, i, neighbourMax, perpendicular, jitter);
+    if (q == pixel)
+    {
+      continue;
+    }
+    vec3 motionQ = gbMotion(q);
+    vec4 colorQ = texelFetch(colorTexture, q, 0);
+    vec2 d = vec2(pixel - q);
+    float within = step(length(d), reach); // inside p's own streak
+    if (abs(motionQ.z - motionP.z) <= softDepth || gbMovesWith(motionQ.xy, motionP.xy))
+    {
+      surface += within * colorQ;
+      surfaceCount += within;
+    }
+    else if (motionQ.z > motionP.z)
+    {
+      behind += within * colorQ;
+      behindCount += within;
+    }
+    else
+    {
+      float share = gbStreakShare(d, motionQ.xy, spacing);
+      front += share * colorQ;
+      frontCover += share;
+    }
+  }
+  vec4 frontColor = frontCover > 0.0 ? front / frontCover : centre;
+  vec4 surfaceColor = surface / surfaceCount; // counts p itself: never 0
+  float onSurface = surfaceCount / (surfaceCount + behindCount);
+  vec4 behindColor = behindCount > 0.0 ? behind / behindCount : surfaceColor;
+  float a = min(frontCover, 1.0);
+  gl_FragData[0] =
+    a * frontColor + (1.0 - a) * mix(behindColor, surfaceColor, onSurface);
 #else
   vec3 motionP = gbMotion(pixel);
   float speedP = max(length(motionP.xy), 0.5);

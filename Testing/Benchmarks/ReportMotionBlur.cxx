@@ -1,4 +1,4 @@
-// ReportMotionBlur: motion blur error against run time, for the three
+// ReportMotionBlur: motion blur error against run time, for the four
 // methods of vtkRadiusMotionBlurPass and VTK's vtkSimpleMotionBlurPass
 // (2 to 32 subframes), against the temporal integral over the shutter
 // (256 stratified subframes, transforms interpolated).
@@ -307,7 +307,7 @@ int main(int argc, char* argv[])
     quick ? std::vector<int>{ 16 } : std::vector<int>{ 8, 16, 32 };
   const std::vector<int> subframeCounts =
     quick ? std::vector<int>{ 2, 8 } : std::vector<int>{ 2, 4, 8, 16, 32 };
-  const char* methodNames[3] = { "RADIUS", "CAMERA_ONLY", "RECONSTRUCTION" };
+  const char* methodNames[4] = { "RADIUS", "CAMERA_ONLY", "RECONSTRUCTION", "COVERAGE" };
   std::vector<Row> rows;
 
   vtkNew<vtkRenderWindow> window;
@@ -370,10 +370,10 @@ int main(int argc, char* argv[])
 
     // Each method over the lighting pass (sharing its G-buffer) and over
     // VTK's own rendering (with a G-buffer of its own for velocity and depth).
-    for (int variant = 0; variant < 6; ++variant)
+    for (int variant = 0; variant < 8; ++variant)
     {
-      const int method = variant % 3;
-      const bool forward = variant >= 3;
+      const int method = variant % 4;
+      const bool forward = variant >= 4;
       const std::string methodName =
         std::string(methodNames[method]) + (forward ? " (forward)" : "");
       for (int radius : radii)
@@ -475,12 +475,13 @@ int main(int argc, char* argv[])
   view->GetRenderWindow()->SetOffScreenRendering(1);
   view->GetRenderWindow()->SetSize(1500, 800);
   view->GetRenderer()->SetBackground(1, 1, 1);
-  const int series = 8;
+  const int series = 10;
   const char* methods[series] = { "RADIUS", "CAMERA_ONLY", "RECONSTRUCTION",
     "vtkSimpleMotionBlurPass", "sharp frame", "RADIUS (forward)", "RECONSTRUCTION (forward)",
-    "sharp frame (forward)" };
+    "sharp frame (forward)", "COVERAGE", "COVERAGE (forward)" };
   const unsigned char colors[series][3] = { { 40, 90, 200 }, { 60, 160, 60 }, { 130, 50, 170 },
-    { 200, 60, 40 }, { 90, 90, 90 }, { 120, 170, 240 }, { 200, 140, 230 }, { 170, 170, 170 } };
+    { 200, 60, 40 }, { 90, 90, 90 }, { 120, 170, 240 }, { 200, 140, 230 }, { 170, 170, 170 },
+    { 230, 150, 0 }, { 250, 210, 90 } };
   for (size_t s = 0; s < scenes.size(); ++s)
   {
     vtkNew<vtkChartXY> chart;

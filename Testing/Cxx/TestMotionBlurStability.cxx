@@ -90,7 +90,7 @@ Setup MakeSetup(int method, int w, int h)
 int TestMotionBlurStability(int, char*[])
 {
   vtkGBufferTest::Checker check;
-  for (int method = 0; method < 3; ++method)
+  for (int method = 0; method <= vtkRadiusMotionBlurPass::COVERAGE; ++method)
   {
     std::printf("method %d\n", method);
     Setup setup = MakeSetup(method, 200, 150);

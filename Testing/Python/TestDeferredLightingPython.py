@@ -95,8 +95,10 @@ occluded = capture()
 check(abs(occluded - deferred).max() > 0, "ambient occlusion changes the picture")
 blur = vtkRadiusMotionBlurPass()
 check([vtkRadiusMotionBlurPass.RADIUS, vtkRadiusMotionBlurPass.CAMERA_ONLY,
-       vtkRadiusMotionBlurPass.RECONSTRUCTION] == [0, 1, 2], "blur methods reachable")
-blur.SetMethod(vtkRadiusMotionBlurPass.RECONSTRUCTION)
+       vtkRadiusMotionBlurPass.RECONSTRUCTION, vtkRadiusMotionBlurPass.COVERAGE]
+      == [0, 1, 2, 3], "blur methods reachable")
+blur.SetMethod(vtkRadiusMotionBlurPass.COVERAGE)
+check(blur.GetMethod() == vtkRadiusMotionBlurPass.COVERAGE, "COVERAGE set from Python")
 blur.SetDelegatePass(lighting)
 renderer.SetPass(blur)
 window.Render()
