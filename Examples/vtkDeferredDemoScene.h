@@ -28,6 +28,8 @@
 #include "vtkTexture.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <vector>
+
 namespace vtkDeferredDemo
 {
 /// The actors of the scene, for callers that move them.
@@ -192,6 +194,27 @@ inline Scene AddScene(vtkRenderer* renderer)
   camera->Zoom(1.35);
   renderer->ResetCameraClippingRange();
   return scene;
+}
+
+/// copies x copies demo scenes side by side (36 units apart), seen from
+/// above at 30 degrees: a heavier scene for the benchmarks.
+inline std::vector<Scene> AddSceneGrid(vtkRenderer* renderer, int copies)
+{
+  std::vector<Scene> scenes;
+  for (int k = 0; k < copies * copies; ++k)
+  {
+    scenes.push_back(AddScene(renderer));
+    const Scene& scene = scenes.back();
+    for (vtkActor* actor : { scene.Isosurface.Get(), scene.Ground.Get(), scene.OpenSphere.Get(),
+           scene.Outline.Get(), scene.Cube.Get() })
+    {
+      actor->AddPosition(36.0 * (k % copies), 36.0 * (k / copies), 0.0);
+    }
+  }
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Elevation(-30);
+  renderer->ResetCameraClippingRange();
+  return scenes;
 }
 }
 

@@ -86,6 +86,29 @@ inline vtkSmartPointer<vtkTextureObject> NewNearestTexture(vtkOpenGLRenderWindow
   return texture;
 }
 
+/// For full-screen passes into a pass's own targets: saves the viewport,
+/// depth test, blending and scissor test, and turns the three off.
+class ScopedOwnTargetState
+{
+public:
+  explicit ScopedOwnTargetState(vtkOpenGLState* state)
+    : Viewport(state)
+    , DepthTest(state, GL_DEPTH_TEST)
+    , Blend(state, GL_BLEND)
+    , Scissor(state, GL_SCISSOR_TEST)
+  {
+    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglDisable(GL_BLEND);
+    state->vtkglDisable(GL_SCISSOR_TEST);
+  }
+
+private:
+  vtkOpenGLState::ScopedglViewport Viewport;
+  vtkOpenGLState::ScopedglEnableDisable DepthTest;
+  vtkOpenGLState::ScopedglEnableDisable Blend;
+  vtkOpenGLState::ScopedglEnableDisable Scissor;
+};
+
 /// Draw a full-screen quad whose fragment shader writes gl_FragDepth: every
 /// fragment lands (depth test "always", depth writes on, no blending); the
 /// previous state is restored.

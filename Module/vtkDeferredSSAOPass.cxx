@@ -168,13 +168,7 @@ bool vtkDeferredSSAOPass::ComputeAmbientOcclusion(const vtkRenderState* s, vtkGB
 
   vtkOpenGLState* ostate = renWin->GetState();
   ostate->PushFramebufferBindings();
-  vtkOpenGLState::ScopedglViewport savedViewport(ostate);
-  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable savedScissor(ostate, GL_SCISSOR_TEST);
-  ostate->vtkglDisable(GL_DEPTH_TEST);
-  ostate->vtkglDisable(GL_BLEND);
-  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  vtkDeferredPassUtilities::ScopedOwnTargetState savedState(ostate);
   ostate->vtkglViewport(0, 0, aoWidth, aoHeight);
   vtkOpenGLFramebufferObject* fbo = internals.Framebuffer;
   fbo->Bind(GL_FRAMEBUFFER);

@@ -282,13 +282,8 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
     return;
   }
   {
-    vtkOpenGLState::ScopedglViewport savedViewport(ostate);
-    vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
-    vtkOpenGLState::ScopedglEnableDisable savedScissor(ostate, GL_SCISSOR_TEST);
-    ostate->vtkglDisable(GL_DEPTH_TEST);
-    ostate->vtkglDisable(GL_BLEND);
-    ostate->vtkglDisable(GL_SCISSOR_TEST); // the blit is scissored too
+    // (The blit is scissored too: the scissor test is off.)
+    vtkDeferredPassUtilities::ScopedOwnTargetState savedState(ostate);
     ostate->PushFramebufferBindings();
     fbo->Bind(GL_FRAMEBUFFER);
     fbo->AddColorAttachment(0, internals.Color);

@@ -22,8 +22,9 @@
 
 #include "vtkDeferredDemoScene.h"
 
+#include "vtkBenchmarkUtilities.h"
+
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -50,37 +51,14 @@ const Setup Setups[] = {
   { "gbuffer_depth_attachment_only_fill", 0, false },
 };
 
-double Median(std::vector<double> values)
-{
-  std::sort(values.begin(), values.end());
-  const size_t n = values.size();
-  return n == 0 ? 0.0 : (n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]));
-}
-
 // The child: render `frames` timed frames of one configuration and print
 // their times in milliseconds, one per line.
 int RunConfiguration(const Setup& setup, int width, int height, int frames, int copies)
 {
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(width, height);
+  auto window = vtkBenchmark::NewOffscreenWindow(width, height);
   vtkNew<vtkRenderer> renderer;
   window->AddRenderer(renderer);
-  std::vector<vtkDeferredDemo::Scene> scenes;
-  for (int k = 0; k < copies * copies; ++k)
-  {
-    scenes.push_back(vtkDeferredDemo::AddScene(renderer));
-    const vtkDeferredDemo::Scene& scene = scenes.back();
-    for (vtkActor* actor : { scene.Isosurface.Get(), scene.Ground.Get(), scene.OpenSphere.Get(),
-           scene.Outline.Get(), scene.Cube.Get() })
-    {
-      actor->AddPosition(36.0 * (k % copies), 36.0 * (k / copies), 0.0);
-    }
-  }
-  renderer->ResetCamera();
-  renderer->GetActiveCamera()->Elevation(-30);
-  renderer->ResetCameraClippingRange();
+  std::vector<vtkDeferredDemo::Scene> scenes = vtkDeferredDemo::AddSceneGrid(renderer, copies);
   vtkNew<vtkGBufferPass> gbuffer;
   if (setup.Channels >= 0)
   {
@@ -95,13 +73,10 @@ int RunConfiguration(const Setup& setup, int width, int height, int frames, int 
     {
       scene.Isosurface->RotateZ(2.0);
     }
-    const auto start = std::chrono::steady_clock::now();
-    window->Render();
-    window->WaitForCompletion();
-    const auto stop = std::chrono::steady_clock::now();
+    const double ms = vtkBenchmark::TimedRender(window);
     if (frame >= settle)
     {
-      std::printf("%.4f\n", std::chrono::duration<double, std::milli>(stop - start).count());
+      std::printf("%.4f\n", ms);
     }
   }
   gbuffer->ReleaseGraphicsResources(window);
@@ -192,7 +167,7 @@ int main(int argc, char* argv[])
     }
   }
 
-  const double reference = Median(milliseconds[0]);
+  const double reference = vtkBenchmark::Median(milliseconds[0]);
   std::ofstream out(csv);
   out << "configuration,width,height,frames,actors,median_ms,min_ms,max_ms,ratio_to_vtk_forward\n";
   std::printf("%dx%d, %d frames each in %d rounds (median), %d actors\n", width, height, frames,
@@ -201,7 +176,7 @@ int main(int argc, char* argv[])
     "ratio");
   for (size_t c = 0; c < count; ++c)
   {
-    const double median = Median(milliseconds[c]);
+    const double median = vtkBenchmark::Median(milliseconds[c]);
     const auto range = std::minmax_element(milliseconds[c].begin(), milliseconds[c].end());
     std::printf("%-36s %10.2f %10.2f %10.2f %8.3f\n", Setups[c].Name, median, *range.first,
       *range.second, median / reference);

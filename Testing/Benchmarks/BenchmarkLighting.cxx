@@ -41,14 +41,14 @@
 #include "vtkTextProperty.h"
 #include "vtkWindowToImageFilter.h"
 
+#include "vtkBenchmarkUtilities.h"
+
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -57,30 +57,18 @@ namespace
 std::vector<int> ParseList(const char* text)
 {
   std::vector<int> values;
-  std::stringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ','))
+  for (const std::string& item : vtkBenchmark::SplitList(text))
   {
     values.push_back(std::max(1, std::atoi(item.c_str())));
   }
   return values;
 }
 
-double Median(std::vector<double> values)
-{
-  std::sort(values.begin(), values.end());
-  const size_t n = values.size();
-  return n == 0 ? 0.0 : (n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]));
-}
-
 // The child process: one configuration, prints one time (ms) per line.
 int RunConfiguration(
   bool deferred, int lights, int objects, int width, int height, int frames)
 {
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(width, height);
+  auto window = vtkBenchmark::NewOffscreenWindow(width, height);
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0.1, 0.1, 0.12);
   window->AddRenderer(renderer);
@@ -156,13 +144,10 @@ int RunConfiguration(
   {
     camera->Azimuth(0.5);
     renderer->ResetCameraClippingRange();
-    const auto start = std::chrono::steady_clock::now();
-    window->Render();
-    window->WaitForCompletion();
-    const auto stop = std::chrono::steady_clock::now();
+    const double ms = vtkBenchmark::TimedRender(window);
     if (frame >= settle)
     {
-      std::printf("%.4f\n", std::chrono::duration<double, std::milli>(stop - start).count());
+      std::printf("%.4f\n", ms);
     }
   }
   lighting->ReleaseGraphicsResources(window);
@@ -353,7 +338,7 @@ int main(int argc, char* argv[])
           << width << "," << height << ",0,,,\n";
       continue;
     }
-    const double median = Median(run.Milliseconds);
+    const double median = vtkBenchmark::Median(run.Milliseconds);
     const auto range = std::minmax_element(run.Milliseconds.begin(), run.Milliseconds.end());
     std::printf("%-8s %-9s %7d %8d %10.2f %10.2f\n", run.Study.c_str(), method, run.Lights,
       run.Objects, median, *range.first);

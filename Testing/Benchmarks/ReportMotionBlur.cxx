@@ -52,8 +52,9 @@
 #include "vtkDeferredDemoScene.h"
 #include "vtkReferenceMotionBlur.h"
 
+#include "vtkBenchmarkUtilities.h"
+
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -64,22 +65,6 @@
 
 namespace
 {
-double Median(std::vector<double> values)
-{
-  std::sort(values.begin(), values.end());
-  const size_t n = values.size();
-  return n == 0 ? 0.0 : (n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]));
-}
-
-double Timed(vtkRenderWindow* window)
-{
-  const auto start = std::chrono::steady_clock::now();
-  window->Render();
-  window->WaitForCompletion();
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-    .count();
-}
-
 void WritePicture(const std::string& path, const std::vector<float>& rgb, int w, int h)
 {
   vtkNew<vtkImageData> image;
@@ -161,20 +146,8 @@ std::function<void(double)> BuildScene(const std::string& name, vtkRenderer* ren
   {
     // Nine copies of the demo scene (45 actors): rendering a subframe costs
     // more, blurring one does not.
-    auto scenes = std::make_shared<std::vector<vtkDeferredDemo::Scene>>();
-    for (int k = 0; k < 9; ++k)
-    {
-      scenes->push_back(vtkDeferredDemo::AddScene(renderer));
-      const vtkDeferredDemo::Scene& scene = scenes->back();
-      for (vtkActor* actor : { scene.Isosurface.Get(), scene.Ground.Get(), scene.OpenSphere.Get(),
-             scene.Outline.Get(), scene.Cube.Get() })
-      {
-        actor->AddPosition(36.0 * (k % 3), 36.0 * (k / 3), 0.0);
-      }
-    }
-    renderer->ResetCamera();
-    camera->Elevation(-30);
-    renderer->ResetCameraClippingRange();
+    auto scenes = std::make_shared<std::vector<vtkDeferredDemo::Scene>>(
+      vtkDeferredDemo::AddSceneGrid(renderer, 3));
     return [renderer, scenes](double t) {
       for (auto& scene : *scenes)
       {
@@ -265,14 +238,7 @@ int main(int argc, char* argv[])
     }
     else if (arg == "--scenes" && i + 1 < argc)
     {
-      chosen.clear();
-      std::string list = argv[++i];
-      for (size_t start = 0; start <= list.size();)
-      {
-        const size_t end = std::min(list.find(',', start), list.size());
-        chosen.push_back(list.substr(start, end - start));
-        start = end + 1;
-      }
+      chosen = vtkBenchmark::SplitList(argv[++i]);
     }
     else if (arg == "--quick")
     {
@@ -310,10 +276,7 @@ int main(int argc, char* argv[])
   const char* methodNames[4] = { "RADIUS", "CAMERA_ONLY", "RECONSTRUCTION", "COVERAGE" };
   std::vector<Row> rows;
 
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(width, height);
+  auto window = vtkBenchmark::NewOffscreenWindow(width, height);
   for (const std::string& name : scenes)
   {
     vtkNew<vtkRenderer> renderer;
@@ -334,15 +297,15 @@ int main(int argc, char* argv[])
       std::vector<double> times;
       for (int frame = 0; frame < frames + 1; ++frame)
       {
-        const double ms = Timed(window);
+        const double ms = vtkBenchmark::TimedRender(window);
         if (frame > 0)
         {
           times.push_back(ms);
         }
       }
       const std::vector<float> sharp = vtkReferenceMotionBlur::Capture(window);
-      rows.push_back({ name, forward ? "sharp frame (forward)" : "sharp frame", "-", Median(times),
-        vtkReferenceMotionBlur::RMSE(reference, sharp) });
+      rows.push_back({ name, forward ? "sharp frame (forward)" : "sharp frame", "-",
+        vtkBenchmark::Median(times), vtkReferenceMotionBlur::RMSE(reference, sharp) });
     }
     {
       // A still frame through the blur pass: drawn straight through, no
@@ -354,13 +317,13 @@ int main(int argc, char* argv[])
       std::vector<double> times;
       for (int frame = 0; frame < frames + 2; ++frame)
       {
-        const double ms = Timed(window);
+        const double ms = vtkBenchmark::TimedRender(window);
         if (frame > 1) // the first two set up the tracking
         {
           times.push_back(ms);
         }
       }
-      rows.push_back({ name, "static frame (blur pass)", "-", Median(times),
+      rows.push_back({ name, "static frame (blur pass)", "-", vtkBenchmark::Median(times),
         vtkReferenceMotionBlur::RMSE(reference, vtkReferenceMotionBlur::Capture(window)) });
       renderer->SetPass(lighting);
       blur->SetDelegatePass(nullptr);
@@ -394,7 +357,7 @@ int main(int argc, char* argv[])
             setTime(0.0);
             window->Render();
             setTime(1.0);
-            const double ms = Timed(window);
+            const double ms = vtkBenchmark::TimedRender(window);
             if (frame > 0)
             {
               times.push_back(ms);
@@ -403,7 +366,7 @@ int main(int argc, char* argv[])
           const std::vector<float> picture = vtkReferenceMotionBlur::Capture(window);
           rows.push_back({ name, methodName,
             "radius " + std::to_string(radius) + ", " + std::to_string(samples) + " samples",
-            Median(times), vtkReferenceMotionBlur::RMSE(reference, picture) });
+            vtkBenchmark::Median(times), vtkReferenceMotionBlur::RMSE(reference, picture) });
           if (radius == 32 && samples == 16 && !forward)
           {
             WritePicture(
@@ -436,7 +399,7 @@ int main(int argc, char* argv[])
         for (int i = 0; i < k; ++i)
         {
           setTime(1.0 + shutter * ((i + 0.5) / k - 0.5));
-          total += Timed(window);
+          total += vtkBenchmark::TimedRender(window);
         }
         if (frame > 0) // the first builds the programs
         {
@@ -445,7 +408,7 @@ int main(int argc, char* argv[])
       }
       picture = vtkReferenceMotionBlur::Capture(window);
       rows.push_back({ name, "vtkSimpleMotionBlurPass", std::to_string(k) + " subframes",
-        Median(times), vtkReferenceMotionBlur::RMSE(reference, picture) });
+        vtkBenchmark::Median(times), vtkReferenceMotionBlur::RMSE(reference, picture) });
       if (k == 8)
       {
         WritePicture(out + "/" + name + "_vtkSimpleMotionBlurPass.png", picture, width, height);

@@ -39,39 +39,30 @@
 #include "vtkAmbientOcclusionScenes.h"
 #include "vtkReferenceAmbientOcclusion.h"
 
+#include "vtkBenchmarkUtilities.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 namespace
 {
-double Median(std::vector<double> values)
-{
-  std::sort(values.begin(), values.end());
-  const size_t n = values.size();
-  return n == 0 ? 0.0 : (n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]));
-}
-
 double TimeFrames(vtkRenderWindow* window, int frames)
 {
   std::vector<double> times;
   for (int frame = 0; frame < frames + 2; ++frame)
   {
-    const auto start = std::chrono::steady_clock::now();
-    window->Render();
-    window->WaitForCompletion();
-    const auto stop = std::chrono::steady_clock::now();
+    const double ms = vtkBenchmark::TimedRender(window);
     if (frame >= 2)
     {
-      times.push_back(std::chrono::duration<double, std::milli>(stop - start).count());
+      times.push_back(ms);
     }
   }
-  return Median(times);
+  return vtkBenchmark::Median(times);
 }
 
 void WriteGrey(const std::string& path, const std::vector<float>& values, int w, int h,
@@ -142,13 +133,7 @@ int main(int argc, char* argv[])
     }
     else if (arg == "--scenes" && i + 1 < argc)
     {
-      scenes.clear();
-      std::stringstream list(argv[++i]);
-      std::string item;
-      while (std::getline(list, item, ','))
-      {
-        scenes.push_back(item);
-      }
+      scenes = vtkBenchmark::SplitList(argv[++i]);
     }
     else
     {
@@ -169,10 +154,7 @@ int main(int argc, char* argv[])
   std::vector<Row> rows;
   for (const std::string& name : scenes)
   {
-    vtkNew<vtkRenderWindow> window;
-    window->SetOffScreenRendering(1);
-    window->SetMultiSamples(0);
-    window->SetSize(width, height);
+    auto window = vtkBenchmark::NewOffscreenWindow(width, height);
     vtkNew<vtkRenderer> renderer;
     window->AddRenderer(renderer);
     if (!vtkAmbientOcclusionScenes::AddScene(renderer, name))

@@ -1,0 +1,58 @@
+// vtkBenchmarkUtilities.h: what the benchmark and report programs share:
+// medians, timed renders, offscreen windows, comma-separated arguments.
+#ifndef vtkBenchmarkUtilities_h
+#define vtkBenchmarkUtilities_h
+
+#include "vtkRenderWindow.h"
+#include "vtkSmartPointer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace vtkBenchmark
+{
+inline double Median(std::vector<double> values)
+{
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  return n == 0 ? 0.0 : (n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]));
+}
+
+/// Milliseconds of one Render(), until the GPU is done with it.
+inline double TimedRender(vtkRenderWindow* window)
+{
+  const auto start = std::chrono::steady_clock::now();
+  window->Render();
+  window->WaitForCompletion();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+    .count();
+}
+
+/// An offscreen window of the given size, without multisampling.
+inline vtkSmartPointer<vtkRenderWindow> NewOffscreenWindow(int width, int height)
+{
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(width, height);
+  return window;
+}
+
+/// "a,b,c" as {"a", "b", "c"}.
+inline std::vector<std::string> SplitList(const std::string& text)
+{
+  std::vector<std::string> items;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ','))
+  {
+    items.push_back(item);
+  }
+  return items;
+}
+}
+
+#endif
