@@ -1,7 +1,13 @@
 set(classes
+  vtkDeferredFrameReport
   vtkDeferredLightingPass
+  vtkDeferredMotionTracker
+  vtkDeferredPipeline
+  vtkDeferredPropCompositor
   vtkDeferredSSAOPass
   vtkGBufferPass
+  vtkGBufferShaderInjection
+  vtkGBufferTargets
   vtkRadiusMotionBlurPass)
 
 # Shaders are kept as .glsl files and turned into C strings at build time.
@@ -9,6 +15,7 @@ set(shader_files
   glsl/vtkDeferredLightingFS.glsl
   glsl/vtkGBufferCommon.glsl
   glsl/vtkGBufferDisplayFS.glsl
+  glsl/vtkGBufferVelocityFS.glsl
   glsl/vtkMotionBlurCommon.glsl
   glsl/vtkMotionBlurFS.glsl
   glsl/vtkMotionBlurTileMaxFS.glsl

@@ -204,7 +204,8 @@ double vtkDeferredLightingPass::GetLightRange(vtkLight* light)
 }
 
 //------------------------------------------------------------------------------
-void vtkDeferredLightingPass::UpdateLights(vtkRenderer* ren, int width, int height)
+void vtkDeferredLightingPass::UpdateLights(
+  vtkRenderer* ren, vtkGBufferPass* gbuffer, int width, int height)
 {
   vtkInternals& internals = *this->Internals;
   vtkOpenGLRenderer* glRen = vtkOpenGLRenderer::SafeDownCast(ren);
@@ -291,7 +292,7 @@ void vtkDeferredLightingPass::UpdateLights(vtkRenderer* ren, int width, int heig
   if (tiling)
   {
     vtkNew<vtkMatrix4x4> projectionMatrix;
-    this->GBufferPass->GetProjectionMatrix(projectionMatrix);
+    gbuffer->GetProjectionMatrix(projectionMatrix);
     const double* p = projectionMatrix->GetData();
     double clipping[2];
     camera->GetClippingRange(clipping);
@@ -388,16 +389,42 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
   gbuffer->DisplayEnabledOff();
   gbuffer->Render(s);
   this->NumberOfRenderedProps += gbuffer->GetNumberOfRenderedProps();
-  if (gbuffer->GetWidth() != viewport[2] || gbuffer->GetHeight() != viewport[3])
-  {
-    return; // the G-buffer warned
-  }
-  this->UpdateLights(ren, viewport[2], viewport[3]);
   vtkDeferredSSAOPass* ssao = this->AmbientOcclusionPass;
   if (ssao && !ssao->ComputeAmbientOcclusion(s, gbuffer))
   {
     ssao = nullptr;
   }
+  if (!this->RenderLighting(s, gbuffer, ssao))
+  {
+    return;
+  }
+  this->NumberOfRenderedProps += gbuffer->RenderForwardProps(s);
+  if (this->DrawNonOpaqueProps)
+  {
+    this->NumberOfRenderedProps += gbuffer->RenderNonOpaqueProps(s);
+  }
+  vtkOpenGLCheckErrorMacro("failed after vtkDeferredLightingPass::Render");
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredLightingPass::RenderLighting(
+  const vtkRenderState* s, vtkGBufferPass* gbuffer, vtkDeferredSSAOPass* ssao)
+{
+  vtkInternals& internals = *this->Internals;
+  vtkRenderer* ren = s->GetRenderer();
+  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  int viewport[4];
+  vtkGBufferPass::GetRenderViewport(s, viewport);
+  if (!renWin || !gbuffer || gbuffer->GetWidth() != viewport[2] ||
+    gbuffer->GetHeight() != viewport[3] ||
+    !gbuffer->GetChannelTexture(vtkGBufferPass::MATERIAL) ||
+    !gbuffer->GetChannelTexture(vtkGBufferPass::NORMAL) ||
+    !gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH) ||
+    !gbuffer->GetChannelTexture(vtkGBufferPass::ALBEDO))
+  {
+    return false; // the G-buffer warned, or lacks a channel lighting reads
+  }
+  this->UpdateLights(ren, gbuffer, viewport[2], viewport[3]);
 
   vtkOpenGLState* ostate = renWin->GetState();
   vtkDeferredPassUtilities::BeginViewport(renWin, ren, viewport);
@@ -433,7 +460,7 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
   if (!program || !program->GetCompiled())
   {
     vtkErrorMacro("Could not build the deferred lighting shader.");
-    return;
+    return false;
   }
 
   if (!internals.LightTexture)
@@ -492,12 +519,16 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
     ssao->DeactivateSampleTextures();
   }
 
-  this->NumberOfRenderedProps += gbuffer->RenderForwardProps(s);
-  if (this->DrawNonOpaqueProps)
-  {
-    this->NumberOfRenderedProps += gbuffer->RenderNonOpaqueProps(s);
-  }
-  vtkOpenGLCheckErrorMacro("failed after vtkDeferredLightingPass::Render");
+  return true;
+}
+
+//------------------------------------------------------------------------------
+vtkTypeInt64 vtkDeferredLightingPass::GetAllocatedBytes()
+{
+  vtkInternals& internals = *this->Internals;
+  return vtkDeferredPassUtilities::TextureBytes(internals.LightTexture) +
+    vtkDeferredPassUtilities::TextureBytes(internals.TileTexture) +
+    vtkDeferredPassUtilities::TextureBytes(internals.TileIndexTexture);
 }
 
 //------------------------------------------------------------------------------

@@ -94,6 +94,25 @@ public:
   void Render(const vtkRenderState* s) override;
 
   /**
+   * Light the frame from a G-buffer its owner filled (with ALBEDO, NORMAL,
+   * DEPTH and MATERIAL at the state's viewport size), into the framebuffer
+   * bound now: clears the viewport as the renderer would, then writes the
+   * lit colour and the G-buffer's depth. `occlusion` (may be nullptr), computed
+   * from the same G-buffer, darkens the light. Draws no other props (see
+   * vtkGBufferPass::RenderForwardProps()). This is the stage
+   * vtkDeferredPipeline runs; Render() is it plus its own G-buffer. Returns
+   * false (drawing nothing) if the G-buffer lacks a channel or the size.
+   */
+  bool RenderLighting(
+    const vtkRenderState* s, vtkGBufferPass* gbuffer, vtkDeferredSSAOPass* occlusion);
+
+  /**
+   * GPU memory held by the light and tile textures, in bytes (the
+   * G-buffer's is its own).
+   */
+  vtkTypeInt64 GetAllocatedBytes();
+
+  /**
    * Release the shaders and textures of this pass and of its G-buffer.
    */
   void ReleaseGraphicsResources(vtkWindow* w) override;
@@ -130,7 +149,7 @@ protected:
   ~vtkDeferredLightingPass() override;
 
   // Fill the light and tile textures from the renderer's lights.
-  void UpdateLights(vtkRenderer* ren, int width, int height);
+  void UpdateLights(vtkRenderer* ren, vtkGBufferPass* gbuffer, int width, int height);
 
   vtkGBufferPass* GBufferPass;
   vtkDeferredSSAOPass* AmbientOcclusionPass;

@@ -140,6 +140,19 @@ inline void BeginViewport(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, const
   }
 }
 
+/// GPU memory of a texture in bytes (0 for nullptr or one not allocated).
+inline vtkTypeInt64 TextureBytes(vtkTextureObject* texture)
+{
+  if (!texture || !texture->GetHandle())
+  {
+    return 0;
+  }
+  const int type = texture->GetVTKDataType();
+  const int typeSize = type == VTK_FLOAT ? 4 : (type == VTK_UNSIGNED_SHORT ? 2 : 1);
+  return static_cast<vtkTypeInt64>(texture->GetWidth()) * texture->GetHeight() *
+    texture->GetComponents() * typeSize;
+}
+
 /// Allocate a colour target of the given formats, or resize it.
 inline void ReserveTarget(vtkSmartPointer<vtkTextureObject>& texture,
   vtkOpenGLRenderWindow* renWin, int width, int height, unsigned int internalFormat,

@@ -293,9 +293,31 @@ void vtkDeferredSSAOPass::Render(const vtkRenderState* s)
     return;
   }
 
-  vtkOpenGLState* ostate = renWin->GetState();
   vtkDeferredPassUtilities::BeginViewport(renWin, ren, viewport);
-  std::string fs;
+  if (!this->DrawOcclusion(s, gbuffer, false))
+  {
+    return;
+  }
+  // Like the G-buffer's own display: what it does not hold still appears.
+  this->NumberOfRenderedProps += gbuffer->RenderForwardProps(s);
+  this->NumberOfRenderedProps += gbuffer->RenderNonOpaqueProps(s);
+  vtkOpenGLCheckErrorMacro("failed after vtkDeferredSSAOPass::Render");
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredSSAOPass::DrawOcclusion(
+  const vtkRenderState* s, vtkGBufferPass* gbuffer, bool darkenTarget)
+{
+  vtkInternals& internals = *this->Internals;
+  vtkOpenGLRenderWindow* renWin =
+    vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
+  vtkTextureObject* depth = gbuffer->GetDepthTexture();
+  vtkTextureObject* viewDepth = gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH);
+  if (!renWin || !depth || !viewDepth || !internals.Targets[0])
+  {
+    return false;
+  }
+  std::string fs; // the source is needed only to build the program
   if (!internals.DisplayQuad)
   {
     fs = vtkSSAODisplayFS;
@@ -306,25 +328,65 @@ void vtkDeferredSSAOPass::Render(const vtkRenderState* s)
   if (!program)
   {
     vtkErrorMacro("Could not build the ambient occlusion display shader.");
-    return;
+    return false;
   }
-  vtkTextureObject* depth = gbuffer->GetDepthTexture();
-  vtkTextureObject* viewDepth = gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH);
   depth->Activate();
   viewDepth->Activate();
   program->SetUniformi("gbDepthTexture", depth->GetTextureUnit());
   program->SetUniformi("gbViewDepthTexture", viewDepth->GetTextureUnit());
-  const float size[2] = { static_cast<float>(viewport[2]), static_cast<float>(viewport[3]) };
+  const float size[2] = { static_cast<float>(gbuffer->GetWidth()),
+    static_cast<float>(gbuffer->GetHeight()) };
   program->SetUniform2f("gbSize", size);
   this->SetSampleShaderParameters(program);
-  vtkDeferredPassUtilities::RenderWithDepth(renWin, internals.DisplayQuad.get());
+  if (darkenTarget)
+  {
+    // target colour x occlusion; the target keeps its depth.
+    vtkOpenGLState* ostate = renWin->GetState();
+    vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglDepthMask savedDepthMask(ostate);
+    vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
+    vtkOpenGLState::ScopedglBlendFuncSeparate savedBlendFunc(ostate);
+    ostate->vtkglDisable(GL_DEPTH_TEST);
+    ostate->vtkglDepthMask(GL_FALSE);
+    ostate->vtkglEnable(GL_BLEND);
+    ostate->vtkglBlendFuncSeparate(GL_ZERO, GL_SRC_COLOR, GL_ZERO, GL_ONE);
+    internals.DisplayQuad->Render();
+  }
+  else
+  {
+    vtkDeferredPassUtilities::RenderWithDepth(renWin, internals.DisplayQuad.get());
+  }
   this->DeactivateSampleTextures();
   viewDepth->Deactivate();
   depth->Deactivate();
-  // Like the G-buffer's own display: what it does not hold still appears.
-  this->NumberOfRenderedProps += gbuffer->RenderForwardProps(s);
-  this->NumberOfRenderedProps += gbuffer->RenderNonOpaqueProps(s);
-  vtkOpenGLCheckErrorMacro("failed after vtkDeferredSSAOPass::Render");
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredSSAOPass::ApplyToTarget(const vtkRenderState* s, vtkGBufferPass* gbuffer)
+{
+  vtkOpenGLClearErrorMacro();
+  int viewport[4];
+  vtkGBufferPass::GetRenderViewport(s, viewport);
+  vtkOpenGLRenderWindow* renWin =
+    vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
+  if (!renWin || gbuffer->GetWidth() != viewport[2] || gbuffer->GetHeight() != viewport[3])
+  {
+    return false;
+  }
+  vtkOpenGLState* ostate = renWin->GetState();
+  vtkOpenGLState::ScopedglViewport savedViewport(ostate);
+  ostate->vtkglViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+  const bool drawn = this->DrawOcclusion(s, gbuffer, true);
+  vtkOpenGLCheckErrorMacro("failed after vtkDeferredSSAOPass::ApplyToTarget");
+  return drawn;
+}
+
+//------------------------------------------------------------------------------
+vtkTypeInt64 vtkDeferredSSAOPass::GetAllocatedBytes()
+{
+  return vtkDeferredPassUtilities::TextureBytes(this->Internals->Targets[0]) +
+    vtkDeferredPassUtilities::TextureBytes(this->Internals->Targets[1]);
 }
 
 //------------------------------------------------------------------------------

@@ -158,6 +158,20 @@ public:
   bool ComputeAmbientOcclusion(const vtkRenderState* s, vtkGBufferPass* gbuffer);
 
   /**
+   * Darken the colour of the framebuffer bound now by the occlusion
+   * computed last (ComputeAmbientOcclusion() with the same G-buffer):
+   * colour x visibility where the G-buffer has geometry; its depth is left
+   * alone. This is how vtkDeferredPipeline applies SSAO over VTK's forward
+   * lighting. Returns false if nothing was computed for this size.
+   */
+  bool ApplyToTarget(const vtkRenderState* s, vtkGBufferPass* gbuffer);
+
+  /**
+   * GPU memory held by the occlusion targets, in bytes.
+   */
+  vtkTypeInt64 GetAllocatedBytes();
+
+  /**
    * GLSL that defines `float gbAmbientOcclusion(ivec2 gbufferPixel)` for a
    * full-screen pass (needs `uniform sampler2D gbViewDepthTexture`), and
    * sets its uniforms and textures on a program.
@@ -177,6 +191,10 @@ public:
 protected:
   vtkDeferredSSAOPass();
   ~vtkDeferredSSAOPass() override;
+
+  // Draw the occlusion of the G-buffer's geometry into the bound
+  // framebuffer: as grey with its depth, or multiplied into the colour.
+  bool DrawOcclusion(const vtkRenderState* s, vtkGBufferPass* gbuffer, bool darkenTarget);
 
   vtkGBufferPass* GBufferPass;
   double Radius;

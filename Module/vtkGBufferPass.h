@@ -64,6 +64,7 @@
 
 #include <memory> // for std::unique_ptr
 
+class vtkDeferredMotionTracker;
 class vtkImageData;
 class vtkMatrix4x4;
 class vtkOpenGLFramebufferObject;
@@ -300,6 +301,13 @@ public:
   bool PredictMotion(const vtkRenderState* s);
 
   /**
+   * Track this state's camera and props for velocity as Render() would,
+   * without drawing anything (a frame on which nothing reads the
+   * G-buffer), so that the next drawn frame's velocities are right.
+   */
+  void TrackFrame(const vtkRenderState* s);
+
+  /**
    * Count a frame in which nothing moved (PredictMotion() said so) without
    * drawing it: the camera and the tracked props keep their matrices, so
    * the next frame's velocities are as if this one had been drawn. Lets a
@@ -312,7 +320,30 @@ public:
    * tracked prop's model matrix. False on a static frame and on the first
    * frame. Motion blur uses this to skip static frames.
    */
-  vtkGetMacro(MotionDetected, bool);
+  bool GetMotionDetected();
+
+  /**
+   * The tracker of camera and prop matrices behind the VELOCITY channel
+   * (and PredictMotion()); see vtkDeferredMotionTracker.
+   */
+  vtkDeferredMotionTracker* GetMotionTracker();
+
+  /**
+   * GPU memory the G-buffer's targets hold now, in bytes.
+   */
+  vtkTypeInt64 GetAllocatedBytes() const;
+
+  /**
+   * The channels allocated by the last Render() (a mask of channel bits;
+   * the requested ones plus the displayed one).
+   */
+  int GetAllocatedChannels() const;
+
+  /**
+   * Mapper shaders that lacked one of VTK's tags the G-buffer outputs hang
+   * on (each is warned about): 0 unless VTK's shaders changed.
+   */
+  vtkGetMacro(NumberOfInjectionFailures, int);
 
   /**
    * Number of Render() calls that filled the G-buffer.
@@ -342,13 +373,6 @@ protected:
   vtkGBufferPass();
   ~vtkGBufferPass() override;
 
-  // Create, resize or drop the attachments so that they match the requested
-  // channels and the size. Returns false if the framebuffer is incomplete.
-  bool UpdateTargets(vtkOpenGLRenderWindow* renWin, int width, int height);
-
-  // Record the camera matrices of this frame (and keep the last ones).
-  void UpdateCameraMatrices(vtkRenderer* ren);
-
   // Draw the opaque geometry into the bound G-buffer.
   void RenderGeometry(const vtkRenderState* s);
 
@@ -359,13 +383,12 @@ protected:
 
   vtkRenderPass* DelegatePass;
   int Channels;
-  int AllocatedChannels;
   int DisplayChannel;
   double VelocityDisplayScale;
   bool DisplayEnabled;
-  bool MotionDetected;
   vtkTypeUInt64 FrameCount;
   int NumberOfGBufferDraws;
+  int NumberOfInjectionFailures;
   int Size[2];
   vtkTimeStamp ShaderStageTime; // when the mapper shaders must change
 

@@ -3,7 +3,6 @@
 #include "vtkDeferredPassUtilities.h"
 
 #include "vtkCamera.h"
-#include "vtkDeferredLightingPass.h"
 #include "vtkGBufferPass.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
@@ -46,21 +45,7 @@ public:
   vtkShaderProgram* BlurProgram = nullptr; // owned by the window's shader cache
   int BlurProgramMethod = -1;
   vtkSmartPointer<vtkOpenGLVertexArrayObject> TileArray;
-  // The G-buffer this pass added the velocity channel to (and may remove it
-  // from again); one that had it already keeps it.
-  vtkWeakPointer<vtkGBufferPass> VelocityRequestedFrom;
   int StillFrames = 0; // consecutive frames without motion
-
-  // Take back a velocity channel this pass added.
-  void GiveBackVelocity()
-  {
-    if (this->VelocityRequestedFrom)
-    {
-      this->VelocityRequestedFrom->SetChannels(this->VelocityRequestedFrom->GetChannels() &
-        ~vtkGBufferPass::GetChannelBit(vtkGBufferPass::VELOCITY));
-    }
-    this->VelocityRequestedFrom = nullptr;
-  }
 };
 
 namespace
@@ -95,7 +80,6 @@ vtkRadiusMotionBlurPass::~vtkRadiusMotionBlurPass()
     vtkErrorMacro("ReleaseGraphicsResources() was not called before destruction.");
   }
   this->SetDelegatePass(nullptr);
-  this->Internals->GiveBackVelocity();
   this->GBufferPass->Delete();
 }
 
@@ -106,7 +90,6 @@ void vtkRadiusMotionBlurPass::SetDelegatePass(vtkRenderPass* delegatePass)
   {
     return;
   }
-  this->Internals->GiveBackVelocity(); // the G-buffer it was taken from may go with it
   if (this->DelegatePass)
   {
     this->DelegatePass->UnRegister(this);
@@ -138,10 +121,6 @@ void vtkRadiusMotionBlurPass::SetMethod(int method)
 //------------------------------------------------------------------------------
 void vtkRadiusMotionBlurPass::SetGBufferPass(vtkGBufferPass* gbuffer)
 {
-  if (gbuffer && gbuffer != this->GBufferPass)
-  {
-    this->Internals->GiveBackVelocity();
-  }
   if (!vtkDeferredPassUtilities::SwapGBuffer(this, this->GBufferPass, gbuffer))
   {
     vtkWarningMacro("SetGBufferPass(nullptr) ignored: the pass needs a G-buffer.");
@@ -166,56 +145,55 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   vtkGBufferPass::GetRenderViewport(s, viewport);
   const int w = viewport[2];
   const int h = viewport[3];
-  vtkDeferredLightingPass* lighting = vtkDeferredLightingPass::SafeDownCast(this->DelegatePass);
-  vtkGBufferPass* gbuffer = lighting ? lighting->GetGBufferPass() : this->GBufferPass;
-  gbuffer->RequestChannel(vtkGBufferPass::DEPTH);
+  vtkGBufferPass* gbuffer = this->GBufferPass;
 
-  // On a static frame an own G-buffer is not drawn at all (its tracker just
-  // counts the frame), and the delegate's frame is left untouched. The
-  // velocity channel is asked for on moving frames, and given back after a
-  // few still ones unless somebody else had asked for it, so a still scene
-  // allocates and writes no velocity (the G-buffer tracks props without it).
+  // On a static frame the G-buffer is not drawn at all (its tracker just
+  // counts the frame), and the delegate's frame is left untouched. Velocity
+  // is written on moving frames, and dropped after a few still ones, so a
+  // still scene allocates and writes no velocity (the G-buffer tracks props
+  // without it).
   const bool motion = renWin && w > 0 && h > 0 && gbuffer->PredictMotion(s);
   internals.StillFrames = motion ? 0 : internals.StillFrames + 1;
-  if (motion && !gbuffer->HasChannel(vtkGBufferPass::VELOCITY))
+  const bool velocity = motion ||
+    (gbuffer->HasChannel(vtkGBufferPass::VELOCITY) &&
+      internals.StillFrames < StillFramesKeepingVelocity);
+  gbuffer->SetChannels(vtkGBufferPass::GetChannelBit(vtkGBufferPass::DEPTH) |
+    (velocity ? vtkGBufferPass::GetChannelBit(vtkGBufferPass::VELOCITY) : 0));
+  if (motion || gbuffer->GetFrameCount() == 0)
   {
-    gbuffer->RequestChannel(vtkGBufferPass::VELOCITY);
-    internals.VelocityRequestedFrom = gbuffer;
+    gbuffer->DisplayEnabledOff();
+    gbuffer->Render(s);
   }
-  else if (internals.StillFrames >= StillFramesKeepingVelocity)
+  else
   {
-    internals.GiveBackVelocity();
-  }
-  if (!lighting)
-  {
-    if (motion || gbuffer->GetFrameCount() == 0)
-    {
-      gbuffer->DisplayEnabledOff();
-      gbuffer->Render(s);
-    }
-    else
-    {
-      gbuffer->MarkStaticFrame();
-    }
+    gbuffer->MarkStaticFrame();
   }
 
-  // The delegate draws into the target, blurred or not; on a moving frame
-  // translucent props and overlays of a lighting delegate wait until after
-  // the blur.
-  const bool drewNonOpaque = lighting ? lighting->GetDrawNonOpaqueProps() : true;
-  if (lighting && motion)
-  {
-    lighting->SetDrawNonOpaqueProps(this->BlurNonOpaqueProps);
-  }
+  // The delegate draws into the target, blurred or not.
   this->DelegatePass->Render(s);
   this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
-  if (lighting)
+  if (motion)
   {
-    lighting->SetDrawNonOpaqueProps(drewNonOpaque);
+    this->BlurFrame(s, gbuffer);
   }
-  if (!motion)
+}
+
+//------------------------------------------------------------------------------
+bool vtkRadiusMotionBlurPass::BlurFrame(const vtkRenderState* s, vtkGBufferPass* gbuffer)
+{
+  vtkOpenGLClearErrorMacro();
+  this->BlurApplied = false;
+  vtkInternals& internals = *this->Internals;
+  vtkRenderer* ren = s->GetRenderer();
+  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  int viewport[4];
+  vtkGBufferPass::GetRenderViewport(s, viewport);
+  const int w = viewport[2];
+  const int h = viewport[3];
+  if (!renWin || !gbuffer || w < 1 || h < 1 || gbuffer->GetWidth() != w ||
+    gbuffer->GetHeight() != h)
   {
-    return;
+    return false;
   }
   vtkOpenGLState* ostate = renWin->GetState();
   int target = 0;
@@ -279,7 +257,7 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   if (!tileProgram || !velocity || !viewDepth)
   {
     vtkErrorMacro("Could not set up the motion blur (shader or G-buffer missing).");
-    return;
+    return false;
   }
   {
     // (The blit is scissored too: the scissor test is off.)
@@ -343,7 +321,7 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   {
     internals.BlurProgram = nullptr;
     vtkErrorMacro("Could not build the motion blur shader.");
-    return;
+    return false;
   }
   struct Binding
   {
@@ -408,12 +386,18 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   {
     binding.Texture->Deactivate();
   }
-  if (lighting && !this->BlurNonOpaqueProps && drewNonOpaque)
-  {
-    this->NumberOfRenderedProps += gbuffer->RenderNonOpaqueProps(s);
-  }
   this->BlurApplied = true;
-  vtkOpenGLCheckErrorMacro("failed after vtkRadiusMotionBlurPass::Render");
+  vtkOpenGLCheckErrorMacro("failed after vtkRadiusMotionBlurPass::BlurFrame");
+  return true;
+}
+
+//------------------------------------------------------------------------------
+vtkTypeInt64 vtkRadiusMotionBlurPass::GetAllocatedBytes()
+{
+  vtkInternals& internals = *this->Internals;
+  return vtkDeferredPassUtilities::TextureBytes(internals.Color) +
+    vtkDeferredPassUtilities::TextureBytes(internals.TileMax) +
+    vtkDeferredPassUtilities::TextureBytes(internals.NeighbourMax);
 }
 
 //------------------------------------------------------------------------------
@@ -444,7 +428,6 @@ void vtkRadiusMotionBlurPass::ReleaseGraphicsResources(vtkWindow* w)
     internals.Framebuffer->ReleaseGraphicsResources(w);
     internals.Framebuffer = nullptr;
   }
-  internals.GiveBackVelocity();
   if (this->DelegatePass)
   {
     this->DelegatePass->ReleaseGraphicsResources(w);
@@ -461,7 +444,6 @@ void vtkRadiusMotionBlurPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Shutter: " << this->Shutter << "\n";
   os << indent << "MaximumRadius: " << this->MaximumRadius << "\n";
   os << indent << "NumberOfSamples: " << this->NumberOfSamples << "\n";
-  os << indent << "BlurNonOpaqueProps: " << this->BlurNonOpaqueProps << "\n";
   os << indent << "BlurApplied: " << this->BlurApplied << "\n";
   os << indent << "DelegatePass: " << this->DelegatePass << "\n";
 }

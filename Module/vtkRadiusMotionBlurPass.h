@@ -7,13 +7,12 @@
  * and a moving camera are smeared along their motion without rendering the
  * scene several times and without masking objects.
  *
- * Use: `blur->SetDelegatePass(lighting); renderer->SetPass(blur);`. With a
- * vtkDeferredLightingPass delegate the pass reads the lighting pass's
- * G-buffer (asking it for VELOCITY) and draws translucent props, volumes and
- * overlays after the blur, so they are not smeared (SetBlurNonOpaqueProps()
- * to smear them too). With any other delegate (vtkRenderStepsPass) it fills
- * a G-buffer of its own for velocity and depth (SetGBufferPass() shares
- * one), and blurs the whole frame.
+ * Use: in vtkDeferredPipeline (`pipeline->SetMotionBlur(true)`), which
+ * shares its G-buffer with the blur and draws translucent props, volumes
+ * and overlays after it; or on its own, `blur->SetDelegatePass(steps);
+ * renderer->SetPass(blur);`, where it fills a G-buffer of its own (DEPTH
+ * and VELOCITY, SetGBufferPass() to give one) and blurs the whole frame
+ * its delegate draws.
  *
  * Methods (SetMethod()):
  * - RADIUS (default): the radius gather of the design notes ("Deferred
@@ -78,14 +77,9 @@
  * (camera and prop matrices unchanged, see vtkGBufferPass::PredictMotion)
  * is drawn by the delegate straight into the target, bit-identical to an
  * unblurred frame and at no extra cost (an own G-buffer is not drawn
- * either); GetBlurApplied() tells. The G-buffer's velocity channel is
- * requested on moving frames only, and dropped again after 8 still frames
- * (a change of channels makes the mappers rebuild their shaders, which
- * should not happen at every pause of an interaction), when the delegate
- * or G-buffer changes, and in ReleaseGraphicsResources(); a still scene
- * allocates and writes no velocity. A channel that was requested before
- * this pass asked is left alone (requests are a mask: one made after this
- * pass's is not told apart from it).
+ * either); GetBlurApplied() tells. Velocity is written on moving frames
+ * only and dropped after 8 still ones (a change of channels makes the
+ * mappers rebuild their shaders), so a still scene allocates none.
  */
 
 #ifndef vtkRadiusMotionBlurPass_h
@@ -133,8 +127,9 @@ public:
 
   ///@{
   /**
-   * The G-buffer whose velocity and depth are used when the delegate is not
-   * a vtkDeferredLightingPass (one is created by default).
+   * The G-buffer whose velocity and depth the pass fills and uses on its own
+   * (one is created by default). The pass sets its channels (DEPTH, and
+   * VELOCITY while things move): give it one that no other pass changes.
    */
   virtual void SetGBufferPass(vtkGBufferPass* gbuffer);
   vtkGetObjectMacro(GBufferPass, vtkGBufferPass);
@@ -168,9 +163,9 @@ public:
 
   ///@{
   /**
-   * Also smear translucent props, volumes and overlays (only with a
-   * vtkDeferredLightingPass delegate; others draw them inside the blurred
-   * frame anyway). Default off.
+   * In vtkDeferredPipeline: also smear translucent props and volumes (the
+   * blur then runs after them; overlays are never blurred). On its own the
+   * pass blurs whatever its delegate draws. Default off.
    */
   vtkSetMacro(BlurNonOpaqueProps, bool);
   vtkGetMacro(BlurNonOpaqueProps, bool);
@@ -186,6 +181,20 @@ public:
    * Draw the delegate's frame, blurred; see the class description.
    */
   void Render(const vtkRenderState* s) override;
+
+  /**
+   * Blur the colour of the framebuffer bound now (the state's viewport)
+   * with the velocity and depth of `gbuffer`, filled this frame at the
+   * viewport's size with DEPTH and VELOCITY. This is the stage
+   * vtkDeferredPipeline runs; Render() is it plus its delegate and own
+   * G-buffer. Returns whether it blurred (GetBlurApplied()).
+   */
+  bool BlurFrame(const vtkRenderState* s, vtkGBufferPass* gbuffer);
+
+  /**
+   * GPU memory held by the colour copy and the tile maxima, in bytes.
+   */
+  vtkTypeInt64 GetAllocatedBytes();
 
   /**
    * Release textures, framebuffers and shaders (and the delegate's).

@@ -1,101 +1,134 @@
-// A static frame is not blurred: the delegate draws straight into the
-// target, bit-identical to the delegate alone, the pass says it did not
-// run, and no velocity target is allocated; the first moving frame after
-// static ones is blurred (it differs from the delegate's sharp frame). With
-// a plain VTK delegate and with the deferred lighting pass.
+// A static frame is not blurred: bit-identical to the same passes without
+// blur, the blur says it did not run, and no velocity target is allocated;
+// the first moving frame after static ones is blurred (it differs from the
+// sharp frame). The blur pass on its own over VTK's passes, and the
+// pipeline with forward and with deferred lighting.
 #include "vtkMotionBlurTestUtilities.h"
 
+#include "vtkDeferredFrameReport.h"
+#include "vtkDeferredMotionTracker.h"
+#include "vtkDeferredPipeline.h"
 #include "vtkLODActor.h"
 #include "vtkRenderStepsPass.h"
 
 int TestMotionBlurStatic(int, char*[])
 {
   vtkGBufferTest::Checker check;
-  for (int lightingDelegate = 0; lightingDelegate < 2; ++lightingDelegate)
+  // 0: the blur pass on its own over VTK's passes; 1: the pipeline with
+  // forward lighting (one light); 2: the pipeline with deferred lighting.
+  for (int variant = 0; variant < 3; ++variant)
   {
     vtkNew<vtkRenderer> renderer;
     auto window = vtkGBufferTest::MakeWindow(renderer, 240, 160);
     vtkDeferredDemo::Scene scene = vtkDeferredDemo::AddScene(renderer);
-    vtkSmartPointer<vtkRenderPass> delegate;
-    if (lightingDelegate)
+    vtkSmartPointer<vtkRenderPass> sharp;
+    vtkSmartPointer<vtkRenderPass> blurred;
+    vtkRadiusMotionBlurPass* blur = nullptr;
+    vtkDeferredPipeline* pipeline = nullptr;
+    if (variant == 0)
     {
-      delegate = vtkSmartPointer<vtkDeferredLightingPass>::New();
+      sharp = vtkSmartPointer<vtkRenderStepsPass>::New();
+      auto pass = vtkSmartPointer<vtkRadiusMotionBlurPass>::New();
+      pass->SetDelegatePass(sharp);
+      blur = pass;
+      blurred = pass;
     }
     else
     {
-      delegate = vtkSmartPointer<vtkRenderStepsPass>::New();
+      auto plain = vtkSmartPointer<vtkDeferredPipeline>::New();
+      auto withBlur = vtkSmartPointer<vtkDeferredPipeline>::New();
+      for (vtkDeferredPipeline* p : { plain.Get(), withBlur.Get() })
+      {
+        p->SetMaximumForwardLights(variant == 1 ? 8 : 0);
+      }
+      withBlur->MotionBlurOn();
+      blur = withBlur->GetMotionBlurPass();
+      pipeline = withBlur;
+      sharp = plain;
+      blurred = withBlur;
     }
-    vtkNew<vtkRadiusMotionBlurPass> blur;
-    blur->SetDelegatePass(delegate);
+    const char* name = variant == 0 ? "VTK" : (variant == 1 ? "pipeline, forward" : "pipeline, deferred");
+    auto velocityAllocated = [&]() {
+      vtkGBufferPass* gbuffer = pipeline ? pipeline->GetGBufferPass() : blur->GetGBufferPass();
+      return gbuffer->GetChannelTexture(vtkGBufferPass::VELOCITY) != nullptr;
+    };
+    auto blurApplied = [&]() {
+      if (!pipeline)
+      {
+        return blur->GetBlurApplied();
+      }
+      vtkDeferredFrameReport* report = pipeline->GetFrameReport();
+      return report->GetStageRan(report->FindStage("Motion blur")) && blur->GetBlurApplied();
+    };
 
-    renderer->SetPass(delegate);
+    // (The deferred pipeline's very first frame differs from later ones by
+    // 1/255 on a few dozen values: the reference is a second frame.)
+    renderer->SetPass(sharp);
+    window->Render();
     window->Render();
     const std::vector<unsigned char> alone = vtkDeferredLightingTest::Capture(window);
-    renderer->SetPass(blur);
+    renderer->SetPass(blurred);
     window->Render(); // first frame: nothing to compare with, no motion
-    check(!blur->GetBlurApplied(), "first frame not blurred");
+    check(!blurApplied(), "first frame not blurred");
     window->Render();
     const std::vector<unsigned char> still = vtkDeferredLightingTest::Capture(window);
-    check(!blur->GetBlurApplied(), "static frame not blurred");
-    check(vtkMotionBlurTest::MaxDifference(alone, still) == 0,
-      "static frame bit-identical to the delegate alone");
-    vtkGBufferPass* gbuffer = lightingDelegate
-      ? vtkDeferredLightingPass::SafeDownCast(delegate)->GetGBufferPass()
-      : blur->GetGBufferPass();
-    check(!gbuffer->HasChannel(vtkGBufferPass::VELOCITY) &&
-        !gbuffer->GetChannelTexture(vtkGBufferPass::VELOCITY),
-      "a static scene has no velocity target");
-
-    if (!lightingDelegate)
+    check(!blurApplied(), "static frame not blurred");
+    int stillDiffering = 0;
+    const int stillWorst = vtkMotionBlurTest::MaxDifference(alone, still, &stillDiffering);
+    if (stillWorst != 0)
     {
-      // The own G-buffer skips static frames but keeps counting them; the
-      // moving frame below then still gets its velocity (it is blurred).
-      const vtkTypeUInt64 frames = blur->GetGBufferPass()->GetFrameCount();
+      std::printf("%s: static frame differs by up to %d in %d values\n", name, stillWorst, stillDiffering);
+    }
+    check(stillWorst == 0, "static frame bit-identical to the same passes without blur");
+    check(!velocityAllocated(), "a static scene has no velocity target");
+    if (pipeline)
+    {
+      check(!pipeline->GetFrameReport()->HasChannel(vtkGBufferPass::VELOCITY),
+        "the report lists no velocity on a static scene");
+    }
+    else
+    {
+      // The own G-buffer skips static frames but its tracker counts them;
+      // the moving frame below then still gets its velocity (it is blurred).
+      vtkDeferredMotionTracker* tracker = blur->GetGBufferPass()->GetMotionTracker();
+      const vtkTypeUInt64 frames = tracker->GetFrameCount();
+      const vtkTypeUInt64 drawn = blur->GetGBufferPass()->GetFrameCount();
       window->Render();
-      check(blur->GetGBufferPass()->GetFrameCount() == frames + 1,
-        "a static frame is counted by the own G-buffer");
+      check(tracker->GetFrameCount() == frames + 1 &&
+          blur->GetGBufferPass()->GetFrameCount() == drawn,
+        "a static frame is counted by the tracker, not drawn");
     }
     scene.Isosurface->RotateZ(10.0);
     window->Render();
     const std::vector<unsigned char> moving = vtkDeferredLightingTest::Capture(window);
-    check(blur->GetBlurApplied(), "moving frame blurred");
-    check(gbuffer->GetChannelTexture(vtkGBufferPass::VELOCITY) != nullptr,
-      "a moving frame has velocity");
-    renderer->SetPass(delegate);
+    check(blurApplied(), "moving frame blurred");
+    check(velocityAllocated(), "a moving frame has velocity");
+    renderer->SetPass(sharp);
     window->Render();
     int differing = 0;
     vtkMotionBlurTest::MaxDifference(vtkDeferredLightingTest::Capture(window), moving, &differing);
     check(differing > 100, "the first moving frame differs from its sharp picture");
-    std::printf("%s delegate: static identical, moving frame blurred (%d values differ)\n",
-      lightingDelegate ? "lighting" : "VTK", differing);
-    renderer->SetPass(blur);
+    std::printf("%s: static identical, moving frame blurred (%d values differ)\n", name, differing);
+    renderer->SetPass(blurred);
     window->Render(); // static again: velocity kept for a few frames, then given back
-    check(!blur->GetBlurApplied() && gbuffer->HasChannel(vtkGBufferPass::VELOCITY),
-      "static again: no blur, velocity kept over a pause");
+    check(!blurApplied() && velocityAllocated(), "static again: no blur, velocity kept over a pause");
     for (int frame = 1; frame < 8; ++frame)
     {
       window->Render();
     }
-    check(!blur->GetBlurApplied() && !gbuffer->HasChannel(vtkGBufferPass::VELOCITY),
-      "still for 8 frames: no velocity written");
-    if (lightingDelegate)
+    check(!blurApplied(), "still for 8 frames: no blur");
+    if (pipeline)
     {
-      // (An own G-buffer is not drawn on static frames, so it frees the
-      // target when it is next drawn.)
-      check(!gbuffer->GetChannelTexture(vtkGBufferPass::VELOCITY),
-        "static again: the lighting pass's G-buffer released its velocity target");
+      check(!velocityAllocated() && !pipeline->GetFrameReport()->HasChannel(vtkGBufferPass::VELOCITY),
+        "still for 8 frames: the velocity target is released");
     }
     // Moving again: velocity at once, and the first frame is blurred (the
     // drawn parts' matrices were kept over the still frames).
     scene.Isosurface->RotateZ(10.0);
     window->Render();
-    check(blur->GetBlurApplied() && gbuffer->HasChannel(vtkGBufferPass::VELOCITY),
-      "moving again: velocity requested and the frame blurred");
-    // A pass that stops being used gives back what it asked for.
-    blur->SetDelegatePass(nullptr);
-    check(!gbuffer->HasChannel(vtkGBufferPass::VELOCITY), "a detached pass gives velocity back");
-    blur->ReleaseGraphicsResources(window);
-    delegate->ReleaseGraphicsResources(window);
+    check(blurApplied() && velocityAllocated(), "moving again: velocity and the frame blurred");
+    blurred->ReleaseGraphicsResources(window);
+    sharp->ReleaseGraphicsResources(window);
   }
 
   // A vtkLODActor draws through an actor of its own, which the G-buffer sees
@@ -110,10 +143,12 @@ int TestMotionBlurStatic(int, char*[])
     vtkNew<vtkLODActor> actor;
     actor->SetMapper(square->GetMapper());
     renderer->AddActor(actor);
-    vtkNew<vtkDeferredLightingPass> lighting;
-    vtkNew<vtkRadiusMotionBlurPass> blur;
-    blur->SetDelegatePass(lighting);
-    renderer->SetPass(blur);
+    vtkNew<vtkDeferredPipeline> sharp;
+    vtkNew<vtkDeferredPipeline> pipeline;
+    sharp->SetMaximumForwardLights(0);
+    pipeline->SetMaximumForwardLights(0);
+    pipeline->MotionBlurOn();
+    renderer->SetPass(pipeline);
     window->Render();
     actor->AddPosition(0.3, 0, 0);
     window->Render(); // moving: drawn with velocity
@@ -121,19 +156,20 @@ int TestMotionBlurStatic(int, char*[])
     {
       window->Render(); // still: velocity given back after 8
     }
-    check(!lighting->GetGBufferPass()->HasChannel(vtkGBufferPass::VELOCITY),
+    check(!pipeline->GetFrameReport()->HasChannel(vtkGBufferPass::VELOCITY),
       "LOD actor still: no velocity");
     actor->AddPosition(0.3, 0, 0);
     window->Render();
     const std::vector<unsigned char> moving = vtkDeferredLightingTest::Capture(window);
-    check(blur->GetBlurApplied(), "the LOD actor's move is blurred");
-    renderer->SetPass(lighting);
+    check(pipeline->GetMotionBlurPass()->GetBlurApplied(), "the LOD actor's move is blurred");
+    renderer->SetPass(sharp);
     window->Render();
     int differing = 0;
     vtkMotionBlurTest::MaxDifference(vtkDeferredLightingTest::Capture(window), moving, &differing);
     check(differing > 100, "the LOD actor's first moving frame differs from its sharp picture");
     std::printf("LOD actor: first moving frame after still ones, %d values blurred\n", differing);
-    blur->ReleaseGraphicsResources(window);
+    pipeline->ReleaseGraphicsResources(window);
+    sharp->ReleaseGraphicsResources(window);
   }
   return check.ExitCode();
 }

@@ -1,0 +1,176 @@
+#include "vtkDeferredFrameReport.h"
+
+#include "vtkGBufferPass.h"
+#include "vtkObjectFactory.h"
+
+#include <cstring>
+#include <iomanip>
+#include <string>
+#include <vector>
+
+namespace
+{
+struct Stage
+{
+  std::string Name;
+  bool Ran = false;
+  std::string Reason;
+  double Milliseconds = -1.0;
+};
+}
+
+class vtkDeferredFrameReport::vtkInternals
+{
+public:
+  std::vector<Stage> Stages;
+  const Stage* Get(int i) const
+  {
+    return i >= 0 && i < static_cast<int>(this->Stages.size()) ? &this->Stages[i] : nullptr;
+  }
+};
+
+vtkStandardNewMacro(vtkDeferredFrameReport);
+
+//------------------------------------------------------------------------------
+vtkDeferredFrameReport::vtkDeferredFrameReport()
+  : AllocatedBytes(0)
+  , Channels(0)
+  , TimingAvailable(false)
+  , Internals(new vtkInternals)
+{
+}
+
+//------------------------------------------------------------------------------
+vtkDeferredFrameReport::~vtkDeferredFrameReport() = default;
+
+//------------------------------------------------------------------------------
+int vtkDeferredFrameReport::GetNumberOfStages() const
+{
+  return static_cast<int>(this->Internals->Stages.size());
+}
+
+const char* vtkDeferredFrameReport::GetStageName(int i) const
+{
+  const Stage* stage = this->Internals->Get(i);
+  return stage ? stage->Name.c_str() : "";
+}
+
+bool vtkDeferredFrameReport::GetStageRan(int i) const
+{
+  const Stage* stage = this->Internals->Get(i);
+  return stage && stage->Ran;
+}
+
+const char* vtkDeferredFrameReport::GetStageReason(int i) const
+{
+  const Stage* stage = this->Internals->Get(i);
+  return stage ? stage->Reason.c_str() : "";
+}
+
+double vtkDeferredFrameReport::GetStageMilliseconds(int i) const
+{
+  const Stage* stage = this->Internals->Get(i);
+  return stage ? stage->Milliseconds : -1.0;
+}
+
+//------------------------------------------------------------------------------
+int vtkDeferredFrameReport::FindStage(const char* name) const
+{
+  for (size_t i = 0; name && i < this->Internals->Stages.size(); ++i)
+  {
+    if (this->Internals->Stages[i].Name == name)
+    {
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+//------------------------------------------------------------------------------
+double vtkDeferredFrameReport::GetTotalMilliseconds() const
+{
+  double total = 0.0;
+  for (const Stage& stage : this->Internals->Stages)
+  {
+    total += stage.Milliseconds > 0.0 ? stage.Milliseconds : 0.0;
+  }
+  return total;
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredFrameReport::HasChannel(int channel) const
+{
+  return channel >= 0 && channel < vtkGBufferPass::NUMBER_OF_CHANNELS &&
+    (this->Channels & (1 << channel)) != 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredFrameReport::Clear()
+{
+  this->Internals->Stages.clear();
+  this->AllocatedBytes = 0;
+  this->Channels = 0;
+  this->TimingAvailable = false;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+int vtkDeferredFrameReport::AddStage(const char* name, bool ran, const char* reason)
+{
+  Stage stage;
+  stage.Name = name ? name : "";
+  stage.Ran = ran;
+  stage.Reason = (!ran && reason) ? reason : "";
+  this->Internals->Stages.push_back(stage);
+  this->Modified();
+  return static_cast<int>(this->Internals->Stages.size()) - 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredFrameReport::SetStageMilliseconds(int i, double ms)
+{
+  if (i >= 0 && i < static_cast<int>(this->Internals->Stages.size()))
+  {
+    this->Internals->Stages[i].Milliseconds = ms;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredFrameReport::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Stages:\n";
+  const std::ios::fmtflags flags = os.flags();
+  for (const Stage& stage : this->Internals->Stages)
+  {
+    os << indent.GetNextIndent() << std::left << std::setw(18) << stage.Name << " ";
+    os.flags(flags);
+    if (stage.Ran)
+    {
+      os << "ran";
+      if (stage.Milliseconds >= 0.0)
+      {
+        os << ", " << std::fixed << std::setprecision(2) << stage.Milliseconds << " ms";
+        os.flags(flags);
+      }
+    }
+    else
+    {
+      os << "left out: " << stage.Reason;
+    }
+    os << "\n";
+  }
+  os.flags(flags);
+  os << indent << "Channels:";
+  for (int c = 0; c < vtkGBufferPass::NUMBER_OF_CHANNELS; ++c)
+  {
+    if (this->HasChannel(c))
+    {
+      os << " " << vtkGBufferPass::GetChannelName(c);
+    }
+  }
+  os << (this->Channels ? "\n" : " (none)\n");
+  os << indent << "AllocatedBytes: " << this->AllocatedBytes << "\n";
+  os << indent << "TimingAvailable: " << this->TimingAvailable << "\n";
+}

@@ -1,0 +1,108 @@
+/**
+ * @class   vtkDeferredFrameReport
+ * @brief   What a vtkDeferredPipeline frame ran, what it left out and why, its cost.
+ *
+ * vtkDeferredFrameReport describes the last Render() of a
+ * vtkDeferredPipeline: its stages in the order they run, whether each ran,
+ * why one was left out ("disabled", "nothing moved since the last frame",
+ * "no translucent props", ...), each stage's GPU time from GL timer queries
+ * (-1 where the driver has none or the stage did not run), the G-buffer
+ * channels that existed, and the GPU memory the pipeline holds.
+ *
+ * @code{.cpp}
+ * renderer->SetPass(pipeline);
+ * window->Render();
+ * vtkDeferredFrameReport* report = pipeline->GetFrameReport();
+ * for (int i = 0; i < report->GetNumberOfStages(); ++i)
+ *   cout << report->GetStageName(i) << (report->GetStageRan(i) ? " ran" : " left out: ")
+ *        << report->GetStageReason(i) << "\n";
+ * @endcode
+ *
+ * @sa vtkDeferredPipeline
+ */
+
+#ifndef vtkDeferredFrameReport_h
+#define vtkDeferredFrameReport_h
+
+#include "vtkObject.h"
+#include "vtkRenderingDeferredModule.h" // for export macro
+
+#include <memory> // for std::unique_ptr
+
+class VTKRENDERINGDEFERRED_EXPORT vtkDeferredFrameReport : public vtkObject
+{
+public:
+  static vtkDeferredFrameReport* New();
+  vtkTypeMacro(vtkDeferredFrameReport, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The stages of the frame, in the order they run. Out-of-range indices
+   * give "", false, "" and -1.
+   */
+  int GetNumberOfStages() const;
+  const char* GetStageName(int i) const;
+  bool GetStageRan(int i) const;
+  const char* GetStageReason(int i) const;
+  double GetStageMilliseconds(int i) const;
+  ///@}
+
+  /**
+   * Index of the stage with this name, or -1.
+   */
+  int FindStage(const char* name) const;
+
+  /**
+   * Sum of the stage times that were measured (0 if none was).
+   */
+  double GetTotalMilliseconds() const;
+
+  /**
+   * GPU memory the pipeline holds after the frame, in bytes (textures).
+   */
+  vtkGetMacro(AllocatedBytes, vtkTypeInt64);
+
+  ///@{
+  /**
+   * The G-buffer channels allocated after the frame, as vtkGBufferPass
+   * channel bits, and whether one of them is there.
+   */
+  vtkGetMacro(Channels, int);
+  bool HasChannel(int channel) const;
+  ///@}
+
+  /**
+   * Whether GL timer queries gave the stage times.
+   */
+  vtkGetMacro(TimingAvailable, bool);
+
+  ///@{
+  /**
+   * For the pipeline that fills the report.
+   */
+  void Clear();
+  int AddStage(const char* name, bool ran, const char* reason);
+  void SetStageMilliseconds(int i, double ms);
+  vtkSetMacro(AllocatedBytes, vtkTypeInt64);
+  vtkSetMacro(Channels, int);
+  vtkSetMacro(TimingAvailable, bool);
+  ///@}
+
+protected:
+  vtkDeferredFrameReport();
+  ~vtkDeferredFrameReport() override;
+
+  vtkTypeInt64 AllocatedBytes;
+  int Channels;
+  bool TimingAvailable;
+
+private:
+  vtkDeferredFrameReport(const vtkDeferredFrameReport&) = delete;
+  void operator=(const vtkDeferredFrameReport&) = delete;
+
+  class vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif

@@ -1,0 +1,532 @@
+#include "vtkDeferredPipeline.h"
+
+#include "vtkDeferredFrameReport.h"
+#include "vtkDeferredLightingPass.h"
+#include "vtkDeferredMotionTracker.h"
+#include "vtkDeferredPassUtilities.h"
+#include "vtkDeferredPropCompositor.h"
+#include "vtkDeferredSSAOPass.h"
+#include "vtkGBufferPass.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkLightsPass.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpaquePass.h"
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLRenderTimer.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkRadiusMotionBlurPass.h"
+#include "vtkRenderPassCollection.h"
+#include "vtkRenderState.h"
+#include "vtkRenderer.h"
+#include "vtkSequencePass.h"
+#include "vtkSmartPointer.h"
+#include "vtkWeakPointer.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <list>
+#include <string>
+#include <vector>
+
+namespace
+{
+// Still frames over which velocity stays allocated: a change of channels
+// makes every mapper rebuild its shader, which should not happen at each
+// pause of an interaction.
+constexpr int StillFramesKeepingVelocity = 8;
+
+int Bit(int channel)
+{
+  return 1 << channel;
+}
+
+// What one renderer needs of its own: the G-buffer (with the motion
+// tracker, whose matrices belong to that renderer's camera and props).
+struct RendererState
+{
+  vtkWeakPointer<vtkRenderer> Renderer;
+  vtkSmartPointer<vtkGBufferPass> GBuffer;
+  int StillFrames = 0;
+  bool TrackedLastFrame = false;
+};
+
+// One stage of the frame: its report entry and its GPU timer.
+struct StageTimer
+{
+  std::unique_ptr<vtkOpenGLRenderTimer> Timer;
+  int ReportIndex = -1;
+  bool Used = false;
+};
+}
+
+class vtkDeferredPipeline::vtkInternals
+{
+public:
+  std::list<RendererState> Renderers; // stable addresses
+  RendererState* Current = nullptr;
+  vtkNew<vtkDeferredLightingPass> LightingPass;
+  vtkNew<vtkDeferredSSAOPass> SSAOPass;
+  vtkNew<vtkRadiusMotionBlurPass> BlurPass;
+  vtkNew<vtkDeferredPropCompositor> Compositor;
+  vtkNew<vtkDeferredFrameReport> Report;
+  vtkSmartPointer<vtkSequencePass> ForwardOpaquePass;
+  std::vector<StageTimer> Timers;
+  vtkWeakPointer<vtkOpenGLRenderWindow> TimerWindow;
+  bool TimersPending = false;
+  bool WarnedEmptyViewport = false;
+
+  vtkInternals()
+  {
+    vtkNew<vtkLightsPass> lights;
+    vtkNew<vtkOpaquePass> opaque;
+    vtkNew<vtkRenderPassCollection> passes;
+    passes->AddItem(lights);
+    passes->AddItem(opaque);
+    this->ForwardOpaquePass = vtkSmartPointer<vtkSequencePass>::New();
+    this->ForwardOpaquePass->SetPasses(passes);
+    this->Renderers.emplace_back();
+    this->Renderers.back().GBuffer = vtkSmartPointer<vtkGBufferPass>::New();
+    this->Current = &this->Renderers.back();
+  }
+
+  // The state of a renderer; the first renderer takes the entry made at
+  // construction, so that GetGBufferPass() before any Render() is the one
+  // used.
+  RendererState& StateOf(vtkRenderer* ren)
+  {
+    for (RendererState& state : this->Renderers)
+    {
+      if (state.Renderer == ren)
+      {
+        return state;
+      }
+    }
+    for (RendererState& state : this->Renderers)
+    {
+      if (!state.Renderer && state.GBuffer->GetAllocatedBytes() == 0)
+      {
+        state = RendererState{ ren, state.GBuffer, 0, false };
+        state.GBuffer->GetMotionTracker()->Reset();
+        return state;
+      }
+    }
+    this->Renderers.push_back(RendererState{ ren, vtkSmartPointer<vtkGBufferPass>::New(), 0, false });
+    return this->Renderers.back();
+  }
+
+  // Wait for the stage times of the last frame and put them in the report.
+  void ResolveTimers()
+  {
+    if (!this->TimersPending)
+    {
+      return;
+    }
+    this->TimersPending = false;
+    if (!this->TimerWindow)
+    {
+      return;
+    }
+    this->TimerWindow->MakeCurrent();
+    glFinish();
+    for (StageTimer& stage : this->Timers)
+    {
+      if (stage.Used && stage.Timer->Ready())
+      {
+        this->Report->SetStageMilliseconds(stage.ReportIndex, stage.Timer->GetElapsedMilliseconds());
+      }
+      stage.Used = false;
+    }
+  }
+
+  void ReleaseTimers()
+  {
+    for (StageTimer& stage : this->Timers)
+    {
+      if (stage.Timer)
+      {
+        stage.Timer->ReleaseGraphicsResources();
+      }
+    }
+    this->Timers.clear();
+    this->TimersPending = false;
+  }
+};
+
+namespace
+{
+// Runs one stage: adds it to the report, times it on the GPU.
+class StageScope
+{
+public:
+  StageScope(std::vector<StageTimer>& timers, vtkDeferredFrameReport* report, const char* name,
+    bool ran, const std::string& reason, bool timing)
+    : Timer(nullptr)
+  {
+    const int index = report->AddStage(name, ran, reason.c_str());
+    if (ran && timing)
+    {
+      if (timers.size() <= static_cast<size_t>(index))
+      {
+        timers.resize(index + 1);
+      }
+      StageTimer& stage = timers[index];
+      if (!stage.Timer)
+      {
+        stage.Timer.reset(new vtkOpenGLRenderTimer);
+      }
+      stage.Timer->Reset();
+      stage.Timer->Start();
+      stage.ReportIndex = index;
+      stage.Used = true;
+      this->Timer = stage.Timer.get();
+    }
+  }
+  ~StageScope()
+  {
+    if (this->Timer)
+    {
+      this->Timer->Stop();
+    }
+  }
+  StageScope(const StageScope&) = delete;
+  StageScope& operator=(const StageScope&) = delete;
+
+private:
+  vtkOpenGLRenderTimer* Timer;
+};
+
+int NumberOfLightsOn(vtkRenderer* ren)
+{
+  int count = 0;
+  vtkCollectionSimpleIterator it;
+  ren->GetLights()->InitTraversal(it);
+  while (vtkLight* light = ren->GetLights()->GetNextLight(it))
+  {
+    count += light->GetSwitch() > 0 ? 1 : 0;
+  }
+  return count;
+}
+
+bool AnyHeldProp(const vtkRenderState* s)
+{
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    if (vtkGBufferPass::CanHold(s->GetPropArray()[i]))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+}
+
+vtkStandardNewMacro(vtkDeferredPipeline);
+
+//------------------------------------------------------------------------------
+vtkDeferredPipeline::vtkDeferredPipeline()
+  : Lighting(true)
+  , SSAO(false)
+  , MotionBlur(false)
+  , MaximumForwardLights(1)
+  , Internals(new vtkInternals)
+{
+}
+
+//------------------------------------------------------------------------------
+vtkDeferredPipeline::~vtkDeferredPipeline() = default;
+
+//------------------------------------------------------------------------------
+vtkGBufferPass* vtkDeferredPipeline::GetGBufferPass()
+{
+  return this->Internals->Current->GBuffer;
+}
+
+vtkDeferredLightingPass* vtkDeferredPipeline::GetLightingPass()
+{
+  return this->Internals->LightingPass;
+}
+
+vtkDeferredSSAOPass* vtkDeferredPipeline::GetSSAOPass()
+{
+  return this->Internals->SSAOPass;
+}
+
+vtkRadiusMotionBlurPass* vtkDeferredPipeline::GetMotionBlurPass()
+{
+  return this->Internals->BlurPass;
+}
+
+//------------------------------------------------------------------------------
+vtkDeferredFrameReport* vtkDeferredPipeline::GetFrameReport()
+{
+  this->Internals->ResolveTimers();
+  return this->Internals->Report;
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredPipeline::Render(const vtkRenderState* s)
+{
+  vtkOpenGLClearErrorMacro();
+  this->NumberOfRenderedProps = 0;
+  vtkInternals& internals = *this->Internals;
+  internals.ResolveTimers();
+  vtkDeferredFrameReport* report = internals.Report;
+  report->Clear();
+
+  vtkRenderer* ren = s->GetRenderer();
+  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  int viewport[4];
+  vtkGBufferPass::GetRenderViewport(s, viewport);
+  if (!renWin || viewport[2] < 1 || viewport[3] < 1)
+  {
+    if (!internals.WarnedEmptyViewport)
+    {
+      vtkWarningMacro("Nothing to draw into (viewport " << viewport[2] << "x" << viewport[3]
+                                                        << "); the pipeline draws nothing.");
+      internals.WarnedEmptyViewport = true;
+    }
+    report->AddStage("G-buffer", false, "empty viewport");
+    return;
+  }
+  internals.WarnedEmptyViewport = false;
+
+  RendererState& state = internals.StateOf(ren);
+  internals.Current = &state;
+  vtkGBufferPass* gbuffer = state.GBuffer;
+  vtkDeferredMotionTracker* tracker = gbuffer->GetMotionTracker();
+
+  // ---- Decisions: which stages run, which channels exist. ----
+  bool motion = false;
+  bool keepVelocity = false;
+  if (this->MotionBlur)
+  {
+    if (!state.TrackedLastFrame)
+    {
+      tracker->Reset(); // a gap in the tracking: start again with zero velocity
+    }
+    motion = gbuffer->PredictMotion(s);
+    state.StillFrames = motion ? 0 : state.StillFrames + 1;
+    keepVelocity = motion ||
+      ((gbuffer->GetAllocatedChannels() & Bit(vtkGBufferPass::VELOCITY)) &&
+        state.StillFrames < StillFramesKeepingVelocity);
+  }
+  const bool blurRuns = this->MotionBlur && motion;
+  const bool ssaoRuns = this->SSAO;
+  const int lights = NumberOfLightsOn(ren);
+  const bool forwardCheaper =
+    this->Lighting && !ssaoRuns && lights <= this->MaximumForwardLights;
+  const bool deferred = this->Lighting && !forwardCheaper;
+
+  int channels = 0;
+  if (deferred)
+  {
+    channels |= Bit(vtkGBufferPass::ALBEDO) | Bit(vtkGBufferPass::NORMAL) |
+      Bit(vtkGBufferPass::DEPTH) | Bit(vtkGBufferPass::MATERIAL);
+  }
+  if (ssaoRuns)
+  {
+    channels |= Bit(vtkGBufferPass::NORMAL) | Bit(vtkGBufferPass::DEPTH);
+  }
+  if (blurRuns)
+  {
+    channels |= Bit(vtkGBufferPass::DEPTH) | Bit(vtkGBufferPass::VELOCITY);
+  }
+  if (keepVelocity && (channels != 0 || gbuffer->GetAllocatedChannels() != 0))
+  {
+    channels |= Bit(vtkGBufferPass::DEPTH) | Bit(vtkGBufferPass::VELOCITY);
+  }
+  const bool gbufferRuns = channels != 0 && (deferred || ssaoRuns || blurRuns);
+  const bool translucent = vtkDeferredPropCompositor::HasTranslucent(s);
+  const bool volumes = vtkDeferredPropCompositor::HasVolumes(s);
+  const bool overlays = vtkDeferredPropCompositor::HasOverlays(s);
+  vtkRadiusMotionBlurPass* blur = internals.BlurPass;
+  const bool blurLast = blur->GetBlurNonOpaqueProps();
+
+  // What a left-out stage holds is given back.
+  if (!gbufferRuns && !keepVelocity && gbuffer->GetAllocatedBytes() > 0)
+  {
+    gbuffer->ReleaseGraphicsResources(renWin);
+  }
+  if (!deferred && internals.LightingPass->GetAllocatedBytes() > 0)
+  {
+    internals.LightingPass->ReleaseGraphicsResources(renWin);
+  }
+  if (!ssaoRuns && internals.SSAOPass->GetAllocatedBytes() > 0)
+  {
+    internals.SSAOPass->ReleaseGraphicsResources(renWin);
+  }
+  if (!keepVelocity && blur->GetAllocatedBytes() > 0)
+  {
+    blur->ReleaseGraphicsResources(renWin);
+  }
+
+  const bool timing = vtkOpenGLRenderTimer::IsSupported();
+  internals.TimerWindow = renWin;
+  std::vector<StageTimer>& timers = internals.Timers;
+
+  // ---- The frame. ----
+  {
+    std::string reason = "no running stage reads it";
+    StageScope stage(timers, report, "G-buffer", gbufferRuns, reason, timing);
+    if (gbufferRuns)
+    {
+      gbuffer->SetChannels(channels);
+      gbuffer->DisplayEnabledOff();
+      gbuffer->Render(s);
+      this->NumberOfRenderedProps += gbuffer->GetNumberOfRenderedProps();
+      state.TrackedLastFrame = true;
+    }
+    else if (this->MotionBlur)
+    {
+      gbuffer->TrackFrame(s); // no drawing: the matrices for the next moving frame
+      state.TrackedLastFrame = true;
+    }
+    else
+    {
+      state.TrackedLastFrame = false;
+    }
+  }
+  const bool haveGBuffer = gbufferRuns && gbuffer->GetWidth() == viewport[2] &&
+    gbuffer->GetHeight() == viewport[3];
+
+  vtkDeferredSSAOPass* ssao = internals.SSAOPass;
+  bool ssaoComputed = false;
+  auto runSSAO = [&](bool overColor) {
+    StageScope stage(timers, report, "SSAO", ssaoRuns, "disabled", timing);
+    if (ssaoRuns && haveGBuffer)
+    {
+      ssaoComputed = ssao->ComputeAmbientOcclusion(s, gbuffer);
+      if (ssaoComputed && overColor)
+      {
+        ssao->ApplyToTarget(s, gbuffer);
+      }
+    }
+  };
+
+  const std::string forwardReason = !this->Lighting
+    ? std::string("disabled: VTK's forward lighting")
+    : std::to_string(lights) + (lights == 1 ? " light" : " lights") +
+      ": forward shading is cheaper";
+  if (deferred)
+  {
+    runSSAO(false);
+    {
+      StageScope stage(timers, report, "Deferred lighting", true, "", timing);
+      if (haveGBuffer)
+      {
+        internals.LightingPass->RenderLighting(s, gbuffer, ssaoComputed ? ssao : nullptr);
+      }
+    }
+    report->AddStage("Forward lighting", false, "deferred lighting draws the opaque props");
+    const bool forwardProps = gbuffer->GetForwardProps()->GetNumberOfItems() > 0;
+    StageScope stage(timers, report, "Forward props", forwardProps,
+      "every opaque prop is in the G-buffer", timing);
+    if (forwardProps)
+    {
+      this->NumberOfRenderedProps += gbuffer->RenderForwardProps(s);
+    }
+  }
+  else
+  {
+    report->AddStage("Deferred lighting", false, forwardReason.c_str());
+    {
+      StageScope stage(timers, report, "Forward lighting", true, "", timing);
+      vtkDeferredPassUtilities::BeginViewport(renWin, ren, viewport);
+      internals.ForwardOpaquePass->Render(s);
+      this->NumberOfRenderedProps += internals.ForwardOpaquePass->GetNumberOfRenderedProps();
+    }
+    report->AddStage("Forward props", false, "forward lighting draws every prop");
+    runSSAO(true);
+  }
+
+  const std::string blurReason = !this->MotionBlur
+    ? std::string("disabled")
+    : (tracker->GetFrameCount() <= 1 ? std::string("first frame: nothing to compare with")
+                                     : std::string("nothing moved since the last frame"));
+  auto runBlur = [&]() {
+    StageScope stage(timers, report, "Motion blur", blurRuns, blurReason, timing);
+    if (blurRuns && haveGBuffer)
+    {
+      blur->BlurFrame(s, gbuffer);
+    }
+  };
+  if (!blurLast)
+  {
+    runBlur();
+  }
+  {
+    StageScope stage(timers, report, "Translucent", translucent, "no translucent props", timing);
+    if (translucent)
+    {
+      this->NumberOfRenderedProps += internals.Compositor->RenderTranslucent(s);
+    }
+  }
+  {
+    StageScope stage(timers, report, "Volumes", volumes, "no volumes", timing);
+    if (volumes)
+    {
+      this->NumberOfRenderedProps += internals.Compositor->RenderVolumes(s);
+    }
+  }
+  if (blurLast)
+  {
+    runBlur();
+  }
+  {
+    StageScope stage(timers, report, "Overlays", overlays, "no 2D props", timing);
+    if (overlays)
+    {
+      this->NumberOfRenderedProps += internals.Compositor->RenderOverlays(s);
+    }
+  }
+  internals.TimersPending = timing;
+
+  vtkTypeInt64 bytes = internals.LightingPass->GetAllocatedBytes() +
+    internals.SSAOPass->GetAllocatedBytes() + blur->GetAllocatedBytes();
+  for (const RendererState& other : internals.Renderers)
+  {
+    bytes += other.GBuffer->GetAllocatedBytes();
+  }
+  report->SetAllocatedBytes(bytes);
+  report->SetChannels(gbuffer->GetAllocatedChannels());
+  report->SetTimingAvailable(timing);
+  vtkOpenGLCheckErrorMacro("failed after vtkDeferredPipeline::Render");
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredPipeline::ReleaseGraphicsResources(vtkWindow* w)
+{
+  vtkInternals& internals = *this->Internals;
+  internals.TimersPending = false;
+  internals.ReleaseTimers();
+  for (RendererState& state : internals.Renderers)
+  {
+    // Only what lives in this window (or whose renderer is gone).
+    if (!state.Renderer || state.Renderer->GetRenderWindow() == w)
+    {
+      state.GBuffer->ReleaseGraphicsResources(w);
+      state.TrackedLastFrame = false;
+      state.StillFrames = 0;
+    }
+  }
+  internals.LightingPass->ReleaseGraphicsResources(w);
+  internals.SSAOPass->ReleaseGraphicsResources(w);
+  internals.BlurPass->ReleaseGraphicsResources(w);
+  internals.Compositor->ReleaseGraphicsResources(w);
+  internals.ForwardOpaquePass->ReleaseGraphicsResources(w);
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredPipeline::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Lighting: " << this->Lighting << "\n";
+  os << indent << "SSAO: " << this->SSAO << "\n";
+  os << indent << "MotionBlur: " << this->MotionBlur << "\n";
+  os << indent << "MaximumForwardLights: " << this->MaximumForwardLights << "\n";
+  os << indent << "Renderers: " << this->Internals->Renderers.size() << "\n";
+  os << indent << "FrameReport:\n";
+  this->Internals->Report->PrintSelf(os, indent.GetNextIndent());
+}

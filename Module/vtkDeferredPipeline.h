@@ -1,0 +1,151 @@
+/**
+ * @class   vtkDeferredPipeline
+ * @brief   Deferred lighting, SSAO and motion blur in one render pass that runs only what a frame needs.
+ *
+ * vtkDeferredPipeline is the one pass an application sets on a renderer:
+ *
+ * @code{.cpp}
+ * vtkNew<vtkDeferredPipeline> pipeline;   // deferred lighting on, every effect off
+ * pipeline->SetSSAO(true);
+ * pipeline->SetMotionBlur(true);
+ * renderer->SetPass(pipeline);
+ * window->Render();
+ * pipeline->GetFrameReport()->Print(cout); // what ran, what was left out and why
+ * @endcode
+ *
+ * It owns the G-buffer (vtkGBufferPass) and the stages that read it:
+ * deferred lighting (vtkDeferredLightingPass), ambient occlusion
+ * (vtkDeferredSSAOPass) and motion blur (vtkRadiusMotionBlurPass); their
+ * settings are reached through GetLightingPass() and the like. Each frame
+ * it decides which stages run and allocates only the G-buffer channels
+ * those stages read:
+ * - deferred lighting reads ALBEDO, NORMAL, DEPTH and MATERIAL; SSAO reads
+ *   NORMAL and DEPTH (inside deferred lighting it darkens ambient and
+ *   diffuse light; over forward lighting it darkens the colour); motion
+ *   blur reads DEPTH and VELOCITY and runs after the opaque frame (after
+ *   translucent props and volumes too with its BlurNonOpaqueProps on);
+ * - motion blur runs only on frames where the camera or a prop moved;
+ *   velocity stays allocated for 8 still frames (a change of channels
+ *   makes the mappers rebuild their shaders), then is released;
+ * - lighting is forward (VTK's own) when SetLighting(false), or when
+ *   SSAO is off and the renderer has at most
+ *   GetMaximumForwardLights() lights on, where forward shading is cheaper
+ *   and gives the same picture;
+ * - a stage left out allocates nothing; translucent, volume and overlay
+ *   stages run only when the scene has such props.
+ * GetFrameReport() tells, after each Render(), what ran, what was left out
+ * and why, the GPU time of each stage, the channels and the GPU memory.
+ *
+ * The pipeline can be set on several renderers, effects can be toggled
+ * between frames, and ReleaseGraphicsResources() may be followed by more
+ * rendering.
+ *
+ * @sa vtkDeferredFrameReport vtkGBufferPass vtkDeferredLightingPass
+ * vtkDeferredSSAOPass vtkRadiusMotionBlurPass
+ */
+
+#ifndef vtkDeferredPipeline_h
+#define vtkDeferredPipeline_h
+
+#include "vtkRenderPass.h"
+#include "vtkRenderingDeferredModule.h" // for export macro
+
+#include <memory> // for std::unique_ptr
+
+class vtkDeferredFrameReport;
+class vtkDeferredLightingPass;
+class vtkDeferredSSAOPass;
+class vtkGBufferPass;
+class vtkRadiusMotionBlurPass;
+
+class VTKRENDERINGDEFERRED_EXPORT vtkDeferredPipeline : public vtkRenderPass
+{
+public:
+  static vtkDeferredPipeline* New();
+  vtkTypeMacro(vtkDeferredPipeline, vtkRenderPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Deferred lighting (default on). Off: VTK's own forward lighting, with
+   * the effects still applied over it.
+   */
+  vtkSetMacro(Lighting, bool);
+  vtkGetMacro(Lighting, bool);
+  vtkBooleanMacro(Lighting, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Screen-space ambient occlusion (default off).
+   */
+  vtkSetMacro(SSAO, bool);
+  vtkGetMacro(SSAO, bool);
+  vtkBooleanMacro(SSAO, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Motion blur (default off); runs only on frames with motion.
+   */
+  vtkSetMacro(MotionBlur, bool);
+  vtkGetMacro(MotionBlur, bool);
+  vtkBooleanMacro(MotionBlur, bool);
+  ///@}
+
+  ///@{
+  /**
+   * With lighting on and SSAO off, light forward (VTK's shaders) when the
+   * renderer has at most this many lights switched on: the picture is the
+   * same and a G-buffer costs more than it saves. 0: always deferred.
+   * Default 1 (see Documentation/design.md for the measurement).
+   */
+  vtkSetClampMacro(MaximumForwardLights, int, 0, 1024);
+  vtkGetMacro(MaximumForwardLights, int);
+  ///@}
+
+  ///@{
+  /**
+   * The stages, for their settings (method, radius, tile size, ...).
+   * The pipeline decides when they run and which G-buffer channels exist.
+   */
+  vtkGBufferPass* GetGBufferPass();
+  vtkDeferredLightingPass* GetLightingPass();
+  vtkDeferredSSAOPass* GetSSAOPass();
+  vtkRadiusMotionBlurPass* GetMotionBlurPass();
+  ///@}
+
+  /**
+   * What the last Render() ran, left out and why, and cost. Waits for the
+   * GPU times of that frame (the render window's context is made current).
+   */
+  vtkDeferredFrameReport* GetFrameReport();
+
+  /**
+   * Draw the frame; see the class description.
+   */
+  void Render(const vtkRenderState* s) override;
+
+  /**
+   * Release every stage's textures, framebuffers, shaders and timers.
+   */
+  void ReleaseGraphicsResources(vtkWindow* w) override;
+
+protected:
+  vtkDeferredPipeline();
+  ~vtkDeferredPipeline() override;
+
+  bool Lighting;
+  bool SSAO;
+  bool MotionBlur;
+  int MaximumForwardLights;
+
+private:
+  vtkDeferredPipeline(const vtkDeferredPipeline&) = delete;
+  void operator=(const vtkDeferredPipeline&) = delete;
+
+  class vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif

@@ -1,0 +1,93 @@
+/**
+ * @class   vtkDeferredPropCompositor
+ * @brief   Draws what a G-buffer does not hold: forward, translucent, volume and overlay props.
+ *
+ * vtkDeferredPropCompositor splits a render state's props into those a
+ * G-buffer holds (vtkGBufferPass::CanHold()) and those left to VTK's
+ * forward path, and draws the latter, and everything that is not opaque
+ * geometry, into the framebuffer bound at the time, depth tested against the
+ * depth there (the G-buffer's, written by whoever composed the opaque
+ * frame):
+ * - RenderForwardOpaque(): the opaque geometry of the forward props;
+ * - RenderTranslucent(): translucent props, with depth peeling when the
+ *   renderer asks for it and VTK's order-independent blending otherwise,
+ *   as vtkRenderer does;
+ * - RenderVolumes(), RenderOverlays(): volumes and 2D props.
+ * The Has...() queries cost no rendering, so that a pipeline can leave a
+ * stage out and say why. Each passes' resources are made on first use.
+ */
+
+#ifndef vtkDeferredPropCompositor_h
+#define vtkDeferredPropCompositor_h
+
+#include "vtkObject.h"
+#include "vtkRenderingDeferredModule.h" // for export macro
+#include "vtkWrappingHints.h"           // for VTK_WRAPEXCLUDE
+
+#include <memory> // for std::unique_ptr
+
+class vtkProp;
+class vtkPropCollection;
+class vtkRenderState;
+class vtkWindow;
+
+class VTK_WRAPEXCLUDE VTKRENDERINGDEFERRED_EXPORT vtkDeferredPropCompositor : public vtkObject
+{
+public:
+  static vtkDeferredPropCompositor* New();
+  vtkTypeMacro(vtkDeferredPropCompositor, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * Sort the state's props into held (by the G-buffer) and forward ones.
+   * With `holdAll` every prop counts as held (a G-buffer whose geometry a
+   * delegate pass draws).
+   */
+  void Split(const vtkRenderState* s, bool holdAll);
+
+  ///@{
+  /**
+   * The props of the last Split(): held ones (as an array for a render
+   * state), forward ones, and the forward ones with opaque geometry.
+   */
+  vtkProp** GetHeldProps();
+  int GetNumberOfHeldProps() const;
+  int GetNumberOfForwardProps() const;
+  vtkPropCollection* GetForwardOpaqueProps();
+  ///@}
+
+  ///@{
+  /**
+   * Whether the state has translucent geometry, volumes, or 2D props.
+   */
+  static bool HasTranslucent(const vtkRenderState* s);
+  static bool HasVolumes(const vtkRenderState* s);
+  static bool HasOverlays(const vtkRenderState* s);
+  ///@}
+
+  ///@{
+  /**
+   * Draw into the bound framebuffer; each returns the props drawn.
+   */
+  int RenderForwardOpaque(const vtkRenderState* s);
+  int RenderTranslucent(const vtkRenderState* s);
+  int RenderVolumes(const vtkRenderState* s);
+  int RenderOverlays(const vtkRenderState* s);
+  int RenderNonOpaque(const vtkRenderState* s); // the last three
+  ///@}
+
+  void ReleaseGraphicsResources(vtkWindow* w);
+
+protected:
+  vtkDeferredPropCompositor();
+  ~vtkDeferredPropCompositor() override;
+
+private:
+  vtkDeferredPropCompositor(const vtkDeferredPropCompositor&) = delete;
+  void operator=(const vtkDeferredPropCompositor&) = delete;
+
+  class vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif

@@ -1,0 +1,160 @@
+#include "vtkGBufferShaderInjection.h"
+
+#include "vtkGBufferTargets.h"
+#include "vtkShaderProgram.h"
+
+#include "vtkGBufferCommon.h"
+#include "vtkGBufferVelocityFS.h"
+
+namespace
+{
+// VTK's tags this injection hangs its code on.
+const char* const VertexTag = "//VTK::PositionVC::Impl";
+const char* const LightTag = "//VTK::Light::Impl";
+const char* const CoincidentTag = "//VTK::Coincident::Impl";
+
+void InsertBeforeMain(std::string& source, const std::string& declarations)
+{
+  const std::string::size_type pos = source.find("void main()");
+  if (pos != std::string::npos)
+  {
+    source.insert(pos, declarations + "\n");
+  }
+}
+
+bool Contains(const std::string& source, const char* token)
+{
+  return source.find(token) != std::string::npos;
+}
+}
+
+//------------------------------------------------------------------------------
+std::string vtkGBufferShaderInjection::GetMissingTags(
+  const std::string& vertexShader, const std::string& fragmentShader)
+{
+  std::string missing;
+  auto need = [&](const std::string& source, const char* stage, const char* tag) {
+    if (!Contains(source, tag))
+    {
+      missing += std::string(missing.empty() ? "" : " ") + stage + ":" + tag;
+    }
+  };
+  need(vertexShader, "vertex", VertexTag);
+  need(fragmentShader, "fragment", LightTag);
+  need(fragmentShader, "fragment", CoincidentTag);
+  need(vertexShader, "vertex", "void main()");
+  need(fragmentShader, "fragment", "void main()");
+  return missing;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkGBufferShaderInjection::AddTags(
+  std::string& vertexShader, std::string& geometryShader, std::string& fragmentShader)
+{
+  const std::string missing = GetMissingTags(vertexShader, fragmentShader);
+  // Own tags, filled by Fill() once VTK has written its code: after the
+  // position (gl_Position is set), after the lighting (to capture the
+  // texture that VTK multiplies in afterwards), and at the very end.
+  vtkShaderProgram::Substitute(
+    vertexShader, VertexTag, std::string(VertexTag) + "\n  //VTK::GBuffer::Impl\n", false);
+  // A geometry shader (wide lines) must pass our varyings on by itself; its
+  // PositionVC tag sits in the per-vertex loop, where `i` indexes the input.
+  vtkShaderProgram::Substitute(
+    geometryShader, VertexTag, std::string(VertexTag) + "\n    //VTK::GBuffer::Impl\n", false);
+  vtkShaderProgram::Substitute(
+    fragmentShader, LightTag, std::string(LightTag) + "\n  //VTK::GBufferLight::Impl\n", false);
+  vtkShaderProgram::Substitute(fragmentShader, CoincidentTag,
+    std::string(CoincidentTag) + "\n  //VTK::GBuffer::Impl\n", false);
+  return missing;
+}
+
+//------------------------------------------------------------------------------
+void vtkGBufferShaderInjection::Fill(std::string& vertexShader, std::string& geometryShader,
+  std::string& fragmentShader, const int attachments[])
+{
+  using Targets = vtkGBufferTargets;
+  auto output = [&](int target) -> std::string {
+    return "gl_FragData[" + std::to_string(attachments[target]) + "]";
+  };
+  const bool wantDepth = attachments[Targets::VIEW_DEPTH] >= 0;
+  const bool wantVelocity = attachments[Targets::VELOCITY] >= 0;
+
+  // Depth and velocity come from the view-space position. Filling the
+  // G-buffer is bound by per-fragment and per-triangle work on software
+  // rasterizers, so no varying is added when VTK already interpolates that
+  // position (lit shaders): last frame's clip position is then computed in
+  // the fragment shader, exactly, since it is linear in the view position.
+  const bool needPosition = wantDepth || wantVelocity;
+  const bool haveVertexVC = Contains(fragmentShader, "vec4 vertexVC = vertexVCVSOutput;");
+  std::string fsDecl = vtkGBufferCommon;
+  std::string positionVC = "vertexVC.xyz";
+  if (needPosition && !haveVertexVC)
+  {
+    std::string vsDecl = "out vec3 gbVertexVCVSOutput;\n";
+    if (!Contains(vertexShader, "uniform mat4 MCVCMatrix"))
+    {
+      vsDecl += "uniform mat4 MCVCMatrix;\n";
+    }
+    InsertBeforeMain(vertexShader, vsDecl);
+    vtkShaderProgram::Substitute(vertexShader, "//VTK::GBuffer::Impl",
+      "gbVertexVCVSOutput = (MCVCMatrix * vertexMC).xyz;\n", false);
+    if (!geometryShader.empty())
+    {
+      InsertBeforeMain(
+        geometryShader, "in vec3 gbVertexVCVSOutput[];\nout vec3 gbVertexVCGSOutput;\n");
+      vtkShaderProgram::Substitute(geometryShader, "//VTK::GBuffer::Impl",
+        "gbVertexVCGSOutput = gbVertexVCVSOutput[i];\n", false);
+    }
+    fsDecl += "in vec3 gbVertexVCVSOutput;\n";
+    positionVC = "gbVertexVCVSOutput";
+  }
+  vtkShaderProgram::Substitute(vertexShader, "//VTK::GBuffer::Impl", "", false);
+  vtkShaderProgram::Substitute(geometryShader, "//VTK::GBuffer::Impl", "", false);
+  if (wantVelocity)
+  {
+    fsDecl += vtkGBufferVelocityFS;
+  }
+  InsertBeforeMain(fragmentShader, fsDecl);
+
+  // What VTK's lighting multiplies by after lighting (the actor texture) is
+  // caught by letting the texture code act on white.
+  vtkShaderProgram::Substitute(fragmentShader, "//VTK::GBufferLight::Impl",
+    "gl_FragData[0] = vec4(1.0, 1.0, 1.0, gl_FragData[0].a);\n", false);
+
+  // VTK declares a normal only when it lights the fragment (light
+  // complexity > 0); without one VTK draws ambient + diffuse unlit.
+  const bool lit = Contains(fragmentShader, "normalVCVSOutput");
+  const bool hasSpecular =
+    Contains(fragmentShader, "specularColor") && Contains(fragmentShader, "specularPower");
+  std::string impl = "vec3 gbModulation = gl_FragData[0].rgb;\n";
+  if (attachments[Targets::DIFFUSE] >= 0)
+  {
+    impl += "  " + output(Targets::DIFFUSE) + " = vec4(diffuseColor * gbModulation, opacity);\n";
+  }
+  if (attachments[Targets::AMBIENT] >= 0)
+  {
+    impl += "  " + output(Targets::AMBIENT) + " = vec4(ambientColor * gbModulation, 1.0);\n";
+  }
+  if (attachments[Targets::NORMAL] >= 0)
+  {
+    impl += "  " + output(Targets::NORMAL) + " = vec4(" +
+      (lit ? "gbEncodeNormal(normalVCVSOutput)" : "vec2(0.5, 0.5)") + ", 0.0, 1.0);\n";
+  }
+  if (wantDepth)
+  {
+    impl += "  " + output(Targets::VIEW_DEPTH) + " = vec4(-" + positionVC + ".z, 0.0, 0.0, 1.0);\n";
+  }
+  if (attachments[Targets::MATERIAL] >= 0)
+  {
+    impl += "  " + output(Targets::MATERIAL) +
+      (lit && hasSpecular ? " = vec4(specularColor * gbModulation, specularPower);\n"
+                          : (lit ? " = vec4(0.0, 0.0, 0.0, 1.0);\n"
+                                 : " = vec4(0.0, 0.0, 0.0, -1.0);\n"));
+  }
+  if (wantVelocity)
+  {
+    impl += "  " + output(Targets::VELOCITY) + " = vec4(gbVelocity(" + positionVC +
+      "), 0.0, 1.0);\n";
+  }
+  vtkShaderProgram::Substitute(fragmentShader, "//VTK::GBuffer::Impl", impl, false);
+}

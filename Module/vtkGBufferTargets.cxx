@@ -1,0 +1,354 @@
+#include "vtkGBufferTargets.h"
+
+#include "vtkGBufferPass.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <array>
+
+namespace
+{
+struct TargetFormat
+{
+  int Channel;
+  const char* Name;
+  unsigned int InternalFormat;
+  unsigned int Format;
+  unsigned int DataType;
+  int Components;
+  int VTKType;
+  int BytesPerPixel;
+  std::array<float, 4> Clear;
+};
+
+// Diffuse and ambient colours are coefficients (at most 1) times colours in
+// [0,1], so RGBA16 unorm holds them: exactly for VTK's 8-bit colours
+// (n/255 = 257n/65535), within 1/65535 for property colours such as 0.7
+// (8 bits would round those by half a step, visible as 1/255 differences
+// from VTK's picture on a quarter of the pixels). Specular power exceeds 1,
+// hence RGBA16F for the material (RGBA: RGB16F is not required to be
+// colour-renderable).
+const TargetFormat TargetFormats[vtkGBufferTargets::NUMBER_OF_TARGETS] = {
+  { vtkGBufferPass::ALBEDO, "diffuse", GL_RGBA16, GL_RGBA, GL_UNSIGNED_SHORT, 4,
+    VTK_UNSIGNED_SHORT, 8, { { 0.f, 0.f, 0.f, 0.f } } },
+  { vtkGBufferPass::ALBEDO, "ambient", GL_RGBA16, GL_RGBA, GL_UNSIGNED_SHORT, 4,
+    VTK_UNSIGNED_SHORT, 8, { { 0.f, 0.f, 0.f, 0.f } } },
+  // (0.5, 0.5) decodes to (0,0,1): background and unlit fragments face the camera.
+  { vtkGBufferPass::NORMAL, "normal", GL_RG16, GL_RG, GL_UNSIGNED_SHORT, 2, VTK_UNSIGNED_SHORT,
+    4, { { 0.5f, 0.5f, 0.f, 0.f } } },
+  { vtkGBufferPass::DEPTH, "viewDepth", GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, 4,
+    { { 0.f, 0.f, 0.f, 0.f } } },
+  { vtkGBufferPass::MATERIAL, "material", GL_RGBA16F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, 8,
+    { { 0.f, 0.f, 0.f, -1.f } } },
+  { vtkGBufferPass::VELOCITY, "velocity", GL_RG32F, GL_RG, GL_FLOAT, 2, VTK_FLOAT, 8,
+    { { 0.f, 0.f, 0.f, 0.f } } },
+};
+constexpr int DepthBytesPerPixel = 4; // 32-bit float depth attachment
+}
+
+class vtkGBufferTargets::vtkInternals
+{
+public:
+  vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
+  vtkSmartPointer<vtkTextureObject> DepthTexture;
+  vtkSmartPointer<vtkTextureObject> Textures[NUMBER_OF_TARGETS];
+  int Attachment[NUMBER_OF_TARGETS];
+  int NumberOfAttachments = 0;
+  bool AttachmentsValid = false;
+  int AllocatedChannels = 0;
+  int Size[2] = { 0, 0 };
+
+  vtkInternals() { std::fill(this->Attachment, this->Attachment + NUMBER_OF_TARGETS, -1); }
+};
+
+vtkStandardNewMacro(vtkGBufferTargets);
+
+//------------------------------------------------------------------------------
+vtkGBufferTargets::vtkGBufferTargets()
+  : Internals(new vtkInternals)
+{
+}
+
+//------------------------------------------------------------------------------
+vtkGBufferTargets::~vtkGBufferTargets() = default;
+
+//------------------------------------------------------------------------------
+int vtkGBufferTargets::GetTargetChannel(int target)
+{
+  return target >= 0 && target < NUMBER_OF_TARGETS ? TargetFormats[target].Channel : -1;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkGBufferTargets::GetTargetName(int target)
+{
+  return target >= 0 && target < NUMBER_OF_TARGETS ? TargetFormats[target].Name : "unknown";
+}
+
+//------------------------------------------------------------------------------
+int vtkGBufferTargets::GetFirstTarget(int channel)
+{
+  for (int t = 0; t < NUMBER_OF_TARGETS; ++t)
+  {
+    if (TargetFormats[t].Channel == channel)
+    {
+      return t;
+    }
+  }
+  return -1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkGBufferTargets::Update(
+  vtkOpenGLRenderWindow* renWin, int channelMask, int width, int height, bool& layoutChanged)
+{
+  vtkInternals& internals = *this->Internals;
+  layoutChanged = channelMask != internals.AllocatedChannels;
+  if (!internals.Framebuffer)
+  {
+    internals.Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    internals.Framebuffer->SetContext(renWin);
+  }
+  if (!internals.DepthTexture)
+  {
+    internals.DepthTexture = vtkSmartPointer<vtkTextureObject>::New();
+    internals.DepthTexture->SetContext(renWin);
+    internals.DepthTexture->AllocateDepth(width, height, vtkTextureObject::Float32);
+    internals.DepthTexture->SetMinificationFilter(vtkTextureObject::Nearest);
+    internals.DepthTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
+    internals.AttachmentsValid = false;
+  }
+  else if (static_cast<int>(internals.DepthTexture->GetWidth()) != width ||
+    static_cast<int>(internals.DepthTexture->GetHeight()) != height)
+  {
+    internals.DepthTexture->Resize(width, height);
+  }
+
+  bool attachmentsChanged = layoutChanged;
+  for (int t = 0; t < NUMBER_OF_TARGETS; ++t)
+  {
+    const TargetFormat& format = TargetFormats[t];
+    vtkSmartPointer<vtkTextureObject>& texture = internals.Textures[t];
+    if (!(channelMask & (1 << format.Channel)))
+    {
+      if (texture)
+      {
+        texture->ReleaseGraphicsResources(renWin);
+        texture = nullptr;
+      }
+      continue;
+    }
+    if (!texture)
+    {
+      texture = vtkSmartPointer<vtkTextureObject>::New();
+      texture->SetContext(renWin);
+      texture->SetInternalFormat(format.InternalFormat);
+      texture->SetFormat(format.Format);
+      texture->SetDataType(format.DataType);
+      texture->Allocate2D(width, height, format.Components, format.VTKType);
+      texture->SetMinificationFilter(vtkTextureObject::Nearest);
+      texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+      texture->SetWrapS(vtkTextureObject::ClampToEdge);
+      texture->SetWrapT(vtkTextureObject::ClampToEdge);
+      attachmentsChanged = true;
+    }
+    else if (static_cast<int>(texture->GetWidth()) != width ||
+      static_cast<int>(texture->GetHeight()) != height)
+    {
+      texture->Resize(width, height);
+      attachmentsChanged = true;
+    }
+  }
+
+  vtkOpenGLFramebufferObject* fbo = internals.Framebuffer;
+  fbo->Bind(GL_FRAMEBUFFER);
+  if (attachmentsChanged || !internals.AttachmentsValid)
+  {
+    fbo->RemoveColorAttachments(NUMBER_OF_TARGETS);
+    int next = 0;
+    for (int t = 0; t < NUMBER_OF_TARGETS; ++t)
+    {
+      internals.Attachment[t] = internals.Textures[t] ? next : -1;
+      if (internals.Textures[t])
+      {
+        fbo->AddColorAttachment(next++, internals.Textures[t]);
+      }
+    }
+    internals.NumberOfAttachments = next;
+    fbo->AddDepthAttachment(internals.DepthTexture);
+    internals.AttachmentsValid = true;
+  }
+  fbo->ActivateDrawBuffers(internals.NumberOfAttachments);
+  internals.AllocatedChannels = channelMask;
+  internals.Size[0] = width;
+  internals.Size[1] = height;
+  const char* status = nullptr;
+  if (!vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, status))
+  {
+    vtkErrorMacro("G-buffer framebuffer is incomplete: " << (status ? status : "?"));
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkGBufferTargets::Clear()
+{
+  // Each target has its own neutral value (a plain glClear would put the
+  // background colour in every one of them).
+  const vtkInternals& internals = *this->Internals;
+  for (int t = 0; t < NUMBER_OF_TARGETS; ++t)
+  {
+    if (internals.Attachment[t] >= 0)
+    {
+      glClearBufferfv(GL_COLOR, internals.Attachment[t], TargetFormats[t].Clear.data());
+    }
+  }
+  const float farDepth = 1.0f;
+  glClearBufferfv(GL_DEPTH, 0, &farDepth);
+}
+
+//------------------------------------------------------------------------------
+int vtkGBufferTargets::GetAttachment(int target) const
+{
+  return target >= 0 && target < NUMBER_OF_TARGETS ? this->Internals->Attachment[target] : -1;
+}
+
+int vtkGBufferTargets::GetNumberOfAttachments() const
+{
+  return this->Internals->NumberOfAttachments;
+}
+
+int vtkGBufferTargets::GetAllocatedChannels() const
+{
+  return this->Internals->AllocatedChannels;
+}
+
+vtkTextureObject* vtkGBufferTargets::GetTexture(int target)
+{
+  return target >= 0 && target < NUMBER_OF_TARGETS ? this->Internals->Textures[target].Get()
+                                                   : nullptr;
+}
+
+vtkTextureObject* vtkGBufferTargets::GetDepthTexture()
+{
+  return this->Internals->DepthTexture;
+}
+
+vtkOpenGLFramebufferObject* vtkGBufferTargets::GetFramebuffer()
+{
+  return this->Internals->Framebuffer;
+}
+
+//------------------------------------------------------------------------------
+std::vector<float> vtkGBufferTargets::Read(int target, int components)
+{
+  vtkInternals& internals = *this->Internals;
+  if (this->GetAttachment(target) < 0 || components < 1 || components > 4)
+  {
+    return {};
+  }
+  const int w = internals.Size[0];
+  const int h = internals.Size[1];
+  std::vector<float> data(static_cast<size_t>(w) * h * components);
+  vtkOpenGLRenderWindow* renWin =
+    static_cast<vtkOpenGLRenderWindow*>(internals.Framebuffer->GetContext());
+  vtkOpenGLState* ostate = renWin->GetState();
+  ostate->PushReadFramebufferBinding();
+  internals.Framebuffer->Bind(GL_READ_FRAMEBUFFER);
+  internals.Framebuffer->ActivateReadBuffer(internals.Attachment[target]);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  const GLenum formats[5] = { 0, GL_RED, GL_RG, GL_RGB, GL_RGBA };
+  glReadPixels(0, 0, w, h, formats[components], GL_FLOAT, data.data());
+  ostate->PopReadFramebufferBinding();
+  return data;
+}
+
+//------------------------------------------------------------------------------
+std::vector<float> vtkGBufferTargets::ReadDepth()
+{
+  vtkInternals& internals = *this->Internals;
+  if (!internals.Framebuffer || !internals.DepthTexture)
+  {
+    return {};
+  }
+  const int w = internals.Size[0];
+  const int h = internals.Size[1];
+  std::vector<float> data(static_cast<size_t>(w) * h);
+  vtkOpenGLRenderWindow* renWin =
+    static_cast<vtkOpenGLRenderWindow*>(internals.Framebuffer->GetContext());
+  vtkOpenGLState* ostate = renWin->GetState();
+  ostate->PushReadFramebufferBinding();
+  internals.Framebuffer->Bind(GL_READ_FRAMEBUFFER);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, data.data());
+  ostate->PopReadFramebufferBinding();
+  return data;
+}
+
+//------------------------------------------------------------------------------
+vtkTypeInt64 vtkGBufferTargets::GetAllocatedBytes() const
+{
+  const vtkInternals& internals = *this->Internals;
+  const vtkTypeInt64 pixels = static_cast<vtkTypeInt64>(internals.Size[0]) * internals.Size[1];
+  vtkTypeInt64 bytes = internals.DepthTexture ? pixels * DepthBytesPerPixel : 0;
+  for (int t = 0; t < NUMBER_OF_TARGETS; ++t)
+  {
+    if (internals.Textures[t])
+    {
+      bytes += pixels * TargetFormats[t].BytesPerPixel;
+    }
+  }
+  return bytes;
+}
+
+//------------------------------------------------------------------------------
+void vtkGBufferTargets::ReleaseGraphicsResources(vtkWindow* w)
+{
+  vtkInternals& internals = *this->Internals;
+  if (internals.Framebuffer)
+  {
+    internals.Framebuffer->ReleaseGraphicsResources(w);
+    internals.Framebuffer = nullptr;
+  }
+  if (internals.DepthTexture)
+  {
+    internals.DepthTexture->ReleaseGraphicsResources(w);
+    internals.DepthTexture = nullptr;
+  }
+  for (auto& texture : internals.Textures)
+  {
+    if (texture)
+    {
+      texture->ReleaseGraphicsResources(w);
+      texture = nullptr;
+    }
+  }
+  std::fill(internals.Attachment, internals.Attachment + NUMBER_OF_TARGETS, -1);
+  internals.NumberOfAttachments = 0;
+  internals.AttachmentsValid = false;
+  internals.AllocatedChannels = 0;
+  internals.Size[0] = internals.Size[1] = 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkGBufferTargets::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Size: " << this->Internals->Size[0] << " x " << this->Internals->Size[1]
+     << "\n";
+  os << indent << "Attachments:";
+  for (int t = 0; t < NUMBER_OF_TARGETS; ++t)
+  {
+    if (this->Internals->Attachment[t] >= 0)
+    {
+      os << " " << TargetFormats[t].Name;
+    }
+  }
+  os << "\n" << indent << "AllocatedBytes: " << this->GetAllocatedBytes() << "\n";
+}

@@ -1,0 +1,118 @@
+/**
+ * @class   vtkGBufferTargets
+ * @brief   The G-buffer's textures and framebuffer, one table row per target.
+ *
+ * vtkGBufferTargets allocates the render targets of the channels asked for
+ * (vtkGBufferPass::Channel bits) at a size, drops the others, attaches them
+ * to one framebuffer in table order, clears each to its own neutral value,
+ * and reads them back. The table (formats and why, in vtkGBufferTargets.cxx)
+ * is the one place a channel's storage is defined. The depth attachment
+ * always exists. Used by vtkGBufferPass.
+ */
+
+#ifndef vtkGBufferTargets_h
+#define vtkGBufferTargets_h
+
+#include "vtkObject.h"
+#include "vtkRenderingDeferredModule.h" // for export macro
+#include "vtkWrappingHints.h"           // for VTK_WRAPEXCLUDE
+
+#include <memory> // for std::unique_ptr
+#include <vector> // for std::vector
+
+class vtkOpenGLFramebufferObject;
+class vtkOpenGLRenderWindow;
+class vtkTextureObject;
+class vtkWindow;
+
+class VTK_WRAPEXCLUDE VTKRENDERINGDEFERRED_EXPORT vtkGBufferTargets : public vtkObject
+{
+public:
+  static vtkGBufferTargets* New();
+  vtkTypeMacro(vtkGBufferTargets, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * Physical render targets; a channel owns one or two of them.
+   */
+  enum Target
+  {
+    DIFFUSE = 0,
+    AMBIENT,
+    NORMAL,
+    VIEW_DEPTH,
+    MATERIAL,
+    VELOCITY,
+    NUMBER_OF_TARGETS
+  };
+
+  /**
+   * The channel (vtkGBufferPass::Channel) a target belongs to, its name,
+   * and the first target of a channel (-1 if none).
+   */
+  static int GetTargetChannel(int target);
+  static const char* GetTargetName(int target);
+  static int GetFirstTarget(int channel);
+
+  /**
+   * Make the targets of the channels in `channelMask` exist at the size,
+   * bind the framebuffer (GL_FRAMEBUFFER) with all of them as draw buffers.
+   * `layoutChanged` tells whether the attachments changed (the mapper
+   * shaders then write other outputs). Returns false if the framebuffer is
+   * incomplete.
+   */
+  bool Update(vtkOpenGLRenderWindow* renWin, int channelMask, int width, int height,
+    bool& layoutChanged);
+
+  /**
+   * Clear every attached target to its neutral value and the depth to 1
+   * (the framebuffer must be bound).
+   */
+  void Clear();
+
+  ///@{
+  /**
+   * Colour attachment of a target (-1 if not allocated), number of them,
+   * the channels allocated now (a mask).
+   */
+  int GetAttachment(int target) const;
+  int GetNumberOfAttachments() const;
+  int GetAllocatedChannels() const;
+  ///@}
+
+  ///@{
+  /**
+   * The textures (nullptr if not allocated) and the framebuffer.
+   */
+  vtkTextureObject* GetTexture(int target);
+  vtkTextureObject* GetDepthTexture();
+  vtkOpenGLFramebufferObject* GetFramebuffer();
+  ///@}
+
+  /**
+   * Read a target (as `components` floats a pixel) or the depth attachment
+   * back; needs the context current. Empty if not allocated.
+   */
+  std::vector<float> Read(int target, int components);
+  std::vector<float> ReadDepth();
+
+  /**
+   * GPU memory held by the textures now, in bytes.
+   */
+  vtkTypeInt64 GetAllocatedBytes() const;
+
+  void ReleaseGraphicsResources(vtkWindow* w);
+
+protected:
+  vtkGBufferTargets();
+  ~vtkGBufferTargets() override;
+
+private:
+  vtkGBufferTargets(const vtkGBufferTargets&) = delete;
+  void operator=(const vtkGBufferTargets&) = delete;
+
+  class vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif
