@@ -197,8 +197,14 @@ private:
   vtkOpenGLRenderTimer* Timer;
 };
 
+// The lights the frame is lit with: VTK creates its headlight during the
+// first frame's light update, after this is asked.
 int NumberOfLightsOn(vtkRenderer* ren)
 {
+  if (ren->GetLights()->GetNumberOfItems() == 0)
+  {
+    return ren->GetAutomaticLightCreation() ? 1 : 0;
+  }
   int count = 0;
   vtkCollectionSimpleIterator it;
   ren->GetLights()->InitTraversal(it);
@@ -209,17 +215,6 @@ int NumberOfLightsOn(vtkRenderer* ren)
   return count;
 }
 
-bool AnyHeldProp(const vtkRenderState* s)
-{
-  for (int i = 0; i < s->GetPropArrayCount(); ++i)
-  {
-    if (vtkGBufferPass::CanHold(s->GetPropArray()[i]))
-    {
-      return true;
-    }
-  }
-  return false;
-}
 }
 
 vtkStandardNewMacro(vtkDeferredPipeline);
@@ -316,7 +311,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   const bool ssaoRuns = this->SSAO;
   const int lights = NumberOfLightsOn(ren);
   const bool forwardCheaper =
-    this->Lighting && !ssaoRuns && lights <= this->MaximumForwardLights;
+    this->Lighting && !ssaoRuns && lights <= this->MaximumForwardLights && this->MaximumForwardLights > 0;
   const bool deferred = this->Lighting && !forwardCheaper;
 
   int channels = 0;
@@ -338,9 +333,6 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     channels |= Bit(vtkGBufferPass::DEPTH) | Bit(vtkGBufferPass::VELOCITY);
   }
   const bool gbufferRuns = channels != 0 && (deferred || ssaoRuns || blurRuns);
-  const bool translucent = vtkDeferredPropCompositor::HasTranslucent(s);
-  const bool volumes = vtkDeferredPropCompositor::HasVolumes(s);
-  const bool overlays = vtkDeferredPropCompositor::HasOverlays(s);
   vtkRadiusMotionBlurPass* blur = internals.BlurPass;
   const bool blurLast = blur->GetBlurNonOpaqueProps();
 
@@ -388,6 +380,9 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
       state.TrackedLastFrame = false;
     }
   }
+  const bool translucent = vtkDeferredPropCompositor::HasTranslucent(s);
+  const bool volumes = vtkDeferredPropCompositor::HasVolumes(s);
+  const bool overlays = vtkDeferredPropCompositor::HasOverlays(s);
   const bool haveGBuffer = gbufferRuns && gbuffer->GetWidth() == viewport[2] &&
     gbuffer->GetHeight() == viewport[3];
 

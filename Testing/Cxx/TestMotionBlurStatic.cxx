@@ -61,10 +61,7 @@ int TestMotionBlurStatic(int, char*[])
       return report->GetStageRan(report->FindStage("Motion blur")) && blur->GetBlurApplied();
     };
 
-    // (The deferred pipeline's very first frame differs from later ones by
-    // 1/255 on a few dozen values: the reference is a second frame.)
     renderer->SetPass(sharp);
-    window->Render();
     window->Render();
     const std::vector<unsigned char> alone = vtkDeferredLightingTest::Capture(window);
     renderer->SetPass(blurred);
