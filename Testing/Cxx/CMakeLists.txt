@@ -17,6 +17,8 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestGBufferVelocityActor.cxx,NO_VALID
   TestGBufferVelocityCamera.cxx,NO_VALID
   TestGBufferTracker.cxx,NO_VALID
+  TestGBufferShaderInjection.cxx,NO_VALID
+  TestDeferredMotionTracker.cxx,NO_VALID
   TestGBufferNormalAccuracy.cxx,NO_VALID
   TestGBufferPositionReconstruction.cxx,NO_VALID
   TestGBufferLargeCoordinates.cxx,NO_VALID
