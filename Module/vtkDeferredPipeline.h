@@ -50,13 +50,14 @@
 #include "vtkRenderPass.h"
 #include "vtkRenderingDeferredModule.h" // for export macro
 
-#include <memory> // for std::unique_ptr
+// The stages and the report, so that their settings are at hand.
+#include "vtkDeferredFrameReport.h"  // for GetFrameReport()
+#include "vtkDeferredLightingPass.h" // for GetLightingPass()
+#include "vtkDeferredSSAOPass.h"     // for GetSSAOPass()
+#include "vtkGBufferPass.h"          // for GetGBufferPass()
+#include "vtkRadiusMotionBlurPass.h" // for GetMotionBlurPass()
 
-class vtkDeferredFrameReport;
-class vtkDeferredLightingPass;
-class vtkDeferredSSAOPass;
-class vtkGBufferPass;
-class vtkRadiusMotionBlurPass;
+#include <memory> // for std::unique_ptr
 
 class VTKRENDERINGDEFERRED_EXPORT vtkDeferredPipeline : public vtkRenderPass
 {

@@ -14,9 +14,12 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestDeferredLightingManyLights.cxx
   TestSSAOImages.cxx
   TestMotionBlurSlideCases.cxx
+  TestDeferredPipelineImages.cxx
   TestGBufferVelocityActor.cxx,NO_VALID
   TestGBufferVelocityCamera.cxx,NO_VALID
   TestGBufferTracker.cxx,NO_VALID
+  TestDeferredPipelineBadInput.cxx,NO_VALID
+  TestDeferredPipelineReport.cxx,NO_VALID
   TestGBufferShaderInjection.cxx,NO_VALID
   TestDeferredMotionTracker.cxx,NO_VALID
   TestGBufferNormalAccuracy.cxx,NO_VALID

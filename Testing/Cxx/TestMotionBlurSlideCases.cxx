@@ -4,6 +4,8 @@
 // without any masking: its pixels barely change while the rest is smeared.
 #include "vtkMotionBlurTestUtilities.h"
 
+#include "vtkDeferredPipeline.h"
+
 int TestMotionBlurSlideCases(int argc, char* argv[])
 {
   vtkGBufferTest::Checker check;
@@ -17,16 +19,20 @@ int TestMotionBlurSlideCases(int argc, char* argv[])
   vtkDeferredDemo::AddScene(right);
   auto focal = vtkMotionBlurTest::AddFocalSphere(right);
 
-  vtkNew<vtkDeferredLightingPass> leftLighting;
-  vtkNew<vtkRadiusMotionBlurPass> leftBlur;
-  leftBlur->SetDelegatePass(leftLighting);
+  // Each case: a pipeline with motion blur, and one without for the sharp
+  // picture.
+  vtkNew<vtkDeferredPipeline> leftLighting;
+  vtkNew<vtkDeferredPipeline> leftPipeline;
+  leftPipeline->MotionBlurOn();
+  vtkRadiusMotionBlurPass* leftBlur = leftPipeline->GetMotionBlurPass();
   leftBlur->SetMethod(vtkRadiusMotionBlurPass::RADIUS);
-  vtkNew<vtkDeferredLightingPass> rightLighting;
-  vtkNew<vtkRadiusMotionBlurPass> rightBlur;
-  rightBlur->SetDelegatePass(rightLighting);
+  vtkNew<vtkDeferredPipeline> rightLighting;
+  vtkNew<vtkDeferredPipeline> rightPipeline;
+  rightPipeline->MotionBlurOn();
+  vtkRadiusMotionBlurPass* rightBlur = rightPipeline->GetMotionBlurPass();
   rightBlur->SetMethod(vtkRadiusMotionBlurPass::RECONSTRUCTION);
-  left->SetPass(leftBlur);
-  right->SetPass(rightBlur);
+  left->SetPass(leftPipeline);
+  right->SetPass(rightPipeline);
 
   // Motion at every frame, so that whichever frame is captured is blurred.
   vtkNew<vtkCallbackCommand> motion;
@@ -96,14 +102,16 @@ int TestMotionBlurSlideCases(int argc, char* argv[])
   check(focalWorst <= 8, "the focal object stays sharp");
   check(elsewhere > 1000, "the orbiting background is blurred");
 
-  left->SetPass(leftBlur);
-  right->SetPass(rightBlur);
+  left->SetPass(leftPipeline);
+  right->SetPass(rightPipeline);
   left->AddObserver(vtkCommand::StartEvent, motion);
   right->AddObserver(vtkCommand::StartEvent, orbit);
   window->Render();
   const int result = vtkRegressionTestImage(window);
   check(result != vtkRegressionTester::FAILED, "regression image");
-  leftBlur->ReleaseGraphicsResources(window);
-  rightBlur->ReleaseGraphicsResources(window);
+  leftPipeline->ReleaseGraphicsResources(window);
+  rightPipeline->ReleaseGraphicsResources(window);
+  leftLighting->ReleaseGraphicsResources(window);
+  rightLighting->ReleaseGraphicsResources(window);
   return check.ExitCode();
 }

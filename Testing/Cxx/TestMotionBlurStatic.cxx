@@ -158,7 +158,8 @@ int TestMotionBlurStatic(int, char*[])
     actor->AddPosition(0.3, 0, 0);
     window->Render();
     const std::vector<unsigned char> moving = vtkDeferredLightingTest::Capture(window);
-    check(pipeline->GetMotionBlurPass()->GetBlurApplied(), "the LOD actor's move is blurred");
+    vtkDeferredFrameReport* report = pipeline->GetFrameReport();
+    check(report->GetStageRan(report->FindStage("Motion blur")), "the LOD actor's move is blurred");
     renderer->SetPass(sharp);
     window->Render();
     int differing = 0;

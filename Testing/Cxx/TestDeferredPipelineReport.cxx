@@ -1,0 +1,204 @@
+// The pipeline's report and its leave-out decisions: the stages that run
+// and the reasons of those left out on a static, a moving, a translucent
+// scene and one with a volume and a 2D overlay; the G-buffer channels and
+// the GPU memory follow the enabled stages (a disabled effect holds
+// nothing, a static scene has no velocity); lighting forward where it is
+// cheaper gives the deferred picture; stage times are measured.
+#include "vtkMotionBlurTestUtilities.h"
+
+#include "vtkDeferredFrameReport.h"
+#include "vtkDeferredPipeline.h"
+#include "vtkImageData.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkProperty.h"
+#include "vtkRTAnalyticSource.h"
+#include "vtkSmartVolumeMapper.h"
+#include "vtkTextActor.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <string>
+
+namespace
+{
+bool Ran(vtkDeferredPipeline* pipeline, const char* stage)
+{
+  vtkDeferredFrameReport* report = pipeline->GetFrameReport();
+  return report->GetStageRan(report->FindStage(stage));
+}
+
+std::string Reason(vtkDeferredPipeline* pipeline, const char* stage)
+{
+  vtkDeferredFrameReport* report = pipeline->GetFrameReport();
+  return report->GetStageReason(report->FindStage(stage));
+}
+
+int Mask(std::initializer_list<int> channels)
+{
+  int mask = 0;
+  for (int c : channels)
+  {
+    mask |= 1 << c;
+  }
+  return mask;
+}
+}
+
+int TestDeferredPipelineReport(int, char*[])
+{
+  vtkGBufferTest::Checker check;
+  const int w = 240;
+  const int h = 160;
+  vtkNew<vtkRenderer> renderer;
+  auto window = vtkGBufferTest::MakeWindow(renderer, w, h);
+  vtkDeferredDemo::Scene scene = vtkDeferredDemo::AddScene(renderer);
+
+  // Static, then moving, with every effect on.
+  {
+    vtkNew<vtkDeferredPipeline> pipeline;
+    pipeline->SSAOOn();
+    pipeline->MotionBlurOn();
+    renderer->SetPass(pipeline);
+    window->Render();
+    vtkDeferredFrameReport* report = pipeline->GetFrameReport();
+    report->Print(cout);
+    check(report->GetNumberOfStages() == 9, "nine stages reported");
+    check(Ran(pipeline, "G-buffer") && Ran(pipeline, "SSAO") && Ran(pipeline, "Deferred lighting"),
+      "G-buffer, SSAO and deferred lighting run");
+    check(Reason(pipeline, "Motion blur") == "first frame: nothing to compare with",
+      "first frame: no blur, and why");
+    check(Reason(pipeline, "Forward lighting") == "deferred lighting draws the opaque props",
+      "forward lighting left out, and why");
+    check(Reason(pipeline, "Translucent") == "no translucent props", "no translucent stage");
+    check(Reason(pipeline, "Volumes") == "no volumes", "no volume stage");
+    check(Reason(pipeline, "Overlays") == "no 2D props", "no overlay stage");
+    window->Render();
+    check(Reason(pipeline, "Motion blur") == "nothing moved since the last frame",
+      "static frame: no blur, and why");
+    const int lit = Mask({ vtkGBufferPass::ALBEDO, vtkGBufferPass::NORMAL, vtkGBufferPass::DEPTH,
+      vtkGBufferPass::MATERIAL });
+    check(report->GetChannels() == lit, "static: the lighting channels, no velocity");
+    const vtkTypeInt64 staticBytes = report->GetAllocatedBytes();
+    // Timing: each stage that ran has a time, the others -1.
+    if (report->GetTimingAvailable())
+    {
+      bool timed = true;
+      for (int i = 0; i < report->GetNumberOfStages(); ++i)
+      {
+        timed = timed && (report->GetStageRan(i) ? report->GetStageMilliseconds(i) >= 0.0
+                                                : report->GetStageMilliseconds(i) == -1.0);
+      }
+      check(timed && report->GetTotalMilliseconds() > 0.0, "stages that ran are timed");
+    }
+    else
+    {
+      std::printf("no GL timer queries: stage times are -1\n");
+    }
+
+    scene.Isosurface->RotateZ(10.0);
+    window->Render();
+    report = pipeline->GetFrameReport();
+    check(Ran(pipeline, "Motion blur"), "moving: motion blur runs");
+    check(report->GetChannels() == (lit | Mask({ vtkGBufferPass::VELOCITY })),
+      "moving: velocity is added");
+    const vtkTypeInt64 movingBytes = report->GetAllocatedBytes();
+    std::printf("bytes: static %lld, moving %lld\n", static_cast<long long>(staticBytes),
+      static_cast<long long>(movingBytes));
+    check(movingBytes >= staticBytes + 8LL * w * h, "moving: velocity and blur targets allocated");
+    for (int frame = 0; frame < 8; ++frame)
+    {
+      window->Render();
+    }
+    check(report->GetChannels() == lit && report->GetAllocatedBytes() == staticBytes,
+      "still again for 8 frames: velocity and blur targets released");
+
+    // A disabled effect holds nothing.
+    pipeline->SSAOOff();
+    pipeline->SetMaximumForwardLights(0);
+    window->Render();
+    check(!Ran(pipeline, "SSAO") && Reason(pipeline, "SSAO") == "disabled", "SSAO disabled");
+    check(pipeline->GetSSAOPass()->GetAllocatedBytes() == 0, "a disabled SSAO holds no memory");
+    check(report->GetAllocatedBytes() < staticBytes, "turning SSAO off frees its targets");
+    pipeline->MotionBlurOff();
+    window->Render();
+    check(Reason(pipeline, "Motion blur") == "disabled", "motion blur disabled, and why");
+    pipeline->ReleaseGraphicsResources(window);
+  }
+
+  // Channels follow the stages.
+  {
+    vtkNew<vtkDeferredPipeline> pipeline;
+    renderer->SetPass(pipeline);
+    window->Render();
+    vtkDeferredFrameReport* report = pipeline->GetFrameReport();
+    report->Print(cout);
+    check(Reason(pipeline, "Deferred lighting") == "1 light: forward shading is cheaper",
+      "one light: lit forward, and why");
+    check(Reason(pipeline, "G-buffer") == "no running stage reads it", "no G-buffer, and why");
+    check(report->GetChannels() == 0 && report->GetAllocatedBytes() == 0,
+      "lighting only with one light: no G-buffer, no memory");
+    const std::vector<unsigned char> forward = vtkDeferredLightingTest::Capture(window);
+    pipeline->SetMaximumForwardLights(0);
+    window->Render();
+    check(Ran(pipeline, "Deferred lighting"), "MaximumForwardLights 0: deferred");
+    const std::vector<unsigned char> deferred = vtkDeferredLightingTest::Capture(window);
+    int differing = 0;
+    const int worst = vtkMotionBlurTest::MaxDifference(forward, deferred, &differing);
+    std::printf("forward shortcut vs deferred: max %d/255, %d values differ\n", worst, differing);
+    check(worst <= 1, "lighting forward gives the deferred picture (within 1/255)");
+
+    pipeline->LightingOff();
+    pipeline->SSAOOn();
+    window->Render();
+    check(report->GetChannels() == Mask({ vtkGBufferPass::NORMAL, vtkGBufferPass::DEPTH }),
+      "SSAO over forward lighting: normals and depth only");
+    check(Reason(pipeline, "Deferred lighting") == "disabled: VTK's forward lighting",
+      "lighting off, and why");
+    const vtkTypeInt64 expected = static_cast<vtkTypeInt64>(w) * h * (4 + 4 + 4) +
+      pipeline->GetSSAOPass()->GetAllocatedBytes();
+    check(report->GetAllocatedBytes() == expected, "bytes: normal, view depth, depth and AO targets");
+    pipeline->SSAOOff();
+    pipeline->MotionBlurOn();
+    window->Render();
+    scene.Isosurface->RotateZ(10.0);
+    window->Render();
+    check(Ran(pipeline, "Motion blur") && !Ran(pipeline, "SSAO"), "blur alone runs");
+    check(report->GetChannels() == Mask({ vtkGBufferPass::DEPTH, vtkGBufferPass::VELOCITY }),
+      "blur over forward lighting: depth and velocity only");
+    pipeline->MotionBlurOff();
+    window->Render();
+    check(report->GetChannels() == 0 && report->GetAllocatedBytes() == 0,
+      "blur switched off: nothing held");
+    pipeline->ReleaseGraphicsResources(window);
+  }
+
+  // Translucent props, a volume and a 2D overlay get their stages.
+  {
+    scene.Cube->GetProperty()->SetOpacity(0.5);
+    vtkNew<vtkRTAnalyticSource> source;
+    source->SetWholeExtent(-8, 8, -8, 8, -8, 8);
+    vtkNew<vtkSmartVolumeMapper> mapper;
+    mapper->SetInputConnection(source->GetOutputPort());
+    vtkNew<vtkVolume> volume;
+    volume->SetMapper(mapper);
+    vtkNew<vtkPiecewiseFunction> opacity;
+    opacity->AddPoint(37, 0.0);
+    opacity->AddPoint(276, 0.2);
+    volume->GetProperty()->SetScalarOpacity(opacity);
+    volume->SetScale(0.05);
+    renderer->AddVolume(volume);
+    vtkNew<vtkTextActor> text;
+    text->SetInput("overlay");
+    renderer->AddActor2D(text);
+    vtkNew<vtkDeferredPipeline> pipeline;
+    pipeline->SSAOOn();
+    renderer->SetPass(pipeline);
+    window->Render();
+    pipeline->GetFrameReport()->Print(cout);
+    check(Ran(pipeline, "Translucent"), "translucent props: translucent stage");
+    check(Ran(pipeline, "Volumes"), "a volume: volume stage");
+    check(Ran(pipeline, "Overlays"), "a 2D prop: overlay stage");
+    pipeline->ReleaseGraphicsResources(window);
+  }
+  return check.ExitCode();
+}
