@@ -38,3 +38,14 @@ target_link_libraries(ReportMotionBlur PRIVATE
 vtk_module_autoinit(TARGETS ReportMotionBlur
   MODULES vtkDeferred::RenderingDeferred VTK::RenderingContextOpenGL2 VTK::RenderingFreeType
           VTK::RenderingOpenGL2)
+
+add_executable(BenchmarkPipeline BenchmarkPipeline.cxx)
+target_include_directories(BenchmarkPipeline PRIVATE "${CMAKE_SOURCE_DIR}/Examples")
+target_compile_definitions(BenchmarkPipeline PRIVATE
+  VTKDEFERRED_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data")
+target_link_libraries(BenchmarkPipeline PRIVATE
+  vtkDeferred::RenderingDeferred
+  VTK::FiltersCore VTK::FiltersModeling VTK::FiltersSources VTK::FiltersGeneral
+  VTK::ImagingCore VTK::IOPLY VTK::RenderingCore VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS BenchmarkPipeline
+  MODULES vtkDeferred::RenderingDeferred VTK::RenderingOpenGL2)

@@ -1,9 +1,12 @@
-"""vtkdeferred: deferred rendering passes for VTK.
+"""vtkdeferred: deferred rendering for VTK.
 
-    from vtkdeferred import vtkGBufferPass
-    gbuffer = vtkGBufferPass()
-    gbuffer.RequestChannel(vtkGBufferPass.NORMAL)
-    renderer.SetPass(gbuffer)
+    from vtkdeferred import vtkDeferredPipeline
+    pipeline = vtkDeferredPipeline()      # deferred lighting, effects off
+    pipeline.SetSSAO(True)
+    pipeline.SetMotionBlur(True)
+    renderer.SetPass(pipeline)
+    window.Render()
+    print(pipeline.GetFrameReport())     # what ran, what was left out and why
 """
 # The base classes (vtkOpenGLRenderPass, ...) must be known to Python first.
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401

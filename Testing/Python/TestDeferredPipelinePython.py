@@ -1,0 +1,78 @@
+"""The README's Python quick start: the pipeline in three lines, its report
+readable from Python, effects that run only when needed."""
+import sys
+
+from vtkmodules.vtkFiltersSources import vtkSphereSource, vtkPlaneSource
+from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper,
+                                         vtkRenderer, vtkRenderWindow)
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+
+from vtkdeferred import vtkDeferredPipeline, vtkGBufferPass
+
+failures = []
+
+
+def check(ok, what):
+    if not ok:
+        failures.append(what)
+        print("FAILED:", what)
+
+
+renderer = vtkRenderer()
+window = vtkRenderWindow()
+window.SetOffScreenRendering(1)
+window.SetMultiSamples(0)
+window.SetSize(160, 120)
+window.AddRenderer(renderer)
+plane = vtkPlaneSource()
+plane.SetOrigin(-3, -3, -1)
+plane.SetPoint1(3, -3, -1)
+plane.SetPoint2(-3, 3, -1)
+ball = vtkActor()
+for source in (plane, vtkSphereSource()):
+    mapper = vtkPolyDataMapper()
+    mapper.SetInputConnection(source.GetOutputPort())
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    renderer.AddActor(actor)
+    ball = actor
+renderer.ResetCamera()
+
+# The quick start.
+pipeline = vtkDeferredPipeline()
+pipeline.SetSSAO(True)
+pipeline.SetMotionBlur(True)
+renderer.SetPass(pipeline)
+window.Render()
+
+report = pipeline.GetFrameReport()
+print(report)
+stages = {report.GetStageName(i): (report.GetStageRan(i), report.GetStageReason(i),
+                                   report.GetStageMilliseconds(i))
+          for i in range(report.GetNumberOfStages())}
+check(stages["SSAO"][0], "SSAO ran")
+check(not stages["Motion blur"][0], "a first frame is not blurred")
+check(stages["Motion blur"][1] == "first frame: nothing to compare with", "and says why")
+check(not report.HasChannel(vtkGBufferPass.VELOCITY), "no velocity on a still frame")
+check(report.GetAllocatedBytes() > 0, "memory is reported")
+
+ball.AddPosition(0.3, 0.0, 0.0)
+window.Render()
+report = pipeline.GetFrameReport()
+check(report.GetStageRan(report.FindStage("Motion blur")), "a moving ball is blurred")
+check(report.HasChannel(vtkGBufferPass.VELOCITY), "velocity while moving")
+
+pipeline.SetSSAO(False)
+pipeline.SetMotionBlur(False)
+window.Render()
+report = pipeline.GetFrameReport()
+check(report.GetAllocatedBytes() == 0, "lighting only, one light: nothing held")
+check("forward shading is cheaper" in report.GetStageReason(report.FindStage("Deferred lighting")),
+      "lit forward, and says why")
+
+# Settings of the stages are reachable.
+pipeline.GetMotionBlurPass().SetMethod(pipeline.GetMotionBlurPass().COVERAGE)
+pipeline.GetSSAOPass().SetRadius(0.1)
+pipeline.ReleaseGraphicsResources(window)
+print("%d failures" % len(failures))
+sys.exit(1 if failures else 0)
