@@ -14,6 +14,7 @@
 // (default out/demo.png).
 #include "vtkCallbackCommand.h"
 #include "vtkDeferredLightingPass.h"
+#include "vtkDeferredPipeline.h"
 #include "vtkDeferredSSAOPass.h"
 #include "vtkRadiusMotionBlurPass.h"
 #include "vtkGBufferPass.h"
@@ -65,15 +66,11 @@ int main(int argc, char* argv[])
     }
     if (k == 1 || k == 2)
     {
-      auto lighting = vtkSmartPointer<vtkDeferredLightingPass>::New();
-      if (k == 2)
-      {
-        vtkNew<vtkDeferredSSAOPass> ssao;
-        ssao->SetRadius(0.08);
-        lighting->SetAmbientOcclusionPass(ssao);
-      }
-      renderer->SetPass(lighting);
-      passes.push_back(lighting);
+      auto pipeline = vtkSmartPointer<vtkDeferredPipeline>::New(); // deferred lighting
+      pipeline->SetSSAO(k == 2);
+      pipeline->GetSSAOPass()->SetRadius(0.08);
+      renderer->SetPass(pipeline);
+      passes.push_back(pipeline);
     }
     else if (k == 3)
     {
@@ -84,13 +81,13 @@ int main(int argc, char* argv[])
     }
     else if (k == 6)
     {
-      // The turntable, blurred by the reconstruction filter.
-      auto blur = vtkSmartPointer<vtkRadiusMotionBlurPass>::New();
-      blur->SetMethod(vtkRadiusMotionBlurPass::COVERAGE);
-      blur->SetShutter(1.0);
-      blur->SetDelegatePass(vtkSmartPointer<vtkDeferredLightingPass>::New());
-      renderer->SetPass(blur);
-      passes.push_back(blur);
+      // The turntable, blurred by the coverage filter.
+      auto pipeline = vtkSmartPointer<vtkDeferredPipeline>::New();
+      pipeline->SetMotionBlur(true);
+      pipeline->GetMotionBlurPass()->SetMethod(vtkRadiusMotionBlurPass::COVERAGE);
+      pipeline->GetMotionBlurPass()->SetShutter(1.0);
+      renderer->SetPass(pipeline);
+      passes.push_back(pipeline);
     }
     else if (k > 3)
     {

@@ -14,55 +14,14 @@
  * and VELOCITY, SetGBufferPass() to give one) and blurs the whole frame
  * its delegate draws.
  *
- * Methods (SetMethod()):
- * - RADIUS (default): the radius gather of the design notes ("Deferred
- *   Lighting and Screen-Space Post Processing"): a pixel averages the
- *   neighbours within a radius whose velocity line passes through it,
- *   within the velocity's length either way, and never takes colour from a
- *   deeper neighbour. Defects of the notes' pseudocode fixed here: the
- *   direction is compared with the neighbour's velocity (not with the
- *   centre pixel's position); the length test keeps neighbours whose
- *   streak reaches the pixel (it was inverted); neighbours slower than half
- *   a pixel, the centre included, are never normalized (normalize(0) is
- *   undefined); the pixel's own colour fills what its neighbours leave, and
- *   it is divided only by a coverage of at least 1, never by zero
- *   successes. Two more corrections, measured against accumulated
- *   subframes: (1) the notes' plain average counts every passing neighbour
- *   once, so next to a moving object almost all the colour is the
- *   object's and it looks grown by the radius, opaque (worse than no blur
- *   on a thin rod and on a camera orbit); here each neighbour counts for
- *   the share of the shutter its streak spends on the pixel (one pixel of
- *   a streak 2|v| long), and the pixel's own colour fills the rest. (2) A
- *   neighbour on the surface the pixel is on, moving with it (velocities
- *   within 25 %), is not "deeper" in the notes' sense even where a curved
- *   surface turns away, so it counts; otherwise the inside of a moving
- *   object would stay sharp. Its cost, the notes' N x N gather, is
- *   bounded: per-tile maximum velocity and its 3 x 3 neighbourhood set the
- *   gather radius to the local motion, and a fixed number of samples
- *   (SetNumberOfSamples()) is spread along the neighbourhood's dominant
- *   motion, where the neighbours that can pass the test lie. The streak
- *   test allows 0.75 pixel across.
- * - CAMERA_ONLY: GPU Gems 3, chapter 27: last frame's view-projection
- *   applied to the depth buffer; camera motion only.
- * - RECONSTRUCTION: McGuire et al. 2012, "A Reconstruction Filter for
- *   Plausible Motion Blur": tile and neighbour maxima, soft depth
- *   comparison, cone and cylinder weights, jittered samples. Its weights
- *   favour the moving surface over what lies behind it (same-depth samples
- *   weigh about three times a background one), so a moving object's own
- *   edges stay nearly opaque.
- * - COVERAGE: this module's method, the most accurate of the four against
- *   accumulated subframes (see ReportMotionBlur). The samples along the
- *   neighbourhood's motion are sorted into three layers against the pixel:
- *   in front of it, on its surface (near its depth or moving with it),
- *   behind it. The front layer covers the pixel for the share of the
- *   shutter each of its streaks spends there (as RADIUS counts
- *   neighbours); under it the pixel's surface shows the colours its own
- *   streak sweeps over, for the fraction of that streak that lies on the
- *   surface, and the layer behind (the deeper samples within the streak)
- *   shows through the rest. So the edges of a moving object turn
- *   see-through over the background they uncover, as under a real
- *   shutter, which a gather that never takes colour from deeper pixels
- *   cannot show. Same cost as RECONSTRUCTION.
+ * Methods (SetMethod(); derivations and measurements in
+ * Documentation/design.md):
+ * - RADIUS (default): the design notes' radius gather, corrected and
+ *   bounded (coverage weights, surface-aware depth test).
+ * - CAMERA_ONLY: GPU Gems 3, chapter 27; camera motion only.
+ * - RECONSTRUCTION: McGuire et al. 2012's reconstruction filter.
+ * - COVERAGE: this module's depth-layered filter, the most accurate
+ *   against accumulated subframes at RECONSTRUCTION's cost.
  *
  * Cost: the delegate draws into the target as usual; its colour is copied
  * into a texture (one blit), and the blur is drawn as one quad per tile of

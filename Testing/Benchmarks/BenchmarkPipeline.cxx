@@ -135,7 +135,7 @@ vtkSmartPointer<vtkDeferredPipeline> NewPipeline(bool ssao, bool blur)
 
 int main(int argc, char* argv[])
 {
-  int width = 1280, height = 720, frames = 10, rounds = 3;
+  int width = 1280, height = 720, frames = 6, rounds = 5;
   std::string out = ".";
   std::vector<std::string> studies = { "static", "bunny", "lights", "stages" };
   for (int i = 1; i < argc; ++i)

@@ -34,6 +34,7 @@
 #include "vtkSphereSource.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkDeferredLightingPass.h"
+#include "vtkDeferredPipeline.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -308,10 +309,11 @@ int main(int argc, char* argv[])
         vtkBenchmark::Median(times), vtkReferenceMotionBlur::RMSE(reference, sharp) });
     }
     {
-      // A still frame through the blur pass: drawn straight through, no
-      // velocity written; it should cost what the lighting pass alone does.
-      vtkNew<vtkRadiusMotionBlurPass> blur;
-      blur->SetDelegatePass(lighting);
+      // A still frame through the pipeline with blur: no blur, no velocity
+      // written; it should cost what the lighting pass alone does.
+      vtkNew<vtkDeferredPipeline> blur;
+      blur->SetMaximumForwardLights(0); // deferred, as the lighting pass
+      blur->MotionBlurOn();
       renderer->SetPass(blur);
       setTime(1.0);
       std::vector<double> times;
@@ -326,13 +328,13 @@ int main(int argc, char* argv[])
       rows.push_back({ name, "static frame (blur pass)", "-", vtkBenchmark::Median(times),
         vtkReferenceMotionBlur::RMSE(reference, vtkReferenceMotionBlur::Capture(window)) });
       renderer->SetPass(lighting);
-      blur->SetDelegatePass(nullptr);
       blur->ReleaseGraphicsResources(window);
     }
     renderer->SetPass(lighting);
 
-    // Each method over the lighting pass (sharing its G-buffer) and over
-    // VTK's own rendering (with a G-buffer of its own for velocity and depth).
+    // Each method in the pipeline over deferred lighting (sharing its
+    // G-buffer) and over VTK's forward lighting (a G-buffer of depth and
+    // velocity only).
     for (int variant = 0; variant < 8; ++variant)
     {
       const int method = variant % 4;
@@ -343,14 +345,16 @@ int main(int argc, char* argv[])
       {
         for (int samples : sampleCounts)
         {
-          vtkNew<vtkRadiusMotionBlurPass> blur;
-          vtkNew<vtkRenderStepsPass> steps;
-          blur->SetDelegatePass(forward ? static_cast<vtkRenderPass*>(steps) : lighting);
+          vtkNew<vtkDeferredPipeline> pipeline;
+          pipeline->SetLighting(!forward);
+          pipeline->SetMaximumForwardLights(0);
+          pipeline->MotionBlurOn();
+          vtkRadiusMotionBlurPass* blur = pipeline->GetMotionBlurPass();
           blur->SetMethod(method);
           blur->SetShutter(shutter);
           blur->SetMaximumRadius(radius);
           blur->SetNumberOfSamples(samples);
-          renderer->SetPass(blur);
+          renderer->SetPass(pipeline);
           std::vector<double> times;
           for (int frame = 0; frame < frames + 1; ++frame)
           {
@@ -373,8 +377,7 @@ int main(int argc, char* argv[])
               out + "/" + name + "_" + methodNames[method] + ".png", picture, width, height);
           }
           renderer->SetPass(lighting);
-          blur->ReleaseGraphicsResources(window);
-          blur->SetDelegatePass(nullptr);
+          pipeline->ReleaseGraphicsResources(window);
         }
       }
     }
