@@ -360,26 +360,11 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
   vtkOpenGLClearErrorMacro();
   this->NumberOfRenderedProps = 0;
   vtkInternals& internals = *this->Internals;
-  vtkRenderer* ren = s->GetRenderer();
-  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  if (!renWin)
-  {
-    vtkWarningMacro("vtkDeferredLightingPass needs an OpenGL render window; nothing drawn.");
-    return;
-  }
   int viewport[4];
-  vtkGBufferPass::GetRenderViewport(s, viewport);
-  if (viewport[2] < 1 || viewport[3] < 1)
+  if (!vtkDeferredPassUtilities::BeginFrame(this, s, viewport, internals.WarnedEmptyViewport))
   {
-    if (!internals.WarnedEmptyViewport)
-    {
-      vtkWarningMacro("Renderer viewport is " << viewport[2] << "x" << viewport[3]
-                                              << " pixels; the lighting pass draws nothing.");
-      internals.WarnedEmptyViewport = true;
-    }
     return;
   }
-  internals.WarnedEmptyViewport = false;
 
   vtkGBufferPass* gbuffer = this->GBufferPass;
   gbuffer->RequestChannel(vtkGBufferPass::ALBEDO);

@@ -4,6 +4,11 @@
 #define vtkDeferredPassUtilities_h
 
 #include "vtkGBufferPass.h"
+#include "vtkLightsPass.h"
+#include "vtkOpaquePass.h"
+#include "vtkRenderPassCollection.h"
+#include "vtkRenderState.h"
+#include "vtkSequencePass.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkOpenGLQuadHelper.h"
@@ -40,6 +45,43 @@ inline bool SwapGBuffer(vtkObject* owner, vtkGBufferPass*& member, vtkGBufferPas
     owner->Modified();
   }
   return true;
+}
+
+/// VTK's lights then its opaque pass: what draws opaque props forward.
+inline vtkSmartPointer<vtkSequencePass> NewLightsAndOpaquePass()
+{
+  vtkNew<vtkLightsPass> lights;
+  vtkNew<vtkOpaquePass> opaque;
+  vtkNew<vtkRenderPassCollection> passes;
+  passes->AddItem(lights);
+  passes->AddItem(opaque);
+  auto sequence = vtkSmartPointer<vtkSequencePass>::New();
+  sequence->SetPasses(passes);
+  return sequence;
+}
+
+/// The OpenGL window and pixel rectangle (GetRenderViewport()) a state
+/// draws into, or nullptr when there is no OpenGL window or the rectangle
+/// is empty; then `pass` warns once until a frame can be drawn again.
+inline vtkOpenGLRenderWindow* BeginFrame(
+  vtkObject* pass, const vtkRenderState* s, int viewport[4], bool& warned)
+{
+  vtkOpenGLRenderWindow* renWin =
+    vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
+  vtkGBufferPass::GetRenderViewport(s, viewport);
+  if (!renWin || viewport[2] < 1 || viewport[3] < 1)
+  {
+    if (!warned)
+    {
+      vtkWarningWithObjectMacro(pass, "Nothing to draw into (" << (renWin ? "" : "no OpenGL window, ")
+        << "viewport " << viewport[2] << "x" << viewport[3] << "); " << pass->GetClassName()
+        << " draws nothing.");
+      warned = true;
+    }
+    return nullptr;
+  }
+  warned = false;
+  return renWin;
 }
 
 /// Make a full-screen program current, building it on first use.

@@ -79,13 +79,7 @@ public:
 
   vtkInternals()
   {
-    vtkNew<vtkLightsPass> lights;
-    vtkNew<vtkOpaquePass> opaque;
-    vtkNew<vtkRenderPassCollection> passes;
-    passes->AddItem(lights);
-    passes->AddItem(opaque);
-    this->ForwardOpaquePass = vtkSmartPointer<vtkSequencePass>::New();
-    this->ForwardOpaquePass->SetPasses(passes);
+    this->ForwardOpaquePass = vtkDeferredPassUtilities::NewLightsAndOpaquePass();
     this->Renderers.emplace_back();
     this->Renderers.back().GBuffer = vtkSmartPointer<vtkGBufferPass>::New();
     this->Current = &this->Renderers.back();
@@ -271,21 +265,14 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   report->Clear();
 
   vtkRenderer* ren = s->GetRenderer();
-  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   int viewport[4];
-  vtkGBufferPass::GetRenderViewport(s, viewport);
-  if (!renWin || viewport[2] < 1 || viewport[3] < 1)
+  vtkOpenGLRenderWindow* renWin =
+    vtkDeferredPassUtilities::BeginFrame(this, s, viewport, internals.WarnedEmptyViewport);
+  if (!renWin)
   {
-    if (!internals.WarnedEmptyViewport)
-    {
-      vtkWarningMacro("Nothing to draw into (viewport " << viewport[2] << "x" << viewport[3]
-                                                        << "); the pipeline draws nothing.");
-      internals.WarnedEmptyViewport = true;
-    }
     report->AddStage("G-buffer", false, "empty viewport");
     return;
   }
-  internals.WarnedEmptyViewport = false;
 
   RendererState& state = internals.StateOf(ren);
   internals.Current = &state;

@@ -267,20 +267,13 @@ void vtkDeferredSSAOPass::Render(const vtkRenderState* s)
   this->NumberOfRenderedProps = 0;
   vtkInternals& internals = *this->Internals;
   vtkRenderer* ren = s->GetRenderer();
-  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   int viewport[4];
-  vtkGBufferPass::GetRenderViewport(s, viewport);
-  if (!renWin || viewport[2] < 1 || viewport[3] < 1)
+  vtkOpenGLRenderWindow* renWin =
+    vtkDeferredPassUtilities::BeginFrame(this, s, viewport, internals.WarnedEmptyViewport);
+  if (!renWin)
   {
-    if (!internals.WarnedEmptyViewport)
-    {
-      vtkWarningMacro("Nothing to draw into (viewport " << viewport[2] << "x" << viewport[3]
-                                                        << ").");
-      internals.WarnedEmptyViewport = true;
-    }
     return;
   }
-  internals.WarnedEmptyViewport = false;
 
   vtkGBufferPass* gbuffer = this->GBufferPass;
   gbuffer->RequestChannel(vtkGBufferPass::NORMAL);

@@ -65,13 +65,7 @@ public:
 
   vtkInternals()
   {
-    vtkNew<vtkLightsPass> lights;
-    vtkNew<vtkOpaquePass> opaque;
-    vtkNew<vtkRenderPassCollection> passes;
-    passes->AddItem(lights);
-    passes->AddItem(opaque);
-    this->DefaultGeometryPass = vtkSmartPointer<vtkSequencePass>::New();
-    this->DefaultGeometryPass->SetPasses(passes);
+    this->DefaultGeometryPass = vtkDeferredPassUtilities::NewLightsAndOpaquePass();
   }
 };
 
@@ -258,29 +252,16 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
   vtkInternals& internals = *this->Internals;
 
   vtkRenderer* ren = s->GetRenderer();
-  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  int viewport[4];
+  vtkOpenGLRenderWindow* renWin =
+    vtkDeferredPassUtilities::BeginFrame(this, s, viewport, internals.WarnedEmptyViewport);
   if (!renWin)
   {
-    vtkWarningMacro("vtkGBufferPass needs an OpenGL render window; nothing drawn.");
     return;
   }
   vtkOpenGLState* ostate = renWin->GetState();
-
-  int viewport[4];
-  vtkGBufferPass::GetRenderViewport(s, viewport);
   const int width = viewport[2];
   const int height = viewport[3];
-  if (width < 1 || height < 1)
-  {
-    if (!internals.WarnedEmptyViewport)
-    {
-      vtkWarningMacro("Renderer viewport is " << width << "x" << height
-                                              << " pixels; the G-buffer pass draws nothing.");
-      internals.WarnedEmptyViewport = true;
-    }
-    return;
-  }
-  internals.WarnedEmptyViewport = false;
 
   ++this->FrameCount;
   vtkNew<vtkMatrix4x4> view;

@@ -91,20 +91,11 @@ int main(int argc, char* argv[])
   std::string only;
   for (int i = 1; i < argc; ++i)
   {
-    if (!std::strcmp(argv[i], "--size") && i + 2 < argc)
+    if (vtkBenchmark::ParseTimingArgument(argc, argv, i, width, height, frames, rounds))
     {
-      width = std::atoi(argv[++i]);
-      height = std::atoi(argv[++i]);
+      continue;
     }
-    else if (!std::strcmp(argv[i], "--frames") && i + 1 < argc)
-    {
-      frames = std::max(1, std::atoi(argv[++i]));
-    }
-    else if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc)
-    {
-      rounds = std::max(1, std::atoi(argv[++i]));
-    }
-    else if (!std::strcmp(argv[i], "--copies") && i + 1 < argc)
+    if (!std::strcmp(argv[i], "--copies") && i + 1 < argc)
     {
       copies = std::max(1, std::atoi(argv[++i]));
     }

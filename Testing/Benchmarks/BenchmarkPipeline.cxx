@@ -21,20 +21,16 @@
 #include "vtkDeferredFrameReport.h"
 #include "vtkDeferredLightingPass.h"
 #include "vtkDeferredPipeline.h"
-#include "vtkLight.h"
-#include "vtkMath.h"
-#include "vtkMinimalStandardRandomSequence.h"
 #include "vtkNew.h"
 #include "vtkPLYReader.h"
-#include "vtkPlaneSource.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkSphereSource.h"
 #include "vtkUnsignedCharArray.h"
 
+#include "vtkBenchmarkScenes.h"
 #include "vtkBenchmarkUtilities.h"
 #include "vtkDeferredDemoScene.h"
 
@@ -124,6 +120,14 @@ void Release(vtkRenderWindow* window, std::vector<Configuration>& configs)
   }
 }
 
+// A window of the benchmark's size with one renderer.
+vtkSmartPointer<vtkRenderWindow> NewWindow(int width, int height, vtkRenderer* renderer)
+{
+  auto window = vtkBenchmark::NewOffscreenWindow(width, height);
+  window->AddRenderer(renderer);
+  return window;
+}
+
 vtkSmartPointer<vtkDeferredPipeline> NewPipeline(bool ssao, bool blur)
 {
   auto pipeline = vtkSmartPointer<vtkDeferredPipeline>::New();
@@ -140,20 +144,11 @@ int main(int argc, char* argv[])
   std::vector<std::string> studies = { "static", "bunny", "lights", "stages" };
   for (int i = 1; i < argc; ++i)
   {
-    if (!std::strcmp(argv[i], "--size") && i + 2 < argc)
+    if (vtkBenchmark::ParseTimingArgument(argc, argv, i, width, height, frames, rounds))
     {
-      width = std::atoi(argv[++i]);
-      height = std::atoi(argv[++i]);
+      continue;
     }
-    else if (!std::strcmp(argv[i], "--frames") && i + 1 < argc)
-    {
-      frames = std::max(1, std::atoi(argv[++i]));
-    }
-    else if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc)
-    {
-      rounds = std::max(1, std::atoi(argv[++i]));
-    }
-    else if (!std::strcmp(argv[i], "--out") && i + 1 < argc)
+    if (!std::strcmp(argv[i], "--out") && i + 1 < argc)
     {
       out = argv[++i];
     }
@@ -178,8 +173,7 @@ int main(int argc, char* argv[])
   if (wants("static"))
   {
     vtkNew<vtkRenderer> renderer;
-    auto window = vtkBenchmark::NewOffscreenWindow(width, height);
-    window->AddRenderer(renderer);
+    auto window = NewWindow(width, height, renderer);
     vtkDeferredDemo::AddSceneGrid(renderer, 3);
     std::vector<Configuration> configs = { { "every effect but blur", NewPipeline(true, false), {}, {} },
       { "every effect on (static scene)", NewPipeline(true, true), {}, {} } };
@@ -191,8 +185,7 @@ int main(int argc, char* argv[])
   if (wants("bunny"))
   {
     vtkNew<vtkRenderer> renderer;
-    auto window = vtkBenchmark::NewOffscreenWindow(width, height);
-    window->AddRenderer(renderer);
+    auto window = NewWindow(width, height, renderer);
     vtkNew<vtkPLYReader> reader;
     reader->SetFileName(VTKDEFERRED_DATA_DIR "/bunny.ply");
     vtkNew<vtkPolyDataNormals> normals;
@@ -244,58 +237,8 @@ int main(int argc, char* argv[])
   if (wants("lights"))
   {
     vtkNew<vtkRenderer> renderer;
-    auto window = vtkBenchmark::NewOffscreenWindow(width, height);
-    window->AddRenderer(renderer);
-    const double extent = 60.0;
-    vtkNew<vtkPlaneSource> plane;
-    plane->SetOrigin(-extent, -extent, 0);
-    plane->SetPoint1(extent, -extent, 0);
-    plane->SetPoint2(-extent, extent, 0);
-    plane->SetResolution(64, 64);
-    vtkNew<vtkPolyDataMapper> planeMapper;
-    planeMapper->SetInputConnection(plane->GetOutputPort());
-    vtkNew<vtkActor> ground;
-    ground->SetMapper(planeMapper);
-    renderer->AddActor(ground);
-    vtkNew<vtkSphereSource> sphere;
-    sphere->SetThetaResolution(24);
-    sphere->SetPhiResolution(12);
-    vtkNew<vtkPolyDataMapper> sphereMapper;
-    sphereMapper->SetInputConnection(sphere->GetOutputPort());
-    for (int k = 0; k < 100; ++k)
-    {
-      vtkNew<vtkActor> ball;
-      ball->SetMapper(sphereMapper);
-      const double step = 2.0 * extent / 11;
-      ball->SetPosition(-extent + step * (1 + k % 10), -extent + step * (1 + k / 10), 1.0);
-      ball->SetScale(3.0);
-      renderer->AddActor(ball);
-    }
-    vtkNew<vtkLight> head;
-    head->SetLightTypeToHeadlight();
-    head->SetIntensity(0.2);
-    renderer->AddLight(head);
-    vtkNew<vtkMinimalStandardRandomSequence> random;
-    random->SetSeed(11);
-    for (int i = 1; i < 64; ++i)
-    {
-      vtkNew<vtkLight> light;
-      light->SetLightTypeToSceneLight();
-      light->SetPositional(true);
-      light->SetConeAngle(180);
-      double rgb[3];
-      vtkMath::HSVToRGB(random->GetNextRangeValue(0, 1), 0.7, 1.0, rgb, rgb + 1, rgb + 2);
-      light->SetColor(rgb);
-      light->SetPosition(random->GetNextRangeValue(-extent, extent),
-        random->GetNextRangeValue(-extent, extent), random->GetNextRangeValue(1.5, 4.0));
-      light->SetAttenuationValues(0.0, 0.0, 40.0);
-      renderer->AddLight(light);
-    }
-    vtkCamera* camera = renderer->GetActiveCamera();
-    camera->SetPosition(0, -1.25 * extent, 1.0 * extent);
-    camera->SetFocalPoint(0, 0, 0);
-    camera->SetViewUp(0, 0, 1);
-    renderer->ResetCameraClippingRange();
+    auto window = NewWindow(width, height, renderer);
+    vtkBenchmark::AddLightsScene(renderer, 64, 100); // BenchmarkLighting's scene
     std::vector<Configuration> configs = {
       { "vtkDeferredLightingPass", vtkSmartPointer<vtkDeferredLightingPass>::New(), {}, {} },
       { "pipeline, lighting only", NewPipeline(false, false), {}, {} }
@@ -308,8 +251,7 @@ int main(int argc, char* argv[])
   if (wants("stages"))
   {
     vtkNew<vtkRenderer> renderer;
-    auto window = vtkBenchmark::NewOffscreenWindow(width, height);
-    window->AddRenderer(renderer);
+    auto window = NewWindow(width, height, renderer);
     std::vector<vtkDeferredDemo::Scene> scenes = vtkDeferredDemo::AddSceneGrid(renderer, 3);
     auto pipeline = NewPipeline(true, true);
     std::vector<Configuration> configs = { { "every effect on, moving", pipeline, {}, {} } };

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -39,6 +40,26 @@ inline vtkSmartPointer<vtkRenderWindow> NewOffscreenWindow(int width, int height
   window->SetMultiSamples(0);
   window->SetSize(width, height);
   return window;
+}
+
+/// --size W H, --frames N, --rounds R: consumes argv[i] (and its values,
+/// advancing i) and returns true if it is one of them.
+inline bool ParseTimingArgument(
+  int argc, char* argv[], int& i, int& width, int& height, int& frames, int& rounds)
+{
+  const std::string arg = argv[i];
+  if (arg == "--size" && i + 2 < argc)
+  {
+    width = std::max(1, std::atoi(argv[++i]));
+    height = std::max(1, std::atoi(argv[++i]));
+    return true;
+  }
+  if ((arg == "--frames" || arg == "--rounds") && i + 1 < argc)
+  {
+    (arg == "--frames" ? frames : rounds) = std::max(1, std::atoi(argv[++i]));
+    return true;
+  }
+  return false;
 }
 
 /// "a,b,c" as {"a", "b", "c"}.

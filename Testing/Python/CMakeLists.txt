@@ -5,6 +5,6 @@ foreach (test_name IN ITEMS TestGBufferPython TestDeferredLightingPython TestDef
   add_test(NAME "vtkDeferredPython-${test_name}"
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${test_name}.py")
   set_tests_properties("vtkDeferredPython-${test_name}" PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${python_path};LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
+    ENVIRONMENT "PYTHONPATH=${python_path}:${CMAKE_CURRENT_SOURCE_DIR};LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
     FAIL_REGULAR_EXPRESSION "FAILED|Traceback")
 endforeach ()

@@ -1,11 +1,9 @@
 """Python use of vtkDeferredLightingPass: the deferred picture of a lit scene
 matches VTK's forward one, a PBR actor is reported as taking the forward
 path, and the G-buffer is reachable."""
-import sys
 
 from vtkmodules.vtkFiltersSources import vtkPlaneSource, vtkSphereSource
-from vtkmodules.vtkRenderingCore import (vtkActor, vtkLight, vtkPolyDataMapper,
-                                         vtkRenderer, vtkRenderWindow)
+from vtkmodules.vtkRenderingCore import (vtkActor, vtkLight, vtkPolyDataMapper)
 from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 from vtkmodules.util.numpy_support import vtk_to_numpy
@@ -13,21 +11,9 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkdeferred import (vtkDeferredLightingPass, vtkDeferredSSAOPass,
                          vtkGBufferPass, vtkRadiusMotionBlurPass)
 
-failures = []
+from deferred_test_utilities import check, finish, make_window
 
-
-def check(ok, what):
-    if not ok:
-        failures.append(what)
-        print("FAILED:", what)
-
-
-renderer = vtkRenderer()
-window = vtkRenderWindow()
-window.SetOffScreenRendering(1)
-window.SetMultiSamples(0)
-window.SetSize(160, 120)
-window.AddRenderer(renderer)
+window, renderer = make_window(160, 120)
 
 plane = vtkPlaneSource()
 plane.SetOrigin(-5, -5, 0)
@@ -110,5 +96,4 @@ window.Render()
 check(blur.GetBlurApplied(), "a moving camera is blurred")
 
 blur.ReleaseGraphicsResources(window)
-print("all checks passed" if not failures else "%d checks failed" % len(failures))
-sys.exit(1 if failures else 0)
+finish()

@@ -1,29 +1,15 @@
 """The README's Python quick start: the pipeline in three lines, its report
 readable from Python, effects that run only when needed."""
-import sys
 
 from vtkmodules.vtkFiltersSources import vtkSphereSource, vtkPlaneSource
-from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper,
-                                         vtkRenderer, vtkRenderWindow)
+from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 
 from vtkdeferred import vtkDeferredPipeline, vtkGBufferPass
 
-failures = []
+from deferred_test_utilities import check, finish, make_window
 
-
-def check(ok, what):
-    if not ok:
-        failures.append(what)
-        print("FAILED:", what)
-
-
-renderer = vtkRenderer()
-window = vtkRenderWindow()
-window.SetOffScreenRendering(1)
-window.SetMultiSamples(0)
-window.SetSize(160, 120)
-window.AddRenderer(renderer)
+window, renderer = make_window(160, 120)
 plane = vtkPlaneSource()
 plane.SetOrigin(-3, -3, -1)
 plane.SetPoint1(3, -3, -1)
@@ -74,5 +60,4 @@ check("forward shading is cheaper" in report.GetStageReason(report.FindStage("De
 pipeline.GetMotionBlurPass().SetMethod(pipeline.GetMotionBlurPass().COVERAGE)
 pipeline.GetSSAOPass().SetRadius(0.1)
 pipeline.ReleaseGraphicsResources(window)
-print("%d failures" % len(failures))
-sys.exit(1 if failures else 0)
+finish()

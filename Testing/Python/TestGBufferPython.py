@@ -2,36 +2,22 @@
 ReadChannel, and numbers that must come out right (a static first frame has
 zero velocity, normals are unit length, a pan gives the analytic velocity)."""
 import math
-import sys
 
 from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkFiltersSources import vtkPlaneSource, vtkSphereSource
-from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper,
-                                         vtkRenderer, vtkRenderWindow)
+from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 from vtkdeferred import vtkGBufferPass
 
-failures = []
-
-
-def check(ok, what):
-    if not ok:
-        failures.append(what)
-        print("FAILED:", what)
-
+from deferred_test_utilities import check, finish, make_window
 
 check([vtkGBufferPass.ALBEDO, vtkGBufferPass.NORMAL, vtkGBufferPass.DEPTH,
        vtkGBufferPass.MATERIAL, vtkGBufferPass.VELOCITY] == [0, 1, 2, 3, 4],
       "channel constants reachable from Python")
 
-renderer = vtkRenderer()
-window = vtkRenderWindow()
-window.SetOffScreenRendering(1)
-window.SetMultiSamples(0)
-window.SetSize(160, 120)
-window.AddRenderer(renderer)
+window, renderer = make_window(160, 120)
 
 plane = vtkPlaneSource()
 plane.SetOrigin(-20, -20, 0)
@@ -99,5 +85,4 @@ check(gbuffer.GetMotionDetected(), "motion detected")
 check(gbuffer.GetNumberOfTrackedProps() == 2, "two tracked props")
 
 gbuffer.ReleaseGraphicsResources(window)
-print("all checks passed" if not failures else "%d checks failed" % len(failures))
-sys.exit(1 if failures else 0)
+finish()
