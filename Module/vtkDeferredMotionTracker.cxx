@@ -40,11 +40,11 @@ glm::dmat4 ModelMatrix(vtkProp* prop)
 struct Entry
 {
   vtkWeakPointer<vtkProp> Prop;
-  glm::dmat4 Model{ 1.0 };        // when last tracked
-  vtkTypeUInt64 Frame = 0;        // frame in which Model was recorded
+  glm::dmat4 Model{ 1.0 }; // when last tracked
+  vtkTypeUInt64 Frame = 0; // frame in which Model was recorded
   glm::dmat4 PreviousViewToClip{ 1.0 };
-  bool Moving = false;            // moved on screen since the last frame
-  bool TopLevel = false;          // a render state's prop (else a part)
+  bool Moving = false;   // moved on screen since the last frame
+  bool TopLevel = false; // a render state's prop (else a part)
 };
 }
 

@@ -97,8 +97,7 @@ public:
    * model matrix now. False before the first frame.
    */
   bool PredictMotion(vtkMatrix4x4* view, vtkMatrix4x4* projection, vtkPropCollection* props);
-  bool PredictMotion(
-    vtkMatrix4x4* view, vtkMatrix4x4* projection, vtkProp** props, int count);
+  bool PredictMotion(vtkMatrix4x4* view, vtkMatrix4x4* projection, vtkProp** props, int count);
   ///@}
 
   /**

@@ -5,17 +5,17 @@
 
 #include "vtkGBufferPass.h"
 #include "vtkLightsPass.h"
-#include "vtkOpaquePass.h"
-#include "vtkRenderPassCollection.h"
-#include "vtkRenderState.h"
-#include "vtkSequencePass.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
+#include "vtkOpaquePass.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
+#include "vtkRenderPassCollection.h"
+#include "vtkRenderState.h"
 #include "vtkRenderer.h"
+#include "vtkSequencePass.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
@@ -73,9 +73,10 @@ inline vtkOpenGLRenderWindow* BeginFrame(
   {
     if (!warned)
     {
-      vtkWarningWithObjectMacro(pass, "Nothing to draw into (" << (renWin ? "" : "no OpenGL window, ")
-        << "viewport " << viewport[2] << "x" << viewport[3] << "); " << pass->GetClassName()
-        << " draws nothing.");
+      vtkWarningWithObjectMacro(pass,
+        "Nothing to draw into (" << (renWin ? "" : "no OpenGL window, ") << "viewport "
+                                 << viewport[2] << "x" << viewport[3] << "); "
+                                 << pass->GetClassName() << " draws nothing.");
       warned = true;
     }
     return nullptr;
@@ -196,9 +197,9 @@ inline vtkTypeInt64 TextureBytes(vtkTextureObject* texture)
 }
 
 /// Allocate a colour target of the given formats, or resize it.
-inline void ReserveTarget(vtkSmartPointer<vtkTextureObject>& texture,
-  vtkOpenGLRenderWindow* renWin, int width, int height, unsigned int internalFormat,
-  unsigned int format, unsigned int glType, int components, int vtkType)
+inline void ReserveTarget(vtkSmartPointer<vtkTextureObject>& texture, vtkOpenGLRenderWindow* renWin,
+  int width, int height, unsigned int internalFormat, unsigned int format, unsigned int glType,
+  int components, int vtkType)
 {
   if (!texture)
   {

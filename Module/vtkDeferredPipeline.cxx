@@ -26,6 +26,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <functional>
 #include <list>
 #include <string>
 #include <vector>
@@ -106,7 +107,8 @@ public:
         return state;
       }
     }
-    this->Renderers.push_back(RendererState{ ren, vtkSmartPointer<vtkGBufferPass>::New(), 0, false });
+    this->Renderers.push_back(
+      RendererState{ ren, vtkSmartPointer<vtkGBufferPass>::New(), 0, false });
     return this->Renderers.back();
   }
 
@@ -128,7 +130,8 @@ public:
     {
       if (stage.Used && stage.Timer->Ready())
       {
-        this->Report->SetStageMilliseconds(stage.ReportIndex, stage.Timer->GetElapsedMilliseconds());
+        this->Report->SetStageMilliseconds(
+          stage.ReportIndex, stage.Timer->GetElapsedMilliseconds());
       }
       stage.Used = false;
     }
@@ -279,9 +282,9 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   vtkGBufferPass* gbuffer = state.GBuffer;
   vtkDeferredMotionTracker* tracker = gbuffer->GetMotionTracker();
 
-  // ---- Decisions: which stages run, which channels exist. ----
+  // ---- Decisions that several stages share. ----
   bool motion = false;
-  bool keepVelocity = false;
+  bool keepVelocity = false; // velocity stays over a few still frames
   if (this->MotionBlur)
   {
     if (!state.TrackedLastFrame)
@@ -294,34 +297,122 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
       ((gbuffer->GetAllocatedChannels() & Bit(vtkGBufferPass::VELOCITY)) &&
         state.StillFrames < StillFramesKeepingVelocity);
   }
-  const bool blurRuns = this->MotionBlur && motion;
-  const bool ssaoRuns = this->SSAO;
   const int lights = NumberOfLightsOn(ren);
-  const bool forwardCheaper =
-    this->Lighting && !ssaoRuns && lights <= this->MaximumForwardLights && this->MaximumForwardLights > 0;
+  const bool forwardCheaper = this->Lighting && !this->SSAO && this->MaximumForwardLights > 0 &&
+    lights <= this->MaximumForwardLights;
   const bool deferred = this->Lighting && !forwardCheaper;
+  vtkRadiusMotionBlurPass* blur = internals.BlurPass;
+  vtkDeferredSSAOPass* ssao = internals.SSAOPass;
+  bool ssaoComputed = false;
+  bool haveGBuffer = false;
 
-  int channels = 0;
+  // ---- The stages after the G-buffer, in the order they run: what each
+  // reads of the G-buffer, why it is left out ("" when it runs), what it
+  // does, and (for a stage that reads nothing) a reason to leave it out
+  // known only once the G-buffer is drawn. The G-buffer then holds the
+  // channels the running ones read.
+  struct Stage
+  {
+    const char* Name;
+    int Reads;
+    std::string LeftOut;
+    std::function<void()> Run;
+    std::function<std::string()> LateLeftOut;
+  };
+  std::vector<Stage> stages;
+  const int geometry = Bit(vtkGBufferPass::NORMAL) | Bit(vtkGBufferPass::DEPTH);
+  const Stage ssaoStage = { "SSAO", geometry, this->SSAO ? "" : "disabled",
+    [&]()
+    {
+      ssaoComputed = haveGBuffer && ssao->ComputeAmbientOcclusion(s, gbuffer);
+      if (ssaoComputed && !deferred)
+      {
+        ssao->ApplyToTarget(s, gbuffer); // over forward lighting
+      }
+    } };
+  const std::string forwardReason = !this->Lighting
+    ? std::string("disabled: VTK's forward lighting")
+    : std::to_string(lights) + (lights == 1 ? " light" : " lights") +
+      ": forward shading is cheaper";
   if (deferred)
   {
-    channels |= Bit(vtkGBufferPass::ALBEDO) | Bit(vtkGBufferPass::NORMAL) |
-      Bit(vtkGBufferPass::DEPTH) | Bit(vtkGBufferPass::MATERIAL);
+    stages.push_back(ssaoStage); // while lighting: it darkens ambient and diffuse light
+    stages.push_back({ "Deferred lighting",
+      geometry | Bit(vtkGBufferPass::ALBEDO) | Bit(vtkGBufferPass::MATERIAL), "",
+      [&]()
+      {
+        if (haveGBuffer)
+        {
+          internals.LightingPass->RenderLighting(s, gbuffer, ssaoComputed ? ssao : nullptr);
+        }
+      } });
+    stages.push_back(
+      { "Forward lighting", 0, "deferred lighting draws the opaque props", nullptr });
+    stages.push_back({ "Forward props", 0, "",
+      [&]() { this->NumberOfRenderedProps += gbuffer->RenderForwardProps(s); },
+      [&]()
+      {
+        return std::string(gbuffer->GetForwardProps()->GetNumberOfItems() > 0
+            ? ""
+            : "every opaque prop is in the G-buffer");
+      } });
   }
-  if (ssaoRuns)
+  else
   {
-    channels |= Bit(vtkGBufferPass::NORMAL) | Bit(vtkGBufferPass::DEPTH);
+    stages.push_back({ "Deferred lighting", 0, forwardReason, nullptr });
+    stages.push_back({ "Forward lighting", 0, "",
+      [&]()
+      {
+        vtkDeferredPassUtilities::BeginViewport(renWin, ren, viewport);
+        internals.ForwardOpaquePass->Render(s);
+        this->NumberOfRenderedProps += internals.ForwardOpaquePass->GetNumberOfRenderedProps();
+      } });
+    stages.push_back({ "Forward props", 0, "forward lighting draws every prop", nullptr });
+    stages.push_back(ssaoStage); // after the opaque frame: it darkens the colour
   }
-  if (blurRuns)
-  {
-    channels |= Bit(vtkGBufferPass::DEPTH) | Bit(vtkGBufferPass::VELOCITY);
-  }
-  if (keepVelocity && (channels != 0 || gbuffer->GetAllocatedChannels() != 0))
-  {
-    channels |= Bit(vtkGBufferPass::DEPTH) | Bit(vtkGBufferPass::VELOCITY);
-  }
-  const bool gbufferRuns = channels != 0 && (deferred || ssaoRuns || blurRuns);
-  vtkRadiusMotionBlurPass* blur = internals.BlurPass;
+  const std::string blurReason = !this->MotionBlur
+    ? std::string("disabled")
+    : (tracker->GetFrameCount() == 0 ? std::string("first frame: nothing to compare with")
+                                     : std::string("nothing moved since the last frame"));
+  const Stage blurStage = { "Motion blur",
+    Bit(vtkGBufferPass::DEPTH) | Bit(vtkGBufferPass::VELOCITY),
+    this->MotionBlur && motion ? "" : blurReason,
+    [&]()
+    {
+      if (haveGBuffer)
+      {
+        blur->BlurFrame(s, gbuffer);
+      }
+    } };
   const bool blurLast = blur->GetBlurNonOpaqueProps();
+  if (!blurLast)
+  {
+    stages.push_back(blurStage); // after the opaque frame
+  }
+  vtkDeferredPropCompositor* compositor = internals.Compositor;
+  stages.push_back(
+    { "Translucent", 0, vtkDeferredPropCompositor::HasTranslucent(s) ? "" : "no translucent props",
+      [&]() { this->NumberOfRenderedProps += compositor->RenderTranslucent(s); } });
+  stages.push_back({ "Volumes", 0, vtkDeferredPropCompositor::HasVolumes(s) ? "" : "no volumes",
+    [&]() { this->NumberOfRenderedProps += compositor->RenderVolumes(s); } });
+  if (blurLast)
+  {
+    stages.push_back(blurStage); // after the composite: smears translucent props and volumes
+  }
+  stages.push_back({ "Overlays", 0, vtkDeferredPropCompositor::HasOverlays(s) ? "" : "no 2D props",
+    [&]() { this->NumberOfRenderedProps += compositor->RenderOverlays(s); } });
+
+  // ---- The G-buffer holds what the running stages read. ----
+  int channels = 0;
+  for (const Stage& stage : stages)
+  {
+    channels |= stage.LeftOut.empty() ? stage.Reads : 0;
+  }
+  const bool gbufferRuns = channels != 0;
+  if (keepVelocity && (gbufferRuns || gbuffer->GetAllocatedChannels() != 0))
+  {
+    channels |= Bit(vtkGBufferPass::DEPTH) | Bit(vtkGBufferPass::VELOCITY);
+  }
 
   // What a left-out stage holds is given back.
   if (!gbufferRuns && !keepVelocity && gbuffer->GetAllocatedBytes() > 0)
@@ -332,135 +423,45 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   {
     internals.LightingPass->ReleaseGraphicsResources(renWin);
   }
-  if (!ssaoRuns && internals.SSAOPass->GetAllocatedBytes() > 0)
+  if (!this->SSAO && ssao->GetAllocatedBytes() > 0)
   {
-    internals.SSAOPass->ReleaseGraphicsResources(renWin);
+    ssao->ReleaseGraphicsResources(renWin);
   }
   if (!keepVelocity && blur->GetAllocatedBytes() > 0)
   {
     blur->ReleaseGraphicsResources(renWin);
   }
 
+  // ---- The frame. ----
   const bool timing = vtkOpenGLRenderTimer::IsSupported();
   internals.TimerWindow = renWin;
   std::vector<StageTimer>& timers = internals.Timers;
-
-  // ---- The frame. ----
   {
-    std::string reason = "no running stage reads it";
-    StageScope stage(timers, report, "G-buffer", gbufferRuns, reason, timing);
+    StageScope scope(timers, report, "G-buffer", gbufferRuns, "no running stage reads it", timing);
     if (gbufferRuns)
     {
       gbuffer->SetChannels(channels);
       gbuffer->DisplayEnabledOff();
       gbuffer->Render(s);
       this->NumberOfRenderedProps += gbuffer->GetNumberOfRenderedProps();
-      state.TrackedLastFrame = true;
     }
     else if (this->MotionBlur)
     {
       gbuffer->TrackFrame(s); // no drawing: the matrices for the next moving frame
-      state.TrackedLastFrame = true;
     }
-    else
-    {
-      state.TrackedLastFrame = false;
-    }
+    state.TrackedLastFrame = gbufferRuns || this->MotionBlur;
   }
-  const bool translucent = vtkDeferredPropCompositor::HasTranslucent(s);
-  const bool volumes = vtkDeferredPropCompositor::HasVolumes(s);
-  const bool overlays = vtkDeferredPropCompositor::HasOverlays(s);
-  const bool haveGBuffer = gbufferRuns && gbuffer->GetWidth() == viewport[2] &&
-    gbuffer->GetHeight() == viewport[3];
-
-  vtkDeferredSSAOPass* ssao = internals.SSAOPass;
-  bool ssaoComputed = false;
-  auto runSSAO = [&](bool overColor) {
-    StageScope stage(timers, report, "SSAO", ssaoRuns, "disabled", timing);
-    if (ssaoRuns && haveGBuffer)
-    {
-      ssaoComputed = ssao->ComputeAmbientOcclusion(s, gbuffer);
-      if (ssaoComputed && overColor)
-      {
-        ssao->ApplyToTarget(s, gbuffer);
-      }
-    }
-  };
-
-  const std::string forwardReason = !this->Lighting
-    ? std::string("disabled: VTK's forward lighting")
-    : std::to_string(lights) + (lights == 1 ? " light" : " lights") +
-      ": forward shading is cheaper";
-  if (deferred)
+  haveGBuffer =
+    gbufferRuns && gbuffer->GetWidth() == viewport[2] && gbuffer->GetHeight() == viewport[3];
+  for (const Stage& stage : stages)
   {
-    runSSAO(false);
+    const std::string reason =
+      stage.LeftOut.empty() && stage.LateLeftOut ? stage.LateLeftOut() : stage.LeftOut;
+    const bool runs = reason.empty();
+    StageScope scope(timers, report, stage.Name, runs, reason, timing);
+    if (runs && stage.Run)
     {
-      StageScope stage(timers, report, "Deferred lighting", true, "", timing);
-      if (haveGBuffer)
-      {
-        internals.LightingPass->RenderLighting(s, gbuffer, ssaoComputed ? ssao : nullptr);
-      }
-    }
-    report->AddStage("Forward lighting", false, "deferred lighting draws the opaque props");
-    const bool forwardProps = gbuffer->GetForwardProps()->GetNumberOfItems() > 0;
-    StageScope stage(timers, report, "Forward props", forwardProps,
-      "every opaque prop is in the G-buffer", timing);
-    if (forwardProps)
-    {
-      this->NumberOfRenderedProps += gbuffer->RenderForwardProps(s);
-    }
-  }
-  else
-  {
-    report->AddStage("Deferred lighting", false, forwardReason.c_str());
-    {
-      StageScope stage(timers, report, "Forward lighting", true, "", timing);
-      vtkDeferredPassUtilities::BeginViewport(renWin, ren, viewport);
-      internals.ForwardOpaquePass->Render(s);
-      this->NumberOfRenderedProps += internals.ForwardOpaquePass->GetNumberOfRenderedProps();
-    }
-    report->AddStage("Forward props", false, "forward lighting draws every prop");
-    runSSAO(true);
-  }
-
-  const std::string blurReason = !this->MotionBlur
-    ? std::string("disabled")
-    : (tracker->GetFrameCount() <= 1 ? std::string("first frame: nothing to compare with")
-                                     : std::string("nothing moved since the last frame"));
-  auto runBlur = [&]() {
-    StageScope stage(timers, report, "Motion blur", blurRuns, blurReason, timing);
-    if (blurRuns && haveGBuffer)
-    {
-      blur->BlurFrame(s, gbuffer);
-    }
-  };
-  if (!blurLast)
-  {
-    runBlur();
-  }
-  {
-    StageScope stage(timers, report, "Translucent", translucent, "no translucent props", timing);
-    if (translucent)
-    {
-      this->NumberOfRenderedProps += internals.Compositor->RenderTranslucent(s);
-    }
-  }
-  {
-    StageScope stage(timers, report, "Volumes", volumes, "no volumes", timing);
-    if (volumes)
-    {
-      this->NumberOfRenderedProps += internals.Compositor->RenderVolumes(s);
-    }
-  }
-  if (blurLast)
-  {
-    runBlur();
-  }
-  {
-    StageScope stage(timers, report, "Overlays", overlays, "no 2D props", timing);
-    if (overlays)
-    {
-      this->NumberOfRenderedProps += internals.Compositor->RenderOverlays(s);
+      stage.Run();
     }
   }
   internals.TimersPending = timing;

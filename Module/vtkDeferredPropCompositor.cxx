@@ -214,8 +214,7 @@ void vtkDeferredPropCompositor::ReleaseGraphicsResources(vtkWindow* w)
 {
   vtkInternals& internals = *this->Internals;
   vtkRenderPass* passes[] = { internals.OpaquePass, internals.TranslucentPass,
-    internals.BlendedPass, internals.PeelingPass, internals.VolumetricPass,
-    internals.OverlayPass };
+    internals.BlendedPass, internals.PeelingPass, internals.VolumetricPass, internals.OverlayPass };
   for (vtkRenderPass* pass : passes)
   {
     if (pass)

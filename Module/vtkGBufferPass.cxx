@@ -45,8 +45,8 @@
 
 namespace
 {
-const char* const ChannelNames[vtkGBufferPass::NUMBER_OF_CHANNELS] = { "Albedo", "Normal",
-  "Depth", "Material", "Velocity" };
+const char* const ChannelNames[vtkGBufferPass::NUMBER_OF_CHANNELS] = { "Albedo", "Normal", "Depth",
+  "Material", "Velocity" };
 }
 
 class vtkGBufferPass::vtkInternals
@@ -63,10 +63,7 @@ public:
   bool WarnedEmptyViewport = false;
   std::set<std::string> WarnedMissingTags;
 
-  vtkInternals()
-  {
-    this->DefaultGeometryPass = vtkDeferredPassUtilities::NewLightsAndOpaquePass();
-  }
+  vtkInternals() { this->DefaultGeometryPass = vtkDeferredPassUtilities::NewLightsAndOpaquePass(); }
 };
 
 namespace
@@ -170,9 +167,8 @@ void vtkGBufferPass::SetDisplayChannel(int channel)
 {
   if (channel < 0 || channel >= NUMBER_OF_CHANNELS)
   {
-    vtkWarningMacro("SetDisplayChannel: unknown channel " << channel << ", keeping "
-                                                          << GetChannelName(this->DisplayChannel)
-                                                          << ".");
+    vtkWarningMacro("SetDisplayChannel: unknown channel "
+      << channel << ", keeping " << GetChannelName(this->DisplayChannel) << ".");
     return;
   }
   if (channel != this->DisplayChannel)
@@ -412,7 +408,8 @@ void vtkGBufferPass::RenderDisplay(const vtkRenderState* s, int x, int y)
     fs = vtkGBufferDisplayFS;
     vtkShaderProgram::Substitute(fs, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
   }
-  vtkShaderProgram* program = vtkDeferredPassUtilities::ReadyQuad(internals.DisplayQuad, renWin, fs);
+  vtkShaderProgram* program =
+    vtkDeferredPassUtilities::ReadyQuad(internals.DisplayQuad, renWin, fs);
   if (!program)
   {
     vtkErrorMacro("Could not build the G-buffer display shader.");
@@ -443,9 +440,8 @@ void vtkGBufferPass::RenderDisplay(const vtkRenderState* s, int x, int y)
 }
 
 //------------------------------------------------------------------------------
-bool vtkGBufferPass::PreReplaceShaderValues(std::string& vertexShader,
-  std::string& geometryShader, std::string& fragmentShader, vtkAbstractMapper* mapper,
-  vtkProp* vtkNotUsed(prop))
+bool vtkGBufferPass::PreReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+  std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* vtkNotUsed(prop))
 {
   if (!vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
   {
@@ -466,9 +462,8 @@ bool vtkGBufferPass::PreReplaceShaderValues(std::string& vertexShader,
 }
 
 //------------------------------------------------------------------------------
-bool vtkGBufferPass::PostReplaceShaderValues(std::string& vertexShader,
-  std::string& geometryShader, std::string& fragmentShader, vtkAbstractMapper* mapper,
-  vtkProp* vtkNotUsed(prop))
+bool vtkGBufferPass::PostReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+  std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* vtkNotUsed(prop))
 {
   if (!vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
   {

@@ -33,7 +33,8 @@ std::string vtkGBufferShaderInjection::GetMissingTags(
   const std::string& vertexShader, const std::string& fragmentShader)
 {
   std::string missing;
-  auto need = [&](const std::string& source, const char* stage, const char* tag) {
+  auto need = [&](const std::string& source, const char* stage, const char* tag)
+  {
     if (!Contains(source, tag))
     {
       missing += std::string(missing.empty() ? "" : " ") + stage + ":" + tag;
@@ -73,9 +74,8 @@ void vtkGBufferShaderInjection::Fill(std::string& vertexShader, std::string& geo
   std::string& fragmentShader, const int attachments[])
 {
   using Targets = vtkGBufferTargets;
-  auto output = [&](int target) -> std::string {
-    return "gl_FragData[" + std::to_string(attachments[target]) + "]";
-  };
+  auto output = [&](int target) -> std::string
+  { return "gl_FragData[" + std::to_string(attachments[target]) + "]"; };
   const bool wantDepth = attachments[Targets::VIEW_DEPTH] >= 0;
   const bool wantVelocity = attachments[Targets::VELOCITY] >= 0;
 
@@ -147,14 +147,14 @@ void vtkGBufferShaderInjection::Fill(std::string& vertexShader, std::string& geo
   if (attachments[Targets::MATERIAL] >= 0)
   {
     impl += "  " + output(Targets::MATERIAL) +
-      (lit && hasSpecular ? " = vec4(specularColor * gbModulation, specularPower);\n"
-                          : (lit ? " = vec4(0.0, 0.0, 0.0, 1.0);\n"
-                                 : " = vec4(0.0, 0.0, 0.0, -1.0);\n"));
+      (lit && hasSpecular
+          ? " = vec4(specularColor * gbModulation, specularPower);\n"
+          : (lit ? " = vec4(0.0, 0.0, 0.0, 1.0);\n" : " = vec4(0.0, 0.0, 0.0, -1.0);\n"));
   }
   if (wantVelocity)
   {
-    impl += "  " + output(Targets::VELOCITY) + " = vec4(gbVelocity(" + positionVC +
-      "), 0.0, 1.0);\n";
+    impl +=
+      "  " + output(Targets::VELOCITY) + " = vec4(gbVelocity(" + positionVC + "), 0.0, 1.0);\n";
   }
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::GBuffer::Impl", impl, false);
 }

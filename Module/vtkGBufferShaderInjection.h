@@ -31,8 +31,8 @@ public:
    * VTK's tags this injection needs, or "" if all are there, as a
    * space-separated list ("vertex://VTK::PositionVC::Impl ...").
    */
-  static std::string GetMissingTags(const std::string& vertexShader,
-    const std::string& fragmentShader);
+  static std::string GetMissingTags(
+    const std::string& vertexShader, const std::string& fragmentShader);
 
   /**
    * Before VTK's substitutions: add this module's tags next to VTK's.

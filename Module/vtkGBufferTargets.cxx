@@ -35,13 +35,13 @@ struct TargetFormat
 // hence RGBA16F for the material (RGBA: RGB16F is not required to be
 // colour-renderable).
 const TargetFormat TargetFormats[vtkGBufferTargets::NUMBER_OF_TARGETS] = {
-  { vtkGBufferPass::ALBEDO, "diffuse", GL_RGBA16, GL_RGBA, GL_UNSIGNED_SHORT, 4,
-    VTK_UNSIGNED_SHORT, 8, { { 0.f, 0.f, 0.f, 0.f } } },
-  { vtkGBufferPass::ALBEDO, "ambient", GL_RGBA16, GL_RGBA, GL_UNSIGNED_SHORT, 4,
-    VTK_UNSIGNED_SHORT, 8, { { 0.f, 0.f, 0.f, 0.f } } },
+  { vtkGBufferPass::ALBEDO, "diffuse", GL_RGBA16, GL_RGBA, GL_UNSIGNED_SHORT, 4, VTK_UNSIGNED_SHORT,
+    8, { { 0.f, 0.f, 0.f, 0.f } } },
+  { vtkGBufferPass::ALBEDO, "ambient", GL_RGBA16, GL_RGBA, GL_UNSIGNED_SHORT, 4, VTK_UNSIGNED_SHORT,
+    8, { { 0.f, 0.f, 0.f, 0.f } } },
   // (0.5, 0.5) decodes to (0,0,1): background and unlit fragments face the camera.
-  { vtkGBufferPass::NORMAL, "normal", GL_RG16, GL_RG, GL_UNSIGNED_SHORT, 2, VTK_UNSIGNED_SHORT,
-    4, { { 0.5f, 0.5f, 0.f, 0.f } } },
+  { vtkGBufferPass::NORMAL, "normal", GL_RG16, GL_RG, GL_UNSIGNED_SHORT, 2, VTK_UNSIGNED_SHORT, 4,
+    { { 0.5f, 0.5f, 0.f, 0.f } } },
   { vtkGBufferPass::DEPTH, "viewDepth", GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, 4,
     { { 0.f, 0.f, 0.f, 0.f } } },
   { vtkGBufferPass::MATERIAL, "material", GL_RGBA16F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, 8,
@@ -340,8 +340,7 @@ void vtkGBufferTargets::ReleaseGraphicsResources(vtkWindow* w)
 void vtkGBufferTargets::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Size: " << this->Internals->Size[0] << " x " << this->Internals->Size[1]
-     << "\n";
+  os << indent << "Size: " << this->Internals->Size[0] << " x " << this->Internals->Size[1] << "\n";
   os << indent << "Attachments:";
   for (int t = 0; t < NUMBER_OF_TARGETS; ++t)
   {

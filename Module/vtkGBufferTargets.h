@@ -61,8 +61,8 @@ public:
    * shaders then write other outputs). Returns false if the framebuffer is
    * incomplete.
    */
-  bool Update(vtkOpenGLRenderWindow* renWin, int channelMask, int width, int height,
-    bool& layoutChanged);
+  bool Update(
+    vtkOpenGLRenderWindow* renWin, int channelMask, int width, int height, bool& layoutChanged);
 
   /**
    * Clear every attached target to its neutral value and the depth to 1

@@ -104,8 +104,8 @@ void Print(std::ofstream& csv, const char* study, std::vector<Configuration>& co
     const double median = vtkBenchmark::Median(config.Times);
     std::printf("%-8s %-34s %9.2f ms  %6.3fx\n", study, config.Name.c_str(), median,
       base > 0.0 ? median / base : 0.0);
-    csv << study << ",\"" << config.Name << "\"," << median << "," << (base > 0.0 ? median / base : 0.0)
-        << "\n";
+    csv << study << ",\"" << config.Name << "\"," << median << ","
+        << (base > 0.0 ? median / base : 0.0) << "\n";
   }
 }
 
@@ -158,14 +158,24 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::fprintf(stderr, "usage: %s [--size W H] [--frames N] [--rounds R] [--out DIR] "
-                           "[--studies static,bunny,lights,stages]\n", argv[0]);
+      std::fprintf(stderr,
+        "usage: %s [--size W H] [--frames N] [--rounds R] [--out DIR] "
+        "[--studies static,bunny,lights,stages]\n",
+        argv[0]);
       return EXIT_FAILURE;
     }
   }
-  auto wants = [&](const char* study) {
-    return std::find(studies.begin(), studies.end(), study) != studies.end();
-  };
+  auto wants = [&](const char* study)
+  { return std::find(studies.begin(), studies.end(), study) != studies.end(); };
+  {
+    // The first window of a process draws VTK's forward frames about 2.7x
+    // slower here than later ones (the bunny: 60 against 22 ms, measured
+    // with and without this window), whatever pass is set: a window that
+    // goes first keeps that out of the comparisons.
+    vtkNew<vtkRenderer> renderer;
+    auto window = NewWindow(64, 64, renderer);
+    window->Render();
+  }
   std::ofstream csv(out + "/benchmark_pipeline.csv");
   csv << "study,configuration,median_ms,ratio\n";
   std::printf("%dx%d, %d rounds of %d frames, medians\n", width, height, rounds, frames);
@@ -175,7 +185,8 @@ int main(int argc, char* argv[])
     vtkNew<vtkRenderer> renderer;
     auto window = NewWindow(width, height, renderer);
     vtkDeferredDemo::AddSceneGrid(renderer, 3);
-    std::vector<Configuration> configs = { { "every effect but blur", NewPipeline(true, false), {}, {} },
+    std::vector<Configuration> configs = { { "every effect but blur", NewPipeline(true, false), {},
+                                             {} },
       { "every effect on (static scene)", NewPipeline(true, true), {}, {} } };
     Measure(window, renderer, configs, frames, rounds, nullptr, false);
     Print(csv, "static", configs);
@@ -255,8 +266,10 @@ int main(int argc, char* argv[])
     std::vector<vtkDeferredDemo::Scene> scenes = vtkDeferredDemo::AddSceneGrid(renderer, 3);
     auto pipeline = NewPipeline(true, true);
     std::vector<Configuration> configs = { { "every effect on, moving", pipeline, {}, {} } };
-    Measure(window, renderer, configs, frames, rounds,
-      [&]() {
+    Measure(
+      window, renderer, configs, frames, rounds,
+      [&]()
+      {
         for (vtkDeferredDemo::Scene& scene : scenes)
         {
           scene.Isosurface->RotateZ(6.0);

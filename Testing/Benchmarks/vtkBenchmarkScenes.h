@@ -83,7 +83,6 @@ inline void AddLightsScene(vtkRenderer* renderer, int lights, int objects)
   camera->SetViewUp(0, 0, 1);
   camera->SetViewAngle(50);
   renderer->ResetCameraClippingRange();
-
 }
 }
 

@@ -48,8 +48,8 @@ void Pixel(const double clip[4], double pixel[2])
 }
 
 // Where a model-space point is drawn with these matrices.
-void Project(vtkMatrix4x4* projection, vtkMatrix4x4* view, vtkMatrix4x4* model,
-  const double p[3], double pixel[2])
+void Project(vtkMatrix4x4* projection, vtkMatrix4x4* view, vtkMatrix4x4* model, const double p[3],
+  double pixel[2])
 {
   double point[4] = { p[0], p[1], p[2], 1.0 };
   model->MultiplyPoint(point, point);
@@ -85,7 +85,8 @@ int TestDeferredMotionTracker(int, char*[])
     bool isProjection = true;
     for (int i = 0; i < 16; ++i)
     {
-      isProjection = isProjection && previous->GetElement(i / 4, i % 4) == projection->GetElement(i / 4, i % 4);
+      isProjection =
+        isProjection && previous->GetElement(i / 4, i % 4) == projection->GetElement(i / 4, i % 4);
     }
     check(isProjection, "a first frame's matrix is the projection (zero velocity)");
 
@@ -105,7 +106,8 @@ int TestDeferredMotionTracker(int, char*[])
     Matrices(camera, view, projection);
     tracker->BeginFrame(view, projection);
     check(tracker->Track(actor), "a moved prop moves");
-    check(tracker->GetMotionDetected() && tracker->GetCameraMoved(), "motion and camera motion seen");
+    check(
+      tracker->GetMotionDetected() && tracker->GetCameraMoved(), "motion and camera motion seen");
     tracker->EndFrame();
 
     // Velocity at a few model points: by hand (double) and through the
@@ -166,7 +168,8 @@ int TestDeferredMotionTracker(int, char*[])
     double expected[2];
     Pixel(before, beforePixel);
     Project(projection, view, oldModel, p, expected);
-    check(std::abs(beforePixel[0] - expected[0]) < 1e-6 && std::abs(beforePixel[1] - expected[1]) < 1e-6,
+    check(std::abs(beforePixel[0] - expected[0]) < 1e-6 &&
+        std::abs(beforePixel[1] - expected[1]) < 1e-6,
       "the previous position is the marked frame's");
   }
 

@@ -23,19 +23,21 @@ int TestDeferredPipelineImages(int argc, char* argv[])
   std::vector<vtkDeferredDemo::Scene> scenes;
   vtkNew<vtkCallbackCommand> motion;
   motion->SetClientData(&scenes);
-  motion->SetCallback([](vtkObject* caller, unsigned long, void* data, void*) {
-    vtkRenderer* ren = static_cast<vtkRenderer*>(caller);
-    auto* all = static_cast<std::vector<vtkDeferredDemo::Scene>*>(data);
-    for (vtkDeferredDemo::Scene& scene : *all)
+  motion->SetCallback(
+    [](vtkObject* caller, unsigned long, void* data, void*)
     {
-      if (scene.Isosurface->GetMapper() && ren->HasViewProp(scene.Isosurface))
+      vtkRenderer* ren = static_cast<vtkRenderer*>(caller);
+      auto* all = static_cast<std::vector<vtkDeferredDemo::Scene>*>(data);
+      for (vtkDeferredDemo::Scene& scene : *all)
       {
-        scene.Isosurface->RotateZ(20.0);
+        if (scene.Isosurface->GetMapper() && ren->HasViewProp(scene.Isosurface))
+        {
+          scene.Isosurface->RotateZ(20.0);
+        }
       }
-    }
-    ren->GetActiveCamera()->Azimuth(3.0);
-    ren->ResetCameraClippingRange();
-  });
+      ren->GetActiveCamera()->Azimuth(3.0);
+      ren->ResetCameraClippingRange();
+    });
   scenes.reserve(columns * rows);
   for (int row = 0; row < rows; ++row)
   {

@@ -85,8 +85,9 @@ int TestDeferredPipelineReport(int, char*[])
       bool timed = true;
       for (int i = 0; i < report->GetNumberOfStages(); ++i)
       {
-        timed = timed && (report->GetStageRan(i) ? report->GetStageMilliseconds(i) >= 0.0
-                                                : report->GetStageMilliseconds(i) == -1.0);
+        timed = timed &&
+          (report->GetStageRan(i) ? report->GetStageMilliseconds(i) >= 0.0
+                                  : report->GetStageMilliseconds(i) == -1.0);
       }
       check(timed && report->GetTotalMilliseconds() > 0.0, "stages that ran are timed");
     }
@@ -154,9 +155,10 @@ int TestDeferredPipelineReport(int, char*[])
       "SSAO over forward lighting: normals and depth only");
     check(Reason(pipeline, "Deferred lighting") == "disabled: VTK's forward lighting",
       "lighting off, and why");
-    const vtkTypeInt64 expected = static_cast<vtkTypeInt64>(w) * h * (4 + 4 + 4) +
-      pipeline->GetSSAOPass()->GetAllocatedBytes();
-    check(report->GetAllocatedBytes() == expected, "bytes: normal, view depth, depth and AO targets");
+    const vtkTypeInt64 expected =
+      static_cast<vtkTypeInt64>(w) * h * (4 + 4 + 4) + pipeline->GetSSAOPass()->GetAllocatedBytes();
+    check(
+      report->GetAllocatedBytes() == expected, "bytes: normal, view depth, depth and AO targets");
     pipeline->SSAOOff();
     pipeline->MotionBlurOn();
     window->Render();

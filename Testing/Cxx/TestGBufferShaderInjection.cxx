@@ -16,15 +16,14 @@ int TestGBufferShaderInjection(int, char*[])
   vtkGBufferTest::Checker check;
 
   // The check itself: a shader without the tags is named as such.
-  const std::string missing = vtkGBufferShaderInjection::GetMissingTags(
-    "void main() {}", "void main() {}");
+  const std::string missing =
+    vtkGBufferShaderInjection::GetMissingTags("void main() {}", "void main() {}");
   std::printf("tags missing from a bare shader: %s\n", missing.c_str());
   check(missing.find("//VTK::PositionVC::Impl") != std::string::npos &&
       missing.find("//VTK::Light::Impl") != std::string::npos &&
       missing.find("//VTK::Coincident::Impl") != std::string::npos,
     "a shader without VTK's tags is reported");
-  check(vtkGBufferShaderInjection::GetMissingTags(
-          "//VTK::PositionVC::Impl\nvoid main() {}",
+  check(vtkGBufferShaderInjection::GetMissingTags("//VTK::PositionVC::Impl\nvoid main() {}",
           "//VTK::Light::Impl\n//VTK::Coincident::Impl\nvoid main() {}")
           .empty(),
     "a shader with the tags passes");
@@ -47,7 +46,8 @@ int TestGBufferShaderInjection(int, char*[])
   window->Render(); // and with velocity of a second frame
   std::printf("draws into the G-buffer: %d, shaders missing tags: %d\n",
     gbuffer->GetNumberOfGBufferDraws(), gbuffer->GetNumberOfInjectionFailures());
-  check(gbuffer->GetNumberOfInjectionFailures() == 0, "every VTK shader has the tags the G-buffer needs");
+  check(gbuffer->GetNumberOfInjectionFailures() == 0,
+    "every VTK shader has the tags the G-buffer needs");
   check(gbuffer->GetNumberOfGBufferDraws() >= 6, "every prop is drawn into the G-buffer");
   int covered = vtkGBufferTest::ForEachCovered(gbuffer, [](int, int, vtkIdType) {});
   check(covered > 1000, "the G-buffer holds the geometry");

@@ -47,12 +47,15 @@ int TestMotionBlurStatic(int, char*[])
       sharp = plain;
       blurred = withBlur;
     }
-    const char* name = variant == 0 ? "VTK" : (variant == 1 ? "pipeline, forward" : "pipeline, deferred");
-    auto velocityAllocated = [&]() {
+    const char* name =
+      variant == 0 ? "VTK" : (variant == 1 ? "pipeline, forward" : "pipeline, deferred");
+    auto velocityAllocated = [&]()
+    {
       vtkGBufferPass* gbuffer = pipeline ? pipeline->GetGBufferPass() : blur->GetGBufferPass();
       return gbuffer->GetChannelTexture(vtkGBufferPass::VELOCITY) != nullptr;
     };
-    auto blurApplied = [&]() {
+    auto blurApplied = [&]()
+    {
       if (!pipeline)
       {
         return blur->GetBlurApplied();
@@ -74,7 +77,8 @@ int TestMotionBlurStatic(int, char*[])
     const int stillWorst = vtkMotionBlurTest::MaxDifference(alone, still, &stillDiffering);
     if (stillWorst != 0)
     {
-      std::printf("%s: static frame differs by up to %d in %d values\n", name, stillWorst, stillDiffering);
+      std::printf(
+        "%s: static frame differs by up to %d in %d values\n", name, stillWorst, stillDiffering);
     }
     check(stillWorst == 0, "static frame bit-identical to the same passes without blur");
     check(!velocityAllocated(), "a static scene has no velocity target");
@@ -91,8 +95,8 @@ int TestMotionBlurStatic(int, char*[])
       const vtkTypeUInt64 frames = tracker->GetFrameCount();
       const vtkTypeUInt64 drawn = blur->GetGBufferPass()->GetFrameCount();
       window->Render();
-      check(tracker->GetFrameCount() == frames + 1 &&
-          blur->GetGBufferPass()->GetFrameCount() == drawn,
+      check(
+        tracker->GetFrameCount() == frames + 1 && blur->GetGBufferPass()->GetFrameCount() == drawn,
         "a static frame is counted by the tracker, not drawn");
     }
     scene.Isosurface->RotateZ(10.0);
@@ -108,7 +112,8 @@ int TestMotionBlurStatic(int, char*[])
     std::printf("%s: static identical, moving frame blurred (%d values differ)\n", name, differing);
     renderer->SetPass(blurred);
     window->Render(); // static again: velocity kept for a few frames, then given back
-    check(!blurApplied() && velocityAllocated(), "static again: no blur, velocity kept over a pause");
+    check(
+      !blurApplied() && velocityAllocated(), "static again: no blur, velocity kept over a pause");
     for (int frame = 1; frame < 8; ++frame)
     {
       window->Render();
@@ -116,7 +121,8 @@ int TestMotionBlurStatic(int, char*[])
     check(!blurApplied(), "still for 8 frames: no blur");
     if (pipeline)
     {
-      check(!velocityAllocated() && !pipeline->GetFrameReport()->HasChannel(vtkGBufferPass::VELOCITY),
+      check(
+        !velocityAllocated() && !pipeline->GetFrameReport()->HasChannel(vtkGBufferPass::VELOCITY),
         "still for 8 frames: the velocity target is released");
     }
     // Moving again: velocity at once, and the first frame is blurred (the
