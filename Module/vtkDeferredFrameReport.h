@@ -6,7 +6,8 @@
  * vtkDeferredPipeline: its stages in the order they run, whether each ran,
  * why one was left out ("disabled", "nothing moved since the last frame",
  * "no translucent props", ...), each stage's GPU time from GL timer queries
- * (-1 where the driver has none or the stage did not run), the G-buffer
+ * (with vtkDeferredPipeline::SetStageTiming(); -1 without, where the
+ * driver has none, or for a stage that did not run), the G-buffer
  * channels that existed, and the GPU memory the pipeline holds.
  *
  * @code{.cpp}
@@ -73,7 +74,8 @@ public:
   ///@}
 
   /**
-   * Whether GL timer queries gave the stage times.
+   * Whether GL timer queries gave the stage times (stage timing on and
+   * supported).
    */
   vtkGetMacro(TimingAvailable, bool);
 

@@ -222,6 +222,7 @@ vtkDeferredPipeline::vtkDeferredPipeline()
   , SSAO(false)
   , MotionBlur(false)
   , MaximumForwardLights(1)
+  , StageTiming(false)
   , Internals(new vtkInternals)
 {
 }
@@ -433,7 +434,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   }
 
   // ---- The frame. ----
-  const bool timing = vtkOpenGLRenderTimer::IsSupported();
+  const bool timing = this->StageTiming && vtkOpenGLRenderTimer::IsSupported();
   internals.TimerWindow = renWin;
   std::vector<StageTimer>& timers = internals.Timers;
   {
@@ -509,6 +510,7 @@ void vtkDeferredPipeline::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SSAO: " << this->SSAO << "\n";
   os << indent << "MotionBlur: " << this->MotionBlur << "\n";
   os << indent << "MaximumForwardLights: " << this->MaximumForwardLights << "\n";
+  os << indent << "StageTiming: " << this->StageTiming << "\n";
   os << indent << "Renderers: " << this->Internals->Renderers.size() << "\n";
   os << indent << "FrameReport:\n";
   this->Internals->Report->PrintSelf(os, indent.GetNextIndent());

@@ -35,7 +35,8 @@
  * - a stage left out allocates nothing; translucent, volume and overlay
  *   stages run only when the scene has such props.
  * GetFrameReport() tells, after each Render(), what ran, what was left out
- * and why, the GPU time of each stage, the channels and the GPU memory.
+ * and why, the GPU time of each stage (with SetStageTiming()), the channels
+ * and the GPU memory.
  *
  * The pipeline can be set on several renderers, effects can be toggled
  * between frames, and ReleaseGraphicsResources() may be followed by more
@@ -108,6 +109,19 @@ public:
 
   ///@{
   /**
+   * Time each stage on the GPU with GL timer queries, for the report's
+   * GetStageMilliseconds() (-1 when off, or where the driver has none).
+   * Default off: the queries are not free everywhere (on Mesa's llvmpipe
+   * they cost about 12 ms a frame on the bunny at 1280x720, a fifth of the
+   * frame).
+   */
+  vtkSetMacro(StageTiming, bool);
+  vtkGetMacro(StageTiming, bool);
+  vtkBooleanMacro(StageTiming, bool);
+  ///@}
+
+  ///@{
+  /**
    * The stages, for their settings (method, radius, tile size, ...).
    * The pipeline decides when they run and which G-buffer channels exist.
    */
@@ -141,6 +155,7 @@ protected:
   bool SSAO;
   bool MotionBlur;
   int MaximumForwardLights;
+  bool StageTiming;
 
 private:
   vtkDeferredPipeline(const vtkDeferredPipeline&) = delete;

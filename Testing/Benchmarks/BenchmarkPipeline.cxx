@@ -1,7 +1,5 @@
-// BenchmarkPipeline: the costs vtkDeferredPipeline promises, each measured
-// side by side in one run (the configurations take turns in rounds on the
-// same window; medians of the timed frames, each timed until the GPU is
-// done), at 1280 x 720 by default:
+// BenchmarkPipeline: the costs vtkDeferredPipeline promises, at 1280 x 720
+// by default, each against its baseline:
 //   static   a static scene with every effect on, against the same pipeline
 //            with motion blur off (goal: at most 1.05x);
 //   bunny    lighting only with one headlight on the Stanford bunny, against
@@ -9,13 +7,21 @@
 //            <= 0.5/255, max <= 3/255 off silhouettes);
 //   lights   64 ranged lights, against vtkDeferredLightingPass (goal: no
 //            slower);
-//   stages   a moving scene with every effect on: the report's stage times
-//            summed against the frame's time (goal: within 25 %).
+//   stages   a moving scene with every effect on and stage timing on: the
+//            report's stage times summed against the frame's time (goal:
+//            within 25 %).
 //
 //   BenchmarkPipeline [--size W H] [--frames N] [--rounds R] [--out DIR]
 //                     [--studies static,bunny,lights,stages]
 //
-// Writes DIR/benchmark_pipeline.csv (study, configuration, median ms, ratio).
+// Each configuration renders in a process of its own, with one window, as
+// an application does, and the processes of a study take turns in rounds,
+// so machine noise hits all alike. (On llvmpipe here VTK's forward frame of
+// the bunny takes 54 ms in a process's first window and 23 ms in a window
+// opened after a large multisampled one: compare configurations only within
+// one run.) A process renders 2 untimed frames, then the timed ones, each
+// until the GPU is done. Writes DIR/benchmark_pipeline.csv (study,
+// configuration, median ms, ratio to the study's first configuration).
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkDeferredFrameReport.h"
@@ -45,87 +51,24 @@
 
 namespace
 {
-struct Configuration
-{
-  std::string Name;
-  vtkSmartPointer<vtkRenderPass> Pass; // nullptr: VTK's own frame
-  std::vector<double> Times;
-  std::vector<double> StageSums;
-};
+const char* const Studies[] = { "static", "bunny", "lights", "stages" };
 
-std::vector<unsigned char> Capture(vtkRenderWindow* window)
+// The configurations of each study; the first is the baseline.
+std::vector<std::string> ConfigurationNames(const std::string& study)
 {
-  const int* size = window->GetSize();
-  vtkNew<vtkUnsignedCharArray> pixels;
-  window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, pixels);
-  return std::vector<unsigned char>(
-    pixels->GetPointer(0), pixels->GetPointer(0) + pixels->GetNumberOfValues());
-}
-
-// Configurations take turns: each round, each renders 2 untimed frames
-// (a change of pass rebuilds shader sources) and `frames` timed ones.
-// `step` runs before every frame (motion); `stages` reads the report.
-void Measure(vtkRenderWindow* window, vtkRenderer* renderer, std::vector<Configuration>& configs,
-  int frames, int rounds, const std::function<void()>& step, bool stages)
-{
-  for (int round = 0; round < rounds; ++round)
+  if (study == "static")
   {
-    for (Configuration& config : configs)
-    {
-      renderer->SetPass(config.Pass);
-      for (int frame = 0; frame < 2 + frames; ++frame)
-      {
-        if (step)
-        {
-          step();
-        }
-        const double ms = vtkBenchmark::TimedRender(window);
-        if (frame < 2)
-        {
-          continue;
-        }
-        config.Times.push_back(ms);
-        vtkDeferredPipeline* pipeline = vtkDeferredPipeline::SafeDownCast(config.Pass);
-        if (stages && pipeline)
-        {
-          config.StageSums.push_back(pipeline->GetFrameReport()->GetTotalMilliseconds());
-        }
-      }
-    }
+    return { "every effect but blur", "every effect on (static scene)" };
   }
-  renderer->SetPass(nullptr);
-}
-
-void Print(std::ofstream& csv, const char* study, std::vector<Configuration>& configs)
-{
-  const double base = vtkBenchmark::Median(configs[0].Times);
-  for (Configuration& config : configs)
+  if (study == "bunny")
   {
-    const double median = vtkBenchmark::Median(config.Times);
-    std::printf("%-8s %-34s %9.2f ms  %6.3fx\n", study, config.Name.c_str(), median,
-      base > 0.0 ? median / base : 0.0);
-    csv << study << ",\"" << config.Name << "\"," << median << ","
-        << (base > 0.0 ? median / base : 0.0) << "\n";
+    return { "VTK forward", "pipeline, lighting only", "pipeline, deferred forced" };
   }
-}
-
-void Release(vtkRenderWindow* window, std::vector<Configuration>& configs)
-{
-  for (Configuration& config : configs)
+  if (study == "lights")
   {
-    if (config.Pass)
-    {
-      config.Pass->ReleaseGraphicsResources(window);
-    }
+    return { "vtkDeferredLightingPass", "pipeline, lighting only" };
   }
-}
-
-// A window of the benchmark's size with one renderer.
-vtkSmartPointer<vtkRenderWindow> NewWindow(int width, int height, vtkRenderer* renderer)
-{
-  auto window = vtkBenchmark::NewOffscreenWindow(width, height);
-  window->AddRenderer(renderer);
-  return window;
+  return { "every effect on, moving" };
 }
 
 vtkSmartPointer<vtkDeferredPipeline> NewPipeline(bool ssao, bool blur)
@@ -135,13 +78,123 @@ vtkSmartPointer<vtkDeferredPipeline> NewPipeline(bool ssao, bool blur)
   pipeline->SetMotionBlur(blur);
   return pipeline;
 }
+
+// A study's scene in `renderer`, and the pass of one configuration
+// (nullptr: VTK's own frame). `step` is set for scenes that move.
+vtkSmartPointer<vtkRenderPass> SetUp(const std::string& study, int configuration,
+  vtkRenderer* renderer, std::function<void()>& step, std::vector<vtkDeferredDemo::Scene>& scenes)
+{
+  if (study == "static" || study == "stages")
+  {
+    scenes = vtkDeferredDemo::AddSceneGrid(renderer, 3);
+    if (study == "stages")
+    {
+      step = [renderer, &scenes]()
+      {
+        for (vtkDeferredDemo::Scene& scene : scenes)
+        {
+          scene.Isosurface->RotateZ(6.0);
+        }
+        renderer->GetActiveCamera()->Azimuth(1.0);
+        renderer->ResetCameraClippingRange();
+      };
+      auto pipeline = NewPipeline(true, true);
+      pipeline->StageTimingOn();
+      return pipeline;
+    }
+    return NewPipeline(true, configuration == 1);
+  }
+  if (study == "bunny")
+  {
+    vtkNew<vtkPLYReader> reader;
+    reader->SetFileName(VTKDEFERRED_DATA_DIR "/bunny.ply");
+    vtkNew<vtkPolyDataNormals> normals;
+    normals->SetInputConnection(reader->GetOutputPort());
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(normals->GetOutputPort());
+    vtkNew<vtkActor> bunny;
+    bunny->SetMapper(mapper);
+    bunny->GetProperty()->SetColor(0.85, 0.75, 0.6);
+    bunny->GetProperty()->SetSpecular(0.3);
+    bunny->GetProperty()->SetSpecularPower(20);
+    renderer->AddActor(bunny);
+    renderer->ResetCamera(); // one automatic headlight
+    if (configuration == 0)
+    {
+      return nullptr;
+    }
+    auto pipeline = NewPipeline(false, false);
+    pipeline->SetMaximumForwardLights(configuration == 2 ? 0 : 1);
+    return pipeline;
+  }
+  vtkBenchmark::AddLightsScene(renderer, 64, 100); // BenchmarkLighting's scene
+  if (configuration == 0)
+  {
+    return vtkSmartPointer<vtkDeferredLightingPass>::New();
+  }
+  return NewPipeline(false, false);
+}
+
+// The child process: one configuration; prints "ms stage-sum-ms" a frame.
+int RunChild(const std::string& study, int configuration, int width, int height, int frames,
+  const std::string& picture)
+{
+  vtkNew<vtkRenderer> renderer;
+  auto window = vtkBenchmark::NewOffscreenWindow(width, height);
+  window->AddRenderer(renderer);
+  std::function<void()> step;
+  std::vector<vtkDeferredDemo::Scene> scenes;
+  vtkSmartPointer<vtkRenderPass> pass = SetUp(study, configuration, renderer, step, scenes);
+  renderer->SetPass(pass);
+  vtkDeferredPipeline* pipeline = vtkDeferredPipeline::SafeDownCast(pass);
+  for (int frame = 0; frame < 2 + frames; ++frame)
+  {
+    if (step)
+    {
+      step();
+    }
+    const double ms = vtkBenchmark::TimedRender(window);
+    if (frame >= 2)
+    {
+      const double stages = pipeline ? pipeline->GetFrameReport()->GetTotalMilliseconds() : 0.0;
+      std::printf("%.4f %.4f\n", ms, stages);
+    }
+  }
+  if (!picture.empty())
+  {
+    // The last frame's pixels, raw, for the parent to compare.
+    vtkNew<vtkUnsignedCharArray> pixels;
+    window->GetPixelData(0, 0, width - 1, height - 1, 0, pixels);
+    std::ofstream file(picture, std::ios::binary);
+    file.write(reinterpret_cast<const char*>(pixels->GetPointer(0)), pixels->GetNumberOfValues());
+  }
+  if (pipeline && study == "stages")
+  {
+    pipeline->GetFrameReport()->Print(std::cerr);
+  }
+  if (pass)
+  {
+    pass->ReleaseGraphicsResources(window);
+  }
+  return EXIT_SUCCESS;
+}
+
+std::vector<unsigned char> ReadPicture(const std::string& path)
+{
+  std::ifstream file(path, std::ios::binary);
+  return std::vector<unsigned char>(
+    std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+}
 }
 
 int main(int argc, char* argv[])
 {
   int width = 1280, height = 720, frames = 6, rounds = 5;
   std::string out = ".";
-  std::vector<std::string> studies = { "static", "bunny", "lights", "stages" };
+  std::vector<std::string> studies(std::begin(Studies), std::end(Studies));
+  std::string childStudy;
+  std::string picture;
+  int childConfiguration = 0;
   for (int i = 1; i < argc; ++i)
   {
     if (vtkBenchmark::ParseTimingArgument(argc, argv, i, width, height, frames, rounds))
@@ -156,6 +209,15 @@ int main(int argc, char* argv[])
     {
       studies = vtkBenchmark::SplitList(argv[++i]);
     }
+    else if (!std::strcmp(argv[i], "--child") && i + 2 < argc)
+    {
+      childStudy = argv[++i];
+      childConfiguration = std::atoi(argv[++i]);
+    }
+    else if (!std::strcmp(argv[i], "--picture") && i + 1 < argc)
+    {
+      picture = argv[++i];
+    }
     else
     {
       std::fprintf(stderr,
@@ -165,132 +227,89 @@ int main(int argc, char* argv[])
       return EXIT_FAILURE;
     }
   }
-  auto wants = [&](const char* study)
-  { return std::find(studies.begin(), studies.end(), study) != studies.end(); };
+  if (!childStudy.empty())
   {
-    // The first window of a process draws VTK's forward frames about 2.7x
-    // slower here than later ones (the bunny: 60 against 22 ms, measured
-    // with and without this window), whatever pass is set: a window that
-    // goes first keeps that out of the comparisons.
-    vtkNew<vtkRenderer> renderer;
-    auto window = NewWindow(64, 64, renderer);
-    window->Render();
+    return RunChild(childStudy, childConfiguration, width, height, frames, picture);
   }
+
   std::ofstream csv(out + "/benchmark_pipeline.csv");
   csv << "study,configuration,median_ms,ratio\n";
-  std::printf("%dx%d, %d rounds of %d frames, medians\n", width, height, rounds, frames);
-
-  if (wants("static"))
+  std::printf(
+    "%dx%d, %d rounds of %d frames (a process each), medians\n", width, height, rounds, frames);
+  for (const std::string& study : studies)
   {
-    vtkNew<vtkRenderer> renderer;
-    auto window = NewWindow(width, height, renderer);
-    vtkDeferredDemo::AddSceneGrid(renderer, 3);
-    std::vector<Configuration> configs = { { "every effect but blur", NewPipeline(true, false), {},
-                                             {} },
-      { "every effect on (static scene)", NewPipeline(true, true), {}, {} } };
-    Measure(window, renderer, configs, frames, rounds, nullptr, false);
-    Print(csv, "static", configs);
-    Release(window, configs);
-  }
-
-  if (wants("bunny"))
-  {
-    vtkNew<vtkRenderer> renderer;
-    auto window = NewWindow(width, height, renderer);
-    vtkNew<vtkPLYReader> reader;
-    reader->SetFileName(VTKDEFERRED_DATA_DIR "/bunny.ply");
-    vtkNew<vtkPolyDataNormals> normals;
-    normals->SetInputConnection(reader->GetOutputPort());
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(normals->GetOutputPort());
-    vtkNew<vtkActor> bunny;
-    bunny->SetMapper(mapper);
-    bunny->GetProperty()->SetColor(0.85, 0.75, 0.6);
-    bunny->GetProperty()->SetSpecular(0.3);
-    bunny->GetProperty()->SetSpecularPower(20);
-    renderer->AddActor(bunny);
-    renderer->ResetCamera(); // one automatic headlight
-    auto deferred = NewPipeline(false, false);
-    deferred->SetMaximumForwardLights(0);
-    std::vector<Configuration> configs = { { "VTK forward", nullptr, {}, {} },
-      { "pipeline, lighting only", NewPipeline(false, false), {}, {} },
-      { "pipeline, deferred forced", deferred, {}, {} } };
-    Measure(window, renderer, configs, frames, rounds, nullptr, false);
-    Print(csv, "bunny", configs);
-    // The pictures: VTK's, and the pipeline's (forward, then deferred).
-    std::vector<std::vector<unsigned char>> pictures;
-    for (Configuration& config : configs)
+    const std::vector<std::string> names = ConfigurationNames(study);
+    std::vector<std::vector<double>> times(names.size());
+    std::vector<double> stageSums;
+    for (int round = 0; round < rounds; ++round)
     {
-      renderer->SetPass(config.Pass);
-      window->Render();
-      window->Render();
-      pictures.push_back(Capture(window));
-    }
-    renderer->SetPass(nullptr);
-    for (size_t c = 1; c < pictures.size(); ++c)
-    {
-      double sum = 0.0;
-      int worst = 0;
-      for (size_t i = 0; i < pictures[0].size(); ++i)
+      for (size_t c = 0; c < names.size(); ++c)
       {
-        const int d = std::abs(int(pictures[0][i]) - int(pictures[c][i]));
-        sum += d;
-        worst = std::max(worst, d);
-      }
-      std::printf("bunny    %-34s picture vs VTK: mean %.4f/255, max %d/255\n",
-        configs[c].Name.c_str(), sum / pictures[0].size(), worst);
-      csv << "bunny_picture,\"" << configs[c].Name << "\"," << sum / pictures[0].size() << ","
-          << worst << "\n";
-    }
-    Release(window, configs);
-  }
-
-  if (wants("lights"))
-  {
-    vtkNew<vtkRenderer> renderer;
-    auto window = NewWindow(width, height, renderer);
-    vtkBenchmark::AddLightsScene(renderer, 64, 100); // BenchmarkLighting's scene
-    std::vector<Configuration> configs = {
-      { "vtkDeferredLightingPass", vtkSmartPointer<vtkDeferredLightingPass>::New(), {}, {} },
-      { "pipeline, lighting only", NewPipeline(false, false), {}, {} }
-    };
-    Measure(window, renderer, configs, frames, rounds, nullptr, false);
-    Print(csv, "lights", configs);
-    Release(window, configs);
-  }
-
-  if (wants("stages"))
-  {
-    vtkNew<vtkRenderer> renderer;
-    auto window = NewWindow(width, height, renderer);
-    std::vector<vtkDeferredDemo::Scene> scenes = vtkDeferredDemo::AddSceneGrid(renderer, 3);
-    auto pipeline = NewPipeline(true, true);
-    std::vector<Configuration> configs = { { "every effect on, moving", pipeline, {}, {} } };
-    Measure(
-      window, renderer, configs, frames, rounds,
-      [&]()
-      {
-        for (vtkDeferredDemo::Scene& scene : scenes)
+        const std::string picturePath =
+          round == 0 && study == "bunny" ? out + "/bunny_" + std::to_string(c) + ".rgb" : "";
+        const std::string command = std::string("\"") + argv[0] + "\" --child " + study + " " +
+          std::to_string(c) + " --frames " + std::to_string(frames) + " --size " +
+          std::to_string(width) + " " + std::to_string(height) +
+          (picturePath.empty() ? "" : " --picture \"" + picturePath + "\"") + " 2>/dev/null";
+        FILE* child = popen(command.c_str(), "r");
+        double ms = 0.0;
+        double sum = 0.0;
+        while (child && std::fscanf(child, "%lf %lf", &ms, &sum) == 2)
         {
-          scene.Isosurface->RotateZ(6.0);
+          times[c].push_back(ms);
+          if (study == "stages")
+          {
+            stageSums.push_back(sum);
+          }
         }
-        renderer->GetActiveCamera()->Azimuth(1.0);
-        renderer->ResetCameraClippingRange();
-      },
-      true);
-    const double frame = vtkBenchmark::Median(configs[0].Times);
-    const double sum = vtkBenchmark::Median(configs[0].StageSums);
-    std::printf("stages   frame (glFinish) %.2f ms, report's stages summed %.2f ms: %+.1f %%\n",
-      frame, sum, frame > 0.0 ? 100.0 * (sum - frame) / frame : 0.0);
-    csv << "stages,\"frame with glFinish\"," << frame << ",1\n";
-    csv << "stages,\"sum of stage times\"," << sum << "," << (frame > 0.0 ? sum / frame : 0.0)
-        << "\n";
-    // The last frame's report, for the record.
-    renderer->SetPass(pipeline);
-    window->Render();
-    pipeline->GetFrameReport()->Print(cout);
-    renderer->SetPass(nullptr);
-    Release(window, configs);
+        if (!child || pclose(child) != 0)
+        {
+          std::fprintf(stderr, "%s: configuration '%s' failed\n", study.c_str(), names[c].c_str());
+        }
+      }
+    }
+    const double base = vtkBenchmark::Median(times[0]);
+    for (size_t c = 0; c < names.size(); ++c)
+    {
+      const double median = vtkBenchmark::Median(times[c]);
+      const double ratio = base > 0.0 ? median / base : 0.0;
+      std::printf("%-8s %-34s %9.2f ms  %6.3fx\n", study.c_str(), names[c].c_str(), median, ratio);
+      csv << study << ",\"" << names[c] << "\"," << median << "," << ratio << "\n";
+    }
+    if (study == "bunny")
+    {
+      const std::vector<unsigned char> reference = ReadPicture(out + "/bunny_0.rgb");
+      for (size_t c = 1; c < names.size(); ++c)
+      {
+        const std::vector<unsigned char> pixels =
+          ReadPicture(out + "/bunny_" + std::to_string(c) + ".rgb");
+        double sum = 0.0;
+        int worst = pixels.size() == reference.size() ? 0 : 255;
+        for (size_t i = 0; i < reference.size() && i < pixels.size(); ++i)
+        {
+          const int d = std::abs(int(reference[i]) - int(pixels[i]));
+          sum += d;
+          worst = std::max(worst, d);
+        }
+        const double mean = reference.empty() ? 0.0 : sum / reference.size();
+        std::printf("%-8s %-34s picture vs VTK: mean %.4f/255, max %d/255\n", study.c_str(),
+          names[c].c_str(), mean, worst);
+        csv << "bunny_picture,\"" << names[c] << "\"," << mean << "," << worst << "\n";
+      }
+      for (size_t c = 0; c < names.size(); ++c)
+      {
+        std::remove((out + "/bunny_" + std::to_string(c) + ".rgb").c_str());
+      }
+    }
+    if (study == "stages")
+    {
+      const double frame = vtkBenchmark::Median(times[0]);
+      const double sum = vtkBenchmark::Median(stageSums);
+      std::printf("stages   frame (glFinish) %.2f ms, report's stages summed %.2f ms: %+.1f %%\n",
+        frame, sum, frame > 0.0 ? 100.0 * (sum - frame) / frame : 0.0);
+      csv << "stages,\"sum of stage times\"," << sum << "," << (frame > 0.0 ? sum / frame : 0.0)
+          << "\n";
+    }
   }
   return EXIT_SUCCESS;
 }

@@ -58,6 +58,7 @@ int TestDeferredPipelineReport(int, char*[])
     vtkNew<vtkDeferredPipeline> pipeline;
     pipeline->SSAOOn();
     pipeline->MotionBlurOn();
+    pipeline->StageTimingOn();
     renderer->SetPass(pipeline);
     window->Render();
     vtkDeferredFrameReport* report = pipeline->GetFrameReport();
@@ -138,6 +139,12 @@ int TestDeferredPipelineReport(int, char*[])
     check(Reason(pipeline, "G-buffer") == "no running stage reads it", "no G-buffer, and why");
     check(report->GetChannels() == 0 && report->GetAllocatedBytes() == 0,
       "lighting only with one light: no G-buffer, no memory");
+    bool untimed = !report->GetTimingAvailable();
+    for (int i = 0; i < report->GetNumberOfStages(); ++i)
+    {
+      untimed = untimed && report->GetStageMilliseconds(i) == -1.0;
+    }
+    check(untimed, "stage timing off (the default): no times");
     const std::vector<unsigned char> forward = vtkDeferredLightingTest::Capture(window);
     pipeline->SetMaximumForwardLights(0);
     window->Render();
