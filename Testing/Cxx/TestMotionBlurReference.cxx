@@ -12,6 +12,8 @@
 // sharp frame on the orbit.)
 #include "vtkMotionBlurTestUtilities.h"
 
+#include "vtkDeferredPipeline.h"
+
 #include "vtkReferenceMotionBlur.h"
 #include "vtkSphereSource.h"
 
@@ -79,11 +81,13 @@ int TestMotionBlurReference(int, char*[])
       {
         continue; // camera motion only: nothing to reproduce for a turning model
       }
-      vtkNew<vtkRadiusMotionBlurPass> blur;
-      blur->SetDelegatePass(lighting);
+      vtkNew<vtkDeferredPipeline> pipeline; // deferred lighting, as the reference
+      pipeline->SetMaximumForwardLights(0);
+      pipeline->MotionBlurOn();
+      vtkRadiusMotionBlurPass* blur = pipeline->GetMotionBlurPass();
       blur->SetMethod(method);
       blur->SetShutter(shutter);
-      renderer->SetPass(blur);
+      renderer->SetPass(pipeline);
       setTime(0.0);
       window->Render();
       setTime(1.0);
@@ -101,12 +105,12 @@ int TestMotionBlurReference(int, char*[])
         check(error < (sceneIndex == 2 ? 0.75 : 0.97) * reconstruction,
           "COVERAGE closer to the temporal integral than RECONSTRUCTION");
       }
-      check(blur->GetBlurApplied(), "blur applied");
+      vtkDeferredFrameReport* report = pipeline->GetFrameReport();
+      check(report->GetStageRan(report->FindStage("Motion blur")), "blur applied");
       check(std::isfinite(error), "finite picture");
       check(error < 0.9 * sharp, "closer to the temporal integral than the sharp frame");
       renderer->SetPass(lighting);
-      blur->SetDelegatePass(nullptr);
-      blur->ReleaseGraphicsResources(window);
+      pipeline->ReleaseGraphicsResources(window);
     }
     lighting->ReleaseGraphicsResources(window);
   }

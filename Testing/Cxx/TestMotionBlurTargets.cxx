@@ -1,5 +1,5 @@
-// The frame the blur copies for its gather comes from whatever target it is
-// drawn into: a multisampled window (the copy resolves it) and the float
+// The frame the pipeline's blur copies for its gather comes from whatever
+// target it is drawn into: a multisampled window (the copy resolves it) and the float
 // framebuffer of vtkToneMappingPass (copied as float, so colours above 1
 // reach the tone mapping unclipped). In both, a moving bright square is
 // blurred without GL errors or black pixels, and in the float case the
@@ -7,6 +7,7 @@
 // sharp frame's tone-mapped value.
 #include "vtkMotionBlurTestUtilities.h"
 
+#include "vtkDeferredPipeline.h"
 #include "vtkLight.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -33,10 +34,14 @@ int TestMotionBlurTargets(int, char*[])
     light->SetIntensity(toneMapped ? 5.0 : 0.6);
     renderer->AddLight(light);
 
-    vtkNew<vtkDeferredLightingPass> lighting;
-    vtkNew<vtkRadiusMotionBlurPass> blur;
-    blur->SetDelegatePass(lighting);
-    blur->SetMethod(vtkRadiusMotionBlurPass::RECONSTRUCTION);
+    // The pipeline (deferred lighting and blur) as it is, and inside VTK's
+    // tone mapping; a pipeline without blur gives the sharp frame.
+    vtkNew<vtkDeferredPipeline> lighting;
+    lighting->SetMaximumForwardLights(0);
+    vtkNew<vtkDeferredPipeline> blur;
+    blur->SetMaximumForwardLights(0);
+    blur->MotionBlurOn();
+    blur->GetMotionBlurPass()->SetMethod(vtkRadiusMotionBlurPass::RECONSTRUCTION);
     vtkNew<vtkToneMappingPass> toneMapping;
     toneMapping->SetToneMappingType(vtkToneMappingPass::Reinhard);
     toneMapping->SetDelegatePass(blur);
@@ -60,9 +65,9 @@ int TestMotionBlurTargets(int, char*[])
     glWindow->MakeCurrent();
     check(glGetError() == GL_NO_ERROR, "no GL errors");
     const std::vector<unsigned char> picture = vtkDeferredLightingTest::Capture(window);
-    check(blur->GetBlurApplied(), "the moving square is blurred");
+    vtkDeferredFrameReport* report = blur->GetFrameReport();
+    check(report->GetStageRan(report->FindStage("Motion blur")), "the moving square is blurred");
     // The sharp frame of the same state, through the same target.
-    blur->SetDelegatePass(nullptr);
     toneMapping->SetDelegatePass(lighting);
     renderer->SetPass(toneMapped ? static_cast<vtkRenderPass*>(toneMapping) : lighting);
     window->Render();
