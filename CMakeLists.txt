@@ -22,7 +22,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   RenderingAnnotation RenderingLabel
   InteractionStyle InteractionWidgets
   FiltersCore FiltersSources FiltersGeneral FiltersModeling
-  ImagingCore ImagingSources IOImage IOPLY
+  ImagingCore ImagingSources IOImage IOPLY IOXML IOExodus
   TestingCore TestingRendering
   ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2
   OPTIONAL_COMPONENTS WrappingPythonCore)

@@ -8,6 +8,7 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkDataSetMapper.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkLightsPass.h"
@@ -354,8 +355,14 @@ bool vtkGBufferPass::CanHold(vtkProp* prop)
     return false;
   }
   // Imposter mappers (spheres, sticks) write their own depth and normals
-  // with shaders of their own.
+  // with shaders of their own. A vtkDataSetMapper draws through a poly-data
+  // mapper of its own, VTK's OpenGL one, with the actor's keys, so its
+  // shaders take the G-buffer outputs too.
   vtkMapper* mapper = actor->GetMapper();
+  if (vtkDataSetMapper::SafeDownCast(mapper))
+  {
+    return true;
+  }
   return vtkOpenGLPolyDataMapper::SafeDownCast(mapper) && !mapper->IsA("vtkOpenGLSphereMapper") &&
     !mapper->IsA("vtkOpenGLStickMapper");
 }

@@ -182,8 +182,8 @@ public:
 
   /**
    * Whether the G-buffer can hold a prop's opaque geometry: a vtkActor with
-   * a vtkOpenGLPolyDataMapper (not an imposter sphere or stick mapper) and a
-   * non-PBR property. Other props keep VTK's forward path: they are left
+   * a vtkOpenGLPolyDataMapper (not an imposter sphere or stick mapper) or a
+   * vtkDataSetMapper, and a non-PBR property. Other props keep VTK's forward path: they are left
    * out of the G-buffer and drawn by RenderForwardProps().
    */
   static bool CanHold(vtkProp* prop);

@@ -15,6 +15,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestSSAOImages.cxx
   TestMotionBlurSlideCases.cxx
   TestDeferredPipelineImages.cxx
+  TestRealDataCan.cxx
   TestGBufferVelocityActor.cxx,NO_VALID
   TestGBufferVelocityCamera.cxx,NO_VALID
   TestGBufferTracker.cxx,NO_VALID
@@ -38,3 +39,6 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   )
 vtk_test_cxx_executable(vtkDeferredCxxTests tests RENDERING_FACTORY)
 target_link_libraries(vtkDeferredCxxTests PRIVATE vtkDeferredReference)
+# Real datasets, copied from ../shared/data into Testing/Data.
+target_compile_definitions(vtkDeferredCxxTests PRIVATE
+  VTKDEFERRED_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data")
