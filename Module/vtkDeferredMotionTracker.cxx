@@ -1,5 +1,7 @@
 #include "vtkDeferredMotionTracker.h"
 
+#include "vtkAssemblyNode.h"
+#include "vtkAssemblyPath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkProp.h"
@@ -11,6 +13,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <functional>
 #include <unordered_map>
 #include <vector>
 
@@ -35,6 +38,26 @@ glm::dmat4 ModelMatrix(vtkProp* prop)
 {
   vtkProp3D* prop3D = vtkProp3D::SafeDownCast(prop);
   return prop3D ? FromVTK(prop3D->GetMatrix()) : glm::dmat4(1.0);
+}
+
+// The parts of an assembly (vtkAssembly, vtkPropAssembly), each with the
+// whole matrix of its path, as VTK draws them: f(part, model).
+void ForEachPart(vtkProp* prop, const std::function<void(vtkProp*, const glm::dmat4&)>& f)
+{
+  if (!prop || !prop->GetNumberOfPaths())
+  {
+    return;
+  }
+  prop->InitPathTraversal();
+  while (vtkAssemblyPath* path = prop->GetNextPath())
+  {
+    vtkAssemblyNode* node = path->GetLastNode();
+    vtkProp* part = node ? node->GetViewProp() : nullptr;
+    if (part && part != prop)
+    {
+      f(part, node->GetMatrix() ? FromVTK(node->GetMatrix()) : ModelMatrix(part));
+    }
+  }
 }
 
 struct Entry
@@ -103,10 +126,27 @@ void vtkDeferredMotionTracker::BeginFrame(vtkMatrix4x4* view, vtkMatrix4x4* proj
 //------------------------------------------------------------------------------
 bool vtkDeferredMotionTracker::Track(vtkProp* prop, bool topLevel)
 {
-  if (!prop)
-  {
-    return false;
-  }
+  return prop ? this->TrackWithMatrix(prop, topLevel, glm::value_ptr(ModelMatrix(prop))) : false;
+}
+
+//------------------------------------------------------------------------------
+int vtkDeferredMotionTracker::TrackParts(vtkProp* prop)
+{
+  int parts = 0;
+  ForEachPart(prop,
+    [&](vtkProp* part, const glm::dmat4& model)
+    {
+      this->TrackWithMatrix(part, false, glm::value_ptr(model));
+      ++parts;
+    });
+  return parts;
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredMotionTracker::TrackWithMatrix(
+  vtkProp* prop, bool topLevel, const double modelValues[16])
+{
+  const glm::dmat4 model = glm::make_mat4(modelValues);
   vtkInternals& internals = *this->Internals;
   Entry& entry = internals.Entries[prop];
   if (entry.Frame == this->FrameCount && entry.Prop == prop)
@@ -118,7 +158,6 @@ bool vtkDeferredMotionTracker::Track(vtkProp* prop, bool topLevel)
   // reuses the address of a deleted one): it has a previous matrix.
   const bool continuing = entry.Prop == prop && entry.Frame + 1 == this->FrameCount;
   const bool hasPrevious = continuing && internals.HasPreviousCamera;
-  const glm::dmat4 model = ModelMatrix(prop);
   const glm::dmat4 previousModel = continuing ? entry.Model : model;
   entry.TopLevel = (entry.Prop == prop && entry.TopLevel) || topLevel;
   entry.Prop = prop;
@@ -222,6 +261,17 @@ bool vtkDeferredMotionTracker::PredictMotion(
   {
     const Entry* entry = internals.Find(props[i], this->FrameCount);
     if (entry && ModelMatrix(props[i]) != entry->Model)
+    {
+      return true;
+    }
+    bool partMoved = false;
+    ForEachPart(props[i],
+      [&](vtkProp* part, const glm::dmat4& model)
+      {
+        const Entry* partEntry = internals.Find(part, this->FrameCount);
+        partMoved = partMoved || (partEntry && partEntry->Model != model);
+      });
+    if (partMoved)
     {
       return true;
     }

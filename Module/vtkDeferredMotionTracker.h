@@ -40,6 +40,7 @@
 
 class vtkMatrix4x4;
 class vtkProp;
+
 class vtkPropCollection;
 
 class VTKRENDERINGDEFERRED_EXPORT vtkDeferredMotionTracker : public vtkObject
@@ -62,6 +63,14 @@ public:
    * moved on screen since the last frame (itself or the camera).
    */
   bool Track(vtkProp* prop, bool topLevel = true);
+
+  /**
+   * Record the parts of an assembly (vtkAssembly, vtkPropAssembly) drawn
+   * in this frame, each with the whole matrix of its path, as VTK draws
+   * it; PredictMotion() then sees a part that moves inside its assembly.
+   * Returns the number of parts (0 for a prop that is no assembly).
+   */
+  int TrackParts(vtkProp* prop);
 
   /**
    * End the frame: props not drawn in it leave the tracker. With
@@ -156,6 +165,8 @@ protected:
 
 private:
   vtkDeferredMotionTracker(const vtkDeferredMotionTracker&) = delete;
+  // Track with a model matrix given (GL order, 16 values).
+  bool TrackWithMatrix(vtkProp* prop, bool topLevel, const double model[16]);
   void operator=(const vtkDeferredMotionTracker&) = delete;
 
   class vtkInternals;

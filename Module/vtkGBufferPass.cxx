@@ -7,6 +7,8 @@
 #include "vtkGBufferTargets.h"
 
 #include "vtkActor.h"
+#include "vtkAssemblyNode.h"
+#include "vtkAssemblyPath.h"
 #include "vtkCamera.h"
 #include "vtkDataSetMapper.h"
 #include "vtkFloatArray.h"
@@ -230,6 +232,7 @@ void vtkGBufferPass::TrackFrame(const vtkRenderState* s)
   for (int i = 0; i < s->GetPropArrayCount(); ++i)
   {
     tracker->Track(s->GetPropArray()[i], true);
+    tracker->TrackParts(s->GetPropArray()[i]); // an assembly's parts, with their paths
   }
   tracker->EndFrame(true); // the parts mappers draw were not looked at
 }
@@ -273,6 +276,7 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
   for (int i = 0; i < s->GetPropArrayCount(); ++i)
   {
     tracker->Track(s->GetPropArray()[i], true);
+    tracker->TrackParts(s->GetPropArray()[i]); // an assembly's parts, with their paths
   }
 
   int wanted = this->Channels;
@@ -349,6 +353,22 @@ int vtkGBufferPass::RenderNonOpaqueProps(const vtkRenderState* s)
 //------------------------------------------------------------------------------
 bool vtkGBufferPass::CanHold(vtkProp* prop)
 {
+  if (prop && !vtkActor::SafeDownCast(prop) && prop->GetNumberOfPaths() > 0 &&
+    (prop->IsA("vtkAssembly") || prop->IsA("vtkPropAssembly")))
+  {
+    // An assembly is held when every part is (VTK draws the parts with the
+    // assembly's keys, each with the whole matrix of its path).
+    bool all = true;
+    int parts = 0;
+    prop->InitPathTraversal();
+    while (vtkAssemblyPath* path = prop->GetNextPath())
+    {
+      vtkProp* part = path->GetLastNode() ? path->GetLastNode()->GetViewProp() : nullptr;
+      all = all && part && part != prop && vtkGBufferPass::CanHold(part);
+      ++parts;
+    }
+    return all && parts > 0;
+  }
   vtkActor* actor = vtkActor::SafeDownCast(prop);
   if (!actor || !actor->GetMapper() || actor->GetProperty()->GetInterpolation() == VTK_PBR)
   {

@@ -20,6 +20,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestGBufferVelocityCamera.cxx,NO_VALID
   TestGBufferTracker.cxx,NO_VALID
   TestDeferredPipelineBadInput.cxx,NO_VALID
+  TestDeferredPipelineAssembly.cxx,NO_VALID
   TestDeferredPipelineReport.cxx,NO_VALID
   TestGBufferShaderInjection.cxx,NO_VALID
   TestDeferredMotionTracker.cxx,NO_VALID

@@ -7,10 +7,10 @@
 #include "vtkMotionBlurTestUtilities.h"
 
 #include "vtkDataSetMapper.h"
+#include "vtkDeferredPipeline.h"
 #include "vtkExodusIIReader.h"
 #include "vtkLookupTable.h"
 #include "vtkPointData.h"
-#include "vtkDeferredPipeline.h"
 #include "vtkPropCollection.h"
 #include "vtkProperty.h"
 #include "vtkUnstructuredGrid.h"
@@ -54,8 +54,8 @@ int TestRealDataCan(int argc, char* argv[])
   renderer->GetActiveCamera()->Zoom(1.3);
 
   vtkNew<vtkDeferredLightingPass> lighting;
-  const vtkDeferredLightingTest::Difference d =
-    vtkDeferredLightingTest::CompareWithForward(window, renderer, lighting, "can.vtu (DataSetMapper)");
+  const vtkDeferredLightingTest::Difference d = vtkDeferredLightingTest::CompareWithForward(
+    window, renderer, lighting, "can.vtu (DataSetMapper)");
   check(lighting->GetForwardProps()->GetNumberOfItems() == 0,
     "the G-buffer holds the vtkDataSetMapper actor");
   check(d.Covered > 20000, "the can covers the frame");
