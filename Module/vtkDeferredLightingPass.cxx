@@ -416,7 +416,9 @@ bool vtkDeferredLightingPass::RenderLighting(
 
   const bool tiled = this->NumberOfTiledLights > 0;
   const int occlusion = ssao ? (ssao->GetDarkenWholeColor() ? 2 : 1) : 0;
-  const int variant = 2 * (3 * internals.Complexity + occlusion) + (tiled ? 1 : 0);
+  const bool occludeUnlit = ssao && ssao->GetOccludeUnlitProps();
+  const int variant =
+    2 * (2 * (3 * internals.Complexity + occlusion) + (occludeUnlit ? 1 : 0)) + (tiled ? 1 : 0);
   if (internals.Quad && internals.QuadVariant != variant)
   {
     // The shader cache keeps the other variant's program.
@@ -431,9 +433,14 @@ bool vtkDeferredLightingPass::RenderLighting(
     vtkShaderProgram::Substitute(fs, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
     vtkShaderProgram::Substitute(fs, "//VTK::AmbientOcclusion::Dec",
       occlusion ? vtkDeferredSSAOPass::GetSampleShaderCode() : std::string());
-    vtkShaderProgram::Substitute(fs, "//VTK::AmbientOcclusion::Impl",
-      occlusion == 1 ? "ambientFactor = diffuseFactor = gbAmbientOcclusion(pixel);"
-                     : (occlusion == 2 ? "colorFactor = gbAmbientOcclusion(pixel);" : ""));
+    std::string occlude = occlusion == 1
+      ? "ambientFactor = diffuseFactor = gbAmbientOcclusion(pixel);"
+      : (occlusion == 2 ? "colorFactor = gbAmbientOcclusion(pixel);" : "");
+    if (occlusion && !occludeUnlit)
+    {
+      occlude = "if (material.a >= 0.0) { " + occlude + " }"; // unlit keeps its colour
+    }
+    vtkShaderProgram::Substitute(fs, "//VTK::AmbientOcclusion::Impl", occlude);
     internals.Quad.reset(new vtkOpenGLQuadHelper(renWin, nullptr, fs.c_str(), ""));
     internals.QuadVariant = variant;
   }

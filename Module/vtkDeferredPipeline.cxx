@@ -322,7 +322,9 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   };
   std::vector<Stage> stages;
   const int geometry = Bit(vtkGBufferPass::NORMAL) | Bit(vtkGBufferPass::DEPTH);
-  const Stage ssaoStage = { "SSAO", geometry, this->SSAO ? "" : "disabled",
+  const int ssaoReads =
+    geometry | (ssao->GetOccludeUnlitProps() ? 0 : Bit(vtkGBufferPass::MATERIAL));
+  const Stage ssaoStage = { "SSAO", ssaoReads, this->SSAO ? "" : "disabled",
     [&]()
     {
       ssaoComputed = haveGBuffer && ssao->ComputeAmbientOcclusion(s, gbuffer);

@@ -66,6 +66,7 @@ vtkDeferredSSAOPass::vtkDeferredSSAOPass()
   , HalfResolution(true)
   , DarkenWholeColor(false)
   , MaximumPixelRadius(256.0)
+  , OccludeUnlitProps(false)
   , Internals(new vtkInternals)
 {
 }
@@ -129,8 +130,13 @@ bool vtkDeferredSSAOPass::ComputeAmbientOcclusion(const vtkRenderState* s, vtkGB
   this->WorldRadius = this->Radius;
   if (this->RadiusRelativeToScene)
   {
+    // The opaque props the G-buffer holds: an unrelated volume or overlay
+    // does not change the occlusion of a surface.
     double bounds[6];
-    ren->ComputeVisiblePropBounds(bounds);
+    if (!gbuffer->GetHeldPropBounds(bounds))
+    {
+      ren->ComputeVisiblePropBounds(bounds);
+    }
     const double diagonal = vtkMath::AreBoundsInitialized(bounds)
       ? std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
           (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
@@ -278,6 +284,10 @@ void vtkDeferredSSAOPass::Render(const vtkRenderState* s)
   vtkGBufferPass* gbuffer = this->GBufferPass;
   gbuffer->RequestChannel(vtkGBufferPass::NORMAL);
   gbuffer->RequestChannel(vtkGBufferPass::DEPTH);
+  if (!this->OccludeUnlitProps)
+  {
+    gbuffer->RequestChannel(vtkGBufferPass::MATERIAL); // marks unlit fragments
+  }
   gbuffer->DisplayEnabledOff();
   gbuffer->Render(s);
   this->NumberOfRenderedProps = gbuffer->GetNumberOfRenderedProps();
@@ -327,6 +337,15 @@ bool vtkDeferredSSAOPass::DrawOcclusion(
   viewDepth->Activate();
   program->SetUniformi("gbDepthTexture", depth->GetTextureUnit());
   program->SetUniformi("gbViewDepthTexture", viewDepth->GetTextureUnit());
+  // Unlit fragments (a negative specular power) keep their colour.
+  vtkTextureObject* material = gbuffer->GetChannelTexture(vtkGBufferPass::MATERIAL);
+  const bool skipUnlit = !this->OccludeUnlitProps && material;
+  if (skipUnlit)
+  {
+    material->Activate();
+    program->SetUniformi("gbMaterialTexture", material->GetTextureUnit());
+  }
+  program->SetUniformi("skipUnlit", skipUnlit ? 1 : 0);
   const float size[2] = { static_cast<float>(gbuffer->GetWidth()),
     static_cast<float>(gbuffer->GetHeight()) };
   program->SetUniform2f("gbSize", size);
@@ -350,6 +369,10 @@ bool vtkDeferredSSAOPass::DrawOcclusion(
     vtkDeferredPassUtilities::RenderWithDepth(renWin, internals.DisplayQuad.get());
   }
   this->DeactivateSampleTextures();
+  if (skipUnlit)
+  {
+    material->Deactivate();
+  }
   viewDepth->Deactivate();
   depth->Deactivate();
   return true;
@@ -515,4 +538,5 @@ void vtkDeferredSSAOPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "HalfResolution: " << this->HalfResolution << "\n";
   os << indent << "DarkenWholeColor: " << this->DarkenWholeColor << "\n";
   os << indent << "MaximumPixelRadius: " << this->MaximumPixelRadius << "\n";
+  os << indent << "OccludeUnlitProps: " << this->OccludeUnlitProps << "\n";
 }

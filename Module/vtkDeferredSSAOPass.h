@@ -57,7 +57,8 @@ public:
   ///@{
   /**
    * Occlusion radius. With RadiusRelativeToScene on (default) it is a
-   * fraction of the diagonal of the visible props' bounds (default 0.05);
+   * fraction of the diagonal of the bounds of the opaque props the G-buffer
+   * holds (default 0.05);
    * off, it is in world units. 0 gives exactly no occlusion. A negative
    * value is refused with a warning.
    */
@@ -120,6 +121,18 @@ public:
   vtkSetMacro(DarkenWholeColor, bool);
   vtkGetMacro(DarkenWholeColor, bool);
   vtkBooleanMacro(DarkenWholeColor, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Whether unlit fragments (lines and points without normals, props with
+   * lighting off) are darkened too. Default off, as vtkSSAOPass leaves
+   * them: an unlit outline keeps its colour. Off, the pass reads the
+   * G-buffer's MATERIAL channel, which marks them.
+   */
+  vtkSetMacro(OccludeUnlitProps, bool);
+  vtkGetMacro(OccludeUnlitProps, bool);
+  vtkBooleanMacro(OccludeUnlitProps, bool);
   ///@}
 
   ///@{
@@ -207,6 +220,7 @@ protected:
   bool HalfResolution;
   bool DarkenWholeColor;
   double MaximumPixelRadius;
+  bool OccludeUnlitProps;
 
 private:
   vtkDeferredSSAOPass(const vtkDeferredSSAOPass&) = delete;

@@ -14,6 +14,7 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkLightsPass.h"
+#include "vtkMath.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
@@ -385,6 +386,34 @@ bool vtkGBufferPass::CanHold(vtkProp* prop)
   }
   return vtkOpenGLPolyDataMapper::SafeDownCast(mapper) && !mapper->IsA("vtkOpenGLSphereMapper") &&
     !mapper->IsA("vtkOpenGLStickMapper");
+}
+
+//------------------------------------------------------------------------------
+bool vtkGBufferPass::GetHeldPropBounds(double bounds[6])
+{
+  vtkDeferredPropCompositor* compositor = this->Internals->Compositor;
+  double all[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  bool found = false;
+  for (int i = 0; i < compositor->GetNumberOfHeldProps(); ++i)
+  {
+    vtkProp* prop = compositor->GetHeldProps()[i];
+    const double* b = prop->GetVisibility() && prop->GetUseBounds() ? prop->GetBounds() : nullptr;
+    if (b && vtkMath::AreBoundsInitialized(b) && std::isfinite(b[0]) && std::isfinite(b[1]))
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        all[2 * k] = std::min(all[2 * k], b[2 * k]);
+        all[2 * k + 1] = std::max(all[2 * k + 1], b[2 * k + 1]);
+      }
+      found = true;
+    }
+  }
+  if (found)
+  {
+    std::copy(all, all + 6, bounds);
+  }
+  return found;
 }
 
 //------------------------------------------------------------------------------

@@ -190,6 +190,13 @@ public:
   static bool CanHold(vtkProp* prop);
 
   /**
+   * Bounds (world coordinates) of the visible props the last frame drew
+   * into the G-buffer. Returns false (bounds untouched) when there were
+   * none with valid bounds.
+   */
+  bool GetHeldPropBounds(double bounds[6]);
+
+  /**
    * The props of the last frame left to VTK's forward path (see CanHold())
    * that have opaque geometry. Valid until the next Render().
    */

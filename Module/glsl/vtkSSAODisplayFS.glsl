@@ -7,6 +7,8 @@
 in vec2 texCoord;
 
 uniform sampler2D gbDepthTexture;
+uniform sampler2D gbMaterialTexture; // read when skipUnlit
+uniform int skipUnlit;               // unlit fragments (power < 0) keep their colour
 uniform vec2 gbSize;
 
 //VTK::AmbientOcclusion::Dec
@@ -19,7 +21,11 @@ void main()
   {
     discard;
   }
-  float ao = gbAmbientOcclusion(pixel);
+  float ao = 1.0;
+  if (skipUnlit == 0 || texelFetch(gbMaterialTexture, pixel, 0).a >= 0.0)
+  {
+    ao = gbAmbientOcclusion(pixel);
+  }
   gl_FragData[0] = vec4(vec3(ao), 1.0);
   gl_FragDepth = depth;
 }

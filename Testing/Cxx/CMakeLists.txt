@@ -33,6 +33,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestDeferredLightingStability.cxx,NO_VALID
   TestSSAOReference.cxx,NO_VALID
   TestSSAOStability.cxx,NO_VALID
+  TestSSAOUnlit.cxx,NO_VALID
   TestMotionBlurStatic.cxx,NO_VALID
   TestMotionBlurStability.cxx,NO_VALID
   TestMotionBlurReference.cxx,NO_VALID

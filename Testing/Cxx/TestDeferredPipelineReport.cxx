@@ -158,14 +158,15 @@ int TestDeferredPipelineReport(int, char*[])
     pipeline->LightingOff();
     pipeline->SSAOOn();
     window->Render();
-    check(report->GetChannels() == Mask({ vtkGBufferPass::NORMAL, vtkGBufferPass::DEPTH }),
-      "SSAO over forward lighting: normals and depth only");
+    check(report->GetChannels() ==
+        Mask({ vtkGBufferPass::NORMAL, vtkGBufferPass::DEPTH, vtkGBufferPass::MATERIAL }),
+      "SSAO over forward lighting: normals, depth and the material's unlit mark only");
     check(Reason(pipeline, "Deferred lighting") == "disabled: VTK's forward lighting",
       "lighting off, and why");
     const vtkTypeInt64 expected =
-      static_cast<vtkTypeInt64>(w) * h * (4 + 4 + 4) + pipeline->GetSSAOPass()->GetAllocatedBytes();
-    check(
-      report->GetAllocatedBytes() == expected, "bytes: normal, view depth, depth and AO targets");
+      static_cast<vtkTypeInt64>(w) * h * (4 + 4 + 8 + 4) + pipeline->GetSSAOPass()->GetAllocatedBytes();
+    check(report->GetAllocatedBytes() == expected,
+      "bytes: normal, view depth, material, depth and AO targets");
     pipeline->SSAOOff();
     pipeline->MotionBlurOn();
     window->Render();

@@ -1,0 +1,96 @@
+// SSAO leaves unlit fragments alone by default (as vtkSSAOPass does): the
+// demo scene's unlit outline and cube change by at most 1/255 with SSAO on,
+// over deferred and over forward lighting, while lit surfaces darken; with
+// OccludeUnlitProps on they darken too (so the check can fail).
+#include "vtkMotionBlurTestUtilities.h"
+
+#include "vtkDeferredPipeline.h"
+
+namespace
+{
+struct Change
+{
+  int UnlitWorst = 0;
+  int UnlitPixels = 0;
+  int LitDarkened = 0;
+};
+
+Change Measure(vtkRenderWindow* window, vtkRenderer* renderer, bool lighting, bool occludeUnlit)
+{
+  vtkNew<vtkDeferredPipeline> plain;
+  plain->SetLighting(lighting);
+  plain->SetMaximumForwardLights(0);
+  renderer->SetPass(plain);
+  window->Render();
+  const std::vector<unsigned char> before = vtkDeferredLightingTest::Capture(window);
+  vtkNew<vtkDeferredPipeline> pipeline;
+  pipeline->SetLighting(lighting);
+  pipeline->SSAOOn();
+  pipeline->GetSSAOPass()->SetRadius(0.08);
+  pipeline->GetSSAOPass()->SetOccludeUnlitProps(occludeUnlit);
+  renderer->SetPass(pipeline);
+  window->Render();
+  const std::vector<unsigned char> after = vtkDeferredLightingTest::Capture(window);
+  // Which pixels are unlit: the G-buffer's material of a deferred frame.
+  vtkNew<vtkDeferredPipeline> probe;
+  probe->SetMaximumForwardLights(0);
+  renderer->SetPass(probe);
+  window->Render();
+  vtkNew<vtkImageData> material;
+  probe->GetGBufferPass()->ReadChannel(vtkGBufferPass::MATERIAL, material);
+  vtkNew<vtkImageData> depth;
+  probe->GetGBufferPass()->ReadChannel(vtkGBufferPass::DEPTH, depth);
+  vtkDataArray* lit = material->GetPointData()->GetArray("Lighting");
+  vtkDataArray* windowDepth = depth->GetPointData()->GetArray("WindowDepth");
+  Change change;
+  for (vtkIdType k = 0; k < lit->GetNumberOfTuples(); ++k)
+  {
+    if (windowDepth->GetComponent(k, 0) >= 1.0)
+    {
+      continue;
+    }
+    int worst = 0;
+    bool darker = false;
+    for (int c = 0; c < 3; ++c)
+    {
+      worst = std::max(worst, std::abs(int(after[3 * k + c]) - int(before[3 * k + c])));
+      darker = darker || after[3 * k + c] + 4 < before[3 * k + c];
+    }
+    if (lit->GetComponent(k, 0) < 0.5)
+    {
+      change.UnlitWorst = std::max(change.UnlitWorst, worst);
+      ++change.UnlitPixels;
+    }
+    else
+    {
+      change.LitDarkened += darker ? 1 : 0;
+    }
+  }
+  std::printf("%s lighting, OccludeUnlitProps %d: %d unlit pixels change by at most %d/255; %d lit "
+              "pixels darkened by more than 4/255\n",
+    lighting ? "deferred" : "forward", occludeUnlit ? 1 : 0, change.UnlitPixels, change.UnlitWorst,
+    change.LitDarkened);
+  plain->ReleaseGraphicsResources(window);
+  pipeline->ReleaseGraphicsResources(window);
+  probe->ReleaseGraphicsResources(window);
+  return change;
+}
+}
+
+int TestSSAOUnlit(int, char*[])
+{
+  vtkGBufferTest::Checker check;
+  vtkNew<vtkRenderer> renderer;
+  auto window = vtkGBufferTest::MakeWindow(renderer, 300, 200);
+  vtkDeferredDemo::AddScene(renderer); // unlit wide outline and unlit cube
+  for (bool lighting : { true, false })
+  {
+    const Change change = Measure(window, renderer, lighting, false);
+    check(change.UnlitPixels > 500, "the scene has unlit pixels");
+    check(change.UnlitWorst <= 1, "SSAO changes no unlit pixel by more than 1/255");
+    check(change.LitDarkened > 500, "SSAO darkens the lit surfaces");
+    const Change occluded = Measure(window, renderer, lighting, true);
+    check(occluded.UnlitWorst > 8, "with OccludeUnlitProps the unlit pixels darken");
+  }
+  return check.ExitCode();
+}
