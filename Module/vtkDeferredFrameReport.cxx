@@ -23,6 +23,7 @@ class vtkDeferredFrameReport::vtkInternals
 {
 public:
   std::vector<Stage> Stages;
+  std::vector<std::string> ForwardProps;
   const Stage* Get(int i) const
   {
     return i >= 0 && i < static_cast<int>(this->Stages.size()) ? &this->Stages[i] : nullptr;
@@ -98,6 +99,24 @@ double vtkDeferredFrameReport::GetTotalMilliseconds() const
 }
 
 //------------------------------------------------------------------------------
+int vtkDeferredFrameReport::GetNumberOfForwardProps() const
+{
+  return static_cast<int>(this->Internals->ForwardProps.size());
+}
+
+const char* vtkDeferredFrameReport::GetForwardProp(int i) const
+{
+  return i >= 0 && i < this->GetNumberOfForwardProps() ? this->Internals->ForwardProps[i].c_str()
+                                                       : "";
+}
+
+void vtkDeferredFrameReport::AddForwardProp(const char* description)
+{
+  this->Internals->ForwardProps.emplace_back(description ? description : "");
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
 bool vtkDeferredFrameReport::HasChannel(int channel) const
 {
   return channel >= 0 && channel < vtkGBufferPass::NUMBER_OF_CHANNELS &&
@@ -108,6 +127,7 @@ bool vtkDeferredFrameReport::HasChannel(int channel) const
 void vtkDeferredFrameReport::Clear()
 {
   this->Internals->Stages.clear();
+  this->Internals->ForwardProps.clear();
   this->AllocatedBytes = 0;
   this->Channels = 0;
   this->TimingAvailable = false;
@@ -162,6 +182,10 @@ void vtkDeferredFrameReport::PrintSelf(ostream& os, vtkIndent indent)
     os << "\n";
   }
   os.flags(flags);
+  for (const std::string& prop : this->Internals->ForwardProps)
+  {
+    os << indent << "Drawn forward, no SSAO or blur: " << prop << "\n";
+  }
   os << indent << "Channels:";
   for (int c = 0; c < vtkGBufferPass::NUMBER_OF_CHANNELS; ++c)
   {

@@ -73,6 +73,17 @@ public:
   bool HasChannel(int channel) const;
   ///@}
 
+  ///@{
+  /**
+   * The props of the frame that the effects (SSAO, motion blur) could not
+   * reach, because the G-buffer cannot hold them: each described as its
+   * class and mapper ("vtkActor (vtkOpenGLSphereMapper)"). Listed only when
+   * an effect is on.
+   */
+  int GetNumberOfForwardProps() const;
+  const char* GetForwardProp(int i) const;
+  ///@}
+
   /**
    * Whether GL timer queries gave the stage times (stage timing on and
    * supported).
@@ -86,6 +97,7 @@ public:
   void Clear();
   int AddStage(const char* name, bool ran, const char* reason);
   void SetStageMilliseconds(int i, double ms);
+  void AddForwardProp(const char* description);
   vtkSetMacro(AllocatedBytes, vtkTypeInt64);
   vtkSetMacro(Channels, int);
   vtkSetMacro(TimingAvailable, bool);

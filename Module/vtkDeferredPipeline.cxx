@@ -1,5 +1,7 @@
 #include "vtkDeferredPipeline.h"
 
+#include "vtkAbstractVolumeMapper.h"
+#include "vtkActor.h"
 #include "vtkDeferredFrameReport.h"
 #include "vtkDeferredLightingPass.h"
 #include "vtkDeferredMotionTracker.h"
@@ -10,24 +12,30 @@
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkLightsPass.h"
+#include "vtkMapper.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpaquePass.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLRenderTimer.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkProp3D.h"
+#include "vtkPropCollection.h"
+#include "vtkProperty.h"
 #include "vtkRadiusMotionBlurPass.h"
 #include "vtkRenderPassCollection.h"
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
 #include "vtkSequencePass.h"
 #include "vtkSmartPointer.h"
+#include "vtkVolume.h"
 #include "vtkWeakPointer.h"
 #include "vtk_glew.h"
 
 #include <algorithm>
 #include <functional>
 #include <list>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -77,6 +85,7 @@ public:
   vtkWeakPointer<vtkOpenGLRenderWindow> TimerWindow;
   bool TimersPending = false;
   bool WarnedEmptyViewport = false;
+  std::set<std::string> WarnedForward; // props described once
 
   vtkInternals()
   {
@@ -212,6 +221,25 @@ int NumberOfLightsOn(vtkRenderer* ren)
   return count;
 }
 
+// A prop as its class and its mapper's.
+std::string Describe(vtkProp* prop)
+{
+  std::string text = prop->GetClassName();
+  vtkAbstractMapper* mapper = nullptr;
+  if (vtkActor* actor = vtkActor::SafeDownCast(prop))
+  {
+    mapper = actor->GetMapper();
+    if (actor->GetProperty()->GetInterpolation() == VTK_PBR)
+    {
+      return text + " (PBR material)";
+    }
+  }
+  else if (vtkVolume* volume = vtkVolume::SafeDownCast(prop))
+  {
+    mapper = volume->GetMapper();
+  }
+  return mapper ? text + " (" + mapper->GetClassName() + ")" : text;
+}
 }
 
 vtkStandardNewMacro(vtkDeferredPipeline);
@@ -468,6 +496,32 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     }
   }
   internals.TimersPending = timing;
+
+  // What the effects cannot reach: said in the report, and warned about
+  // once for each kind of prop.
+  if (this->SSAO || this->MotionBlur)
+  {
+    for (int i = 0; i < s->GetPropArrayCount(); ++i)
+    {
+      vtkProp* prop = s->GetPropArray()[i];
+      vtkNew<vtkPropCollection> volumes;
+      prop->GetVolumes(volumes);
+      if (vtkGBufferPass::CanHold(prop) ||
+        !(prop->HasOpaqueGeometry() || volumes->GetNumberOfItems() > 0) ||
+        !vtkProp3D::SafeDownCast(prop))
+      {
+        continue;
+      }
+      const std::string description = Describe(prop);
+      report->AddForwardProp(description.c_str());
+      if (internals.WarnedForward.insert(description).second)
+      {
+        vtkWarningMacro("A " << description
+                             << " is drawn forward: the G-buffer cannot hold it, so it gets no "
+                                "SSAO or motion blur.");
+      }
+    }
+  }
 
   vtkTypeInt64 bytes = internals.LightingPass->GetAllocatedBytes() +
     internals.SSAOPass->GetAllocatedBytes() + blur->GetAllocatedBytes();

@@ -13,6 +13,7 @@
 #include "vtkProperty.h"
 #include "vtkRTAnalyticSource.h"
 #include "vtkSmartVolumeMapper.h"
+#include "vtkTestErrorObserver.h"
 #include "vtkTextActor.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -163,8 +164,8 @@ int TestDeferredPipelineReport(int, char*[])
       "SSAO over forward lighting: normals, depth and the material's unlit mark only");
     check(Reason(pipeline, "Deferred lighting") == "disabled: VTK's forward lighting",
       "lighting off, and why");
-    const vtkTypeInt64 expected =
-      static_cast<vtkTypeInt64>(w) * h * (4 + 4 + 8 + 4) + pipeline->GetSSAOPass()->GetAllocatedBytes();
+    const vtkTypeInt64 expected = static_cast<vtkTypeInt64>(w) * h * (4 + 4 + 8 + 4) +
+      pipeline->GetSSAOPass()->GetAllocatedBytes();
     check(report->GetAllocatedBytes() == expected,
       "bytes: normal, view depth, material, depth and AO targets");
     pipeline->SSAOOff();
@@ -208,6 +209,39 @@ int TestDeferredPipelineReport(int, char*[])
     check(Ran(pipeline, "Translucent"), "translucent props: translucent stage");
     check(Ran(pipeline, "Volumes"), "a volume: volume stage");
     check(Ran(pipeline, "Overlays"), "a 2D prop: overlay stage");
+    // What the effects cannot reach is listed, and warned about once.
+    vtkDeferredFrameReport* report = pipeline->GetFrameReport();
+    bool volumeListed = false;
+    for (int i = 0; i < report->GetNumberOfForwardProps(); ++i)
+    {
+      volumeListed = volumeListed ||
+        std::string(report->GetForwardProp(i)) == "vtkVolume (vtkSmartVolumeMapper)";
+    }
+    check(volumeListed, "the volume is listed as drawn forward");
+    vtkNew<vtkSphereSource> ball;
+    vtkNew<vtkPolyDataMapper> ballMapper;
+    ballMapper->SetInputConnection(ball->GetOutputPort());
+    vtkNew<vtkActor> metal;
+    metal->SetMapper(ballMapper);
+    metal->GetProperty()->SetInterpolationToPBR();
+    renderer->AddActor(metal);
+    vtkNew<vtkTest::ErrorObserver> warnings;
+    pipeline->AddObserver(vtkCommand::WarningEvent, warnings);
+    window->Render();
+    check(warnings->GetWarning() != 0 &&
+        warnings->GetWarningMessage().find("Actor (PBR material)") != std::string::npos,
+      "a PBR actor is warned about");
+    warnings->Clear();
+    window->Render();
+    check(warnings->GetWarning() == 0, "once");
+    bool pbrListed = false;
+    for (int i = 0; i < report->GetNumberOfForwardProps(); ++i)
+    {
+      pbrListed = pbrListed ||
+        std::string(report->GetForwardProp(i)).find("Actor (PBR material)") != std::string::npos;
+    }
+    check(pbrListed, "and listed in the report");
+    renderer->RemoveActor(metal);
     pipeline->ReleaseGraphicsResources(window);
   }
   return check.ExitCode();
