@@ -380,7 +380,7 @@ bool vtkGBufferPass::CanHold(vtkProp* prop)
   // mapper of its own, VTK's OpenGL one, with the actor's keys, so its
   // shaders take the G-buffer outputs too.
   vtkMapper* mapper = actor->GetMapper();
-  if (vtkDataSetMapper::SafeDownCast(mapper))
+  if (vtkDataSetMapper::SafeDownCast(mapper) || mapper->IsA("vtkOpenGLGlyph3DMapper"))
   {
     return true;
   }

@@ -182,8 +182,8 @@ public:
 
   /**
    * Whether the G-buffer can hold a prop's opaque geometry: a vtkActor with
-   * a vtkOpenGLPolyDataMapper (not an imposter sphere or stick mapper) or a
-   * vtkDataSetMapper, and a non-PBR property; or a vtkAssembly or
+   * a vtkOpenGLPolyDataMapper (not an imposter sphere or stick mapper), a
+   * vtkDataSetMapper or a vtkGlyph3DMapper, and a non-PBR property; or a vtkAssembly or
    * vtkPropAssembly all of whose parts are such actors. Other props keep VTK's forward path: they are left
    * out of the G-buffer and drawn by RenderForwardProps().
    */
