@@ -24,6 +24,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestDeferredPipelineReport.cxx,NO_VALID
   TestGBufferShaderInjection.cxx,NO_VALID
   TestGBufferGlyphs.cxx,NO_VALID
+  TestGBufferCompositeBlocks.cxx,NO_VALID
   TestDeferredMotionTracker.cxx,NO_VALID
   TestGBufferNormalAccuracy.cxx,NO_VALID
   TestGBufferPositionReconstruction.cxx,NO_VALID
