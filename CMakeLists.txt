@@ -21,7 +21,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingVolumeOpenGL2
   RenderingAnnotation RenderingLabel
   InteractionStyle InteractionWidgets
-  FiltersCore FiltersSources FiltersGeneral FiltersModeling
+  FiltersCore FiltersSources FiltersGeneral FiltersModeling FiltersGeometry
   ImagingCore ImagingSources IOImage IOPLY IOXML IOExodus
   TestingCore TestingRendering
   ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2

@@ -16,6 +16,8 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestMotionBlurSlideCases.cxx
   TestDeferredPipelineImages.cxx
   TestRealDataCan.cxx
+  TestRealDataBunny.cxx
+  TestRealDataStHelens.cxx
   TestGBufferVelocityActor.cxx,NO_VALID
   TestGBufferVelocityCamera.cxx,NO_VALID
   TestGBufferTracker.cxx,NO_VALID

@@ -1,0 +1,105 @@
+// The checks every real-data scene gets: parity of deferred lighting with
+// VTK's forward picture, SSAO darkening creases and contacts, and a turning
+// prop's inside changing under motion blur; then the regression image of
+// the pipeline with SSAO.
+#ifndef vtkRealDataTestUtilities_h
+#define vtkRealDataTestUtilities_h
+
+#include "vtkMotionBlurTestUtilities.h"
+
+#include "vtkDeferredPipeline.h"
+#include "vtkPropCollection.h"
+#include "vtkTransform.h"
+
+#include <algorithm>
+#include <string>
+
+namespace vtkRealDataTest
+{
+/// Run the checks on the renderer's scene; `turning` is rotated by
+/// `degrees` about `axis` through its centre for the motion blur check. Returns the
+/// regression test's result.
+inline int CheckScene(int argc, char* argv[], vtkGBufferTest::Checker& check,
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkProp3D* turning, double degrees,
+  const double axis[3], const char* label, int minimumDarkened)
+{
+  // Parity with VTK's forward picture.
+  vtkNew<vtkDeferredLightingPass> lighting;
+  const vtkDeferredLightingTest::Difference d =
+    vtkDeferredLightingTest::CompareWithForward(window, renderer, lighting, label);
+  check(d.Mean <= 0.5 && d.Max <= 3.0, "deferred lighting matches VTK's forward picture");
+  int forward3D = 0; // (2D props are overlays, drawn after the effects)
+  vtkCollectionSimpleIterator it;
+  lighting->GetForwardProps()->InitTraversal(it);
+  while (vtkProp* prop = lighting->GetForwardProps()->GetNextProp(it))
+  {
+    forward3D += vtkProp3D::SafeDownCast(prop) ? 1 : 0;
+  }
+  check(forward3D == 0, "every opaque 3D prop is held");
+  lighting->ReleaseGraphicsResources(window);
+
+  // SSAO darkens.
+  vtkNew<vtkDeferredPipeline> plain;
+  plain->SetMaximumForwardLights(0);
+  renderer->SetPass(plain);
+  window->Render();
+  const std::vector<unsigned char> sharp = vtkDeferredLightingTest::Capture(window);
+  vtkNew<vtkDeferredPipeline> occluded;
+  occluded->SSAOOn();
+  renderer->SetPass(occluded);
+  window->Render();
+  const std::vector<unsigned char> withSSAO = vtkDeferredLightingTest::Capture(window);
+  int darkened = 0;
+  for (size_t i = 0; i < sharp.size(); ++i)
+  {
+    darkened += withSSAO[i] + 4 < sharp[i] ? 1 : 0;
+  }
+  std::printf("%s: SSAO darkens %d values by more than 4/255\n", label, darkened);
+  check(darkened >= minimumDarkened, "SSAO darkens creases and contacts");
+
+  // Motion blur: the turning prop's inside changes.
+  vtkNew<vtkDeferredPipeline> blurred;
+  blurred->SetMaximumForwardLights(0);
+  blurred->MotionBlurOn();
+  renderer->SetPass(blurred);
+  window->Render();
+  double centre[3];
+  std::copy(turning->GetCenter(), turning->GetCenter() + 3, centre);
+  auto turn = [&]()
+  {
+    vtkNew<vtkTransform> t;
+    t->PostMultiply();
+    t->SetMatrix(
+      turning->GetUserMatrix() ? turning->GetUserMatrix() : vtkNew<vtkMatrix4x4>().Get());
+    t->Translate(-centre[0], -centre[1], -centre[2]);
+    t->RotateWXYZ(degrees, axis[0], axis[1], axis[2]);
+    t->Translate(centre[0], centre[1], centre[2]);
+    vtkNew<vtkMatrix4x4> m;
+    m->DeepCopy(t->GetMatrix());
+    turning->SetUserMatrix(m);
+  };
+  turn();
+  window->Render();
+  vtkDeferredFrameReport* report = blurred->GetFrameReport();
+  check(report->GetStageRan(report->FindStage("Motion blur")), "the turning prop is blurred");
+  const std::vector<unsigned char> moving = vtkDeferredLightingTest::Capture(window);
+  renderer->SetPass(plain);
+  window->Render();
+  const std::vector<unsigned char> still = vtkDeferredLightingTest::Capture(window);
+  int changed = 0;
+  vtkMotionBlurTest::MaxDifference(moving, still, &changed);
+  std::printf("%s: motion blur changes %d values\n", label, changed);
+  check(changed > 500, "motion blur changes the turning prop");
+
+  renderer->SetPass(occluded);
+  window->Render();
+  const int result = vtkRegressionTestImage(window);
+  check(result != vtkRegressionTester::FAILED, "regression image");
+  plain->ReleaseGraphicsResources(window);
+  occluded->ReleaseGraphicsResources(window);
+  blurred->ReleaseGraphicsResources(window);
+  return result;
+}
+}
+
+#endif
