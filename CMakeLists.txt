@@ -22,7 +22,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   RenderingAnnotation RenderingLabel
   InteractionStyle InteractionWidgets
   FiltersCore FiltersSources FiltersGeneral FiltersModeling FiltersGeometry
-  ImagingCore ImagingSources IOImage IOPLY IOXML IOExodus
+  ImagingCore ImagingSources IOImage IOPLY IOXML IOExodus IOLegacy IOChemistry
+  DomainsChemistry DomainsChemistryOpenGL2
   TestingCore TestingRendering
   ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2
   OPTIONAL_COMPONENTS WrappingPythonCore)

@@ -18,6 +18,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestRealDataCan.cxx
   TestRealDataBunny.cxx
   TestRealDataStHelens.cxx
+  TestRealDataCarotid.cxx
   TestGBufferVelocityActor.cxx,NO_VALID
   TestGBufferVelocityCamera.cxx,NO_VALID
   TestGBufferTracker.cxx,NO_VALID
@@ -27,6 +28,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestGBufferShaderInjection.cxx,NO_VALID
   TestGBufferGlyphs.cxx,NO_VALID
   TestGBufferCompositeBlocks.cxx,NO_VALID
+  TestRealDataCaffeine.cxx,NO_VALID
   TestDeferredMotionTracker.cxx,NO_VALID
   TestGBufferNormalAccuracy.cxx,NO_VALID
   TestGBufferPositionReconstruction.cxx,NO_VALID

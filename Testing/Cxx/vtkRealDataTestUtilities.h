@@ -28,12 +28,12 @@ inline int CheckScene(int argc, char* argv[], vtkGBufferTest::Checker& check,
   const vtkDeferredLightingTest::Difference d =
     vtkDeferredLightingTest::CompareWithForward(window, renderer, lighting, label);
   check(d.Mean <= 0.5 && d.Max <= 3.0, "deferred lighting matches VTK's forward picture");
-  int forward3D = 0; // (2D props are overlays, drawn after the effects)
+  int forward3D = 0; // (2D props are overlays, drawn after the effects; volumes are checked apart)
   vtkCollectionSimpleIterator it;
   lighting->GetForwardProps()->InitTraversal(it);
   while (vtkProp* prop = lighting->GetForwardProps()->GetNextProp(it))
   {
-    forward3D += vtkProp3D::SafeDownCast(prop) ? 1 : 0;
+    forward3D += vtkProp3D::SafeDownCast(prop) && !prop->IsA("vtkVolume") ? 1 : 0;
   }
   check(forward3D == 0, "every opaque 3D prop is held");
   lighting->ReleaseGraphicsResources(window);
