@@ -22,7 +22,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   RenderingAnnotation RenderingLabel
   InteractionStyle InteractionWidgets
   FiltersCore FiltersSources FiltersGeneral FiltersModeling FiltersGeometry
-  ImagingCore ImagingSources IOImage IOPLY IOXML IOExodus IOLegacy IOChemistry
+  ImagingCore ImagingSources IOImage IOPLY IOXML IOExodus IOLegacy IOChemistry IOGeometry
   DomainsChemistry DomainsChemistryOpenGL2
   TestingCore TestingRendering
   ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2

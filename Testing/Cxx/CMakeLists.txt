@@ -19,6 +19,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestRealDataBunny.cxx
   TestRealDataStHelens.cxx
   TestRealDataCarotid.cxx
+  TestRealDataMultiblock.cxx
   TestGBufferVelocityActor.cxx,NO_VALID
   TestGBufferVelocityCamera.cxx,NO_VALID
   TestGBufferTracker.cxx,NO_VALID
