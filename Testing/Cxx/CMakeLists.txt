@@ -20,6 +20,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestRealDataStHelens.cxx
   TestRealDataCarotid.cxx
   TestRealDataMultiblock.cxx
+  TestRealDataViewports.cxx
   TestGBufferVelocityActor.cxx,NO_VALID
   TestGBufferVelocityCamera.cxx,NO_VALID
   TestGBufferTracker.cxx,NO_VALID
