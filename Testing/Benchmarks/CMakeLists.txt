@@ -49,3 +49,17 @@ target_link_libraries(BenchmarkPipeline PRIVATE
   VTK::ImagingCore VTK::IOPLY VTK::RenderingCore VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS BenchmarkPipeline
   MODULES vtkDeferred::RenderingDeferred VTK::RenderingOpenGL2)
+
+add_executable(BenchmarkRealScenes BenchmarkRealScenes.cxx)
+target_compile_definitions(BenchmarkRealScenes PRIVATE
+  VTKDEFERRED_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data")
+target_link_libraries(BenchmarkRealScenes PRIVATE
+  vtkDeferred::RenderingDeferred vtkDeferredReference
+  VTK::ChartsCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry
+  VTK::FiltersModeling VTK::FiltersSources VTK::IOExodus VTK::IOGeometry VTK::IOImage VTK::IOLegacy
+  VTK::IOPLY VTK::IOXML VTK::RenderingAnnotation VTK::RenderingContext2D
+  VTK::RenderingContextOpenGL2 VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2
+  VTK::RenderingVolumeOpenGL2 VTK::ViewsContext2D VTK::InteractionStyle)
+vtk_module_autoinit(TARGETS BenchmarkRealScenes
+  MODULES vtkDeferred::RenderingDeferred VTK::RenderingContextOpenGL2 VTK::RenderingFreeType
+          VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)

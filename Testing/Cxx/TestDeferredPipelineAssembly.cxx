@@ -1,4 +1,5 @@
-// The parts of a vtkAssembly go into the G-buffer, lit as VTK lights them,
+// The parts of a vtkAssembly (and a vtkFollower beside it) go into the
+// G-buffer, lit as VTK lights them,
 // and their motion is seen: a part moving inside its assembly (the
 // assembly's own matrix unchanged) is predicted, blurred and given velocity
 // from its whole matrix path, while the still part keeps zero velocity.
@@ -7,6 +8,7 @@
 #include "vtkAssembly.h"
 #include "vtkDeferredMotionTracker.h"
 #include "vtkDeferredPipeline.h"
+#include "vtkFollower.h"
 #include "vtkPropCollection.h"
 
 int TestDeferredPipelineAssembly(int, char*[])
@@ -24,11 +26,19 @@ int TestDeferredPipelineAssembly(int, char*[])
   assembly->RotateZ(10);
   renderer->AddActor(assembly);
   check(vtkGBufferPass::CanHold(assembly), "an assembly of actors can be held");
+  // A follower (it faces the camera) beside it, held too.
+  vtkNew<vtkFollower> follower;
+  follower->SetMapper(vtkGBufferTest::MakeSquare(0, 0, 0, 0.8, nullptr)->GetMapper());
+  follower->SetPosition(0, -1.6, 0);
+  follower->SetCamera(renderer->GetActiveCamera());
+  renderer->AddActor(follower);
+  check(vtkGBufferPass::CanHold(follower), "a follower can be held");
 
   vtkNew<vtkDeferredLightingPass> lighting;
   const vtkDeferredLightingTest::Difference d =
     vtkDeferredLightingTest::CompareWithForward(window, renderer, lighting, "assembly");
-  check(lighting->GetForwardProps()->GetNumberOfItems() == 0, "the assembly is in the G-buffer");
+  check(lighting->GetForwardProps()->GetNumberOfItems() == 0,
+    "the assembly and the follower are in the G-buffer");
   check(d.Covered > 2000 && d.Mean <= 0.5 && d.Max <= 3.0, "its parts look as VTK draws them");
   lighting->ReleaseGraphicsResources(window);
 
