@@ -2,7 +2,8 @@
 // by default, each against its baseline:
 //   static   a static scene with every effect on, against the same pipeline
 //            with motion blur off (goal: at most 1.05x);
-//   bunny    lighting only with one headlight on the Stanford bunny, against
+//   bunny    lighting only with one headlight on the Stanford bunny (the
+//            real-data test's scene, on a floor), against
 //            VTK's forward frame (goal: at most 1.10x, same picture: mean
 //            <= 0.5/255, max <= 3/255 off silhouettes);
 //   lights   64 ranged lights, against vtkDeferredLightingPass (goal: no
@@ -28,9 +29,7 @@
 #include "vtkDeferredLightingPass.h"
 #include "vtkDeferredPipeline.h"
 #include "vtkNew.h"
-#include "vtkPLYReader.h"
 #include "vtkPolyDataMapper.h"
-#include "vtkPolyDataNormals.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -39,6 +38,7 @@
 #include "vtkBenchmarkScenes.h"
 #include "vtkBenchmarkUtilities.h"
 #include "vtkDeferredDemoScene.h"
+#include "vtkRealDataScenes.h"
 
 #include <cmath>
 #include <cstdio>
@@ -106,19 +106,7 @@ vtkSmartPointer<vtkRenderPass> SetUp(const std::string& study, int configuration
   }
   if (study == "bunny")
   {
-    vtkNew<vtkPLYReader> reader;
-    reader->SetFileName(VTKDEFERRED_DATA_DIR "/bunny.ply");
-    vtkNew<vtkPolyDataNormals> normals;
-    normals->SetInputConnection(reader->GetOutputPort());
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(normals->GetOutputPort());
-    vtkNew<vtkActor> bunny;
-    bunny->SetMapper(mapper);
-    bunny->GetProperty()->SetColor(0.85, 0.75, 0.6);
-    bunny->GetProperty()->SetSpecular(0.3);
-    bunny->GetProperty()->SetSpecularPower(20);
-    renderer->AddActor(bunny);
-    renderer->ResetCamera(); // one automatic headlight
+    vtkRealDataScenes::AddBunny(renderer, VTKDEFERRED_DATA_DIR); // one automatic headlight
     if (configuration == 0)
     {
       return nullptr;
@@ -251,18 +239,19 @@ int main(int argc, char* argv[])
           std::to_string(c) + " --frames " + std::to_string(frames) + " --size " +
           std::to_string(width) + " " + std::to_string(height) +
           (picturePath.empty() ? "" : " --picture \"" + picturePath + "\"") + " 2>/dev/null";
-        FILE* child = popen(command.c_str(), "r");
-        double ms = 0.0;
-        double sum = 0.0;
-        while (child && std::fscanf(child, "%lf %lf", &ms, &sum) == 2)
-        {
-          times[c].push_back(ms);
-          if (study == "stages")
+        const bool ran = vtkBenchmark::RunProcess(command, [&](FILE* child) {
+          double ms = 0.0;
+          double sum = 0.0;
+          while (std::fscanf(child, "%lf %lf", &ms, &sum) == 2)
           {
-            stageSums.push_back(sum);
+            times[c].push_back(ms);
+            if (study == "stages")
+            {
+              stageSums.push_back(sum);
+            }
           }
-        }
-        if (!child || pclose(child) != 0)
+        });
+        if (!ran)
         {
           std::fprintf(stderr, "%s: configuration '%s' failed\n", study.c_str(), names[c].c_str());
         }

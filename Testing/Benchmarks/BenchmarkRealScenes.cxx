@@ -170,13 +170,14 @@ int main(int argc, char* argv[])
         const std::string command = std::string("\"") + argv[0] + "\" --child " +
           std::to_string(s) + " " + std::to_string(c) + " --frames " + std::to_string(frames) +
           " --size " + std::to_string(width) + " " + std::to_string(height) + " 2>/dev/null";
-        FILE* child = popen(command.c_str(), "r");
-        double ms = 0.0;
-        while (child && std::fscanf(child, "%lf", &ms) == 1)
-        {
-          times[s][c].push_back(ms);
-        }
-        if (!child || pclose(child) != 0)
+        const bool ran = vtkBenchmark::RunProcess(command, [&](FILE* child) {
+          double ms = 0.0;
+          while (std::fscanf(child, "%lf", &ms) == 1)
+          {
+            times[s][c].push_back(ms);
+          }
+        });
+        if (!ran)
         {
           std::fprintf(stderr, "%s, %s: failed\n", Scenes[s], Configurations[c]);
         }
@@ -232,12 +233,6 @@ int main(int argc, char* argv[])
     bars->SetColor(colors[c][0], colors[c][1], colors[c][2], 255);
   }
   view->GetScene()->AddItem(chart);
-  view->GetRenderWindow()->Render();
-  vtkNew<vtkWindowToImageFilter> capture;
-  capture->SetInput(view->GetRenderWindow());
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputConnection(capture->GetOutputPort());
-  writer->SetFileName((out + "/benchmark_real_scenes.png").c_str());
-  writer->Write();
+  vtkBenchmark::WritePNG(view->GetRenderWindow(), (out + "/benchmark_real_scenes.png"));
   return EXIT_SUCCESS;
 }

@@ -40,7 +40,8 @@ vtk_module_autoinit(TARGETS ReportMotionBlur
           VTK::RenderingOpenGL2)
 
 add_executable(BenchmarkPipeline BenchmarkPipeline.cxx)
-target_include_directories(BenchmarkPipeline PRIVATE "${CMAKE_SOURCE_DIR}/Examples")
+target_include_directories(BenchmarkPipeline PRIVATE "${CMAKE_SOURCE_DIR}/Examples"
+  "${CMAKE_SOURCE_DIR}/Testing/Reference")
 target_compile_definitions(BenchmarkPipeline PRIVATE
   VTKDEFERRED_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data")
 target_link_libraries(BenchmarkPipeline PRIVATE

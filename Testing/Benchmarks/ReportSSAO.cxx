@@ -325,13 +325,7 @@ int main(int argc, char* argv[])
     }
     view->GetScene()->AddItem(chart);
   }
-  view->GetRenderWindow()->Render();
-  vtkNew<vtkWindowToImageFilter> capture;
-  capture->SetInput(view->GetRenderWindow());
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputConnection(capture->GetOutputPort());
-  writer->SetFileName((out + "/report_ssao.png").c_str());
-  writer->Write();
+  vtkBenchmark::WritePNG(view->GetRenderWindow(), (out + "/report_ssao.png"));
   std::printf("CSV: %s/report_ssao.csv\nplot: %s/report_ssao.png\n", out.c_str(), out.c_str());
   return EXIT_SUCCESS;
 }

@@ -3,11 +3,16 @@
 #ifndef vtkBenchmarkUtilities_h
 #define vtkBenchmarkUtilities_h
 
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
 #include "vtkRenderWindow.h"
 #include "vtkSmartPointer.h"
+#include "vtkWindowToImageFilter.h"
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <functional>
 #include <cstdlib>
 #include <sstream>
 #include <string>
@@ -60,6 +65,31 @@ inline bool ParseTimingArgument(
     return true;
   }
   return false;
+}
+
+/// Render a window (a chart view's, say) and write it as a PNG file.
+inline void WritePNG(vtkRenderWindow* window, const std::string& path)
+{
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> capture;
+  capture->SetInput(window);
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputConnection(capture->GetOutputPort());
+  writer->SetFileName(path.c_str());
+  writer->Write();
+}
+
+/// Run `command` (a child process of the benchmark) and hand its standard
+/// output to `read`. Returns whether it ran and exited with 0.
+inline bool RunProcess(const std::string& command, const std::function<void(FILE*)>& read)
+{
+  FILE* child = popen(command.c_str(), "r");
+  if (!child)
+  {
+    return false;
+  }
+  read(child);
+  return pclose(child) == 0;
 }
 
 /// "a,b,c" as {"a", "b", "c"}.
