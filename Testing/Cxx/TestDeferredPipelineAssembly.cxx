@@ -9,7 +9,9 @@
 #include "vtkDeferredMotionTracker.h"
 #include "vtkDeferredPipeline.h"
 #include "vtkFollower.h"
+#include "vtkPropAssembly.h"
 #include "vtkPropCollection.h"
+#include "vtkVolume.h"
 
 int TestDeferredPipelineAssembly(int, char*[])
 {
@@ -33,6 +35,13 @@ int TestDeferredPipelineAssembly(int, char*[])
   follower->SetCamera(renderer->GetActiveCamera());
   renderer->AddActor(follower);
   check(vtkGBufferPass::CanHold(follower), "a follower can be held");
+  // A vtkPropAssembly of actors can be held too; of a volume, not.
+  vtkNew<vtkPropAssembly> props;
+  props->AddPart(vtkGBufferTest::MakeSquare(0, 0, 0, 1.0, nullptr));
+  check(vtkGBufferPass::CanHold(props), "a vtkPropAssembly of actors can be held");
+  vtkNew<vtkVolume> volume;
+  props->AddPart(volume);
+  check(!vtkGBufferPass::CanHold(props), "a vtkPropAssembly with a volume is not");
 
   vtkNew<vtkDeferredLightingPass> lighting;
   const vtkDeferredLightingTest::Difference d =
