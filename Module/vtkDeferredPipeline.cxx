@@ -303,6 +303,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   if (!renWin)
   {
     report->AddStage("G-buffer", false, "empty viewport");
+    internals.StateOf(ren).TrackedLastFrame = false; // the next frame starts afresh
     return;
   }
 
@@ -327,8 +328,11 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
         state.StillFrames < StillFramesKeepingVelocity);
   }
   const int lights = NumberOfLightsOn(ren);
-  const bool forwardCheaper = this->Lighting && !this->SSAO && this->MaximumForwardLights > 0 &&
-    lights <= this->MaximumForwardLights;
+  // Forward only when no effect needs a G-buffer either: drawing the held
+  // props into it and again forward would make VTK rebuild their shaders
+  // twice a frame (a change in the number of render passes on a prop).
+  const bool forwardCheaper = this->Lighting && !this->SSAO && !this->MotionBlur &&
+    this->MaximumForwardLights > 0 && lights <= this->MaximumForwardLights;
   const bool deferred = this->Lighting && !forwardCheaper;
   vtkRadiusMotionBlurPass* blur = internals.BlurPass;
   vtkDeferredSSAOPass* ssao = internals.SSAOPass;
@@ -380,7 +384,13 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     stages.push_back(
       { "Forward lighting", 0, "deferred lighting draws the opaque props", nullptr });
     stages.push_back({ "Forward props", 0, "",
-      [&]() { this->NumberOfRenderedProps += gbuffer->RenderForwardProps(s); },
+      [&]()
+      {
+        if (haveGBuffer)
+        {
+          this->NumberOfRenderedProps += gbuffer->RenderForwardProps(s);
+        }
+      },
       [&]()
       {
         return std::string(gbuffer->GetForwardProps()->GetNumberOfItems() > 0
@@ -474,7 +484,10 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
       gbuffer->SetChannels(channels);
       gbuffer->DisplayEnabledOff();
       gbuffer->Render(s);
-      this->NumberOfRenderedProps += gbuffer->GetNumberOfRenderedProps();
+      if (deferred)
+      {
+        this->NumberOfRenderedProps += gbuffer->GetNumberOfRenderedProps(); // (else drawn again)
+      }
     }
     else if (this->MotionBlur)
     {

@@ -29,7 +29,7 @@
  *   velocity stays allocated for 8 still frames (a change of channels
  *   makes the mappers rebuild their shaders), then is released;
  * - lighting is forward (VTK's own) when SetLighting(false), or when
- *   SSAO is off and the renderer has at most
+ *   SSAO and motion blur are off and the renderer has at most
  *   GetMaximumForwardLights() lights on, where forward shading is cheaper
  *   and gives the same picture;
  * - a stage left out allocates nothing; translucent, volume and overlay
@@ -98,7 +98,7 @@ public:
 
   ///@{
   /**
-   * With lighting on and SSAO off, light forward (VTK's shaders) when the
+   * With lighting on and SSAO and blur off, light forward (VTK's shaders) when the
    * renderer has at most this many lights switched on: the picture is the
    * same and a G-buffer costs more than it saves. 0: always deferred.
    * Default 1 (see Documentation/design.md for the measurement).

@@ -45,8 +45,8 @@ public:
   std::unique_ptr<vtkOpenGLQuadHelper> OcclusionQuad;
   std::unique_ptr<vtkOpenGLQuadHelper> BlurQuad;
   std::unique_ptr<vtkOpenGLQuadHelper> DisplayQuad;
-  int Size[2] = { 0, 0 };         // AO target
-  int GBufferSize[2] = { 0, 0 };  // G-buffer of the last computation
+  int Size[2] = { 0, 0 };        // AO target
+  int GBufferSize[2] = { 0, 0 }; // G-buffer of the last computation
   vtkGBufferPass* LastGBuffer = nullptr;
   bool WarnedEmptyViewport = false;
 };
@@ -249,10 +249,9 @@ void vtkDeferredSSAOPass::SetSampleShaderParameters(vtkShaderProgram* program)
   vtkTextureObject* ao = internals.Targets[0];
   ao->Activate();
   program->SetUniformi("aoTexture", ao->GetTextureUnit());
-  const float scale[2] = {
-    static_cast<float>(internals.Size[0]) / std::max(internals.GBufferSize[0], 1),
-    static_cast<float>(internals.Size[1]) / std::max(internals.GBufferSize[1], 1)
-  };
+  const float scale[2] = { static_cast<float>(internals.Size[0]) /
+      std::max(internals.GBufferSize[0], 1),
+    static_cast<float>(internals.Size[1]) / std::max(internals.GBufferSize[1], 1) };
   program->SetUniform2f("aoScale", scale);
   program->SetUniformf("aoIntensity", static_cast<float>(this->Intensity));
 }
@@ -350,15 +349,21 @@ bool vtkDeferredSSAOPass::DrawOcclusion(
     static_cast<float>(gbuffer->GetHeight()) };
   program->SetUniform2f("gbSize", size);
   this->SetSampleShaderParameters(program);
+  program->SetUniformf("depthOffset", darkenTarget ? 2e-6f : 0.f);
   if (darkenTarget)
   {
-    // target colour x occlusion; the target keeps its depth.
+    // target colour x occlusion, only where the target shows the surface
+    // the G-buffer holds (depth test against the target's depth, the
+    // G-buffer's depth moved a hair toward the camera): a prop drawn only
+    // forward, in front of it, keeps its colour. The target keeps its depth.
     vtkOpenGLState* ostate = renWin->GetState();
     vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
     vtkOpenGLState::ScopedglDepthMask savedDepthMask(ostate);
+    vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(ostate);
     vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
     vtkOpenGLState::ScopedglBlendFuncSeparate savedBlendFunc(ostate);
-    ostate->vtkglDisable(GL_DEPTH_TEST);
+    ostate->vtkglEnable(GL_DEPTH_TEST);
+    ostate->vtkglDepthFunc(GL_LEQUAL);
     ostate->vtkglDepthMask(GL_FALSE);
     ostate->vtkglEnable(GL_BLEND);
     ostate->vtkglBlendFuncSeparate(GL_ZERO, GL_SRC_COLOR, GL_ZERO, GL_ONE);
@@ -483,8 +488,8 @@ bool vtkDeferredSSAOPass::ReadAmbientOcclusion(vtkImageData* output)
           }
           visibility = static_cast<float>(weights > 0.0 ? sum / weights : 1.0);
         }
-        visibility = static_cast<float>(
-          std::pow(std::min(std::max(visibility, 0.f), 1.f), this->Intensity));
+        visibility =
+          static_cast<float>(std::pow(std::min(std::max(visibility, 0.f), 1.f), this->Intensity));
       }
       values->SetValue(k, visibility);
     }

@@ -253,6 +253,8 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
   vtkInternals& internals = *this->Internals;
 
   vtkRenderer* ren = s->GetRenderer();
+  vtkRenderState none(ren); // last frame's props are not this one's, even if nothing is drawn
+  internals.Compositor->Split(&none, false);
   int viewport[4];
   vtkOpenGLRenderWindow* renWin =
     vtkDeferredPassUtilities::BeginFrame(this, s, viewport, internals.WarnedEmptyViewport);

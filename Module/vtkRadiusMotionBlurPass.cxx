@@ -107,8 +107,9 @@ void vtkRadiusMotionBlurPass::SetMethod(int method)
 {
   if (method < RADIUS || method > COVERAGE)
   {
-    vtkWarningMacro("SetMethod(" << method << ") refused: use RADIUS, CAMERA_ONLY, "
-                                            "RECONSTRUCTION or COVERAGE.");
+    vtkWarningMacro("SetMethod(" << method
+                                 << ") refused: use RADIUS, CAMERA_ONLY, "
+                                    "RECONSTRUCTION or COVERAGE.");
     return;
   }
   if (method != this->Method)
@@ -167,6 +168,14 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   else
   {
     gbuffer->MarkStaticFrame();
+    if (renWin && !velocity && gbuffer->GetChannelTexture(vtkGBufferPass::VELOCITY))
+    {
+      // Still for long enough: the velocity target and the blur's own go
+      // (the G-buffer is drawn again, with depth only, on the next moving
+      // frame).
+      gbuffer->ReleaseGraphicsResources(renWin);
+      this->ReleaseOwnTargets(renWin);
+    }
   }
 
   // The delegate draws into the target, blurred or not.
@@ -328,9 +337,8 @@ bool vtkRadiusMotionBlurPass::BlurFrame(const vtkRenderState* s, vtkGBufferPass*
     const char* Name;
     vtkTextureObject* Texture;
   };
-  const Binding bindings[] = { { "colorTexture", internals.Color },
-    { "velocityTexture", velocity }, { "viewDepthTexture", viewDepth },
-    { "neighbourMaxTexture", internals.NeighbourMax } };
+  const Binding bindings[] = { { "colorTexture", internals.Color }, { "velocityTexture", velocity },
+    { "viewDepthTexture", viewDepth }, { "neighbourMaxTexture", internals.NeighbourMax } };
   for (const Binding& binding : bindings)
   {
     binding.Texture->Activate();
@@ -401,6 +409,20 @@ vtkTypeInt64 vtkRadiusMotionBlurPass::GetAllocatedBytes()
 }
 
 //------------------------------------------------------------------------------
+void vtkRadiusMotionBlurPass::ReleaseOwnTargets(vtkWindow* w)
+{
+  vtkInternals& internals = *this->Internals;
+  for (auto* texture : { &internals.Color, &internals.TileMax, &internals.NeighbourMax })
+  {
+    if (*texture)
+    {
+      (*texture)->ReleaseGraphicsResources(w);
+      *texture = nullptr;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkRadiusMotionBlurPass::ReleaseGraphicsResources(vtkWindow* w)
 {
   vtkInternals& internals = *this->Internals;
@@ -415,14 +437,7 @@ void vtkRadiusMotionBlurPass::ReleaseGraphicsResources(vtkWindow* w)
     internals.TileArray->ReleaseGraphicsResources();
     internals.TileArray = nullptr;
   }
-  for (auto* texture : { &internals.Color, &internals.TileMax, &internals.NeighbourMax })
-  {
-    if (*texture)
-    {
-      (*texture)->ReleaseGraphicsResources(w);
-      *texture = nullptr;
-    }
-  }
+  this->ReleaseOwnTargets(w);
   if (internals.Framebuffer)
   {
     internals.Framebuffer->ReleaseGraphicsResources(w);
@@ -444,6 +459,8 @@ void vtkRadiusMotionBlurPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Shutter: " << this->Shutter << "\n";
   os << indent << "MaximumRadius: " << this->MaximumRadius << "\n";
   os << indent << "NumberOfSamples: " << this->NumberOfSamples << "\n";
+  os << indent << "BlurNonOpaqueProps: " << this->BlurNonOpaqueProps << "\n";
   os << indent << "BlurApplied: " << this->BlurApplied << "\n";
+  os << indent << "GBufferPass: " << this->GBufferPass << "\n";
   os << indent << "DelegatePass: " << this->DelegatePass << "\n";
 }

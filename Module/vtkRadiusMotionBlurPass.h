@@ -164,6 +164,9 @@ protected:
   vtkRadiusMotionBlurPass();
   ~vtkRadiusMotionBlurPass() override;
 
+  // Release the colour copy and the tile maxima (not the shaders).
+  void ReleaseOwnTargets(vtkWindow* w);
+
   vtkRenderPass* DelegatePass;
   vtkGBufferPass* GBufferPass;
   int Method;

@@ -10,6 +10,7 @@ uniform sampler2D gbDepthTexture;
 uniform sampler2D gbMaterialTexture; // read when skipUnlit
 uniform int skipUnlit;               // unlit fragments (power < 0) keep their colour
 uniform vec2 gbSize;
+uniform float depthOffset;           // toward the camera, to pass a depth test against itself
 
 //VTK::AmbientOcclusion::Dec
 
@@ -27,5 +28,5 @@ void main()
     ao = gbAmbientOcclusion(pixel);
   }
   gl_FragData[0] = vec4(vec3(ao), 1.0);
-  gl_FragDepth = depth;
+  gl_FragDepth = depth - depthOffset;
 }

@@ -14,8 +14,9 @@
 int TestMotionBlurStatic(int, char*[])
 {
   vtkGBufferTest::Checker check;
-  // 0: the blur pass on its own over VTK's passes; 1: the pipeline with
-  // forward lighting (one light); 2: the pipeline with deferred lighting.
+  // 0: the blur pass on its own over VTK's passes; 1: the pipeline over
+  // VTK's forward lighting (lighting off); 2: the pipeline with deferred
+  // lighting.
   for (int variant = 0; variant < 3; ++variant)
   {
     vtkNew<vtkRenderer> renderer;
@@ -39,7 +40,8 @@ int TestMotionBlurStatic(int, char*[])
       auto withBlur = vtkSmartPointer<vtkDeferredPipeline>::New();
       for (vtkDeferredPipeline* p : { plain.Get(), withBlur.Get() })
       {
-        p->SetMaximumForwardLights(variant == 1 ? 8 : 0);
+        p->SetLighting(variant != 1);
+        p->SetMaximumForwardLights(0);
       }
       withBlur->MotionBlurOn();
       blur = withBlur->GetMotionBlurPass();

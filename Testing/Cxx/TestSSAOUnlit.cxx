@@ -5,6 +5,7 @@
 #include "vtkMotionBlurTestUtilities.h"
 
 #include "vtkDeferredPipeline.h"
+#include "vtkProperty.h"
 
 namespace
 {
@@ -92,5 +93,53 @@ int TestSSAOUnlit(int, char*[])
     const Change occluded = Measure(window, renderer, lighting, true);
     check(occluded.UnlitWorst > 8, "with OccludeUnlitProps the unlit pixels darken");
   }
+
+  // Over forward lighting, a prop the G-buffer cannot hold (PBR) in front of
+  // held ones keeps its colour: SSAO darkens only where the target shows
+  // what the G-buffer holds.
+  auto metal = vtkMotionBlurTest::AddFocalSphere(renderer);
+  metal->GetProperty()->SetInterpolationToPBR();
+  vtkNew<vtkDeferredPipeline> plain;
+  plain->LightingOff();
+  vtkNew<vtkDeferredPipeline> occluded;
+  occluded->LightingOff();
+  occluded->SSAOOn();
+  occluded->GetSSAOPass()->SetRadius(0.08);
+  metal->VisibilityOff();
+  renderer->SetPass(plain);
+  window->Render();
+  const std::vector<unsigned char> without = vtkDeferredLightingTest::Capture(window);
+  metal->VisibilityOn();
+  window->Render();
+  const std::vector<unsigned char> with = vtkDeferredLightingTest::Capture(window);
+  renderer->SetPass(occluded);
+  occluded->GlobalWarningDisplayOff(); // (it warns that the PBR sphere gets no SSAO)
+  window->Render();
+  occluded->GlobalWarningDisplayOn();
+  const std::vector<unsigned char> darkened = vtkDeferredLightingTest::Capture(window);
+  int sphere = 0;
+  int worst = 0;
+  for (size_t k = 0; k + 2 < with.size(); k += 3)
+  {
+    bool covered = false;
+    for (int c = 0; c < 3; ++c)
+    {
+      covered = covered || std::abs(int(with[k + c]) - int(without[k + c])) > 8;
+    }
+    if (covered)
+    {
+      ++sphere;
+      for (int c = 0; c < 3; ++c)
+      {
+        worst = std::max(worst, std::abs(int(darkened[k + c]) - int(with[k + c])));
+      }
+    }
+  }
+  std::printf(
+    "a PBR sphere in front: %d pixels, SSAO changes them by at most %d/255\n", sphere, worst);
+  check(sphere > 300, "the PBR sphere covers pixels");
+  check(worst <= 1, "SSAO over forward lighting leaves a prop it cannot reach alone");
+  plain->ReleaseGraphicsResources(window);
+  occluded->ReleaseGraphicsResources(window);
   return check.ExitCode();
 }
