@@ -472,6 +472,10 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   {
     blur->ReleaseGraphicsResources(renWin);
   }
+  if (!vtkDeferredPropCompositor::HasTranslucent(s))
+  {
+    internals.Compositor->ReleaseTranslucentResources(renWin); // (if it holds any)
+  }
 
   // ---- The frame. ----
   const bool timing = this->StageTiming && vtkOpenGLRenderTimer::IsSupported();

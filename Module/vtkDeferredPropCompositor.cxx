@@ -30,6 +30,7 @@ public:
   vtkSmartPointer<vtkDualDepthPeelingPass> PeelingPass;
   vtkSmartPointer<vtkVolumetricPass> VolumetricPass;
   vtkSmartPointer<vtkOverlayPass> OverlayPass;
+  bool TranslucentUsed = false; // the translucent passes hold targets
 
   template <class T>
   static T* Get(vtkSmartPointer<T>& pass)
@@ -184,7 +185,28 @@ int vtkDeferredPropCompositor::RenderTranslucent(const vtkRenderState* s)
     pass = blended;
   }
   pass->Render(s);
+  internals.TranslucentUsed = true;
   return pass->GetNumberOfRenderedProps();
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredPropCompositor::ReleaseTranslucentResources(vtkWindow* w)
+{
+  vtkInternals& internals = *this->Internals;
+  if (!internals.TranslucentUsed)
+  {
+    return;
+  }
+  vtkRenderPass* passes[] = { internals.TranslucentPass, internals.BlendedPass,
+    internals.PeelingPass };
+  for (vtkRenderPass* pass : passes)
+  {
+    if (pass)
+    {
+      pass->ReleaseGraphicsResources(w);
+    }
+  }
+  internals.TranslucentUsed = false;
 }
 
 //------------------------------------------------------------------------------
@@ -213,6 +235,7 @@ int vtkDeferredPropCompositor::RenderNonOpaque(const vtkRenderState* s)
 void vtkDeferredPropCompositor::ReleaseGraphicsResources(vtkWindow* w)
 {
   vtkInternals& internals = *this->Internals;
+  internals.TranslucentUsed = false;
   vtkRenderPass* passes[] = { internals.OpaquePass, internals.TranslucentPass,
     internals.BlendedPass, internals.PeelingPass, internals.VolumetricPass, internals.OverlayPass };
   for (vtkRenderPass* pass : passes)

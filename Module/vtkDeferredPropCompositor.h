@@ -76,6 +76,12 @@ public:
   int RenderNonOpaque(const vtkRenderState* s); // the last three
   ///@}
 
+  /**
+   * Release the translucent passes' targets only (depth peeling, blending),
+   * if they were used: for frames without translucent props.
+   */
+  void ReleaseTranslucentResources(vtkWindow* w);
+
   void ReleaseGraphicsResources(vtkWindow* w);
 
 protected:

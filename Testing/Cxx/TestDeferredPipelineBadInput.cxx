@@ -1,5 +1,5 @@
-// Misuse of the pipeline: one pipeline on several renderers, effects toggled
-// between frames, ReleaseGraphicsResources() then more frames, a 1x1
+// Misuse of the pipeline: one pipeline on several renderers, effects (and a
+// prop's translucency) toggled between frames, ReleaseGraphicsResources() then more frames, a 1x1
 // window, renderer->SetPass() switching between the pipeline and other
 // passes. No crash, no GL error, no error or warning printed, and the same
 // picture as a fresh pipeline.
@@ -8,6 +8,7 @@
 #include "vtkDeferredPipeline.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
+#include "vtkProperty.h"
 #include "vtkRenderStepsPass.h"
 #include "vtk_glew.h"
 
@@ -101,10 +102,12 @@ int TestDeferredPipelineBadInput(int, char*[])
     {
       scene.Isosurface->RotateZ(frame % 2 ? 5.0 : -5.0);
     }
+    scene.Cube->GetProperty()->SetOpacity(frame % 4 == 1 ? 0.5 : 1.0); // translucent now and then
     window->Render();
     glErrors += GLErrors(window);
   }
   scene.Isosurface->SetOrientation(0, 0, 0);
+  scene.Cube->GetProperty()->SetOpacity(1.0);
   pipeline->SetLighting(true);
   pipeline->SetMaximumForwardLights(1);
   Configure(pipeline);
