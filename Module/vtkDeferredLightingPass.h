@@ -69,9 +69,9 @@ public:
 
   ///@{
   /**
-   * Whether the pass also draws translucent props, volumes and overlays
-   * after the opaque frame (default on). A post-process that must not smear
-   * them (motion blur) turns this off and draws them after itself.
+   * Whether Render() also draws translucent props, volumes and overlays
+   * after the opaque frame (default on). Off, the caller draws them (for a
+   * post-process of the opaque frame only).
    */
   vtkSetMacro(DrawNonOpaqueProps, bool);
   vtkGetMacro(DrawNonOpaqueProps, bool);

@@ -431,9 +431,9 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     stages.push_back(blurStage); // after the opaque frame
   }
   vtkDeferredPropCompositor* compositor = internals.Compositor;
-  stages.push_back(
-    { "Translucent", 0, vtkDeferredPropCompositor::HasTranslucent(s) ? "" : "no translucent props",
-      [&]() { this->NumberOfRenderedProps += compositor->RenderTranslucent(s); } });
+  const bool translucent = vtkDeferredPropCompositor::HasTranslucent(s);
+  stages.push_back({ "Translucent", 0, translucent ? "" : "no translucent props",
+    [&]() { this->NumberOfRenderedProps += compositor->RenderTranslucent(s); } });
   stages.push_back({ "Volumes", 0, vtkDeferredPropCompositor::HasVolumes(s) ? "" : "no volumes",
     [&]() { this->NumberOfRenderedProps += compositor->RenderVolumes(s); } });
   if (blurLast)
@@ -472,9 +472,9 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   {
     blur->ReleaseGraphicsResources(renWin);
   }
-  if (!vtkDeferredPropCompositor::HasTranslucent(s))
+  if (!translucent)
   {
-    internals.Compositor->ReleaseTranslucentResources(renWin); // (if it holds any)
+    compositor->ReleaseTranslucentResources(renWin); // (if it holds any)
   }
 
   // ---- The frame. ----
@@ -521,13 +521,9 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     for (int i = 0; i < s->GetPropArrayCount(); ++i)
     {
       vtkProp* prop = s->GetPropArray()[i];
-      vtkNew<vtkPropCollection> volumes;
-      prop->GetVolumes(volumes);
-      if (vtkGBufferPass::CanHold(prop) ||
-        !(prop->HasOpaqueGeometry() || volumes->GetNumberOfItems() > 0) ||
-        !vtkProp3D::SafeDownCast(prop))
+      if (!vtkProp3D::SafeDownCast(prop) || vtkGBufferPass::CanHold(prop))
       {
-        continue;
+        continue; // 2D props are overlays, drawn after the effects anyway
       }
       const std::string description = Describe(prop);
       report->AddForwardProp(description.c_str());
