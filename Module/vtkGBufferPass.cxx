@@ -382,12 +382,12 @@ bool vtkGBufferPass::CanHold(vtkProp* prop)
   // mapper of its own, VTK's OpenGL one, with the actor's keys, so its
   // shaders take the G-buffer outputs too.
   vtkMapper* mapper = actor->GetMapper();
-  if (vtkDataSetMapper::SafeDownCast(mapper) || mapper->IsA("vtkOpenGLGlyph3DMapper"))
+  if (vtkDataSetMapper::SafeDownCast(mapper) || mapper->IsA("vtkOpenGLGlyph3DMapper") ||
+    mapper->IsA("vtkOpenGLMoleculeMapper"))
   {
     return true;
   }
-  return vtkOpenGLPolyDataMapper::SafeDownCast(mapper) && !mapper->IsA("vtkOpenGLSphereMapper") &&
-    !mapper->IsA("vtkOpenGLStickMapper");
+  return vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -505,8 +505,14 @@ bool vtkGBufferPass::PreReplaceShaderValues(std::string& vertexShader, std::stri
   {
     return true;
   }
-  const std::string missing =
-    vtkGBufferShaderInjection::AddTags(vertexShader, geometryShader, fragmentShader);
+  this->ReportMissingTags(
+    mapper, vtkGBufferShaderInjection::AddTags(vertexShader, geometryShader, fragmentShader));
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkGBufferPass::ReportMissingTags(vtkAbstractMapper* mapper, const std::string& missing)
+{
   if (!missing.empty())
   {
     ++this->NumberOfInjectionFailures;
@@ -516,7 +522,6 @@ bool vtkGBufferPass::PreReplaceShaderValues(std::string& vertexShader, std::stri
                                << ": its G-buffer outputs are incomplete.");
     }
   }
-  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -532,7 +537,8 @@ bool vtkGBufferPass::PostReplaceShaderValues(std::string& vertexShader, std::str
   {
     attachments[t] = this->Internals->Targets->GetAttachment(t);
   }
-  vtkGBufferShaderInjection::Fill(vertexShader, geometryShader, fragmentShader, attachments);
+  this->ReportMissingTags(mapper,
+    vtkGBufferShaderInjection::Fill(vertexShader, geometryShader, fragmentShader, attachments));
   return true;
 }
 

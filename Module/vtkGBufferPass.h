@@ -389,6 +389,9 @@ protected:
   // volumes and overlays.
   void RenderDisplay(const vtkRenderState* s, int x, int y);
 
+  // Count and warn (once per tag list) about VTK tags a shader lacks.
+  void ReportMissingTags(vtkAbstractMapper* mapper, const std::string& missing);
+
   vtkRenderPass* DelegatePass;
   int Channels;
   int DisplayChannel;

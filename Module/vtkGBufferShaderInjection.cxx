@@ -12,6 +12,8 @@ namespace
 const char* const VertexTag = "//VTK::PositionVC::Impl";
 const char* const LightTag = "//VTK::Light::Impl";
 const char* const CoincidentTag = "//VTK::Coincident::Impl";
+// What VTK writes where a fragment shader has the view-space position.
+const char* const HaveVertexVC = "vec4 vertexVC = vertexVCVSOutput;";
 
 void InsertBeforeMain(std::string& source, const std::string& declarations)
 {
@@ -40,7 +42,12 @@ std::string vtkGBufferShaderInjection::GetMissingTags(
       missing += std::string(missing.empty() ? "" : " ") + stage + ":" + tag;
     }
   };
-  need(vertexShader, "vertex", VertexTag);
+  // The vertex shader's position is needed only when the fragment shader
+  // has no view-space position of its own (imposters compute theirs).
+  if (!Contains(fragmentShader, HaveVertexVC))
+  {
+    need(vertexShader, "vertex", VertexTag);
+  }
   need(fragmentShader, "fragment", LightTag);
   need(fragmentShader, "fragment", CoincidentTag);
   need(vertexShader, "vertex", "void main()");
@@ -52,7 +59,9 @@ std::string vtkGBufferShaderInjection::GetMissingTags(
 std::string vtkGBufferShaderInjection::AddTags(
   std::string& vertexShader, std::string& geometryShader, std::string& fragmentShader)
 {
-  const std::string missing = GetMissingTags(vertexShader, fragmentShader);
+  // The vertex position tag is checked by Fill(): only then is it known
+  // whether the fragment shader has a view-space position of its own.
+  std::string missing = GetMissingTags(vertexShader, fragmentShader + HaveVertexVC);
   // Own tags, filled by Fill() once VTK has written its code: after the
   // position (gl_Position is set), after the lighting (to capture the
   // texture that VTK multiplies in afterwards), and at the very end.
@@ -70,9 +79,10 @@ std::string vtkGBufferShaderInjection::AddTags(
 }
 
 //------------------------------------------------------------------------------
-void vtkGBufferShaderInjection::Fill(std::string& vertexShader, std::string& geometryShader,
-  std::string& fragmentShader, const int attachments[])
+std::string vtkGBufferShaderInjection::Fill(std::string& vertexShader,
+  std::string& geometryShader, std::string& fragmentShader, const int attachments[])
 {
+  std::string missing;
   using Targets = vtkGBufferTargets;
   auto output = [&](int target) -> std::string
   { return "gl_FragData[" + std::to_string(attachments[target]) + "]"; };
@@ -85,11 +95,15 @@ void vtkGBufferShaderInjection::Fill(std::string& vertexShader, std::string& geo
   // position (lit shaders): last frame's clip position is then computed in
   // the fragment shader, exactly, since it is linear in the view position.
   const bool needPosition = wantDepth || wantVelocity;
-  const bool haveVertexVC = Contains(fragmentShader, "vec4 vertexVC = vertexVCVSOutput;");
+  const bool haveVertexVC = Contains(fragmentShader, HaveVertexVC);
   std::string fsDecl = vtkGBufferCommon;
   std::string positionVC = "vertexVC.xyz";
   if (needPosition && !haveVertexVC)
   {
+    if (!Contains(vertexShader, "//VTK::GBuffer::Impl"))
+    {
+      missing = std::string("vertex:") + VertexTag;
+    }
     std::string vsDecl = "out vec3 gbVertexVCVSOutput;\n";
     if (!Contains(vertexShader, "uniform mat4 MCVCMatrix"))
     {
@@ -157,4 +171,5 @@ void vtkGBufferShaderInjection::Fill(std::string& vertexShader, std::string& geo
       "  " + output(Targets::VELOCITY) + " = vec4(gbVelocity(" + positionVC + "), 0.0, 1.0);\n";
   }
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::GBuffer::Impl", impl, false);
+  return missing;
 }

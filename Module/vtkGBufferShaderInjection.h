@@ -29,14 +29,17 @@ class VTK_WRAPEXCLUDE VTKRENDERINGDEFERRED_EXPORT vtkGBufferShaderInjection
 public:
   /**
    * VTK's tags this injection needs, or "" if all are there, as a
-   * space-separated list ("vertex://VTK::PositionVC::Impl ...").
+   * space-separated list ("vertex://VTK::PositionVC::Impl ..."). The vertex
+   * position tag is needed only where the fragment shader has no view-space
+   * position of its own (imposters, which compute theirs, do).
    */
   static std::string GetMissingTags(
     const std::string& vertexShader, const std::string& fragmentShader);
 
   /**
    * Before VTK's substitutions: add this module's tags next to VTK's.
-   * Returns GetMissingTags() of the sources given ("" on success).
+   * Returns the fragment tags GetMissingTags() names ("" on success); the
+   * vertex position tag is checked by Fill().
    */
   static std::string AddTags(
     std::string& vertexShader, std::string& geometryShader, std::string& fragmentShader);
@@ -44,8 +47,10 @@ public:
   /**
    * After VTK's substitutions: write the outputs. `attachments` gives the
    * colour attachment of each vtkGBufferTargets::Target (-1: none).
+   * Returns the vertex tag if the fragment shader needed a position from
+   * the vertex shader and it had none ("" on success).
    */
-  static void Fill(std::string& vertexShader, std::string& geometryShader,
+  static std::string Fill(std::string& vertexShader, std::string& geometryShader,
     std::string& fragmentShader, const int attachments[]);
 };
 

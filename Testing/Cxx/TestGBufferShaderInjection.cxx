@@ -27,6 +27,11 @@ int TestGBufferShaderInjection(int, char*[])
           "//VTK::Light::Impl\n//VTK::Coincident::Impl\nvoid main() {}")
           .empty(),
     "a shader with the tags passes");
+  check(vtkGBufferShaderInjection::GetMissingTags("void main() {}",
+          "vec4 vertexVC = vertexVCVSOutput;\n//VTK::Light::Impl\n//VTK::Coincident::Impl\n"
+          "void main() {}")
+          .empty(),
+    "an imposter's fragment shader needs no vertex position");
 
   // VTK's real shaders, every variant the demo scene and a point cloud use.
   vtkNew<vtkRenderer> renderer;

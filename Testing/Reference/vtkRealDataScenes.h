@@ -20,9 +20,11 @@
 #include "vtkImageDataGeometryFilter.h"
 #include "vtkLookupTable.h"
 #include "vtkMaskPoints.h"
+#include "vtkMoleculeMapper.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkOutlineFilter.h"
+#include "vtkPDBReader.h"
 #include "vtkPLYReader.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlaneSource.h"
@@ -343,6 +345,35 @@ inline Scene AddMultiblock(vtkRenderer* renderer, const std::string& data)
   renderer->GetActiveCamera()->Zoom(1.2);
   renderer->ResetCameraClippingRange();
   scene.Turning = models;
+  const double axis[3] = { 0, 1, 0 };
+  std::copy(axis, axis + 3, scene.Axis);
+  return scene;
+}
+
+/// Caffeine (caffeine.pdb) through vtkMoleculeMapper, ball and stick: its
+/// atoms and bonds are sphere and stick imposters.
+inline Scene AddCaffeine(vtkRenderer* renderer, const std::string& data)
+{
+  Scene scene;
+  vtkNew<vtkPDBReader> reader;
+  reader->SetFileName((data + "/caffeine.pdb").c_str());
+  reader->Update();
+  scene.Read = scene.Read && reader->GetNumberOfAtoms() > 20;
+  vtkNew<vtkMoleculeMapper> mapper;
+  mapper->SetInputConnection(reader->GetOutputPort(1)); // port 1: the molecule
+  mapper->UseBallAndStickSettings();
+  vtkNew<vtkActor> molecule;
+  molecule->SetMapper(mapper);
+  molecule->GetProperty()->SetSpecular(0.3);
+  molecule->GetProperty()->SetSpecularPower(30);
+
+  renderer->SetBackground(0.32, 0.34, 0.43);
+  renderer->AddActor(molecule);
+  renderer->GetActiveCamera()->Elevation(20);
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Zoom(2.2);
+  renderer->ResetCameraClippingRange();
+  scene.Turning = molecule;
   const double axis[3] = { 0, 1, 0 };
   std::copy(axis, axis + 3, scene.Axis);
   return scene;
