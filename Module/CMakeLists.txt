@@ -16,6 +16,7 @@ set(shader_files
   glsl/vtkGBufferCommon.glsl
   glsl/vtkGBufferDisplayFS.glsl
   glsl/vtkGBufferVelocityFS.glsl
+  glsl/vtkGBufferWindowPositionFS.glsl
   glsl/vtkMotionBlurCommon.glsl
   glsl/vtkMotionBlurFS.glsl
   glsl/vtkMotionBlurTileMaxFS.glsl

@@ -28,6 +28,7 @@
 #include "vtkOpenGLRenderer.h"
 #include "vtkOpenGLState.h"
 #include "vtkPointData.h"
+#include "vtkPointGaussianMapper.h"
 #include "vtkPropCollection.h"
 #include "vtkProperty.h"
 #include "vtkRenderPassCollection.h"
@@ -387,6 +388,16 @@ bool vtkGBufferPass::CanHold(vtkProp* prop)
   {
     return true;
   }
+  if (vtkPointGaussianMapper* splats = vtkPointGaussianMapper::SafeDownCast(mapper))
+  {
+    // Its helpers are VTK's poly-data mappers. Held where it draws opaque
+    // points or splats: emissive splats add up, and its default Gaussian
+    // splats blend by their alpha, neither of which a G-buffer can hold.
+    const char* code = splats->GetSplatShaderCode();
+    const bool points = splats->GetScaleFactor() == 0.0;
+    return !splats->GetEmissive() && (points || (code && *code)) &&
+      !actor->HasTranslucentPolygonalGeometry();
+  }
   return vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr;
 }
 
@@ -537,8 +548,7 @@ bool vtkGBufferPass::PostReplaceShaderValues(std::string& vertexShader, std::str
   {
     attachments[t] = this->Internals->Targets->GetAttachment(t);
   }
-  this->ReportMissingTags(mapper,
-    vtkGBufferShaderInjection::Fill(vertexShader, geometryShader, fragmentShader, attachments));
+  vtkGBufferShaderInjection::Fill(vertexShader, geometryShader, fragmentShader, attachments);
   return true;
 }
 
@@ -556,6 +566,20 @@ bool vtkGBufferPass::SetShaderParameters(vtkShaderProgram* program, vtkAbstractM
   }
   fbo->ActivateDrawBuffers(internals.Targets->GetNumberOfAttachments());
   ++this->NumberOfGBufferDraws;
+  const float size[2] = { static_cast<float>(this->Size[0]), static_cast<float>(this->Size[1]) };
+  program->SetUniform2f("gbViewportSize", size);
+  if (program->IsUniformUsed("gbClipToVC"))
+  {
+    vtkNew<vtkMatrix4x4> clipToVC;
+    internals.Tracker->GetProjectionMatrix(clipToVC);
+    clipToVC->Invert();
+    float m[16];
+    for (int k = 0; k < 16; ++k)
+    {
+      m[k] = static_cast<float>(clipToVC->GetElement(k % 4, k / 4));
+    }
+    program->SetUniformMatrix4x4("gbClipToVC", m);
+  }
   if (program->IsUniformUsed("gbPrevVCToClip"))
   {
     const bool moving = internals.Tracker->Track(prop, false);
@@ -563,8 +587,6 @@ bool vtkGBufferPass::SetShaderParameters(vtkShaderProgram* program, vtkAbstractM
     internals.Tracker->GetPreviousViewToClip(prop, matrix);
     program->SetUniformMatrix4x4("gbPrevVCToClip", matrix);
     program->SetUniformi("gbMoving", moving ? 1 : 0);
-    const float size[2] = { static_cast<float>(this->Size[0]), static_cast<float>(this->Size[1]) };
-    program->SetUniform2f("gbViewportSize", size);
   }
   return true;
 }

@@ -5,6 +5,7 @@
 
 #include "vtkGBufferCommon.h"
 #include "vtkGBufferVelocityFS.h"
+#include "vtkGBufferWindowPositionFS.h"
 
 namespace
 {
@@ -42,12 +43,6 @@ std::string vtkGBufferShaderInjection::GetMissingTags(
       missing += std::string(missing.empty() ? "" : " ") + stage + ":" + tag;
     }
   };
-  // The vertex shader's position is needed only when the fragment shader
-  // has no view-space position of its own (imposters compute theirs).
-  if (!Contains(fragmentShader, HaveVertexVC))
-  {
-    need(vertexShader, "vertex", VertexTag);
-  }
   need(fragmentShader, "fragment", LightTag);
   need(fragmentShader, "fragment", CoincidentTag);
   need(vertexShader, "vertex", "void main()");
@@ -59,9 +54,7 @@ std::string vtkGBufferShaderInjection::GetMissingTags(
 std::string vtkGBufferShaderInjection::AddTags(
   std::string& vertexShader, std::string& geometryShader, std::string& fragmentShader)
 {
-  // The vertex position tag is checked by Fill(): only then is it known
-  // whether the fragment shader has a view-space position of its own.
-  std::string missing = GetMissingTags(vertexShader, fragmentShader + HaveVertexVC);
+  const std::string missing = GetMissingTags(vertexShader, fragmentShader);
   // Own tags, filled by Fill() once VTK has written its code: after the
   // position (gl_Position is set), after the lighting (to capture the
   // texture that VTK multiplies in afterwards), and at the very end.
@@ -79,10 +72,9 @@ std::string vtkGBufferShaderInjection::AddTags(
 }
 
 //------------------------------------------------------------------------------
-std::string vtkGBufferShaderInjection::Fill(std::string& vertexShader,
-  std::string& geometryShader, std::string& fragmentShader, const int attachments[])
+void vtkGBufferShaderInjection::Fill(std::string& vertexShader, std::string& geometryShader,
+  std::string& fragmentShader, const int attachments[])
 {
-  std::string missing;
   using Targets = vtkGBufferTargets;
   auto output = [&](int target) -> std::string
   { return "gl_FragData[" + std::to_string(attachments[target]) + "]"; };
@@ -94,16 +86,26 @@ std::string vtkGBufferShaderInjection::Fill(std::string& vertexShader,
   // rasterizers, so no varying is added when VTK already interpolates that
   // position (lit shaders): last frame's clip position is then computed in
   // the fragment shader, exactly, since it is linear in the view position.
+  // Imposters (spheres, sticks) compute the position of the surface they
+  // draw in the fragment shader, as vertexVC. Where VTK's vertex (or
+  // geometry) shader lacks the position tag (point-Gaussian splats), the
+  // position comes back from the window position and depth.
   const bool needPosition = wantDepth || wantVelocity;
   const bool haveVertexVC = Contains(fragmentShader, HaveVertexVC);
+  const bool vertexTagged = Contains(vertexShader, "//VTK::GBuffer::Impl") &&
+    (geometryShader.empty() || Contains(geometryShader, "//VTK::GBuffer::Impl"));
   std::string fsDecl = vtkGBufferCommon;
+  fsDecl += "uniform vec2 gbViewportSize;\n";
   std::string positionVC = "vertexVC.xyz";
-  if (needPosition && !haveVertexVC)
+  if (needPosition && !haveVertexVC && !vertexTagged)
   {
-    if (!Contains(vertexShader, "//VTK::GBuffer::Impl"))
-    {
-      missing = std::string("vertex:") + VertexTag;
-    }
+    fsDecl += vtkGBufferWindowPositionFS;
+    vtkShaderProgram::Substitute(fragmentShader, "//VTK::GBuffer::Impl",
+      "vec3 gbPositionVC = gbWindowPositionVC(gbViewportSize);\n  //VTK::GBuffer::Impl", false);
+    positionVC = "gbPositionVC";
+  }
+  else if (needPosition && !haveVertexVC)
+  {
     std::string vsDecl = "out vec3 gbVertexVCVSOutput;\n";
     if (!Contains(vertexShader, "uniform mat4 MCVCMatrix"))
     {
@@ -171,5 +173,4 @@ std::string vtkGBufferShaderInjection::Fill(std::string& vertexShader,
       "  " + output(Targets::VELOCITY) + " = vec4(gbVelocity(" + positionVC + "), 0.0, 1.0);\n";
   }
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::GBuffer::Impl", impl, false);
-  return missing;
 }

@@ -29,17 +29,16 @@ class VTK_WRAPEXCLUDE VTKRENDERINGDEFERRED_EXPORT vtkGBufferShaderInjection
 public:
   /**
    * VTK's tags this injection needs, or "" if all are there, as a
-   * space-separated list ("vertex://VTK::PositionVC::Impl ..."). The vertex
-   * position tag is needed only where the fragment shader has no view-space
-   * position of its own (imposters, which compute theirs, do).
+   * space-separated list ("fragment://VTK::Light::Impl ..."). VTK's vertex
+   * position tag is used where there is one, but not needed: without it
+   * the position comes from the window position and depth.
    */
   static std::string GetMissingTags(
     const std::string& vertexShader, const std::string& fragmentShader);
 
   /**
    * Before VTK's substitutions: add this module's tags next to VTK's.
-   * Returns the fragment tags GetMissingTags() names ("" on success); the
-   * vertex position tag is checked by Fill().
+   * Returns GetMissingTags() of the sources given ("" on success).
    */
   static std::string AddTags(
     std::string& vertexShader, std::string& geometryShader, std::string& fragmentShader);
@@ -47,10 +46,8 @@ public:
   /**
    * After VTK's substitutions: write the outputs. `attachments` gives the
    * colour attachment of each vtkGBufferTargets::Target (-1: none).
-   * Returns the vertex tag if the fragment shader needed a position from
-   * the vertex shader and it had none ("" on success).
    */
-  static std::string Fill(std::string& vertexShader, std::string& geometryShader,
+  static void Fill(std::string& vertexShader, std::string& geometryShader,
     std::string& fragmentShader, const int attachments[]);
 };
 

@@ -1,9 +1,9 @@
 // vtkGBufferVelocityFS.glsl: the VELOCITY channel, added to VTK's mapper
 // fragment shaders by vtkGBufferShaderInjection. Pixels per frame: where a
-// point is drawn now minus where it was drawn last frame.
+// point is drawn now minus where it was drawn last frame. Needs the
+// uniform vec2 gbViewportSize (declared by the injection).
 uniform mat4 gbPrevVCToClip; // this frame's view coordinates to last frame's clip
 uniform int gbMoving;        // 0: the prop did not move relative to the camera
-uniform vec2 gbViewportSize;
 
 vec2 gbVelocity(vec3 positionVC)
 {

@@ -29,6 +29,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestDeferredPipelineReport.cxx,NO_VALID
   TestGBufferShaderInjection.cxx,NO_VALID
   TestGBufferGlyphs.cxx,NO_VALID
+  TestGBufferPointGaussian.cxx,NO_VALID
   TestGBufferCompositeBlocks.cxx,NO_VALID
   TestRealDataCaffeine.cxx,NO_VALID
   TestDeferredMotionTracker.cxx,NO_VALID

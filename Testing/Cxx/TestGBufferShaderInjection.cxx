@@ -19,19 +19,13 @@ int TestGBufferShaderInjection(int, char*[])
   const std::string missing =
     vtkGBufferShaderInjection::GetMissingTags("void main() {}", "void main() {}");
   std::printf("tags missing from a bare shader: %s\n", missing.c_str());
-  check(missing.find("//VTK::PositionVC::Impl") != std::string::npos &&
-      missing.find("//VTK::Light::Impl") != std::string::npos &&
+  check(missing.find("//VTK::Light::Impl") != std::string::npos &&
       missing.find("//VTK::Coincident::Impl") != std::string::npos,
     "a shader without VTK's tags is reported");
-  check(vtkGBufferShaderInjection::GetMissingTags("//VTK::PositionVC::Impl\nvoid main() {}",
+  check(vtkGBufferShaderInjection::GetMissingTags("void main() {}",
           "//VTK::Light::Impl\n//VTK::Coincident::Impl\nvoid main() {}")
           .empty(),
     "a shader with the tags passes");
-  check(vtkGBufferShaderInjection::GetMissingTags("void main() {}",
-          "vec4 vertexVC = vertexVCVSOutput;\n//VTK::Light::Impl\n//VTK::Coincident::Impl\n"
-          "void main() {}")
-          .empty(),
-    "an imposter's fragment shader needs no vertex position");
 
   // VTK's real shaders, every variant the demo scene and a point cloud use.
   vtkNew<vtkRenderer> renderer;
