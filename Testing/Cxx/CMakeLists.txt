@@ -21,6 +21,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestRealDataCarotid.cxx
   TestRealDataMultiblock.cxx
   TestRealDataViewports.cxx
+  TestRealDataCaffeine.cxx
   TestGBufferVelocityActor.cxx,NO_VALID
   TestGBufferVelocityCamera.cxx,NO_VALID
   TestGBufferTracker.cxx,NO_VALID
@@ -31,7 +32,6 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestGBufferGlyphs.cxx,NO_VALID
   TestGBufferPointGaussian.cxx,NO_VALID
   TestGBufferCompositeBlocks.cxx,NO_VALID
-  TestRealDataCaffeine.cxx,NO_VALID
   TestDeferredMotionTracker.cxx,NO_VALID
   TestGBufferNormalAccuracy.cxx,NO_VALID
   TestGBufferPositionReconstruction.cxx,NO_VALID
