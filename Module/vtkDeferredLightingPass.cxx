@@ -59,7 +59,7 @@ void SphereBounds(const double* p, const double* c, double r, double lo[2], doub
   const bool perspective = p[14] != 0.0;
   for (int k = 0; k < 2; ++k)
   {
-    const double scale = p[5 * k];    // P00 or P11
+    const double scale = p[5 * k];     // P00 or P11
     const double shear = p[4 * k + 2]; // P02 or P12 (off-axis projections)
     if (!perspective)
     {
@@ -350,7 +350,8 @@ void vtkDeferredLightingPass::UpdateLights(
     }
   }
   this->NumberOfTileEntries = static_cast<int>(internals.TileIndices.size());
-  const size_t rows = std::max<size_t>(1, (internals.TileIndices.size() + TileIndexWidth - 1) / TileIndexWidth);
+  const size_t rows =
+    std::max<size_t>(1, (internals.TileIndices.size() + TileIndexWidth - 1) / TileIndexWidth);
   internals.TileIndices.resize(rows * TileIndexWidth, 0.f);
 }
 
@@ -401,8 +402,7 @@ bool vtkDeferredLightingPass::RenderLighting(
   int viewport[4];
   vtkGBufferPass::GetRenderViewport(s, viewport);
   if (!renWin || !gbuffer || gbuffer->GetWidth() != viewport[2] ||
-    gbuffer->GetHeight() != viewport[3] ||
-    !gbuffer->GetChannelTexture(vtkGBufferPass::MATERIAL) ||
+    gbuffer->GetHeight() != viewport[3] || !gbuffer->GetChannelTexture(vtkGBufferPass::MATERIAL) ||
     !gbuffer->GetChannelTexture(vtkGBufferPass::NORMAL) ||
     !gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH) ||
     !gbuffer->GetChannelTexture(vtkGBufferPass::ALBEDO))
@@ -438,7 +438,7 @@ bool vtkDeferredLightingPass::RenderLighting(
       : (occlusion == 2 ? "colorFactor = gbAmbientOcclusion(pixel);" : "");
     if (occlusion && !occludeUnlit)
     {
-      occlude = "if (material.a >= 0.0) { " + occlude + " }"; // unlit keeps its colour
+      occlude = "if (gbIsOccludable(material.a)) { " + occlude + " }"; // unlit keeps its colour
     }
     vtkShaderProgram::Substitute(fs, "//VTK::AmbientOcclusion::Impl", occlude);
     internals.Quad.reset(new vtkOpenGLQuadHelper(renWin, nullptr, fs.c_str(), ""));
@@ -463,8 +463,7 @@ bool vtkDeferredLightingPass::RenderLighting(
   }
   Upload(internals.LightTexture, TexelsPerLight, std::max(this->NumberOfLights, 1), 4,
     internals.LightTexels.data());
-  Upload(internals.TileTexture, internals.TilesX, internals.TilesY, 2,
-    internals.TileRanges.data());
+  Upload(internals.TileTexture, internals.TilesX, internals.TilesY, 2, internals.TileRanges.data());
   Upload(internals.TileIndexTexture, TileIndexWidth,
     static_cast<int>(internals.TileIndices.size() / TileIndexWidth), 1,
     internals.TileIndices.data());
@@ -532,8 +531,8 @@ void vtkDeferredLightingPass::ReleaseGraphicsResources(vtkWindow* w)
     internals.Quad->ReleaseGraphicsResources(w);
     internals.Quad.reset();
   }
-  for (auto* texture : { &internals.LightTexture, &internals.TileTexture,
-         &internals.TileIndexTexture })
+  for (auto* texture :
+    { &internals.LightTexture, &internals.TileTexture, &internals.TileIndexTexture })
   {
     if (*texture)
     {

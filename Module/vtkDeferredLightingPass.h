@@ -8,8 +8,9 @@
  * directional and positional, spot cones and exponents, attenuation,
  * intensity, colours, switched-off lights, the automatic headlight), then
  * lets VTK draw what the G-buffer does not hold: props it cannot represent
- * (PBR materials, imposter mappers; drawn by VTK's forward path against the
- * G-buffer depth), translucent props, volumes and overlays. An application
+ * (emissive splats, mappers other than VTK's; drawn by VTK's forward path
+ * against the G-buffer depth), translucent props, volumes and overlays.
+ * PBR materials are held pre-lit: VTK's own shader lights them. An application
  * can switch it on without its images changing.
  *
  * Cost grows with lights x covered pixels, not lights x objects. Positional
@@ -119,8 +120,7 @@ public:
 
   /**
    * The props of the last frame that were drawn by VTK's forward path
-   * instead of the G-buffer (see vtkGBufferPass::CanHold(): PBR materials,
-   * imposter mappers, props that are not poly-data actors). Valid until the
+   * instead of the G-buffer (see vtkGBufferPass::CanHold()). Valid until the
    * next Render().
    */
   vtkPropCollection* GetForwardProps();

@@ -229,10 +229,6 @@ std::string Describe(vtkProp* prop)
   if (vtkActor* actor = vtkActor::SafeDownCast(prop))
   {
     mapper = actor->GetMapper();
-    if (actor->GetProperty()->GetInterpolation() == VTK_PBR)
-    {
-      return text + " (PBR material)";
-    }
   }
   else if (vtkVolume* volume = vtkVolume::SafeDownCast(prop))
   {

@@ -323,6 +323,7 @@ bool vtkDeferredSSAOPass::DrawOcclusion(
   if (!internals.DisplayQuad)
   {
     fs = vtkSSAODisplayFS;
+    vtkShaderProgram::Substitute(fs, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
     vtkShaderProgram::Substitute(fs, "//VTK::AmbientOcclusion::Dec",
       "uniform sampler2D gbViewDepthTexture;\n" + vtkDeferredSSAOPass::GetSampleShaderCode());
   }

@@ -13,6 +13,8 @@
 #include "vtkDataSetMapper.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkImageSlice.h"
+#include "vtkImageSliceMapper.h"
 #include "vtkLightsPass.h"
 #include "vtkMath.h"
 #include "vtkMatrix3x3.h"
@@ -373,8 +375,15 @@ bool vtkGBufferPass::CanHold(vtkProp* prop)
     }
     return all && parts > 0;
   }
+  if (vtkImageSlice* slice = vtkImageSlice::SafeDownCast(prop))
+  {
+    // VTK draws an image slice as a textured polygon through poly-data
+    // actors of its own, which it gives the slice's keys.
+    return slice->GetMapper() && slice->GetMapper()->IsA("vtkOpenGLImageSliceMapper") &&
+      !slice->HasTranslucentPolygonalGeometry();
+  }
   vtkActor* actor = vtkActor::SafeDownCast(prop);
-  if (!actor || !actor->GetMapper() || actor->GetProperty()->GetInterpolation() == VTK_PBR)
+  if (!actor || !actor->GetMapper())
   {
     return false;
   }
@@ -537,18 +546,21 @@ void vtkGBufferPass::ReportMissingTags(vtkAbstractMapper* mapper, const std::str
 
 //------------------------------------------------------------------------------
 bool vtkGBufferPass::PostReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
-  std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* vtkNotUsed(prop))
+  std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop)
 {
   if (!vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
   {
     return true;
   }
+  vtkActor* actor = vtkActor::SafeDownCast(prop);
+  const bool prelit = actor && actor->GetProperty()->GetInterpolation() == VTK_PBR;
   int attachments[vtkGBufferTargets::NUMBER_OF_TARGETS];
   for (int t = 0; t < vtkGBufferTargets::NUMBER_OF_TARGETS; ++t)
   {
     attachments[t] = this->Internals->Targets->GetAttachment(t);
   }
-  vtkGBufferShaderInjection::Fill(vertexShader, geometryShader, fragmentShader, attachments);
+  vtkGBufferShaderInjection::Fill(
+    vertexShader, geometryShader, fragmentShader, attachments, prelit);
   return true;
 }
 
@@ -785,10 +797,11 @@ bool vtkGBufferPass::ReadChannel(int channel, vtkImageData* output)
       auto lighting = NewArray("Lighting", 1, n);
       for (vtkIdType i = 0; i < n; ++i)
       {
-        const bool lit = material[4 * i + 3] >= 0.f;
+        // C++ twin of the markers of gbIsOccludable() in vtkGBufferCommon.glsl.
+        const float a = material[4 * i + 3];
         specular->SetTypedTuple(i, &material[4 * i]);
-        power->SetValue(i, lit ? material[4 * i + 3] : 0.f);
-        lighting->SetValue(i, lit ? 1.f : 0.f);
+        power->SetValue(i, a >= 0.f ? a : 0.f);
+        lighting->SetValue(i, a >= 0.f ? 1.f : (a < -1.5f ? 2.f : 0.f));
       }
       pd->SetScalars(specular);
       pd->AddArray(power);

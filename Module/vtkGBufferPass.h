@@ -29,9 +29,10 @@
  *   projections and keeps float precision at near/far ratios of 1e8.
  *   Background pixels have window depth 1 and view depth 0.
  * - MATERIAL: specular colour (coefficient times colour) and specular power,
- *   RGBA16F. A negative power marks a fragment that VTK draws unlit
+ *   RGBA16F. A power of -1 marks a fragment that VTK draws unlit
  *   (lighting off, or lines and points without normals); VTK then shows
- *   ambient + diffuse colour.
+ *   ambient + diffuse colour. -2 marks a pre-lit fragment: VTK's own shader
+ *   lit it (PBR materials), and ALBEDO's diffuse colour holds that colour.
  * - VELOCITY: screen-space velocity in pixels per frame, +x right, +y up:
  *   where a surface point is drawn now minus where it was drawn in this
  *   pass's previous Render() (RG32F). Computed from the camera's previous
@@ -43,7 +44,7 @@
  *   channel, so a pass can request it on the first moving frame only.
  *
  * Only opaque geometry of props the G-buffer can hold (CanHold(): actors
- * with VTK's poly-data mappers and non-PBR materials) goes into it; the
+ * drawn through VTK's poly-data mappers) goes into it; the
  * others keep VTK's forward path. After filling the G-buffer, the pass
  * shows one channel (SetDisplayChannel()) in the renderer's viewport and
  * writes the G-buffer depth there, then lets VTK draw the forward props,
@@ -182,10 +183,13 @@ public:
 
   /**
    * Whether the G-buffer can hold a prop's opaque geometry: a vtkActor with
-   * a vtkOpenGLPolyDataMapper (not an imposter sphere or stick mapper), a
-   * vtkDataSetMapper or a vtkGlyph3DMapper, and a non-PBR property; or a vtkAssembly or
-   * vtkPropAssembly all of whose parts are such actors. Other props keep VTK's forward path: they are left
-   * out of the G-buffer and drawn by RenderForwardProps().
+   * a vtkOpenGLPolyDataMapper (sphere and stick imposters included; PBR
+   * materials are held pre-lit), a vtkDataSetMapper, a vtkGlyph3DMapper, a
+   * vtkMoleculeMapper, or a vtkPointGaussianMapper drawing opaque points or
+   * splats; an opaque vtkImageSlice with VTK's image slice mapper; or a
+   * vtkAssembly or vtkPropAssembly all of whose parts are held. Other props
+   * keep VTK's forward path: they are left out of the G-buffer and drawn by
+   * RenderForwardProps().
    */
   static bool CanHold(vtkProp* prop);
 
@@ -234,7 +238,7 @@ public:
    *   arrays "WindowDepth" (the depth attachment) and "Position"
    *   (reconstructed view-space position, 0 on the background).
    * - MATERIAL: scalars "SpecularColor" (RGB), arrays "SpecularPower" and
-   *   "Lighting" (1 lit, 0 unlit).
+   *   "Lighting" (1 lit, 0 unlit, 2 pre-lit: VTK's own shader lit it).
    * - VELOCITY: scalars "Velocity" (pixels per frame, +x right, +y up).
    * Returns false with a warning when the channel is unknown, was not
    * requested, or nothing has been rendered yet. Needs the render window's

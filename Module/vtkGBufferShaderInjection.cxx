@@ -73,7 +73,7 @@ std::string vtkGBufferShaderInjection::AddTags(
 
 //------------------------------------------------------------------------------
 void vtkGBufferShaderInjection::Fill(std::string& vertexShader, std::string& geometryShader,
-  std::string& fragmentShader, const int attachments[])
+  std::string& fragmentShader, const int attachments[], bool prelit)
 {
   using Targets = vtkGBufferTargets;
   auto output = [&](int target) -> std::string
@@ -133,23 +133,32 @@ void vtkGBufferShaderInjection::Fill(std::string& vertexShader, std::string& geo
   InsertBeforeMain(fragmentShader, fsDecl);
 
   // What VTK's lighting multiplies by after lighting (the actor texture) is
-  // caught by letting the texture code act on white.
-  vtkShaderProgram::Substitute(fragmentShader, "//VTK::GBufferLight::Impl",
-    "gl_FragData[0] = vec4(1.0, 1.0, 1.0, gl_FragData[0].a);\n", false);
+  // caught by letting the texture code act on white. A pre-lit fragment
+  // (VTK's own shader lights it: PBR) keeps VTK's lit colour instead, as
+  // its diffuse colour, with no ambient.
+  if (!prelit)
+  {
+    vtkShaderProgram::Substitute(fragmentShader, "//VTK::GBufferLight::Impl",
+      "gl_FragData[0] = vec4(1.0, 1.0, 1.0, gl_FragData[0].a);\n", false);
+  }
+  vtkShaderProgram::Substitute(fragmentShader, "//VTK::GBufferLight::Impl", "", false);
 
   // VTK declares a normal only when it lights the fragment (light
   // complexity > 0); without one VTK draws ambient + diffuse unlit.
   const bool lit = Contains(fragmentShader, "normalVCVSOutput");
   const bool hasSpecular =
     Contains(fragmentShader, "specularColor") && Contains(fragmentShader, "specularPower");
-  std::string impl = "vec3 gbModulation = gl_FragData[0].rgb;\n";
+  std::string impl = "vec4 gbColor = gl_FragData[0];\n";
   if (attachments[Targets::DIFFUSE] >= 0)
   {
-    impl += "  " + output(Targets::DIFFUSE) + " = vec4(diffuseColor * gbModulation, opacity);\n";
+    impl += "  " + output(Targets::DIFFUSE) +
+      (prelit ? " = vec4(gbColor.rgb, gbColor.a);\n"
+              : " = vec4(diffuseColor * gbColor.rgb, opacity);\n");
   }
   if (attachments[Targets::AMBIENT] >= 0)
   {
-    impl += "  " + output(Targets::AMBIENT) + " = vec4(ambientColor * gbModulation, 1.0);\n";
+    impl += "  " + output(Targets::AMBIENT) +
+      (prelit ? " = vec4(0.0, 0.0, 0.0, 1.0);\n" : " = vec4(ambientColor * gbColor.rgb, 1.0);\n");
   }
   if (attachments[Targets::NORMAL] >= 0)
   {
@@ -162,10 +171,13 @@ void vtkGBufferShaderInjection::Fill(std::string& vertexShader, std::string& geo
   }
   if (attachments[Targets::MATERIAL] >= 0)
   {
+    // The alpha marks how the fragment is lit (gbIsOccludable() in
+    // vtkGBufferCommon.glsl): specular power, -1 unlit, -2 pre-lit.
     impl += "  " + output(Targets::MATERIAL) +
-      (lit && hasSpecular
-          ? " = vec4(specularColor * gbModulation, specularPower);\n"
-          : (lit ? " = vec4(0.0, 0.0, 0.0, 1.0);\n" : " = vec4(0.0, 0.0, 0.0, -1.0);\n"));
+      (prelit ? " = vec4(0.0, 0.0, 0.0, -2.0);\n"
+              : (lit && hasSpecular ? " = vec4(specularColor * gbColor.rgb, specularPower);\n"
+                                    : (lit ? " = vec4(0.0, 0.0, 0.0, 1.0);\n"
+                                           : " = vec4(0.0, 0.0, 0.0, -1.0);\n")));
   }
   if (wantVelocity)
   {

@@ -46,9 +46,11 @@ public:
   /**
    * After VTK's substitutions: write the outputs. `attachments` gives the
    * colour attachment of each vtkGBufferTargets::Target (-1: none).
+   * `prelit`: VTK's own shader lights the fragment (PBR); its lit colour
+   * is stored as the diffuse colour and the fragment marked pre-lit.
    */
   static void Fill(std::string& vertexShader, std::string& geometryShader,
-    std::string& fragmentShader, const int attachments[]);
+    std::string& fragmentShader, const int attachments[], bool prelit = false);
 };
 
 #endif

@@ -3,6 +3,16 @@
 // replacements) and every pass that reads the G-buffer. Keep the C++ twins in
 // vtkGBufferPass.cxx (DecodeNormal, ReconstructViewPosition) in step.
 
+// The MATERIAL channel's alpha: the specular power of a fragment the
+// deferred lighting lights (>= 0), -1 for one VTK draws unlit (lighting
+// off, lines without normals: ambient + diffuse), -2 for one VTK's own
+// shader has lit (PBR: the diffuse colour holds the lit colour).
+// Ambient occlusion darkens all but the unlit ones.
+bool gbIsOccludable(float materialAlpha)
+{
+  return materialAlpha >= 0.0 || materialAlpha < -1.5;
+}
+
 vec2 gbSignNotZero(vec2 v)
 {
   return vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0);

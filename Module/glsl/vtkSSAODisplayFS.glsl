@@ -4,11 +4,13 @@
 
 //VTK::Output::Dec
 
+//VTK::GBufferCommon::Dec
+
 in vec2 texCoord;
 
 uniform sampler2D gbDepthTexture;
 uniform sampler2D gbMaterialTexture; // read when skipUnlit
-uniform int skipUnlit;               // unlit fragments (power < 0) keep their colour
+uniform int skipUnlit;               // unlit fragments keep their colour
 uniform vec2 gbSize;
 uniform float depthOffset;           // toward the camera, to pass a depth test against itself
 
@@ -23,7 +25,7 @@ void main()
     discard;
   }
   float ao = 1.0;
-  if (skipUnlit == 0 || texelFetch(gbMaterialTexture, pixel, 0).a >= 0.0)
+  if (skipUnlit == 0 || gbIsOccludable(texelFetch(gbMaterialTexture, pixel, 0).a))
   {
     ao = gbAmbientOcclusion(pixel);
   }

@@ -1,7 +1,7 @@
 // Regression image: a mixed scene lit by coloured lights through the
-// deferred lighting pass, with what the G-buffer does not hold drawn by VTK:
-// a PBR sphere (forward path), a translucent sphere, a scalar bar and text
-// overlays, and a second renderer in another layer (axes, VTK's own passes).
+// deferred lighting pass, with a PBR sphere (held pre-lit: VTK's own
+// shader lights it) and what the G-buffer does not hold drawn by VTK: a
+// translucent sphere, a scalar bar and text overlays, and a second renderer in another layer (axes, VTK's own passes).
 #include "vtkDeferredLightingTestUtilities.h"
 
 #include "vtkAxesActor.h"

@@ -29,9 +29,9 @@ int TestDeferredLightingParity(int, char*[])
   auto window = vtkGBufferTest::MakeWindow(renderer, 300, 200);
   vtkDeferredDemo::Scene scene = vtkDeferredDemo::AddScene(renderer);
   vtkNew<vtkDeferredLightingPass> lighting;
-  int expectedForward = 0;
 
-  auto run = [&](const char* label) {
+  auto run = [&](const char* label)
+  {
     const vtkDeferredLightingTest::Difference d =
       vtkDeferredLightingTest::CompareWithForward(window, renderer, lighting, label);
     check(d.Covered > 10000, (std::string(label) + ": scene covers the view").c_str());
@@ -41,8 +41,8 @@ int TestDeferredLightingParity(int, char*[])
     // The picture must come from the G-buffer, not from a forward fallback.
     check(lighting->GetGBufferPass()->GetNumberOfGBufferDraws() >= 5,
       (std::string(label) + ": props drawn into the G-buffer").c_str());
-    check(lighting->GetForwardProps()->GetNumberOfItems() == expectedForward,
-      (std::string(label) + ": forward props as expected").c_str());
+    check(lighting->GetForwardProps()->GetNumberOfItems() == 0,
+      (std::string(label) + ": no forward props").c_str());
   };
 
   // VTK's automatic headlight (light complexity 1).
@@ -98,7 +98,7 @@ int TestDeferredLightingParity(int, char*[])
   renderer->AddLight(spot);
   run("mixed lights");
 
-  // A PBR actor takes VTK's forward path, depth tested against the G-buffer.
+  // A PBR actor is held pre-lit: VTK's own shader lights it into the G-buffer.
   vtkNew<vtkSphereSource> ball;
   ball->SetCenter(-8, -12, 0);
   ball->SetRadius(4);
@@ -110,13 +110,11 @@ int TestDeferredLightingParity(int, char*[])
   pbr->GetProperty()->SetMetallic(0.5);
   pbr->GetProperty()->SetRoughness(0.4);
   renderer->AddActor(pbr);
-  expectedForward = 1;
   run("mixed lights + PBR actor");
-  check(lighting->GetForwardProps()->IsItemPresent(pbr) != 0, "the PBR actor took the forward path");
+  check(lighting->GetForwardProps()->IsItemPresent(pbr) == 0, "the PBR actor is held");
 
   // Lighting off on every actor.
   renderer->RemoveActor(pbr);
-  expectedForward = 0;
   for (vtkActor* actor : { scene.Isosurface.Get(), scene.Ground.Get(), scene.OpenSphere.Get(),
          scene.Outline.Get(), scene.Cube.Get() })
   {

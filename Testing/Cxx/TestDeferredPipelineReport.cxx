@@ -10,6 +10,7 @@
 #include "vtkDeferredPipeline.h"
 #include "vtkImageData.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPointGaussianMapper.h"
 #include "vtkProperty.h"
 #include "vtkRTAnalyticSource.h"
 #include "vtkSmartVolumeMapper.h"
@@ -218,30 +219,32 @@ int TestDeferredPipelineReport(int, char*[])
         std::string(report->GetForwardProp(i)) == "vtkVolume (vtkSmartVolumeMapper)";
     }
     check(volumeListed, "the volume is listed as drawn forward");
+    // Emissive splats add up (no G-buffer can hold them): drawn forward.
     vtkNew<vtkSphereSource> ball;
-    vtkNew<vtkPolyDataMapper> ballMapper;
-    ballMapper->SetInputConnection(ball->GetOutputPort());
-    vtkNew<vtkActor> metal;
-    metal->SetMapper(ballMapper);
-    metal->GetProperty()->SetInterpolationToPBR();
-    renderer->AddActor(metal);
+    vtkNew<vtkPointGaussianMapper> glowMapper;
+    glowMapper->SetInputConnection(ball->GetOutputPort());
+    glowMapper->SetScaleFactor(0.05);
+    glowMapper->EmissiveOn();
+    vtkNew<vtkActor> glow;
+    glow->SetMapper(glowMapper);
+    renderer->AddActor(glow);
     vtkNew<vtkTest::ErrorObserver> warnings;
     pipeline->AddObserver(vtkCommand::WarningEvent, warnings);
     window->Render();
     check(warnings->GetWarning() != 0 &&
-        warnings->GetWarningMessage().find("Actor (PBR material)") != std::string::npos,
-      "a PBR actor is warned about");
+        warnings->GetWarningMessage().find("PointGaussianMapper") != std::string::npos,
+      "emissive splats are warned about");
     warnings->Clear();
     window->Render();
     check(warnings->GetWarning() == 0, "once");
-    bool pbrListed = false;
+    bool glowListed = false;
     for (int i = 0; i < report->GetNumberOfForwardProps(); ++i)
     {
-      pbrListed = pbrListed ||
-        std::string(report->GetForwardProp(i)).find("Actor (PBR material)") != std::string::npos;
+      glowListed = glowListed ||
+        std::string(report->GetForwardProp(i)).find("PointGaussianMapper") != std::string::npos;
     }
-    check(pbrListed, "and listed in the report");
-    renderer->RemoveActor(metal);
+    check(glowListed, "and listed in the report");
+    renderer->RemoveActor(glow);
     pipeline->ReleaseGraphicsResources(window);
   }
   return check.ExitCode();

@@ -1,10 +1,11 @@
 """Python use of vtkDeferredLightingPass: the deferred picture of a lit scene
-matches VTK's forward one, a PBR actor is reported as taking the forward
-path, and the G-buffer is reachable."""
+matches VTK's forward one, a PBR actor is held pre-lit (VTK's own shader
+lights it; the G-buffer marks its pixels), and the G-buffer is reachable."""
 
 from vtkmodules.vtkFiltersSources import vtkPlaneSource, vtkSphereSource
 from vtkmodules.vtkRenderingCore import (vtkActor, vtkLight, vtkPolyDataMapper)
 from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
+from vtkmodules.vtkCommonDataModel import vtkImageData
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
@@ -36,7 +37,6 @@ for source, colour, pbr in ((plane, (0.7, 0.7, 0.7), False),
     actor.GetProperty().SetSpecularPower(20)
     if pbr:
         actor.GetProperty().SetInterpolationToPBR()
-        pbrActor = actor
     renderer.AddActor(actor)
 
 lamp = vtkLight()
@@ -68,8 +68,14 @@ difference = abs(forward - deferred)
 print("max difference %d/255, mean %.4f/255" % (difference.max(), difference.mean()))
 check(difference.max() <= 3, "deferred picture within 3/255 of VTK's")
 check(difference.mean() <= 0.5, "mean difference within 0.5/255")
-check(lighting.GetForwardProps().GetNumberOfItems() == 1, "one forward prop")
-check(lighting.GetForwardProps().IsItemPresent(pbrActor) != 0, "the PBR actor is forward")
+check(lighting.GetForwardProps().GetNumberOfItems() == 0, "no forward prop")
+material = vtkImageData()
+check(lighting.GetGBufferPass().ReadChannel(vtkGBufferPass.MATERIAL, material),
+      "the material channel reads back")
+marks = vtk_to_numpy(material.GetPointData().GetArray("Lighting"))
+print("pre-lit pixels: %d, lit: %d" % ((marks == 2).sum(), (marks == 1).sum()))
+check((marks == 2).sum() > 100, "the PBR sphere's pixels are marked pre-lit")
+check((marks == 1).sum() > 2000, "the others are lit by the lighting pass")
 check(lighting.GetNumberOfLights() == 1, "one light")
 check(vtkDeferredLightingPass.GetLightRange(lamp) > 0, "the attenuated lamp has a range")
 
