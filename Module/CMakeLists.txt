@@ -5,6 +5,7 @@ set(classes
   vtkDeferredPipeline
   vtkDeferredPropCompositor
   vtkDeferredSSAOPass
+  vtkGBufferForwardDepth
   vtkGBufferPass
   vtkGBufferShaderInjection
   vtkGBufferTargets
@@ -15,6 +16,7 @@ set(shader_files
   glsl/vtkDeferredLightingFS.glsl
   glsl/vtkGBufferCommon.glsl
   glsl/vtkGBufferDisplayFS.glsl
+  glsl/vtkGBufferForwardDepthFS.glsl
   glsl/vtkGBufferVelocityFS.glsl
   glsl/vtkGBufferWindowPositionFS.glsl
   glsl/vtkMotionBlurCommon.glsl

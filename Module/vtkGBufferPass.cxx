@@ -3,6 +3,7 @@
 #include "vtkDeferredMotionTracker.h"
 #include "vtkDeferredPassUtilities.h"
 #include "vtkDeferredPropCompositor.h"
+#include "vtkGBufferForwardDepth.h"
 #include "vtkGBufferShaderInjection.h"
 #include "vtkGBufferTargets.h"
 
@@ -62,6 +63,7 @@ public:
   vtkNew<vtkGBufferTargets> Targets;
   vtkNew<vtkDeferredMotionTracker> Tracker;
   vtkNew<vtkDeferredPropCompositor> Compositor;
+  vtkNew<vtkGBufferForwardDepth> ForwardDepth;
   vtkNew<vtkMatrix4x4> Projection; // of the last frame, row-major
   vtkNew<vtkPropCollection> NoProps;
   std::unique_ptr<vtkOpenGLQuadHelper> DisplayQuad;
@@ -206,7 +208,8 @@ bool vtkGBufferPass::GetMotionDetected()
 //------------------------------------------------------------------------------
 vtkTypeInt64 vtkGBufferPass::GetAllocatedBytes() const
 {
-  return this->Internals->Targets->GetAllocatedBytes();
+  return this->Internals->Targets->GetAllocatedBytes() +
+    this->Internals->ForwardDepth->GetAllocatedBytes();
 }
 
 //------------------------------------------------------------------------------
@@ -468,6 +471,9 @@ void vtkGBufferPass::RenderGeometry(const vtkRenderState* s)
   geometryPass->Render(&state);
   this->PostRender(&state);
   this->NumberOfRenderedProps += geometryPass->GetNumberOfRenderedProps();
+  // The forward props' depth, so that the effects see them as solid.
+  internals.ForwardDepth->Render(
+    s, internals.Compositor->GetForwardOpaqueProps(), internals.Targets, internals.Projection);
 }
 
 //------------------------------------------------------------------------------
@@ -619,6 +625,7 @@ void vtkGBufferPass::ReleaseGraphicsResources(vtkWindow* w)
   }
   internals.DefaultGeometryPass->ReleaseGraphicsResources(w);
   internals.Compositor->ReleaseGraphicsResources(w);
+  internals.ForwardDepth->ReleaseGraphicsResources(w);
   if (internals.DisplayQuad)
   {
     internals.DisplayQuad->ReleaseGraphicsResources(w);
@@ -801,7 +808,7 @@ bool vtkGBufferPass::ReadChannel(int channel, vtkImageData* output)
         const float a = material[4 * i + 3];
         specular->SetTypedTuple(i, &material[4 * i]);
         power->SetValue(i, a >= 0.f ? a : 0.f);
-        lighting->SetValue(i, a >= 0.f ? 1.f : (a < -1.5f ? 2.f : 0.f));
+        lighting->SetValue(i, a >= 0.f ? 1.f : (a > -1.5f ? 0.f : (a > -2.5f ? 2.f : 3.f)));
       }
       pd->SetScalars(specular);
       pd->AddArray(power);

@@ -33,6 +33,7 @@
  *   (lighting off, or lines and points without normals); VTK then shows
  *   ambient + diffuse colour. -2 marks a pre-lit fragment: VTK's own shader
  *   lit it (PBR materials), and ALBEDO's diffuse colour holds that colour.
+ *   -3 marks a pixel of a prop VTK draws forward (vtkGBufferForwardDepth).
  * - VELOCITY: screen-space velocity in pixels per frame, +x right, +y up:
  *   where a surface point is drawn now minus where it was drawn in this
  *   pass's previous Render() (RG32F). Computed from the camera's previous
@@ -45,7 +46,8 @@
  *
  * Only opaque geometry of props the G-buffer can hold (CanHold(): actors
  * drawn through VTK's poly-data mappers) goes into it; the
- * others keep VTK's forward path. After filling the G-buffer, the pass
+ * others keep VTK's forward path; their depth goes into it all the same
+ * (vtkGBufferForwardDepth). After filling the G-buffer, the pass
  * shows one channel (SetDisplayChannel()) in the renderer's viewport and
  * writes the G-buffer depth there, then lets VTK draw the forward props,
  * translucent props, volumes and overlays on top, so nothing is lost.
@@ -238,7 +240,8 @@ public:
    *   arrays "WindowDepth" (the depth attachment) and "Position"
    *   (reconstructed view-space position, 0 on the background).
    * - MATERIAL: scalars "SpecularColor" (RGB), arrays "SpecularPower" and
-   *   "Lighting" (1 lit, 0 unlit, 2 pre-lit: VTK's own shader lit it).
+   *   "Lighting" (1 lit, 0 unlit, 2 pre-lit: VTK's own shader lit it,
+   *   3 a forward prop's depth, see vtkGBufferForwardDepth).
    * - VELOCITY: scalars "Velocity" (pixels per frame, +x right, +y up).
    * Returns false with a warning when the channel is unknown, was not
    * requested, or nothing has been rendered yet. Needs the render window's

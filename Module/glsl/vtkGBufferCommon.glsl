@@ -6,11 +6,12 @@
 // The MATERIAL channel's alpha: the specular power of a fragment the
 // deferred lighting lights (>= 0), -1 for one VTK draws unlit (lighting
 // off, lines without normals: ambient + diffuse), -2 for one VTK's own
-// shader has lit (PBR: the diffuse colour holds the lit colour).
-// Ambient occlusion darkens all but the unlit ones.
+// shader has lit (PBR: the diffuse colour holds the lit colour), -3 for a
+// prop VTK draws forward over it (vtkGBufferForwardDepth: depth only).
+// Ambient occlusion darkens the lit and pre-lit ones.
 bool gbIsOccludable(float materialAlpha)
 {
-  return materialAlpha >= 0.0 || materialAlpha < -1.5;
+  return materialAlpha >= 0.0 || (materialAlpha < -1.5 && materialAlpha > -2.5);
 }
 
 vec2 gbSignNotZero(vec2 v)

@@ -32,6 +32,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestGBufferGlyphs.cxx,NO_VALID
   TestGBufferPointGaussian.cxx,NO_VALID
   TestGBufferImageSlice.cxx,NO_VALID
+  TestGBufferForwardDepth.cxx,NO_VALID
   TestGBufferCompositeBlocks.cxx,NO_VALID
   TestDeferredMotionTracker.cxx,NO_VALID
   TestGBufferNormalAccuracy.cxx,NO_VALID
