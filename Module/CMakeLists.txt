@@ -8,6 +8,7 @@ set(classes
   vtkGBufferForwardDepth
   vtkGBufferPass
   vtkGBufferShaderInjection
+  vtkGBufferVolumeFront
   vtkGBufferTargets
   vtkRadiusMotionBlurPass)
 
@@ -18,6 +19,7 @@ set(shader_files
   glsl/vtkGBufferDisplayFS.glsl
   glsl/vtkGBufferForwardDepthFS.glsl
   glsl/vtkGBufferVelocityFS.glsl
+  glsl/vtkGBufferVolumeFrontFS.glsl
   glsl/vtkGBufferWindowPositionFS.glsl
   glsl/vtkMotionBlurCommon.glsl
   glsl/vtkMotionBlurFS.glsl

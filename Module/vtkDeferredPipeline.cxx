@@ -9,6 +9,7 @@
 #include "vtkDeferredPropCompositor.h"
 #include "vtkDeferredSSAOPass.h"
 #include "vtkGBufferPass.h"
+#include "vtkGBufferVolumeFront.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkLightsPass.h"
@@ -78,6 +79,7 @@ public:
   vtkNew<vtkDeferredLightingPass> LightingPass;
   vtkNew<vtkDeferredSSAOPass> SSAOPass;
   vtkNew<vtkRadiusMotionBlurPass> BlurPass;
+  vtkNew<vtkGBufferVolumeFront> VolumeFront;
   vtkNew<vtkDeferredPropCompositor> Compositor;
   vtkNew<vtkDeferredFrameReport> Report;
   vtkSmartPointer<vtkSequencePass> ForwardOpaquePass;
@@ -275,6 +277,11 @@ vtkRadiusMotionBlurPass* vtkDeferredPipeline::GetMotionBlurPass()
   return this->Internals->BlurPass;
 }
 
+vtkGBufferVolumeFront* vtkDeferredPipeline::GetVolumeFront()
+{
+  return this->Internals->VolumeFront;
+}
+
 //------------------------------------------------------------------------------
 vtkDeferredFrameReport* vtkDeferredPipeline::GetFrameReport()
 {
@@ -334,6 +341,8 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   vtkDeferredSSAOPass* ssao = internals.SSAOPass;
   bool ssaoComputed = false;
   bool haveGBuffer = false;
+  vtkGBufferVolumeFront* volumeFront = internals.VolumeFront;
+  vtkGBufferVolumeFront* front = nullptr; // the volumes' front, when made this frame
 
   // ---- The stages after the G-buffer, in the order they run: what each
   // reads of the G-buffer, why it is left out ("" when it runs), what it
@@ -350,12 +359,20 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   };
   std::vector<Stage> stages;
   const int geometry = Bit(vtkGBufferPass::NORMAL) | Bit(vtkGBufferPass::DEPTH);
+  // Volumes' fronts, for the effects: SSAO's occluders, blur's motion.
+  const bool blurRuns = this->MotionBlur && motion;
+  const std::string frontWhyNot =
+    !this->SSAO && !blurRuns ? std::string("no effect reads it") : vtkGBufferVolumeFront::WhyNot(s);
+  stages.push_back({ "Volume front",
+    Bit(vtkGBufferPass::DEPTH) | (blurRuns ? Bit(vtkGBufferPass::VELOCITY) : 0), frontWhyNot,
+    [&]()
+    { front = haveGBuffer && volumeFront->RenderFront(s, gbuffer) ? volumeFront : nullptr; } });
   const int ssaoReads =
     geometry | (ssao->GetOccludeUnlitProps() ? 0 : Bit(vtkGBufferPass::MATERIAL));
   const Stage ssaoStage = { "SSAO", ssaoReads, this->SSAO ? "" : "disabled",
     [&]()
     {
-      ssaoComputed = haveGBuffer && ssao->ComputeAmbientOcclusion(s, gbuffer);
+      ssaoComputed = haveGBuffer && ssao->ComputeAmbientOcclusion(s, gbuffer, front);
       if (ssaoComputed && !deferred)
       {
         ssao->ApplyToTarget(s, gbuffer); // over forward lighting
@@ -418,10 +435,12 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     {
       if (haveGBuffer)
       {
-        blur->BlurFrame(s, gbuffer);
+        blur->BlurFrame(s, gbuffer, front);
       }
     } };
-  const bool blurLast = blur->GetBlurNonOpaqueProps();
+  // After the composite when asked, and when volumes have a front: the
+  // blur then moves them with their own motion.
+  const bool blurLast = blur->GetBlurNonOpaqueProps() || frontWhyNot.empty();
   if (!blurLast)
   {
     stages.push_back(blurStage); // after the opaque frame
@@ -459,6 +478,10 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   if (!deferred && internals.LightingPass->GetAllocatedBytes() > 0)
   {
     internals.LightingPass->ReleaseGraphicsResources(renWin);
+  }
+  if (!frontWhyNot.empty() && volumeFront->GetAllocatedBytes() > 0)
+  {
+    volumeFront->ReleaseGraphicsResources(renWin);
   }
   if (!this->SSAO && ssao->GetAllocatedBytes() > 0)
   {
@@ -517,7 +540,8 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     for (int i = 0; i < s->GetPropArrayCount(); ++i)
     {
       vtkProp* prop = s->GetPropArray()[i];
-      if (!vtkProp3D::SafeDownCast(prop) || vtkGBufferPass::CanHold(prop))
+      if (!vtkProp3D::SafeDownCast(prop) || vtkGBufferPass::CanHold(prop) ||
+        (front && vtkGBufferVolumeFront::HasFront(prop)))
       {
         continue; // 2D props are overlays, drawn after the effects anyway
       }
@@ -533,7 +557,8 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   }
 
   vtkTypeInt64 bytes = internals.LightingPass->GetAllocatedBytes() +
-    internals.SSAOPass->GetAllocatedBytes() + blur->GetAllocatedBytes();
+    internals.SSAOPass->GetAllocatedBytes() + blur->GetAllocatedBytes() +
+    volumeFront->GetAllocatedBytes();
   for (const RendererState& other : internals.Renderers)
   {
     bytes += other.GBuffer->GetAllocatedBytes();

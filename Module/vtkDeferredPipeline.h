@@ -57,6 +57,7 @@
 #include "vtkDeferredLightingPass.h" // for GetLightingPass()
 #include "vtkDeferredSSAOPass.h"     // for GetSSAOPass()
 #include "vtkGBufferPass.h"          // for GetGBufferPass()
+#include "vtkGBufferVolumeFront.h"    // for GetVolumeFront()
 #include "vtkRadiusMotionBlurPass.h" // for GetMotionBlurPass()
 
 #include <memory> // for std::unique_ptr
@@ -129,6 +130,7 @@ public:
   vtkDeferredLightingPass* GetLightingPass();
   vtkDeferredSSAOPass* GetSSAOPass();
   vtkRadiusMotionBlurPass* GetMotionBlurPass();
+  vtkGBufferVolumeFront* GetVolumeFront();
   ///@}
 
   /**

@@ -23,6 +23,8 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include "vtkGBufferVolumeFront.h"
+
 #include "vtkGBufferCommon.h"
 #include "vtkSSAOBlurFS.h"
 #include "vtkSSAODisplayFS.h"
@@ -106,7 +108,8 @@ void vtkDeferredSSAOPass::SetGBufferPass(vtkGBufferPass* gbuffer)
 }
 
 //------------------------------------------------------------------------------
-bool vtkDeferredSSAOPass::ComputeAmbientOcclusion(const vtkRenderState* s, vtkGBufferPass* gbuffer)
+bool vtkDeferredSSAOPass::ComputeAmbientOcclusion(
+  const vtkRenderState* s, vtkGBufferPass* gbuffer, vtkGBufferVolumeFront* front)
 {
   vtkInternals& internals = *this->Internals;
   vtkRenderer* ren = s->GetRenderer();
@@ -189,6 +192,17 @@ bool vtkDeferredSSAOPass::ComputeAmbientOcclusion(const vtkRenderState* s, vtkGB
   occlusion->SetUniformi("gbDepthTexture", depth->GetTextureUnit());
   occlusion->SetUniformi("gbViewDepthTexture", viewDepth->GetTextureUnit());
   occlusion->SetUniformi("gbNormalTexture", normals->GetTextureUnit());
+  // Occluders: the G-buffer's surfaces, or the nearest things with volume fronts.
+  vtkTextureObject* occluders = front && front->GetViewDepthTexture() &&
+      static_cast<int>(front->GetViewDepthTexture()->GetWidth()) == width &&
+      static_cast<int>(front->GetViewDepthTexture()->GetHeight()) == height
+    ? front->GetViewDepthTexture()
+    : viewDepth;
+  if (occluders != viewDepth)
+  {
+    occluders->Activate();
+  }
+  occlusion->SetUniformi("occluderDepthTexture", occluders->GetTextureUnit());
   const float gbSize[2] = { static_cast<float>(width), static_cast<float>(height) };
   const float aoSize[2] = { static_cast<float>(aoWidth), static_cast<float>(aoHeight) };
   occlusion->SetUniform2f("gbSize", gbSize);
@@ -205,6 +219,10 @@ bool vtkDeferredSSAOPass::ComputeAmbientOcclusion(const vtkRenderState* s, vtkGB
   occlusion->SetUniformi("directions", this->NumberOfDirections);
   occlusion->SetUniformi("steps", this->NumberOfSteps);
   internals.OcclusionQuad->Render();
+  if (occluders != viewDepth)
+  {
+    occluders->Deactivate();
+  }
   normals->Deactivate();
   viewDepth->Deactivate();
   depth->Deactivate();

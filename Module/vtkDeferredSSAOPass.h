@@ -42,6 +42,7 @@
 #include <string> // for std::string
 
 class vtkGBufferPass;
+class vtkGBufferVolumeFront;
 class vtkImageData;
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
@@ -166,9 +167,11 @@ public:
   /**
    * Compute the occlusion of the G-buffer's last frame into the AO texture
    * (for passes that apply it). The G-buffer must hold NORMAL and DEPTH.
-   * Returns false if nothing could be computed.
+   * With `front` (rendered this frame), occluders are the nearest things,
+   * volume fronts included. Returns false if nothing could be computed.
    */
-  bool ComputeAmbientOcclusion(const vtkRenderState* s, vtkGBufferPass* gbuffer);
+  bool ComputeAmbientOcclusion(
+    const vtkRenderState* s, vtkGBufferPass* gbuffer, vtkGBufferVolumeFront* front = nullptr);
 
   /**
    * Darken the colour of the framebuffer bound now by the occlusion

@@ -4,6 +4,7 @@
 
 #include "vtkCamera.h"
 #include "vtkGBufferPass.h"
+#include "vtkGBufferVolumeFront.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -188,7 +189,8 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
 }
 
 //------------------------------------------------------------------------------
-bool vtkRadiusMotionBlurPass::BlurFrame(const vtkRenderState* s, vtkGBufferPass* gbuffer)
+bool vtkRadiusMotionBlurPass::BlurFrame(
+  const vtkRenderState* s, vtkGBufferPass* gbuffer, vtkGBufferVolumeFront* front)
 {
   vtkOpenGLClearErrorMacro();
   this->BlurApplied = false;
@@ -256,6 +258,13 @@ bool vtkRadiusMotionBlurPass::BlurFrame(const vtkRenderState* s, vtkGBufferPass*
   vtkOpenGLFramebufferObject* fbo = internals.Framebuffer;
   vtkTextureObject* velocity = gbuffer->GetChannelTexture(vtkGBufferPass::VELOCITY);
   vtkTextureObject* viewDepth = gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH);
+  if (velocity && front && front->GetVelocityTexture() && front->GetViewDepthTexture() &&
+    front->GetVelocityTexture()->GetWidth() == velocity->GetWidth() &&
+    front->GetVelocityTexture()->GetHeight() == velocity->GetHeight())
+  {
+    velocity = front->GetVelocityTexture(); // the nearest things', volume fronts included
+    viewDepth = front->GetViewDepthTexture();
+  }
   std::string tileFS; // the sources are needed only to build the programs
   if (!internals.TileQuad)
   {

@@ -50,6 +50,7 @@
 #include <memory> // for std::unique_ptr
 
 class vtkGBufferPass;
+class vtkGBufferVolumeFront;
 
 class VTKRENDERINGDEFERRED_EXPORT vtkRadiusMotionBlurPass : public vtkRenderPass
 {
@@ -144,11 +145,14 @@ public:
   /**
    * Blur the colour of the framebuffer bound now (the state's viewport)
    * with the velocity and depth of `gbuffer`, filled this frame at the
-   * viewport's size with DEPTH and VELOCITY. This is the stage
-   * vtkDeferredPipeline runs; Render() is it plus its delegate and own
-   * G-buffer. Returns whether it blurred (GetBlurApplied()).
+   * viewport's size with DEPTH and VELOCITY, or, with `front` rendered this
+   * frame, those of the nearest things, volume fronts included (volumes
+   * drawn in the colour are then blurred with their own motion). This is
+   * the stage vtkDeferredPipeline runs; Render() is it plus its delegate
+   * and own G-buffer. Returns whether it blurred (GetBlurApplied()).
    */
-  bool BlurFrame(const vtkRenderState* s, vtkGBufferPass* gbuffer);
+  bool BlurFrame(
+    const vtkRenderState* s, vtkGBufferPass* gbuffer, vtkGBufferVolumeFront* front = nullptr);
 
   /**
    * GPU memory held by the colour copy and the tile maxima, in bytes.

@@ -17,6 +17,9 @@ in vec2 texCoord;
 uniform sampler2D gbDepthTexture;
 uniform sampler2D gbViewDepthTexture;
 uniform sampler2D gbNormalTexture;
+// The nearest occluder: view depth (0: background) and transmittance (0
+// for surfaces, what a volume's front lets through).
+uniform sampler2D occluderDepthTexture;
 uniform vec2 gbSize;       // G-buffer pixels
 uniform vec2 aoSize;       // AO target pixels (gbSize or half of it)
 uniform vec4 gbProjRow0;
@@ -35,9 +38,8 @@ uniform int steps;
 #define FALLOFF_START 1.0
 #define FALLOFF_END 2.0
 
-vec3 gbViewPosition(ivec2 pixel)
+vec3 gbViewPosition(ivec2 pixel, float viewDepth)
 {
-  float viewDepth = texelFetch(gbViewDepthTexture, pixel, 0).r;
   vec2 ndc = (vec2(pixel) + 0.5) / gbSize * 2.0 - 1.0;
   return gbReconstructPositionVC(ndc, viewDepth, gbProjRow0, gbProjRow1, gbProjRow3);
 }
@@ -66,7 +68,7 @@ void main()
     gl_FragData[0] = vec4(1.0, viewDepth, 0.0, 1.0);
     return;
   }
-  vec3 position = gbViewPosition(pixel);
+  vec3 position = gbViewPosition(pixel, viewDepth);
   vec3 normal = gbDecodeNormal(texelFetch(gbNormalTexture, pixel, 0).rg);
   vec3 toEye = parallelProjection != 0 ? vec3(0.0, 0.0, 1.0) : normalize(-position);
 
@@ -118,11 +120,12 @@ void main()
           continue; // off screen: unknown, assume open (no dark frames)
         }
         ivec2 sampleIndex = ivec2(samplePixel);
-        if (texelFetch(gbDepthTexture, sampleIndex, 0).r >= 1.0)
+        vec2 occluder = texelFetch(occluderDepthTexture, sampleIndex, 0).rg;
+        if (!(occluder.r > 0.0))
         {
           continue; // background
         }
-        vec3 delta = gbViewPosition(sampleIndex) - position;
+        vec3 delta = gbViewPosition(sampleIndex, occluder.r) - position;
         float distance = length(delta);
         if (distance <= 0.0)
         {
@@ -132,7 +135,8 @@ void main()
         // sampled at a distance d may well reach closer behind its front
         // (the underside of a sphere on a floor). Samples keep full weight
         // up to FALLOFF_START radii and fade out by FALLOFF_END radii.
-        float weight = clamp((FALLOFF_END * radius - distance) / ((FALLOFF_END - FALLOFF_START) * radius), 0.0, 1.0);
+        float weight = clamp((FALLOFF_END * radius - distance) / ((FALLOFF_END - FALLOFF_START) * radius), 0.0, 1.0) *
+          (1.0 - occluder.g);
         float horizon = mix(side == 0 ? lowHorizon0 : lowHorizon1, dot(delta / distance, toEye), weight);
         if (side == 0)
         {

@@ -65,7 +65,9 @@ int TestDeferredPipelineReport(int, char*[])
     window->Render();
     vtkDeferredFrameReport* report = pipeline->GetFrameReport();
     report->Print(cout);
-    check(report->GetNumberOfStages() == 9, "nine stages reported");
+    check(report->GetNumberOfStages() == 10, "ten stages reported");
+    check(Reason(pipeline, "Volume front") == "no volume with VTK's GPU ray-cast mapper",
+      "no volume: no volume front");
     check(Ran(pipeline, "G-buffer") && Ran(pipeline, "SSAO") && Ran(pipeline, "Deferred lighting"),
       "G-buffer, SSAO and deferred lighting run");
     check(Reason(pipeline, "Motion blur") == "first frame: nothing to compare with",
@@ -209,16 +211,12 @@ int TestDeferredPipelineReport(int, char*[])
     pipeline->GetFrameReport()->Print(cout);
     check(Ran(pipeline, "Translucent"), "translucent props: translucent stage");
     check(Ran(pipeline, "Volumes"), "a volume: volume stage");
+    check(Ran(pipeline, "Volume front"), "and its front for SSAO");
     check(Ran(pipeline, "Overlays"), "a 2D prop: overlay stage");
-    // What the effects cannot reach is listed, and warned about once.
+    // What the effects cannot reach is listed, and warned about once: not
+    // the volume, which has a front.
     vtkDeferredFrameReport* report = pipeline->GetFrameReport();
-    bool volumeListed = false;
-    for (int i = 0; i < report->GetNumberOfForwardProps(); ++i)
-    {
-      volumeListed = volumeListed ||
-        std::string(report->GetForwardProp(i)) == "vtkVolume (vtkSmartVolumeMapper)";
-    }
-    check(volumeListed, "the volume is listed as drawn forward");
+    check(report->GetNumberOfForwardProps() == 0, "nothing is listed as drawn forward");
     // Emissive splats add up (no G-buffer can hold them): drawn forward.
     vtkNew<vtkSphereSource> ball;
     vtkNew<vtkPointGaussianMapper> glowMapper;

@@ -1,10 +1,30 @@
 // Real data: the carotid (carotid.vtk, blood flow in a 76x49x45 volume): an
 // isosurface of the speed coloured through a lookup table, the dataset's
 // outline, vtkGlyph3DMapper arrows of the flow, and the volume itself.
-// Parity, SSAO and motion blur on the geometry (isosurface, arrows), the
-// volume reported as drawn forward; regression image.
+// Parity, SSAO and motion blur on the geometry (isosurface, arrows); the
+// volume's front (vtkGBufferVolumeFront): SSAO's occluders include it, and
+// motion blur blurs the volume as it turns (which it does not without a
+// front: an opacity threshold no ray reaches) and as the camera moves;
+// regression image.
 #include "vtkRealDataScenes.h"
 #include "vtkRealDataTestUtilities.h"
+
+#include "vtkVolumeCollection.h"
+
+namespace
+{
+// Values of `a` darker than `b` by more than 4/255, and values that differ.
+void Compare(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b, int& darker,
+  int& changed)
+{
+  darker = changed = 0;
+  for (size_t i = 0; i < a.size(); ++i)
+  {
+    darker += a[i] + 4 < b[i] ? 1 : 0;
+    changed += std::abs(int(a[i]) - int(b[i])) > 4 ? 1 : 0;
+  }
+}
+}
 
 int TestRealDataCarotid(int argc, char* argv[])
 {
@@ -14,19 +34,98 @@ int TestRealDataCarotid(int argc, char* argv[])
   const vtkRealDataScenes::Scene scene =
     vtkRealDataScenes::AddCarotid(renderer, VTKDEFERRED_DATA_DIR);
   check(scene.Read, "the data were read");
-  // The volume is listed as drawn forward when an effect is on.
+  vtkVolumeCollection* volumes = renderer->GetVolumes();
+  volumes->InitTraversal();
+  vtkVolume* volume = volumes->GetNextVolume();
+  if (!volume)
+  {
+    std::printf("FAILED: the scene has no volume\n");
+    return EXIT_FAILURE;
+  }
+
+  // With SSAO on, the volume has a front and nothing is drawn forward.
   {
     vtkNew<vtkDeferredPipeline> probe;
     probe->SSAOOn();
+    probe->GetVolumeFront()->SetOpacityThreshold(1.0); // no ray gets there: no front
     renderer->SetPass(probe);
-    window->Render(); // (warns once that the volume gets no SSAO or blur)
+    window->Render();
+    const std::vector<unsigned char> withoutFront = vtkDeferredLightingTest::Capture(window);
+    probe->GetVolumeFront()->SetOpacityThreshold(0.3); // the default
+    window->Render();
+    const std::vector<unsigned char> withFront = vtkDeferredLightingTest::Capture(window);
     vtkDeferredFrameReport* report = probe->GetFrameReport();
-    check(report->GetNumberOfForwardProps() == 1 &&
-        std::string(report->GetForwardProp(0)).find("vtkSmartVolumeMapper") != std::string::npos,
-      "the volume, and only it, is reported as drawn forward");
+    check(report->GetNumberOfForwardProps() == 0, "no prop is drawn forward");
+    check(report->GetStageRan(report->FindStage("Volume front")), "the volume front is cast");
     check(report->GetStageRan(report->FindStage("Volumes")), "the volume is drawn");
+    int darker = 0, changed = 0;
+    Compare(withFront, withoutFront, darker, changed);
+    std::printf("carotid: the volume's front darkens %d values by more than 4/255\n", darker);
+    check(darker > 500, "SSAO sees the volume's front");
     probe->ReleaseGraphicsResources(window);
   }
+
+  // Motion blur on the volume alone: turning, then seen by a moving camera.
+  {
+    vtkNew<vtkPropCollection> others;
+    vtkCollectionSimpleIterator it;
+    renderer->GetActors()->InitTraversal(it);
+    while (vtkActor* actor = renderer->GetActors()->GetNextActor(it))
+    {
+      actor->VisibilityOff();
+      others->AddItem(actor);
+    }
+    volume->SetOrigin(volume->GetCenter()); // turn about its centre
+    vtkNew<vtkDeferredPipeline> plain;
+    plain->LightingOff();
+    vtkNew<vtkDeferredPipeline> blurred;
+    blurred->MotionBlurOn();
+    auto blurOnce = [&](double threshold, bool camera) -> int
+    {
+      blurred->GetVolumeFront()->SetOpacityThreshold(threshold);
+      renderer->SetPass(blurred);
+      window->Render();
+      if (camera)
+      {
+        renderer->GetActiveCamera()->Azimuth(4);
+      }
+      else
+      {
+        volume->RotateZ(6);
+      }
+      window->Render();
+      const std::vector<unsigned char> moving = vtkDeferredLightingTest::Capture(window);
+      renderer->SetPass(plain);
+      window->Render();
+      const std::vector<unsigned char> still = vtkDeferredLightingTest::Capture(window);
+      int darker = 0, changed = 0;
+      Compare(moving, still, darker, changed);
+      return changed;
+    };
+    const int turning = blurOnce(0.3, false);
+    const int turningWithout = blurOnce(1.0, false);
+    const int camera = blurOnce(0.3, true);
+    const int cameraWithout = blurOnce(1.0, true);
+    std::printf("carotid volume: motion blur changes %d values as it turns (%d without a front), "
+                "%d as the camera moves (%d without)\n",
+      turning, turningWithout, camera, cameraWithout);
+    check(turning > 1000 && turning > 4 * turningWithout, "a turning volume is blurred");
+    // (Without a front the volume is smeared with the motion of what lies
+    // behind it, the far plane over the background: blurred, but by the
+    // wrong amount.)
+    check(camera > 1000, "a volume seen by a moving camera is blurred");
+    volume->SetOrientation(0, 0, 0);
+    volume->SetOrigin(0, 0, 0);
+    renderer->GetActiveCamera()->Azimuth(-8);
+    others->InitTraversal(it);
+    while (vtkProp* prop = others->GetNextProp(it))
+    {
+      prop->VisibilityOn();
+    }
+    plain->ReleaseGraphicsResources(window);
+    blurred->ReleaseGraphicsResources(window);
+  }
+
   vtkRealDataTest::CheckScene(
     argc, argv, check, window, renderer, scene.Turning, 6.0, scene.Axis, "carotid", 1000);
   return check.ExitCode();
