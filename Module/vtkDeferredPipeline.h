@@ -24,7 +24,11 @@
  *   NORMAL and DEPTH (inside deferred lighting it darkens ambient and
  *   diffuse light; over forward lighting it darkens the colour); motion
  *   blur reads DEPTH and VELOCITY and runs after the opaque frame (after
- *   translucent props and volumes too with its BlurNonOpaqueProps on);
+ *   translucent props and volumes too with its BlurNonOpaqueProps on, or
+ *   when volumes have a front);
+ * - volumes drawn by VTK's GPU ray caster get a front when SSAO or blur
+ *   runs (vtkGBufferVolumeFront, GetVolumeFront()): SSAO's occluders and
+ *   blur's depth and velocity include it;
  * - motion blur runs only on frames where the camera or a prop moved;
  *   velocity stays allocated for 8 still frames (a change of channels
  *   makes the mappers rebuild their shaders), then is released;
@@ -43,7 +47,7 @@
  * rendering.
  *
  * @sa vtkDeferredFrameReport vtkGBufferPass vtkDeferredLightingPass
- * vtkDeferredSSAOPass vtkRadiusMotionBlurPass
+ * vtkDeferredSSAOPass vtkRadiusMotionBlurPass vtkGBufferVolumeFront
  */
 
 #ifndef vtkDeferredPipeline_h

@@ -1,16 +1,25 @@
 // BenchmarkRealScenes: the real-data scenes of the tests (bunny, can,
-// carotid, Mount St. Helens, the gears/shark/bunny multiblock) at 1280 x
-// 720: VTK's forward frame, the pipeline with lighting only, with SSAO,
-// with motion blur (the turning prop turns every frame, so each frame is
-// blurred), and VTK's vtkSSAOPass (kernel 32, radius 0.1 of the scene's
+// carotid, Mount St. Helens, the gears/shark/bunny multiblock, caffeine) at
+// 1280 x 720: VTK's forward frame, the pipeline with lighting only, with
+// SSAO, with motion blur (the turning prop turns every frame, so each frame
+// is blurred), and VTK's vtkSSAOPass (kernel 32, radius 0.1 of the scene's
 // diagonal as F3D sets it, over VTK's own passes).
 //
 //   BenchmarkRealScenes [--size W H] [--frames N] [--rounds R] [--out DIR]
+//                       [--accuracy RAYS]
 //
 // Each (scene, configuration) renders in a process of its own, the
 // processes taking turns in rounds; medians of the timed frames, each until
 // the GPU is done. Writes DIR/benchmark_real_scenes.csv and a bar chart,
 // DIR/benchmark_real_scenes.png.
+//
+// With --accuracy (no timing), on the scenes whose opaque props are all
+// poly data (bunny, St. Helens: the ray tracer takes those), the occlusion
+// of both SSAOs against Embree's ray-traced one at each method's own
+// radius, RAYS rays a pixel: ours read back, vtkSSAOPass's as its picture
+// over VTK's (it multiplies the colour by its occlusion) where VTK's
+// picture is not too dark to tell; and how much each changes the frame.
+// Writes DIR/benchmark_real_scenes_accuracy.csv.
 #include "vtkAxis.h"
 #include "vtkChartXY.h"
 #include "vtkContextScene.h"
@@ -31,8 +40,13 @@
 #include "vtkWindowToImageFilter.h"
 
 #include "vtkBenchmarkUtilities.h"
+#include "vtkImageData.h"
+#include "vtkPointData.h"
 #include "vtkRealDataScenes.h"
+#include "vtkReferenceAmbientOcclusion.h"
+#include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -42,10 +56,10 @@
 
 namespace
 {
-const char* const Scenes[] = { "bunny", "can", "carotid", "sthelens", "multiblock" };
+const char* const Scenes[] = { "bunny", "can", "carotid", "sthelens", "multiblock", "caffeine" };
 const char* const Configurations[] = { "VTK forward", "pipeline, lighting only", "pipeline, SSAO",
   "pipeline, motion blur (moving)", "vtkSSAOPass (kernel 32)" };
-constexpr int NumberOfScenes = 5;
+constexpr int NumberOfScenes = 6;
 constexpr int NumberOfConfigurations = 5;
 
 vtkRealDataScenes::Scene AddScene(int scene, vtkRenderer* renderer)
@@ -61,9 +75,152 @@ vtkRealDataScenes::Scene AddScene(int scene, vtkRenderer* renderer)
       return vtkRealDataScenes::AddCarotid(renderer, data);
     case 3:
       return vtkRealDataScenes::AddStHelens(renderer, data);
-    default:
+    case 4:
       return vtkRealDataScenes::AddMultiblock(renderer, data);
+    default:
+      return vtkRealDataScenes::AddCaffeine(renderer, data);
   }
+}
+
+// The scene's diagonal, as F3D takes it for vtkSSAOPass.
+double Diagonal(vtkRenderer* renderer)
+{
+  double bounds[6];
+  renderer->ComputeVisiblePropBounds(bounds);
+  const double low[3] = { bounds[0], bounds[2], bounds[4] };
+  const double high[3] = { bounds[1], bounds[3], bounds[5] };
+  return std::sqrt(vtkMath::Distance2BetweenPoints(low, high));
+}
+
+// vtkSSAOPass as F3D sets it up: kernel 32, radius 0.1 (or `radius`) and
+// bias 0.001 of the diagonal, blurred, over VTK's own passes.
+vtkSmartPointer<vtkSSAOPass> NewVTKSSAO(
+  vtkRenderer* renderer, vtkRenderPass* delegate, double radius = 0.0)
+{
+  const double diagonal = Diagonal(renderer);
+  auto ssao = vtkSmartPointer<vtkSSAOPass>::New();
+  ssao->SetDelegatePass(delegate);
+  ssao->SetRadius(radius > 0.0 ? radius : 0.1 * diagonal);
+  ssao->SetBias(0.001 * diagonal);
+  ssao->SetKernelSize(32);
+  ssao->BlurOn();
+  return ssao;
+}
+
+std::vector<unsigned char> Capture(vtkRenderWindow* window)
+{
+  const int* size = window->GetSize();
+  vtkNew<vtkUnsignedCharArray> pixels;
+  window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, pixels);
+  return std::vector<unsigned char>(
+    pixels->GetPointer(0), pixels->GetPointer(0) + pixels->GetNumberOfValues());
+}
+
+double MeanChange(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b)
+{
+  double sum = 0.0;
+  for (size_t i = 0; i < a.size(); ++i)
+  {
+    sum += std::abs(double(a[i]) - double(b[i]));
+  }
+  return a.empty() ? 0.0 : sum / a.size();
+}
+
+// Occlusion of both SSAOs against Embree's on the poly-data scenes.
+int RunAccuracy(int width, int height, int rays, const std::string& out)
+{
+  std::ofstream csv(out + "/benchmark_real_scenes_accuracy.csv");
+  csv << "scene,method,radius,rmse,mae,pixels,mean_frame_change\n";
+  std::printf(
+    "%dx%d, Embree reference with %d rays a pixel at each method's radius\n", width, height, rays);
+  const auto count = [](const std::vector<unsigned char>& mask)
+  { return static_cast<long>(std::count(mask.begin(), mask.end(), 1)); };
+  for (const int sceneIndex : { 0, 3 })
+  {
+    vtkNew<vtkRenderer> renderer;
+    auto window = vtkBenchmark::NewOffscreenWindow(width, height);
+    window->AddRenderer(renderer);
+    if (!AddScene(sceneIndex, renderer).Read)
+    {
+      return EXIT_FAILURE;
+    }
+    auto report =
+      [&](const char* method, double radius, double rmse, double mae, long pixels, double change)
+    {
+      std::printf("%-9s %-34s radius %9.4f: RMSE %.4f MAE %.4f (%ld px), frame change %.2f/255\n",
+        Scenes[sceneIndex], method, radius, rmse, mae, pixels, change);
+      csv << Scenes[sceneIndex] << ",\"" << method << "\"," << radius << "," << rmse << "," << mae
+          << "," << pixels << "," << change << "\n";
+    };
+
+    // The pipeline: its occlusion read back.
+    vtkNew<vtkDeferredPipeline> plain;
+    plain->SetMaximumForwardLights(0);
+    renderer->SetPass(plain);
+    window->Render();
+    const std::vector<unsigned char> sharp = Capture(window);
+    vtkNew<vtkDeferredPipeline> pipeline;
+    pipeline->SSAOOn();
+    renderer->SetPass(pipeline);
+    window->Render();
+    const std::vector<unsigned char> occluded = Capture(window);
+    vtkDeferredSSAOPass* ssao = pipeline->GetSSAOPass();
+    vtkGBufferPass* gbuffer = pipeline->GetGBufferPass();
+    vtkNew<vtkImageData> estimate;
+    ssao->ReadAmbientOcclusion(estimate);
+    vtkDataArray* values = estimate->GetPointData()->GetScalars();
+    std::vector<float> ours(values->GetNumberOfTuples());
+    for (vtkIdType k = 0; k < values->GetNumberOfTuples(); ++k)
+    {
+      ours[k] = static_cast<float>(values->GetComponent(k, 0));
+    }
+    std::vector<float> reference;
+    std::vector<unsigned char> covered;
+    vtkReferenceAmbientOcclusion::Compute(
+      renderer, gbuffer, ssao->GetWorldRadius(), rays, reference, covered);
+    double rmse = 0.0, mae = 0.0;
+    vtkReferenceAmbientOcclusion::Compare(ours, reference, covered, rmse, mae);
+    report("pipeline SSAO", ssao->GetWorldRadius(), rmse, mae, count(covered),
+      MeanChange(occluded, sharp));
+
+    // vtkSSAOPass: its picture over VTK's own, at F3D's radius and at ours.
+    vtkNew<vtkRenderStepsPass> steps;
+    renderer->SetPass(steps);
+    window->Render();
+    const std::vector<unsigned char> forward = Capture(window);
+    const double radii[2] = { 0.1 * Diagonal(renderer), ssao->GetWorldRadius() };
+    const char* const methods[2] = { "vtkSSAOPass, F3D's radius",
+      "vtkSSAOPass, the pipeline's radius" };
+    for (int r = 0; r < 2; ++r)
+    {
+      std::vector<float> truth;
+      std::vector<unsigned char> mask;
+      vtkReferenceAmbientOcclusion::Compute(renderer, gbuffer, radii[r], rays, truth, mask);
+      vtkSmartPointer<vtkSSAOPass> vtkSSAO = NewVTKSSAO(renderer, steps, radii[r]);
+      renderer->SetPass(vtkSSAO);
+      window->Render();
+      const std::vector<unsigned char> vtkOccluded = Capture(window);
+      std::vector<float> theirs(mask.size(), 1.f);
+      for (size_t k = 0; k < mask.size(); ++k)
+      {
+        const double before = forward[3 * k] + forward[3 * k + 1] + forward[3 * k + 2];
+        const double after = vtkOccluded[3 * k] + vtkOccluded[3 * k + 1] + vtkOccluded[3 * k + 2];
+        if (before < 90.0) // 30/255 a channel: too dark to tell the factor
+        {
+          mask[k] = 0;
+          continue;
+        }
+        theirs[k] = static_cast<float>(std::min(after / before, 1.0));
+      }
+      double vtkRMSE = 0.0, vtkMAE = 0.0;
+      vtkReferenceAmbientOcclusion::Compare(theirs, truth, mask, vtkRMSE, vtkMAE);
+      report(methods[r], radii[r], vtkRMSE, vtkMAE, count(mask), MeanChange(vtkOccluded, forward));
+      vtkSSAO->ReleaseGraphicsResources(window);
+    }
+    plain->ReleaseGraphicsResources(window);
+    pipeline->ReleaseGraphicsResources(window);
+  }
+  return EXIT_SUCCESS;
 }
 
 // One process: one scene and configuration; prints the ms of each frame.
@@ -88,18 +245,7 @@ int RunChild(int sceneIndex, int configuration, int width, int height, int frame
   }
   else if (configuration == 4)
   {
-    double bounds[6];
-    renderer->ComputeVisiblePropBounds(bounds);
-    const double low[3] = { bounds[0], bounds[2], bounds[4] };
-    const double high[3] = { bounds[1], bounds[3], bounds[5] };
-    const double diagonal = std::sqrt(vtkMath::Distance2BetweenPoints(low, high));
-    auto ssao = vtkSmartPointer<vtkSSAOPass>::New();
-    ssao->SetDelegatePass(steps);
-    ssao->SetRadius(0.1 * diagonal);
-    ssao->SetBias(0.001 * diagonal);
-    ssao->SetKernelSize(32);
-    ssao->BlurOn();
-    pass = ssao;
+    pass = NewVTKSSAO(renderer, steps);
   }
   renderer->SetPass(pass);
   double centre[3];
@@ -132,6 +278,7 @@ int main(int argc, char* argv[])
   std::string out = ".";
   int childScene = -1;
   int childConfiguration = 0;
+  int accuracyRays = 0;
   for (int i = 1; i < argc; ++i)
   {
     if (vtkBenchmark::ParseTimingArgument(argc, argv, i, width, height, frames, rounds))
@@ -142,6 +289,10 @@ int main(int argc, char* argv[])
     {
       out = argv[++i];
     }
+    else if (!std::strcmp(argv[i], "--accuracy") && i + 1 < argc)
+    {
+      accuracyRays = std::atoi(argv[++i]);
+    }
     else if (!std::strcmp(argv[i], "--child") && i + 2 < argc)
     {
       childScene = std::atoi(argv[++i]);
@@ -149,14 +300,19 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::fprintf(
-        stderr, "usage: %s [--size W H] [--frames N] [--rounds R] [--out DIR]\n", argv[0]);
+      std::fprintf(stderr,
+        "usage: %s [--size W H] [--frames N] [--rounds R] [--out DIR] [--accuracy RAYS]\n",
+        argv[0]);
       return EXIT_FAILURE;
     }
   }
   if (childScene >= 0)
   {
     return RunChild(childScene, childConfiguration, width, height, frames);
+  }
+  if (accuracyRays > 0)
+  {
+    return RunAccuracy(width, height, accuracyRays, out);
   }
 
   std::vector<std::vector<std::vector<double>>> times(
@@ -170,13 +326,15 @@ int main(int argc, char* argv[])
         const std::string command = std::string("\"") + argv[0] + "\" --child " +
           std::to_string(s) + " " + std::to_string(c) + " --frames " + std::to_string(frames) +
           " --size " + std::to_string(width) + " " + std::to_string(height) + " 2>/dev/null";
-        const bool ran = vtkBenchmark::RunProcess(command, [&](FILE* child) {
-          double ms = 0.0;
-          while (std::fscanf(child, "%lf", &ms) == 1)
+        const bool ran = vtkBenchmark::RunProcess(command,
+          [&](FILE* child)
           {
-            times[s][c].push_back(ms);
-          }
-        });
+            double ms = 0.0;
+            while (std::fscanf(child, "%lf", &ms) == 1)
+            {
+              times[s][c].push_back(ms);
+            }
+          });
         if (!ran)
         {
           std::fprintf(stderr, "%s, %s: failed\n", Scenes[s], Configurations[c]);
@@ -220,7 +378,7 @@ int main(int argc, char* argv[])
   view->GetRenderer()->SetBackground(1, 1, 1);
   vtkNew<vtkChartXY> chart;
   chart->SetTitle("Real scenes, 1280x720: median ms per frame (1 bunny, 2 can, 3 carotid, "
-                  "4 St. Helens, 5 multiblock)");
+                  "4 St. Helens, 5 multiblock, 6 caffeine)");
   chart->SetShowLegend(true);
   chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("scene");
   chart->GetAxis(vtkAxis::LEFT)->SetTitle("median ms per frame");

@@ -60,7 +60,9 @@ target_link_libraries(BenchmarkRealScenes PRIVATE
   VTK::FiltersModeling VTK::FiltersSources VTK::IOExodus VTK::IOGeometry VTK::IOImage VTK::IOLegacy
   VTK::IOPLY VTK::IOXML VTK::RenderingAnnotation VTK::RenderingContext2D
   VTK::RenderingContextOpenGL2 VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2
-  VTK::RenderingVolumeOpenGL2 VTK::ViewsContext2D VTK::InteractionStyle)
+  VTK::RenderingVolumeOpenGL2 VTK::ViewsContext2D VTK::InteractionStyle
+  VTK::IOChemistry VTK::DomainsChemistry VTK::DomainsChemistryOpenGL2)
 vtk_module_autoinit(TARGETS BenchmarkRealScenes
   MODULES vtkDeferred::RenderingDeferred VTK::RenderingContextOpenGL2 VTK::RenderingFreeType
-          VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
+          VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle
+          VTK::DomainsChemistryOpenGL2)

@@ -8,6 +8,8 @@
 #include "vtkMotionBlurTestUtilities.h"
 
 #include "vtkDeferredPipeline.h"
+#include "vtkImageData.h"
+#include "vtkPointData.h"
 #include "vtkPropCollection.h"
 #include "vtkTransform.h"
 
@@ -56,6 +58,31 @@ inline int CheckScene(int argc, char* argv[], vtkGBufferTest::Checker& check,
   }
   std::printf("%s: SSAO darkens %d values by more than 4/255\n", label, darkened);
   check(darkened >= minimumDarkened, "SSAO darkens creases and contacts");
+  // Unlit pixels (lines without normals, lighting off) keep their colour.
+  vtkNew<vtkImageData> material;
+  check(occluded->GetGBufferPass()->ReadChannel(vtkGBufferPass::MATERIAL, material),
+    "the material channel reads back");
+  vtkNew<vtkImageData> depth;
+  check(occluded->GetGBufferPass()->ReadChannel(vtkGBufferPass::DEPTH, depth),
+    "the depth channel reads back");
+  vtkDataArray* marks = material->GetPointData()->GetArray("Lighting");
+  vtkDataArray* windowDepth = depth->GetPointData()->GetArray("WindowDepth");
+  int unlit = 0, unlitWorst = 0;
+  for (vtkIdType k = 0; marks && windowDepth && k < marks->GetNumberOfTuples(); ++k)
+  {
+    if (marks->GetComponent(k, 0) == 0.0 && windowDepth->GetComponent(k, 0) < 1.0)
+    {
+      ++unlit;
+      for (int c = 0; c < 3; ++c)
+      {
+        unlitWorst =
+          std::max(unlitWorst, std::abs(int(withSSAO[3 * k + c]) - int(sharp[3 * k + c])));
+      }
+    }
+  }
+  std::printf(
+    "%s: %d unlit pixels, SSAO changes them by at most %d/255\n", label, unlit, unlitWorst);
+  check(unlitWorst <= 1, "SSAO changes no unlit pixel by more than 1/255");
 
   // Motion blur: the turning prop's inside changes.
   vtkNew<vtkDeferredPipeline> blurred;
