@@ -6,7 +6,7 @@
 // diagonal as F3D sets it, over VTK's own passes).
 //
 //   BenchmarkRealScenes [--size W H] [--frames N] [--rounds R] [--out DIR]
-//                       [--accuracy RAYS]
+//                       [--accuracy RAYS] [--stages SCENE CONFIGURATION]
 //
 // Each (scene, configuration) renders in a process of its own, the
 // processes taking turns in rounds; medians of the timed frames, each until
@@ -20,6 +20,10 @@
 // over VTK's (it multiplies the colour by its occlusion) where VTK's
 // picture is not too dark to tell; and how much each changes the frame.
 // Writes DIR/benchmark_real_scenes_accuracy.csv.
+//
+// With --stages (scene and configuration as indices into the lists below),
+// one process renders that pipeline configuration with StageTiming on and
+// prints its frame report: where the milliseconds go.
 #include "vtkAxis.h"
 #include "vtkChartXY.h"
 #include "vtkContextScene.h"
@@ -224,7 +228,8 @@ int RunAccuracy(int width, int height, int rays, const std::string& out)
 }
 
 // One process: one scene and configuration; prints the ms of each frame.
-int RunChild(int sceneIndex, int configuration, int width, int height, int frames)
+int RunChild(
+  int sceneIndex, int configuration, int width, int height, int frames, bool stages = false)
 {
   vtkNew<vtkRenderer> renderer;
   auto window = vtkBenchmark::NewOffscreenWindow(width, height);
@@ -241,6 +246,7 @@ int RunChild(int sceneIndex, int configuration, int width, int height, int frame
     auto pipeline = vtkSmartPointer<vtkDeferredPipeline>::New();
     pipeline->SetSSAO(configuration == 2);
     pipeline->SetMotionBlur(configuration == 3);
+    pipeline->SetStageTiming(stages);
     pass = pipeline;
   }
   else if (configuration == 4)
@@ -264,6 +270,10 @@ int RunChild(int sceneIndex, int configuration, int width, int height, int frame
       std::printf("%.4f\n", ms);
     }
   }
+  if (stages && vtkDeferredPipeline::SafeDownCast(pass))
+  {
+    vtkDeferredPipeline::SafeDownCast(pass)->GetFrameReport()->Print(std::cout);
+  }
   if (pass)
   {
     pass->ReleaseGraphicsResources(window);
@@ -279,6 +289,7 @@ int main(int argc, char* argv[])
   int childScene = -1;
   int childConfiguration = 0;
   int accuracyRays = 0;
+  bool stages = false;
   for (int i = 1; i < argc; ++i)
   {
     if (vtkBenchmark::ParseTimingArgument(argc, argv, i, width, height, frames, rounds))
@@ -293,22 +304,25 @@ int main(int argc, char* argv[])
     {
       accuracyRays = std::atoi(argv[++i]);
     }
-    else if (!std::strcmp(argv[i], "--child") && i + 2 < argc)
+    else if ((!std::strcmp(argv[i], "--child") || !std::strcmp(argv[i], "--stages")) &&
+      i + 2 < argc)
     {
+      stages = !std::strcmp(argv[i], "--stages");
       childScene = std::atoi(argv[++i]);
       childConfiguration = std::atoi(argv[++i]);
     }
     else
     {
       std::fprintf(stderr,
-        "usage: %s [--size W H] [--frames N] [--rounds R] [--out DIR] [--accuracy RAYS]\n",
+        "usage: %s [--size W H] [--frames N] [--rounds R] [--out DIR] [--accuracy RAYS] "
+        "[--stages SCENE CONFIGURATION]\n",
         argv[0]);
       return EXIT_FAILURE;
     }
   }
   if (childScene >= 0)
   {
-    return RunChild(childScene, childConfiguration, width, height, frames);
+    return RunChild(childScene, childConfiguration, width, height, frames, stages);
   }
   if (accuracyRays > 0)
   {
