@@ -67,26 +67,7 @@ int TestGBufferGlyphs(int, char*[])
 
   // View depth against the depth attachment: the window depth a view
   // position at that linear depth projects to.
-  vtkGBufferPass* gbuffer = lighting->GetGBufferPass();
-  vtkNew<vtkImageData> depth;
-  gbuffer->ReadChannel(vtkGBufferPass::DEPTH, depth);
-  vtkNew<vtkMatrix4x4> projection;
-  gbuffer->GetProjectionMatrix(projection);
-  vtkDataArray* viewDepth = depth->GetPointData()->GetScalars();
-  vtkDataArray* windowDepth = depth->GetPointData()->GetArray("WindowDepth");
-  double worst = 0.0;
-  for (vtkIdType k = 0; k < viewDepth->GetNumberOfTuples(); ++k)
-  {
-    const double wd = windowDepth->GetComponent(k, 0);
-    if (wd >= 1.0)
-    {
-      continue;
-    }
-    const double z = -viewDepth->GetComponent(k, 0);
-    const double clipZ = projection->GetElement(2, 2) * z + projection->GetElement(2, 3);
-    const double clipW = projection->GetElement(3, 2) * z + projection->GetElement(3, 3);
-    worst = std::max(worst, std::abs((clipZ / clipW) * 0.5 + 0.5 - wd));
-  }
+  const double worst = vtkDeferredLightingTest::ViewDepthMismatch(lighting->GetGBufferPass());
   std::printf("glyphs: largest window depth from view depth off by %.2e\n", worst);
   check(worst < 1e-4, "the view depth is each glyph's");
   lighting->ReleaseGraphicsResources(window);

@@ -67,11 +67,7 @@ int TestGBufferImageSlice(int, char*[])
   renderer->SetPass(occluded);
   window->Render();
   const std::vector<unsigned char> withSSAO = vtkDeferredLightingTest::Capture(window);
-  int darkened = 0;
-  for (size_t i = 0; i < sharp.size(); ++i)
-  {
-    darkened += withSSAO[i] + 4 < sharp[i] ? 1 : 0;
-  }
+  const int darkened = vtkDeferredLightingTest::CountDarker(withSSAO, sharp);
   std::printf("SSAO darkens %d values by more than 4/255\n", darkened);
   check(darkened > 1000, "SSAO darkens the slice around the isosurface");
   plain->ReleaseGraphicsResources(window);

@@ -74,26 +74,7 @@ int TestGBufferPointGaussian(int, char*[])
   check(d.Covered > 5000, "the splats cover the frame");
   check(d.Mean <= 0.5 && d.Max <= 3.0, "the splats look as VTK draws them");
 
-  // View depth against the depth attachment.
-  vtkGBufferPass* gbuffer = lighting->GetGBufferPass();
-  vtkNew<vtkImageData> depth;
-  gbuffer->ReadChannel(vtkGBufferPass::DEPTH, depth);
-  vtkNew<vtkMatrix4x4> projection;
-  gbuffer->GetProjectionMatrix(projection);
-  vtkDataArray* viewDepth = depth->GetPointData()->GetScalars();
-  vtkDataArray* windowDepth = depth->GetPointData()->GetArray("WindowDepth");
-  double worst = 0.0;
-  for (vtkIdType k = 0; k < viewDepth->GetNumberOfTuples(); ++k)
-  {
-    const double wd = windowDepth->GetComponent(k, 0);
-    if (wd < 1.0)
-    {
-      const double z = -viewDepth->GetComponent(k, 0);
-      const double clipZ = projection->GetElement(2, 2) * z + projection->GetElement(2, 3);
-      const double clipW = projection->GetElement(3, 2) * z + projection->GetElement(3, 3);
-      worst = std::max(worst, std::abs((clipZ / clipW) * 0.5 + 0.5 - wd));
-    }
-  }
+  const double worst = vtkDeferredLightingTest::ViewDepthMismatch(lighting->GetGBufferPass());
   std::printf("splats: largest window depth from view depth off by %.2e\n", worst);
   check(worst < 1e-4, "the view depth is each splat's");
   lighting->ReleaseGraphicsResources(window);
@@ -111,12 +92,8 @@ int TestGBufferPointGaussian(int, char*[])
   occluded->GetSSAOPass()->OccludeUnlitPropsOn();
   window->Render();
   const std::vector<unsigned char> unlitToo = vtkDeferredLightingTest::Capture(window);
-  int darkened = 0, darkenedToo = 0;
-  for (size_t i = 0; i < sharp.size(); ++i)
-  {
-    darkened += withSSAO[i] + 4 < sharp[i] ? 1 : 0;
-    darkenedToo += unlitToo[i] + 4 < sharp[i] ? 1 : 0;
-  }
+  const int darkened = vtkDeferredLightingTest::CountDarker(withSSAO, sharp);
+  const int darkenedToo = vtkDeferredLightingTest::CountDarker(unlitToo, sharp);
   std::printf("SSAO darkens %d values by more than 4/255, %d with OccludeUnlitProps\n", darkened,
     darkenedToo);
   check(darkened > 1000, "the splats occlude the floor under them");

@@ -11,21 +11,6 @@
 
 #include "vtkVolumeCollection.h"
 
-namespace
-{
-// Values of `a` darker than `b` by more than 4/255, and values that differ.
-void Compare(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b, int& darker,
-  int& changed)
-{
-  darker = changed = 0;
-  for (size_t i = 0; i < a.size(); ++i)
-  {
-    darker += a[i] + 4 < b[i] ? 1 : 0;
-    changed += std::abs(int(a[i]) - int(b[i])) > 4 ? 1 : 0;
-  }
-}
-}
-
 int TestRealDataCarotid(int argc, char* argv[])
 {
   vtkGBufferTest::Checker check;
@@ -58,8 +43,7 @@ int TestRealDataCarotid(int argc, char* argv[])
     check(report->GetNumberOfForwardProps() == 0, "no prop is drawn forward");
     check(report->GetStageRan(report->FindStage("Volume front")), "the volume front is cast");
     check(report->GetStageRan(report->FindStage("Volumes")), "the volume is drawn");
-    int darker = 0, changed = 0;
-    Compare(withFront, withoutFront, darker, changed);
+    const int darker = vtkDeferredLightingTest::CountDarker(withFront, withoutFront);
     std::printf("carotid: the volume's front darkens %d values by more than 4/255\n", darker);
     check(darker > 500, "SSAO sees the volume's front");
     probe->ReleaseGraphicsResources(window);
@@ -98,8 +82,8 @@ int TestRealDataCarotid(int argc, char* argv[])
       renderer->SetPass(plain);
       window->Render();
       const std::vector<unsigned char> still = vtkDeferredLightingTest::Capture(window);
-      int darker = 0, changed = 0;
-      Compare(moving, still, darker, changed);
+      int changed = 0;
+      vtkMotionBlurTest::MaxDifference(moving, still, &changed);
       return changed;
     };
     const int turning = blurOnce(0.3, false);

@@ -6,7 +6,11 @@
 
 #include "vtkDeferredLightingPass.h"
 #include "vtkGBufferTestUtilities.h"
+#include "vtkMatrix4x4.h"
 #include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
 
 #include <string>
 #include <vector>
@@ -27,8 +31,8 @@ inline std::vector<unsigned char> Capture(vtkRenderWindow* window)
   const int* size = window->GetSize();
   vtkNew<vtkUnsignedCharArray> pixels;
   window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, pixels);
-  return std::vector<unsigned char>(pixels->GetPointer(0),
-    pixels->GetPointer(0) + pixels->GetNumberOfValues());
+  return std::vector<unsigned char>(
+    pixels->GetPointer(0), pixels->GetPointer(0) + pixels->GetNumberOfValues());
 }
 
 /// Forward picture, then the deferred one, of the renderer's scene as it is.
@@ -44,23 +48,60 @@ inline Difference CompareWithForward(vtkRenderWindow* window, vtkRenderer* rende
 
   Difference d;
   double sum = 0.0;
-  vtkGBufferTest::ForEachCovered(lighting->GetGBufferPass(), [&](int, int, vtkIdType k) {
-    for (int c = 0; c < 3; ++c)
+  vtkGBufferTest::ForEachCovered(lighting->GetGBufferPass(),
+    [&](int, int, vtkIdType k)
     {
-      const double diff = std::abs(double(forward[3 * k + c]) - double(deferred[3 * k + c]));
-      sum += diff;
-      d.Max = std::max(d.Max, diff);
-    }
-    ++d.Covered;
-  });
+      for (int c = 0; c < 3; ++c)
+      {
+        const double diff = std::abs(double(forward[3 * k + c]) - double(deferred[3 * k + c]));
+        sum += diff;
+        d.Max = std::max(d.Max, diff);
+      }
+      ++d.Covered;
+    });
   d.Mean = d.Covered ? sum / (3.0 * d.Covered) : 0.0;
   for (size_t i = 0; i < forward.size(); ++i)
   {
     d.FrameMax = std::max(d.FrameMax, std::abs(double(forward[i]) - double(deferred[i])));
   }
-  std::printf("%-28s covered %6d  mean |diff| %.3f/255  max %.0f/255  frame max %.0f/255\n",
-    label, d.Covered, d.Mean, d.Max, d.FrameMax);
+  std::printf("%-28s covered %6d  mean |diff| %.3f/255  max %.0f/255  frame max %.0f/255\n", label,
+    d.Covered, d.Mean, d.Max, d.FrameMax);
   return d;
+}
+/// Values of `a` darker than the same values of `b` by more than 4/255.
+inline int CountDarker(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b)
+{
+  int darker = 0;
+  for (size_t i = 0; i < a.size() && i < b.size(); ++i)
+  {
+    darker += a[i] + 4 < b[i] ? 1 : 0;
+  }
+  return darker;
+}
+
+/// The largest gap between the G-buffer's depth attachment and the window
+/// depth its linear view depth projects to, over covered pixels.
+inline double ViewDepthMismatch(vtkGBufferPass* gbuffer)
+{
+  vtkNew<vtkImageData> depth;
+  gbuffer->ReadChannel(vtkGBufferPass::DEPTH, depth);
+  vtkNew<vtkMatrix4x4> projection;
+  gbuffer->GetProjectionMatrix(projection);
+  vtkDataArray* viewDepth = depth->GetPointData()->GetScalars();
+  vtkDataArray* windowDepth = depth->GetPointData()->GetArray("WindowDepth");
+  double worst = 0.0;
+  for (vtkIdType k = 0; viewDepth && windowDepth && k < viewDepth->GetNumberOfTuples(); ++k)
+  {
+    const double wd = windowDepth->GetComponent(k, 0);
+    if (wd < 1.0)
+    {
+      const double z = -viewDepth->GetComponent(k, 0);
+      const double clipZ = projection->GetElement(2, 2) * z + projection->GetElement(2, 3);
+      const double clipW = projection->GetElement(3, 2) * z + projection->GetElement(3, 3);
+      worst = std::max(worst, std::abs((clipZ / clipW) * 0.5 + 0.5 - wd));
+    }
+  }
+  return worst;
 }
 }
 

@@ -51,11 +51,7 @@ inline int CheckScene(int argc, char* argv[], vtkGBufferTest::Checker& check,
   renderer->SetPass(occluded);
   window->Render();
   const std::vector<unsigned char> withSSAO = vtkDeferredLightingTest::Capture(window);
-  int darkened = 0;
-  for (size_t i = 0; i < sharp.size(); ++i)
-  {
-    darkened += withSSAO[i] + 4 < sharp[i] ? 1 : 0;
-  }
+  const int darkened = vtkDeferredLightingTest::CountDarker(withSSAO, sharp);
   std::printf("%s: SSAO darkens %d values by more than 4/255\n", label, darkened);
   check(darkened >= minimumDarkened, "SSAO darkens creases and contacts");
   // Unlit pixels (lines without normals, lighting off) keep their colour.
