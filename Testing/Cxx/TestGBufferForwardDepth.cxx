@@ -91,15 +91,13 @@ int TestGBufferForwardDepth(int, char*[])
   vtkNew<vtkDeferredPipeline> plain;
   plain->SetMaximumForwardLights(0);
   plain->GlobalWarningDisplayOff(); // (they warn that the slice gets no effects)
-  renderer->SetPass(plain);
-  window->Render();
-  const std::vector<unsigned char> sharp = vtkDeferredLightingTest::Capture(window);
+  const std::vector<unsigned char> sharp =
+    vtkDeferredLightingTest::RenderWith(window, renderer, plain);
   vtkNew<vtkDeferredPipeline> occluded;
   occluded->GlobalWarningDisplayOff();
   occluded->SSAOOn();
-  renderer->SetPass(occluded);
-  window->Render();
-  const std::vector<unsigned char> withSSAO = vtkDeferredLightingTest::Capture(window);
+  const std::vector<unsigned char> withSSAO =
+    vtkDeferredLightingTest::RenderWith(window, renderer, occluded);
   int sliceWorst = 0;
   for (size_t k = 0; k < onSlice.size(); ++k)
   {
@@ -147,9 +145,8 @@ int TestGBufferForwardDepth(int, char*[])
   ball->SetPosition(2.0, 0, -4.0);
   window->Render();
   const std::vector<unsigned char> moving = vtkDeferredLightingTest::Capture(window);
-  renderer->SetPass(plain);
-  window->Render();
-  const std::vector<unsigned char> still = vtkDeferredLightingTest::Capture(window);
+  const std::vector<unsigned char> still =
+    vtkDeferredLightingTest::RenderWith(window, renderer, plain);
   int changed = 0;
   vtkMotionBlurTest::MaxDifference(moving, still, &changed);
   // Inside the slice (its edge pixels, next to the streak, blend as the

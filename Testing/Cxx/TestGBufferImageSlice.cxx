@@ -59,14 +59,12 @@ int TestGBufferImageSlice(int, char*[])
 
   vtkNew<vtkDeferredPipeline> plain;
   plain->SetMaximumForwardLights(0);
-  renderer->SetPass(plain);
-  window->Render();
-  const std::vector<unsigned char> sharp = vtkDeferredLightingTest::Capture(window);
+  const std::vector<unsigned char> sharp =
+    vtkDeferredLightingTest::RenderWith(window, renderer, plain);
   vtkNew<vtkDeferredPipeline> occluded;
   occluded->SSAOOn();
-  renderer->SetPass(occluded);
-  window->Render();
-  const std::vector<unsigned char> withSSAO = vtkDeferredLightingTest::Capture(window);
+  const std::vector<unsigned char> withSSAO =
+    vtkDeferredLightingTest::RenderWith(window, renderer, occluded);
   const int darkened = vtkDeferredLightingTest::CountDarker(withSSAO, sharp);
   std::printf("SSAO darkens %d values by more than 4/255\n", darkened);
   check(darkened > 1000, "SSAO darkens the slice around the isosurface");

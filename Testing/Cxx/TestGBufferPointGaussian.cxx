@@ -81,14 +81,12 @@ int TestGBufferPointGaussian(int, char*[])
 
   vtkNew<vtkDeferredPipeline> plain;
   plain->SetMaximumForwardLights(0);
-  renderer->SetPass(plain);
-  window->Render();
-  const std::vector<unsigned char> sharp = vtkDeferredLightingTest::Capture(window);
+  const std::vector<unsigned char> sharp =
+    vtkDeferredLightingTest::RenderWith(window, renderer, plain);
   vtkNew<vtkDeferredPipeline> occluded;
   occluded->SSAOOn();
-  renderer->SetPass(occluded);
-  window->Render();
-  const std::vector<unsigned char> withSSAO = vtkDeferredLightingTest::Capture(window);
+  const std::vector<unsigned char> withSSAO =
+    vtkDeferredLightingTest::RenderWith(window, renderer, occluded);
   occluded->GetSSAOPass()->OccludeUnlitPropsOn();
   window->Render();
   const std::vector<unsigned char> unlitToo = vtkDeferredLightingTest::Capture(window);
@@ -103,12 +101,10 @@ int TestGBufferPointGaussian(int, char*[])
   mapper->SetSplatShaderCode(nullptr);
   mapper->EmissiveOn();
   floor->VisibilityOff();
-  renderer->SetPass(nullptr);
-  window->Render();
-  const std::vector<unsigned char> forward = vtkDeferredLightingTest::Capture(window);
-  renderer->SetPass(occluded);
-  window->Render();
-  const std::vector<unsigned char> blended = vtkDeferredLightingTest::Capture(window);
+  const std::vector<unsigned char> forward =
+    vtkDeferredLightingTest::RenderWith(window, renderer, nullptr);
+  const std::vector<unsigned char> blended =
+    vtkDeferredLightingTest::RenderWith(window, renderer, occluded);
   const double emissiveWorst = vtkMotionBlurTest::MaxDifference(forward, blended);
   std::printf("emissive splats: max difference from VTK %.0f/255\n", emissiveWorst);
   check(emissiveWorst <= 1.0, "emissive splats drawn as VTK draws them");

@@ -33,9 +33,8 @@ int TestRealDataCarotid(int argc, char* argv[])
     vtkNew<vtkDeferredPipeline> probe;
     probe->SSAOOn();
     probe->GetVolumeFront()->SetOpacityThreshold(1.0); // no ray gets there: no front
-    renderer->SetPass(probe);
-    window->Render();
-    const std::vector<unsigned char> withoutFront = vtkDeferredLightingTest::Capture(window);
+    const std::vector<unsigned char> withoutFront =
+      vtkDeferredLightingTest::RenderWith(window, renderer, probe);
     probe->GetVolumeFront()->SetOpacityThreshold(0.3); // the default
     window->Render();
     const std::vector<unsigned char> withFront = vtkDeferredLightingTest::Capture(window);
@@ -79,9 +78,8 @@ int TestRealDataCarotid(int argc, char* argv[])
       }
       window->Render();
       const std::vector<unsigned char> moving = vtkDeferredLightingTest::Capture(window);
-      renderer->SetPass(plain);
-      window->Render();
-      const std::vector<unsigned char> still = vtkDeferredLightingTest::Capture(window);
+      const std::vector<unsigned char> still =
+        vtkDeferredLightingTest::RenderWith(window, renderer, plain);
       int changed = 0;
       vtkMotionBlurTest::MaxDifference(moving, still, &changed);
       return changed;

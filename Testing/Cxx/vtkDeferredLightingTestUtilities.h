@@ -68,6 +68,15 @@ inline Difference CompareWithForward(vtkRenderWindow* window, vtkRenderer* rende
     d.Covered, d.Mean, d.Max, d.FrameMax);
   return d;
 }
+/// Set the pass (nullptr: VTK's own), render and capture.
+inline std::vector<unsigned char> RenderWith(
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkRenderPass* pass)
+{
+  renderer->SetPass(pass);
+  window->Render();
+  return Capture(window);
+}
+
 /// Values of `a` darker than the same values of `b` by more than 4/255.
 inline int CountDarker(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b)
 {

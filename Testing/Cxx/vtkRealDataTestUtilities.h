@@ -43,14 +43,12 @@ inline int CheckScene(int argc, char* argv[], vtkGBufferTest::Checker& check,
   // SSAO darkens.
   vtkNew<vtkDeferredPipeline> plain;
   plain->SetMaximumForwardLights(0);
-  renderer->SetPass(plain);
-  window->Render();
-  const std::vector<unsigned char> sharp = vtkDeferredLightingTest::Capture(window);
+  const std::vector<unsigned char> sharp =
+    vtkDeferredLightingTest::RenderWith(window, renderer, plain);
   vtkNew<vtkDeferredPipeline> occluded;
   occluded->SSAOOn();
-  renderer->SetPass(occluded);
-  window->Render();
-  const std::vector<unsigned char> withSSAO = vtkDeferredLightingTest::Capture(window);
+  const std::vector<unsigned char> withSSAO =
+    vtkDeferredLightingTest::RenderWith(window, renderer, occluded);
   const int darkened = vtkDeferredLightingTest::CountDarker(withSSAO, sharp);
   std::printf("%s: SSAO darkens %d values by more than 4/255\n", label, darkened);
   check(darkened >= minimumDarkened, "SSAO darkens creases and contacts");
@@ -106,9 +104,8 @@ inline int CheckScene(int argc, char* argv[], vtkGBufferTest::Checker& check,
   vtkDeferredFrameReport* report = blurred->GetFrameReport();
   check(report->GetStageRan(report->FindStage("Motion blur")), "the turning prop is blurred");
   const std::vector<unsigned char> moving = vtkDeferredLightingTest::Capture(window);
-  renderer->SetPass(plain);
-  window->Render();
-  const std::vector<unsigned char> still = vtkDeferredLightingTest::Capture(window);
+  const std::vector<unsigned char> still =
+    vtkDeferredLightingTest::RenderWith(window, renderer, plain);
   int changed = 0;
   vtkMotionBlurTest::MaxDifference(moving, still, &changed);
   std::printf("%s: motion blur changes %d values\n", label, changed);
