@@ -103,6 +103,7 @@ vtkGBufferPass::vtkGBufferPass()
   , DisplayEnabled(true)
   , FrameCount(0)
   , NumberOfGBufferDraws(0)
+  , NumberOfMovingDraws(0)
   , NumberOfInjectionFailures(0)
   , Size{ 0, 0 }
   , Internals(new vtkInternals)
@@ -256,6 +257,7 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
   vtkOpenGLClearErrorMacro();
   this->NumberOfRenderedProps = 0;
   this->NumberOfGBufferDraws = 0;
+  this->NumberOfMovingDraws = 0;
   vtkInternals& internals = *this->Internals;
 
   vtkRenderer* ren = s->GetRenderer();
@@ -601,6 +603,7 @@ bool vtkGBufferPass::SetShaderParameters(vtkShaderProgram* program, vtkAbstractM
   if (program->IsUniformUsed("gbPrevVCToClip"))
   {
     const bool moving = internals.Tracker->Track(prop, false);
+    this->NumberOfMovingDraws += moving ? 1 : 0;
     float matrix[16];
     internals.Tracker->GetPreviousViewToClip(prop, matrix);
     program->SetUniformMatrix4x4("gbPrevVCToClip", matrix);

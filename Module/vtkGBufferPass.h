@@ -370,6 +370,12 @@ public:
    */
   vtkGetMacro(NumberOfGBufferDraws, int);
 
+  /**
+   * Number of those draws whose prop moved on screen since the last frame
+   * (itself or the camera): 0 means every velocity written is zero.
+   */
+  vtkGetMacro(NumberOfMovingDraws, int);
+
   ///@{
   /**
    * vtkOpenGLRenderPass API: the G-buffer outputs are added to VTK's
@@ -406,6 +412,7 @@ protected:
   bool DisplayEnabled;
   vtkTypeUInt64 FrameCount;
   int NumberOfGBufferDraws;
+  int NumberOfMovingDraws;
   int NumberOfInjectionFailures;
   int Size[2];
   vtkTimeStamp ShaderStageTime; // when the mapper shaders must change

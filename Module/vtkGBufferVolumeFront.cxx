@@ -79,6 +79,7 @@ public:
   int Size[2] = { 1, 1 };
   vtkDeferredMotionTracker* Tracker = nullptr;
   int NumberOfMissingTags = 0;
+  int NumberOfMovingVolumes = 0;
 
   void Render(const vtkRenderState*) override {} // driven by vtkGBufferVolumeFront
 
@@ -122,6 +123,7 @@ public:
     const float size[2] = { static_cast<float>(this->Size[0]), static_cast<float>(this->Size[1]) };
     program->SetUniform2f("gbViewportSize", size);
     const bool moving = this->Tracker && this->Tracker->Track(prop, true);
+    this->NumberOfMovingVolumes += moving ? 1 : 0;
     float matrix[16];
     if (this->Tracker)
     {
@@ -294,6 +296,7 @@ bool vtkGBufferVolumeFront::RenderFront(const vtkRenderState* s, vtkGBufferPass*
   hooks->Size[1] = height;
   hooks->Tracker = velocity ? gbuffer->GetMotionTracker() : nullptr;
   const int missingBefore = hooks->NumberOfMissingTags;
+  hooks->NumberOfMovingVolumes = 0;
   {
     vtkOpenGLState::ScopedglViewport savedViewport(ostate);
     vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
@@ -321,6 +324,12 @@ vtkTextureObject* vtkGBufferVolumeFront::GetViewDepthTexture()
 vtkTextureObject* vtkGBufferVolumeFront::GetVelocityTexture()
 {
   return this->Internals->Velocity;
+}
+
+//------------------------------------------------------------------------------
+int vtkGBufferVolumeFront::GetNumberOfMovingVolumes() const
+{
+  return this->Internals->Hooks->NumberOfMovingVolumes;
 }
 
 //------------------------------------------------------------------------------

@@ -88,6 +88,12 @@ public:
   ///@}
 
   /**
+   * Number of volumes of the last RenderFront() that moved on screen
+   * (themselves or the camera).
+   */
+  int GetNumberOfMovingVolumes() const;
+
+  /**
    * GPU memory of the textures (0 until a frame needed them).
    */
   vtkTypeInt64 GetAllocatedBytes() const;

@@ -138,7 +138,18 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   vtkInternals& internals = *this->Internals;
   if (!this->DelegatePass)
   {
+    // Nothing to draw: the viewport is cleared as the renderer would, so
+    // that no stale frame stays on screen.
     vtkWarningMacro("No delegate pass: nothing to blur.");
+    vtkOpenGLRenderWindow* window =
+      vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
+    if (window)
+    {
+      int viewport[4];
+      vtkGBufferPass::GetRenderViewport(s, viewport);
+      vtkOpenGLState::ScopedglEnableDisable savedScissor(window->GetState(), GL_SCISSOR_TEST);
+      vtkDeferredPassUtilities::BeginViewport(window, s->GetRenderer(), viewport);
+    }
     return;
   }
   vtkRenderer* ren = s->GetRenderer();
@@ -203,6 +214,12 @@ bool vtkRadiusMotionBlurPass::BlurFrame(
   const int h = viewport[3];
   if (!renWin || !gbuffer || w < 1 || h < 1 || gbuffer->GetWidth() != w ||
     gbuffer->GetHeight() != h)
+  {
+    return false;
+  }
+  // Every velocity zero (nothing held moved on screen, every prop drawn
+  // forward): the frame stays as it is, and says so.
+  if (gbuffer->GetNumberOfMovingDraws() == 0 && !(front && front->GetNumberOfMovingVolumes() > 0))
   {
     return false;
   }

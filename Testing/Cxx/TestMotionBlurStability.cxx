@@ -6,6 +6,8 @@
 // infinite velocities; nothing crashes and no pixel turns black.
 #include "vtkMotionBlurTestUtilities.h"
 
+#include "vtkCullerCollection.h"
+
 #include "vtkObjectFactory.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkTestErrorObserver.h"
@@ -106,6 +108,10 @@ int TestMotionBlurStability(int, char*[])
       "sub-pixel motion leaves the frame as it was");
 
     // A camera jump of thousands of pixels: clamped to the blur radius.
+    // (Without its frustum culler the renderer draws the square while the
+    // camera looks away, so it is tracked there and has that velocity;
+    // culled, it would come back with none, and no blur.)
+    setup.Renderer->GetCullers()->RemoveAllItems();
     vtkCamera* camera = setup.Renderer->GetActiveCamera();
     camera->SetPosition(0, 0, 10);
     camera->SetFocalPoint(0, 0, 9);

@@ -2,14 +2,18 @@
 // blur, the blur says it did not run, and no velocity target is allocated;
 // the first moving frame after static ones is blurred (it differs from the
 // sharp frame). The blur pass on its own over VTK's passes, and the
-// pipeline with forward and with deferred lighting.
+// pipeline with forward and with deferred lighting. When only props the
+// G-buffer cannot hold move, GetBlurApplied() is false; without a delegate
+// the blur pass clears its viewport.
 #include "vtkMotionBlurTestUtilities.h"
 
 #include "vtkDeferredFrameReport.h"
 #include "vtkDeferredMotionTracker.h"
 #include "vtkDeferredPipeline.h"
 #include "vtkLODActor.h"
+#include "vtkPointGaussianMapper.h"
 #include "vtkRenderStepsPass.h"
+#include "vtkSphereSource.h"
 
 int TestMotionBlurStatic(int, char*[])
 {
@@ -176,6 +180,50 @@ int TestMotionBlurStatic(int, char*[])
     std::printf("LOD actor: first moving frame after still ones, %d values blurred\n", differing);
     pipeline->ReleaseGraphicsResources(window);
     sharp->ReleaseGraphicsResources(window);
+  }
+
+  // Only forward props move (emissive splats, which no G-buffer holds):
+  // nothing is blurred, and GetBlurApplied() says so.
+  {
+    vtkNew<vtkRenderer> renderer;
+    auto window = vtkGBufferTest::MakeWindow(renderer, 160, 120);
+    vtkNew<vtkSphereSource> ball;
+    vtkNew<vtkPointGaussianMapper> glowMapper;
+    glowMapper->SetInputConnection(ball->GetOutputPort());
+    glowMapper->SetScaleFactor(0.1);
+    glowMapper->EmissiveOn();
+    vtkNew<vtkActor> glow;
+    glow->SetMapper(glowMapper);
+    renderer->AddActor(glow);
+    renderer->ResetCamera();
+    vtkNew<vtkRadiusMotionBlurPass> blur;
+    vtkNew<vtkRenderStepsPass> steps;
+    blur->SetDelegatePass(steps);
+    renderer->SetPass(blur);
+    window->Render();
+    glow->SetPosition(0.3, 0, 0);
+    window->Render();
+    check(!blur->GetBlurApplied(), "forward props alone moving: no blur applied");
+    renderer->GetActiveCamera()->Azimuth(10);
+    window->Render();
+    check(!blur->GetBlurApplied(), "a moving camera over forward props alone: no blur applied");
+    blur->ReleaseGraphicsResources(window);
+
+    // Without a delegate the viewport is cleared, not left with the last frame.
+    vtkNew<vtkRadiusMotionBlurPass> empty;
+    renderer->SetBackground(0.2, 0.4, 0.6);
+    renderer->SetPass(empty);
+    empty->GlobalWarningDisplayOff(); // (it warns that there is nothing to blur)
+    window->Render();
+    empty->GlobalWarningDisplayOn();
+    const std::vector<unsigned char> cleared = vtkDeferredLightingTest::Capture(window);
+    bool background = true;
+    for (size_t k = 0; k + 2 < cleared.size(); k += 3)
+    {
+      background = background && std::abs(int(cleared[k]) - 51) <= 1 &&
+        std::abs(int(cleared[k + 1]) - 102) <= 1 && std::abs(int(cleared[k + 2]) - 153) <= 1;
+    }
+    check(background, "a blur pass without a delegate leaves the background, no stale frame");
   }
   return check.ExitCode();
 }
