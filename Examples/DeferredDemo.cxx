@@ -86,6 +86,9 @@ int main(int argc, char* argv[])
       pipeline->SetMotionBlur(true);
       pipeline->GetMotionBlurPass()->SetMethod(vtkRadiusMotionBlurPass::COVERAGE);
       pipeline->GetMotionBlurPass()->SetShutter(1.0);
+      // A screenshot's re-render of an unchanged scene would be a still
+      // frame; held, it shows the last blur again.
+      pipeline->GetMotionBlurPass()->HoldMotionOn();
       renderer->SetPass(pipeline);
       passes.push_back(pipeline);
     }

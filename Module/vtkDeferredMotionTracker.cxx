@@ -13,6 +13,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <unordered_map>
 #include <vector>
@@ -32,6 +33,27 @@ void ToVTK(const glm::dmat4& m, vtkMatrix4x4* out)
     const glm::dmat4 rows = glm::transpose(m);
     out->DeepCopy(glm::value_ptr(rows));
   }
+}
+
+// Projections equal to within what float arithmetic changes: VTK recomputes
+// the aspect of a tiled viewport (vtkWindowToImageFilter's re-render) in
+// float, which moves entries by about 3e-8 relative, some 1e-5 pixel.
+// Projection entries are of order one (no world offsets), so a relative
+// tolerance cannot hide real motion; view and model matrices, which carry
+// the scene's offsets, are compared exactly.
+bool SameProjection(const glm::dmat4& a, const glm::dmat4& b)
+{
+  for (int c = 0; c < 4; ++c)
+  {
+    for (int r = 0; r < 4; ++r)
+    {
+      if (!(std::abs(a[c][r] - b[c][r]) <= 1e-6 * std::max(1.0, std::abs(b[c][r]))))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
 }
 
 glm::dmat4 ModelMatrix(vtkProp* prop)
@@ -119,7 +141,7 @@ void vtkDeferredMotionTracker::BeginFrame(vtkMatrix4x4* view, vtkMatrix4x4* proj
   internals.Projection = p;
   internals.InverseView = glm::inverse(v);
   internals.CameraMoved = internals.HasPreviousCamera &&
-    (internals.PreviousView != v || internals.PreviousProjection != p);
+    (internals.PreviousView != v || !SameProjection(internals.PreviousProjection, p));
   this->MotionDetected = internals.CameraMoved;
 }
 
@@ -253,7 +275,7 @@ bool vtkDeferredMotionTracker::PredictMotion(
   {
     return false;
   }
-  if (FromVTK(view) != internals.View || FromVTK(projection) != internals.Projection)
+  if (FromVTK(view) != internals.View || !SameProjection(FromVTK(projection), internals.Projection))
   {
     return true;
   }

@@ -21,7 +21,11 @@
  * PredictMotion() tells, without rendering, whether the next frame would
  * show motion; MarkStaticFrame() counts a frame in which nothing moved
  * without tracking it, so a pipeline can skip drawing on still frames and
- * still have the right previous matrices on the next moving one.
+ * still have the right previous matrices on the next moving one. View
+ * and model matrices count as moved when they differ at all; projections
+ * when an entry differs by more than 1e-6 relative (VTK recomputes a tiled
+ * viewport's aspect in float, e.g. for vtkWindowToImageFilter's re-render:
+ * some 1e-5 pixel, not motion).
  *
  * Matrices are given and returned in VTK's row-major convention
  * (view = world to view, projection = view to clip as VTK's mappers use

@@ -60,6 +60,7 @@ struct RendererState
   vtkSmartPointer<vtkGBufferPass> GBuffer;
   int StillFrames = 0;
   bool TrackedLastFrame = false;
+  bool LastFrameBlurred = false; // for the blur's HoldMotion
 };
 
 // One stage of the frame: its report entry and its GPU timer.
@@ -290,6 +291,12 @@ vtkDeferredFrameReport* vtkDeferredPipeline::GetFrameReport()
 }
 
 //------------------------------------------------------------------------------
+bool vtkDeferredPipeline::GetMotionBlurApplied() const
+{
+  return this->Internals->Current && this->Internals->Current->LastFrameBlurred;
+}
+
+//------------------------------------------------------------------------------
 void vtkDeferredPipeline::Render(const vtkRenderState* s)
 {
   vtkOpenGLClearErrorMacro();
@@ -325,6 +332,12 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
       tracker->Reset(); // a gap in the tracking: start again with zero velocity
     }
     motion = gbuffer->PredictMotion(s);
+    if (!motion && this->MotionBlur && internals.BlurPass->GetHoldMotion() &&
+      state.LastFrameBlurred)
+    {
+      gbuffer->RepeatLastMotion(); // a still re-render shows the last blur again
+      motion = true;
+    }
     state.StillFrames = motion ? 0 : state.StillFrames + 1;
     keepVelocity = motion ||
       ((gbuffer->GetAllocatedChannels() & Bit(vtkGBufferPass::VELOCITY)) &&
@@ -343,6 +356,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   bool haveGBuffer = false;
   vtkGBufferVolumeFront* volumeFront = internals.VolumeFront;
   vtkGBufferVolumeFront* front = nullptr; // the volumes' front, when made this frame
+  bool blurred = false;
 
   // ---- The stages after the G-buffer, in the order they run: what each
   // reads of the G-buffer, why it is left out ("" when it runs), what it
@@ -431,13 +445,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   const Stage blurStage = { "Motion blur",
     Bit(vtkGBufferPass::DEPTH) | Bit(vtkGBufferPass::VELOCITY),
     this->MotionBlur && motion ? "" : blurReason,
-    [&]()
-    {
-      if (haveGBuffer)
-      {
-        blur->BlurFrame(s, gbuffer, front);
-      }
-    } };
+    [&]() { blurred = haveGBuffer && blur->BlurFrame(s, gbuffer, front); } };
   // After the composite when asked, and when volumes have a front: the
   // blur then moves them with their own motion.
   const bool blurLast = blur->GetBlurNonOpaqueProps() || frontWhyNot.empty();
@@ -532,6 +540,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     }
   }
   internals.TimersPending = timing;
+  state.LastFrameBlurred = blurred;
 
   // What the effects cannot reach: said in the report, and warned about
   // once for each kind of prop.

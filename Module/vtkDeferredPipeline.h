@@ -144,6 +144,13 @@ public:
   vtkDeferredFrameReport* GetFrameReport();
 
   /**
+   * Whether the last Render() blurred its picture (the motion blur stage
+   * ran and something it holds moved on screen). False on still frames,
+   * unless the blur's HoldMotion repeats the last motion.
+   */
+  bool GetMotionBlurApplied() const;
+
+  /**
    * Draw the frame; see the class description.
    */
   void Render(const vtkRenderState* s) override;

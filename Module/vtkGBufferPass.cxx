@@ -104,6 +104,7 @@ vtkGBufferPass::vtkGBufferPass()
   , FrameCount(0)
   , NumberOfGBufferDraws(0)
   , NumberOfMovingDraws(0)
+  , RepeatMotion(false)
   , NumberOfInjectionFailures(0)
   , Size{ 0, 0 }
   , Internals(new vtkInternals)
@@ -246,6 +247,12 @@ void vtkGBufferPass::TrackFrame(const vtkRenderState* s)
 }
 
 //------------------------------------------------------------------------------
+void vtkGBufferPass::RepeatLastMotion()
+{
+  this->RepeatMotion = true;
+}
+
+//------------------------------------------------------------------------------
 void vtkGBufferPass::MarkStaticFrame()
 {
   this->Internals->Tracker->MarkStaticFrame();
@@ -279,7 +286,14 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
   CameraMatrices(ren, view, internals.Projection);
   ren->GetActiveCamera()->GetClippingRange(internals.ClippingRange);
   vtkDeferredMotionTracker* tracker = internals.Tracker;
-  tracker->BeginFrame(view, internals.Projection);
+  const bool repeat = this->RepeatMotion && tracker->GetFrameCount() > 0;
+  this->RepeatMotion = false;
+  if (!repeat)
+  {
+    tracker->BeginFrame(view, internals.Projection);
+  }
+  // (Repeating: the tracker stays in last frame, whose entries the draws
+  // find already computed, with last frame's motion.)
   // Every prop of the frame is tracked, whether or not velocity is written
   // this frame: velocity is left out on static frames, and the first moving
   // frame after them still needs last frame's matrices (the draws below
@@ -332,7 +346,10 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
   // Without velocity, what the mappers draw is not looked at: the parts of
   // assemblies and the actors LOD props draw keep last frame's entry, as on
   // a static frame, so the next frame with velocity still finds them.
-  tracker->EndFrame(internals.Targets->GetAttachment(vtkGBufferTargets::VELOCITY) < 0);
+  if (!repeat)
+  {
+    tracker->EndFrame(internals.Targets->GetAttachment(vtkGBufferTargets::VELOCITY) < 0);
+  }
 
   if (this->DisplayEnabled)
   {

@@ -331,6 +331,16 @@ public:
   void MarkStaticFrame();
 
   /**
+   * Make the next Render() a repeat of the last frame's motion: the tracker
+   * does not start a new frame, so every prop still there gets last
+   * frame's velocity (a prop new since then gets none). For a frame in
+   * which nothing moved (PredictMotion() false) that should still show
+   * the last blur: a screenshot's re-render (see
+   * vtkRadiusMotionBlurPass::SetHoldMotion()).
+   */
+  void RepeatLastMotion();
+
+  /**
    * Whether anything moved on screen in the last frame: the camera, or a
    * tracked prop's model matrix. False on a static frame and on the first
    * frame. Motion blur uses this to skip static frames.
@@ -413,6 +423,7 @@ protected:
   vtkTypeUInt64 FrameCount;
   int NumberOfGBufferDraws;
   int NumberOfMovingDraws;
+  bool RepeatMotion; // the next Render() repeats the last frame's motion
   int NumberOfInjectionFailures;
   int Size[2];
   vtkTimeStamp ShaderStageTime; // when the mapper shaders must change

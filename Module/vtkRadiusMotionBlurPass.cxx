@@ -46,7 +46,8 @@ public:
   vtkShaderProgram* BlurProgram = nullptr; // owned by the window's shader cache
   int BlurProgramMethod = -1;
   vtkSmartPointer<vtkOpenGLVertexArrayObject> TileArray;
-  int StillFrames = 0; // consecutive frames without motion
+  int StillFrames = 0;           // consecutive frames without motion
+  bool LastFrameBlurred = false; // for HoldMotion
 };
 
 namespace
@@ -68,6 +69,7 @@ vtkRadiusMotionBlurPass::vtkRadiusMotionBlurPass()
   , MaximumRadius(16)
   , NumberOfSamples(16)
   , BlurNonOpaqueProps(false)
+  , HoldMotion(false)
   , BlurApplied(false)
   , Internals(new vtkInternals)
 {
@@ -165,7 +167,12 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   // is written on moving frames, and dropped after a few still ones, so a
   // still scene allocates and writes no velocity (the G-buffer tracks props
   // without it).
-  const bool motion = renWin && w > 0 && h > 0 && gbuffer->PredictMotion(s);
+  bool motion = renWin && w > 0 && h > 0 && gbuffer->PredictMotion(s);
+  if (!motion && renWin && w > 0 && h > 0 && this->HoldMotion && internals.LastFrameBlurred)
+  {
+    gbuffer->RepeatLastMotion(); // a still re-render shows the last blur again
+    motion = true;
+  }
   internals.StillFrames = motion ? 0 : internals.StillFrames + 1;
   const bool velocity = motion ||
     (gbuffer->HasChannel(vtkGBufferPass::VELOCITY) &&
@@ -197,6 +204,7 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   {
     this->BlurFrame(s, gbuffer);
   }
+  internals.LastFrameBlurred = this->BlurApplied;
 }
 
 //------------------------------------------------------------------------------
@@ -486,6 +494,7 @@ void vtkRadiusMotionBlurPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumRadius: " << this->MaximumRadius << "\n";
   os << indent << "NumberOfSamples: " << this->NumberOfSamples << "\n";
   os << indent << "BlurNonOpaqueProps: " << this->BlurNonOpaqueProps << "\n";
+  os << indent << "HoldMotion: " << this->HoldMotion << "\n";
   os << indent << "BlurApplied: " << this->BlurApplied << "\n";
   os << indent << "GBufferPass: " << this->GBufferPass << "\n";
   os << indent << "DelegatePass: " << this->DelegatePass << "\n";

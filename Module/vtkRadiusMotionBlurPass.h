@@ -132,6 +132,22 @@ public:
   vtkBooleanMacro(BlurNonOpaqueProps, bool);
   ///@}
 
+  ///@{
+  /**
+   * Hold the last blurred frame's motion until something moves again. A
+   * re-render of an unchanged scene is a still frame, so without this a
+   * screenshot taken with vtkWindowToImageFilter's default re-render shows
+   * the unblurred picture; with it, each still frame after a blurred one
+   * is blurred with that frame's motion again, until the camera or a prop
+   * moves (then the new motion counts) or HoldMotion is turned off.
+   * For capturing, examples and tools; interactive views want it off (a
+   * stopped object would stay blurred). Default off.
+   */
+  vtkSetMacro(HoldMotion, bool);
+  vtkGetMacro(HoldMotion, bool);
+  vtkBooleanMacro(HoldMotion, bool);
+  ///@}
+
   /**
    * Whether the last Render() blurred (false on a static frame).
    */
@@ -178,6 +194,7 @@ protected:
   int MaximumRadius;
   int NumberOfSamples;
   bool BlurNonOpaqueProps;
+  bool HoldMotion;
   bool BlurApplied;
 
 private:

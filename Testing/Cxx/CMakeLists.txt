@@ -46,6 +46,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestSSAOStability.cxx,NO_VALID
   TestSSAOUnlit.cxx,NO_VALID
   TestMotionBlurStatic.cxx,NO_VALID
+  TestMotionBlurHold.cxx,NO_VALID
   TestMotionBlurStability.cxx,NO_VALID
   TestMotionBlurReference.cxx,NO_VALID
   TestMotionBlurTargets.cxx,NO_VALID
