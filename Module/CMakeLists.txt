@@ -5,6 +5,7 @@ set(classes
   vtkDeferredPipeline
   vtkDeferredPropCompositor
   vtkDeferredSSAOPass
+  vtkGBufferDeformation
   vtkGBufferForwardDepth
   vtkGBufferPass
   vtkGBufferShaderInjection

@@ -3,6 +3,7 @@
 #include "vtkDeferredMotionTracker.h"
 #include "vtkDeferredPassUtilities.h"
 #include "vtkDeferredPropCompositor.h"
+#include "vtkGBufferDeformation.h"
 #include "vtkGBufferForwardDepth.h"
 #include "vtkGBufferShaderInjection.h"
 #include "vtkGBufferTargets.h"
@@ -32,6 +33,7 @@
 #include "vtkOpenGLState.h"
 #include "vtkPointData.h"
 #include "vtkPointGaussianMapper.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkPropCollection.h"
 #include "vtkProperty.h"
 #include "vtkRenderPassCollection.h"
@@ -47,6 +49,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <set>
 #include <string>
 #include <vector>
@@ -64,6 +67,7 @@ public:
   vtkNew<vtkDeferredMotionTracker> Tracker;
   vtkNew<vtkDeferredPropCompositor> Compositor;
   vtkNew<vtkGBufferForwardDepth> ForwardDepth;
+  vtkNew<vtkGBufferDeformation> Deformation;
   vtkNew<vtkMatrix4x4> Projection; // of the last frame, row-major
   vtkNew<vtkPropCollection> NoProps;
   std::unique_ptr<vtkOpenGLQuadHelper> DisplayQuad;
@@ -77,6 +81,18 @@ public:
 
 namespace
 {
+// The mapper of an actor drawn by VTK's plain poly-data mapper, whose
+// vertices are its input's points one to one (deforming data is followed
+// through them), or nullptr.
+vtkPolyDataMapper* DeformableMapper(vtkProp* prop)
+{
+  vtkActor* actor = vtkActor::SafeDownCast(prop);
+  vtkMapper* mapper = actor ? actor->GetMapper() : nullptr;
+  return mapper && !strcmp(mapper->GetClassName(), "vtkOpenGLPolyDataMapper")
+    ? static_cast<vtkPolyDataMapper*>(mapper)
+    : nullptr;
+}
+
 // The very view and projection matrices VTK's mappers use (row-major; VTK
 // hands them transposed for GL).
 void CameraMatrices(vtkRenderer* ren, vtkMatrix4x4* view, vtkMatrix4x4* projection)
@@ -226,8 +242,43 @@ bool vtkGBufferPass::PredictMotion(const vtkRenderState* s)
   vtkNew<vtkMatrix4x4> view;
   vtkNew<vtkMatrix4x4> projection;
   CameraMatrices(s->GetRenderer(), view, projection);
-  return this->Internals->Tracker->PredictMotion(
-    view, projection, s->GetPropArray(), s->GetPropArrayCount());
+  if (this->Internals->Tracker->PredictMotion(
+        view, projection, s->GetPropArray(), s->GetPropArrayCount()))
+  {
+    return true;
+  }
+  // Deforming data: points that changed (brought up to date first, as the
+  // render would).
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkPolyDataMapper* mapper = DeformableMapper(s->GetPropArray()[i]);
+    if (mapper && s->GetPropArray()[i]->GetVisibility())
+    {
+      mapper->Update();
+      if (this->Internals->Deformation->Changed(mapper, mapper->GetInput()))
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+void vtkGBufferPass::TrackDeformation(const vtkRenderState* s)
+{
+  vtkInternals& internals = *this->Internals;
+  const vtkTypeUInt64 frame = internals.Tracker->GetFrameCount();
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkPolyDataMapper* mapper = DeformableMapper(s->GetPropArray()[i]);
+    if (mapper && s->GetPropArray()[i]->GetVisibility())
+    {
+      mapper->Update();
+      internals.Deformation->Update(mapper, mapper->GetInput(), frame);
+    }
+  }
+  internals.Deformation->EndFrame(frame);
 }
 
 //------------------------------------------------------------------------------
@@ -244,6 +295,7 @@ void vtkGBufferPass::TrackFrame(const vtkRenderState* s)
     tracker->TrackParts(s->GetPropArray()[i]); // an assembly's parts, with their paths
   }
   tracker->EndFrame(true); // the parts mappers draw were not looked at
+  this->TrackDeformation(s);
 }
 
 //------------------------------------------------------------------------------
@@ -256,6 +308,7 @@ void vtkGBufferPass::RepeatLastMotion()
 void vtkGBufferPass::MarkStaticFrame()
 {
   this->Internals->Tracker->MarkStaticFrame();
+  this->Internals->Deformation->MarkStaticFrame(this->Internals->Tracker->GetFrameCount());
 }
 
 //------------------------------------------------------------------------------
@@ -302,6 +355,10 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
   {
     tracker->Track(s->GetPropArray()[i], true);
     tracker->TrackParts(s->GetPropArray()[i]); // an assembly's parts, with their paths
+  }
+  if (!repeat)
+  {
+    this->TrackDeformation(s);
   }
 
   int wanted = this->Channels;
@@ -579,19 +636,20 @@ bool vtkGBufferPass::PostReplaceShaderValues(std::string& vertexShader, std::str
   }
   vtkActor* actor = vtkActor::SafeDownCast(prop);
   const bool prelit = actor && actor->GetProperty()->GetInterpolation() == VTK_PBR;
+  const bool deformable = !strcmp(mapper->GetClassName(), "vtkOpenGLPolyDataMapper");
   int attachments[vtkGBufferTargets::NUMBER_OF_TARGETS];
   for (int t = 0; t < vtkGBufferTargets::NUMBER_OF_TARGETS; ++t)
   {
     attachments[t] = this->Internals->Targets->GetAttachment(t);
   }
   vtkGBufferShaderInjection::Fill(
-    vertexShader, geometryShader, fragmentShader, attachments, prelit);
+    vertexShader, geometryShader, fragmentShader, attachments, prelit, deformable);
   return true;
 }
 
 //------------------------------------------------------------------------------
 bool vtkGBufferPass::SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper,
-  vtkProp* prop, vtkOpenGLVertexArrayObject* vtkNotUsed(VAO))
+  vtkProp* prop, vtkOpenGLVertexArrayObject* VAO)
 {
   vtkInternals& internals = *this->Internals;
   vtkOpenGLFramebufferObject* fbo = internals.Targets->GetFramebuffer();
@@ -619,7 +677,32 @@ bool vtkGBufferPass::SetShaderParameters(vtkShaderProgram* program, vtkAbstractM
   }
   if (program->IsUniformUsed("gbPrevVCToClip"))
   {
-    const bool moving = internals.Tracker->Track(prop, false);
+    bool moving = internals.Tracker->Track(prop, false);
+    if (program->IsUniformUsed("gbDeforming"))
+    {
+      // Deforming data: velocity from each point's last position; a new
+      // topology gets none this frame.
+      vtkPolyDataMapper* polyMapper = static_cast<vtkPolyDataMapper*>(mapper);
+      const int state = internals.Deformation->Update(
+        polyMapper, polyMapper->GetInput(), internals.Tracker->GetFrameCount());
+      bool deformed = false;
+      if (state == vtkGBufferDeformation::DEFORMED)
+      {
+        // Last frame's model to clip: (its view to clip of this frame's view
+        // coordinates) x view x model.
+        vtkNew<vtkMatrix4x4> previous, view, toClip;
+        internals.Tracker->GetPreviousViewToClip(prop, previous);
+        internals.Tracker->GetViewMatrix(view);
+        vtkMatrix4x4::Multiply4x4(previous, view, toClip);
+        if (vtkProp3D* prop3D = vtkProp3D::SafeDownCast(prop))
+        {
+          vtkMatrix4x4::Multiply4x4(toClip, prop3D->GetMatrix(), toClip);
+        }
+        deformed = internals.Deformation->Bind(polyMapper, program, VAO, toClip);
+      }
+      program->SetUniformi("gbDeforming", deformed ? 1 : 0);
+      moving = deformed || (moving && state != vtkGBufferDeformation::TOPOLOGY_CHANGED);
+    }
     this->NumberOfMovingDraws += moving ? 1 : 0;
     float matrix[16];
     internals.Tracker->GetPreviousViewToClip(prop, matrix);
@@ -646,6 +729,7 @@ void vtkGBufferPass::ReleaseGraphicsResources(vtkWindow* w)
   internals.DefaultGeometryPass->ReleaseGraphicsResources(w);
   internals.Compositor->ReleaseGraphicsResources(w);
   internals.ForwardDepth->ReleaseGraphicsResources(w);
+  internals.Deformation->ReleaseGraphicsResources(w);
   if (internals.DisplayQuad)
   {
     internals.DisplayQuad->ReleaseGraphicsResources(w);

@@ -412,6 +412,9 @@ protected:
   // volumes and overlays.
   void RenderDisplay(const vtkRenderState* s, int x, int y);
 
+  // Copy the points of deforming data (vtkGBufferDeformation) for this frame.
+  void TrackDeformation(const vtkRenderState* s);
+
   // Count and warn (once per tag list) about VTK tags a shader lacks.
   void ReportMissingTags(vtkAbstractMapper* mapper, const std::string& missing);
 

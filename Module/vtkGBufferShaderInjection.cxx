@@ -73,7 +73,7 @@ std::string vtkGBufferShaderInjection::AddTags(
 
 //------------------------------------------------------------------------------
 void vtkGBufferShaderInjection::Fill(std::string& vertexShader, std::string& geometryShader,
-  std::string& fragmentShader, const int attachments[], bool prelit)
+  std::string& fragmentShader, const int attachments[], bool prelit, bool deformable)
 {
   using Targets = vtkGBufferTargets;
   auto output = [&](int target) -> std::string
@@ -113,16 +113,36 @@ void vtkGBufferShaderInjection::Fill(std::string& vertexShader, std::string& geo
     }
     InsertBeforeMain(vertexShader, vsDecl);
     vtkShaderProgram::Substitute(vertexShader, "//VTK::GBuffer::Impl",
-      "gbVertexVCVSOutput = (MCVCMatrix * vertexMC).xyz;\n", false);
+      "gbVertexVCVSOutput = (MCVCMatrix * vertexMC).xyz;\n  //VTK::GBuffer::Impl", false);
     if (!geometryShader.empty())
     {
       InsertBeforeMain(
         geometryShader, "in vec3 gbVertexVCVSOutput[];\nout vec3 gbVertexVCGSOutput;\n");
       vtkShaderProgram::Substitute(geometryShader, "//VTK::GBuffer::Impl",
-        "gbVertexVCGSOutput = gbVertexVCVSOutput[i];\n", false);
+        "gbVertexVCGSOutput = gbVertexVCVSOutput[i];\n    //VTK::GBuffer::Impl", false);
     }
     fsDecl += "in vec3 gbVertexVCVSOutput;\n";
     positionVC = "gbVertexVCVSOutput";
+  }
+  // A mapper whose points move (deforming data) gets last frame's points as
+  // an attribute (vtkGBufferDeformation binds them); their clip position is
+  // interpolated, which is exact: it is linear on each triangle.
+  const bool deforming = wantVelocity && deformable && vertexTagged;
+  if (deforming)
+  {
+    InsertBeforeMain(vertexShader,
+      "in vec3 gbPrevVertexMC;\nuniform mat4 gbPrevMCToClip;\nout vec4 gbPrevClipVSOutput;\n");
+    vtkShaderProgram::Substitute(vertexShader, "//VTK::GBuffer::Impl",
+      "gbPrevClipVSOutput = gbPrevMCToClip * vec4(gbPrevVertexMC, 1.0);\n  //VTK::GBuffer::Impl",
+      false);
+    if (!geometryShader.empty())
+    {
+      InsertBeforeMain(
+        geometryShader, "in vec4 gbPrevClipVSOutput[];\nout vec4 gbPrevClipGSOutput;\n");
+      vtkShaderProgram::Substitute(geometryShader, "//VTK::GBuffer::Impl",
+        "gbPrevClipGSOutput = gbPrevClipVSOutput[i];\n    //VTK::GBuffer::Impl", false);
+    }
+    fsDecl += "in vec4 gbPrevClipVSOutput;\nuniform int gbDeforming;\n";
   }
   vtkShaderProgram::Substitute(vertexShader, "//VTK::GBuffer::Impl", "", false);
   vtkShaderProgram::Substitute(geometryShader, "//VTK::GBuffer::Impl", "", false);
@@ -181,8 +201,10 @@ void vtkGBufferShaderInjection::Fill(std::string& vertexShader, std::string& geo
   }
   if (wantVelocity)
   {
-    impl +=
-      "  " + output(Targets::VELOCITY) + " = vec4(gbVelocity(" + positionVC + "), 0.0, 1.0);\n";
+    const std::string rigid = "gbVelocity(" + positionVC + ")";
+    impl += "  " + output(Targets::VELOCITY) + " = vec4(" +
+      (deforming ? "gbDeforming != 0 ? gbVelocityOfClip(gbPrevClipVSOutput) : " + rigid : rigid) +
+      ", 0.0, 1.0);\n";
   }
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::GBuffer::Impl", impl, false);
 }

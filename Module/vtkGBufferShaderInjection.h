@@ -48,9 +48,14 @@ public:
    * colour attachment of each vtkGBufferTargets::Target (-1: none).
    * `prelit`: VTK's own shader lights the fragment (PBR); its lit colour
    * is stored as the diffuse colour and the fragment marked pre-lit.
+   * `deformable`: the mapper draws its input's points one to one (VTK's
+   * plain poly-data mapper), so with velocity the shaders take last frame's
+   * points as the attribute gbPrevVertexMC (uniforms gbPrevMCToClip, and
+   * gbDeforming to use them; see vtkGBufferDeformation).
    */
   static void Fill(std::string& vertexShader, std::string& geometryShader,
-    std::string& fragmentShader, const int attachments[], bool prelit = false);
+    std::string& fragmentShader, const int attachments[], bool prelit = false,
+    bool deformable = false);
 };
 
 #endif

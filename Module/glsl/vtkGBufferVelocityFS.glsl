@@ -5,20 +5,23 @@
 uniform mat4 gbPrevVCToClip; // this frame's view coordinates to last frame's clip
 uniform int gbMoving;        // 0: the prop did not move relative to the camera
 
-vec2 gbVelocity(vec3 positionVC)
+// From last frame's clip position of the point drawn here. A point on last
+// frame's camera plane (w = 0) had no screen position: no velocity rather
+// than infinity.
+vec2 gbVelocityOfClip(vec4 prevClip)
 {
-  // Props that did not move skip the work and get exactly zero. A point on
-  // last frame's camera plane (w = 0) had no screen position: no velocity
-  // rather than infinity.
   vec2 velocity = vec2(0.0);
-  if (gbMoving != 0)
+  if (abs(prevClip.w) > 1e-30)
   {
-    vec4 prevClip = gbPrevVCToClip * vec4(positionVC, 1.0);
-    if (abs(prevClip.w) > 1e-30)
-    {
-      vec2 prevPixel = (prevClip.xy / prevClip.w * 0.5 + 0.5) * gbViewportSize;
-      velocity = gl_FragCoord.xy - prevPixel;
-    }
+    vec2 prevPixel = (prevClip.xy / prevClip.w * 0.5 + 0.5) * gbViewportSize;
+    velocity = gl_FragCoord.xy - prevPixel;
   }
   return velocity;
+}
+
+// A rigidly moving point, from its view position. Props that did not move
+// skip the work and get exactly zero.
+vec2 gbVelocity(vec3 positionVC)
+{
+  return gbMoving != 0 ? gbVelocityOfClip(gbPrevVCToClip * vec4(positionVC, 1.0)) : vec2(0.0);
 }

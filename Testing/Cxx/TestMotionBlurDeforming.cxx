@@ -1,0 +1,186 @@
+// Deforming data: a plane warped by vtkWarpVector whose scale changes at
+// every frame moves its points, not its actor. The G-buffer's velocity
+// follows each point (vtkGBufferDeformation), so motion blur comes closer
+// to 64 accumulated subframes than the sharp frame does; the same with the
+// whole mesh offset by 1e7 (no NaN, still blurred). A contour whose value
+// changes (a new topology every frame) gets no velocity and does not stop a
+// moving ball beside it from being blurred. Points that jump by 1e7 in one
+// frame, and NaN points, leave no NaN in the picture.
+#include "vtkMotionBlurTestUtilities.h"
+
+#include "vtkContourFilter.h"
+#include "vtkDeferredPipeline.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkPlaneSource.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRTAnalyticSource.h"
+#include "vtkReferenceMotionBlur.h"
+#include "vtkSphereSource.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
+#include "vtkWarpVector.h"
+
+#include <cmath>
+
+namespace
+{
+// A plane in z = 0 with the vector field (sin(2 y), 0, 0) on its points.
+vtkSmartPointer<vtkPolyData> MakeField(double offset)
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  plane->SetOrigin(offset - 3, -3, 0);
+  plane->SetPoint1(offset + 3, -3, 0);
+  plane->SetPoint2(offset - 3, 3, 0);
+  plane->SetResolution(30, 30);
+  plane->Update();
+  auto field = vtkSmartPointer<vtkPolyData>::New();
+  field->DeepCopy(plane->GetOutput());
+  vtkNew<vtkDoubleArray> vectors;
+  vectors->SetName("shift");
+  vectors->SetNumberOfComponents(3);
+  for (vtkIdType i = 0; i < field->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    field->GetPoint(i, p);
+    const double v[3] = { std::sin(2.0 * p[1]), 0.0, 0.0 };
+    vectors->InsertNextTuple(v);
+  }
+  field->GetPointData()->SetVectors(vectors);
+  return field;
+}
+}
+
+int TestMotionBlurDeforming(int, char*[])
+{
+  vtkGBufferTest::Checker check;
+  for (const double offset : { 0.0, 1e7 })
+  {
+    vtkNew<vtkRenderer> renderer;
+    auto window = vtkGBufferTest::MakeWindow(renderer, 200, 150);
+    vtkGBufferTest::SetCamera(renderer, offset, 0, 12, 30, 1, 100);
+    vtkNew<vtkWarpVector> warp;
+    warp->SetInputData(MakeField(offset));
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(warp->GetOutputPort());
+    vtkNew<vtkActor> sheet;
+    sheet->SetMapper(mapper);
+    sheet->GetProperty()->SetColor(0.9, 0.6, 0.2);
+    sheet->GetProperty()->SetRepresentationToWireframe(); // stripes that move
+    sheet->GetProperty()->SetLineWidth(2);
+    renderer->AddActor(sheet);
+    vtkNew<vtkDeferredPipeline> pipeline;
+    pipeline->LightingOff();
+    pipeline->MotionBlurOn();
+    pipeline->GetMotionBlurPass()->SetShutter(1.0);
+    renderer->SetPass(pipeline);
+    // The scale at time t: frame 1 at t = 1; 0.4 a frame.
+    auto setTime = [&](double t) { warp->SetScaleFactor(0.4 * t); };
+    setTime(0.0);
+    window->Render();
+    setTime(1.0);
+    window->Render();
+    const std::vector<float> blurred = vtkReferenceMotionBlur::Capture(window);
+    const bool applied = pipeline->GetMotionBlurApplied();
+    vtkNew<vtkDeferredPipeline> plain;
+    plain->LightingOff();
+    renderer->SetPass(plain);
+    window->Render();
+    const std::vector<float> sharp = vtkReferenceMotionBlur::Capture(window);
+    const std::vector<float> reference =
+      vtkReferenceMotionBlur::Accumulate(window, setTime, 1.0, 64);
+    const double blurError = vtkReferenceMotionBlur::RMSE(blurred, reference);
+    const double sharpError = vtkReferenceMotionBlur::RMSE(sharp, reference);
+    bool finite = true;
+    for (float v : blurred)
+    {
+      finite = finite && std::isfinite(v);
+    }
+    std::printf("offset %g: deforming sheet, RMSE against 64 subframes: blurred %.4f, sharp %.4f\n",
+      offset, blurError, sharpError);
+    check(applied, "the deforming sheet is blurred");
+    check(finite, "no NaN");
+    check(blurError < 0.75 * sharpError, "closer to the accumulated frame than the sharp one");
+
+    // Stiff cases: points that jump by 1e7 in one frame, then NaN points.
+    renderer->SetPass(pipeline);
+    setTime(1.0);
+    window->Render();
+    warp->SetScaleFactor(1e7);
+    window->Render();
+    const std::vector<float> jumped = vtkReferenceMotionBlur::Capture(window);
+    vtkPolyData* field = vtkPolyData::SafeDownCast(warp->GetInput());
+    field->GetPoints()->SetPoint(5, std::nan(""), 0, 0);
+    field->GetPoints()->Modified();
+    window->Render();
+    const std::vector<float> withNaN = vtkReferenceMotionBlur::Capture(window);
+    bool stiffFinite = true;
+    for (size_t k = 0; k < jumped.size(); ++k)
+    {
+      stiffFinite = stiffFinite && std::isfinite(jumped[k]) && std::isfinite(withNaN[k]);
+    }
+    check(stiffFinite, "a 1e7 jump of the points and NaN points: no NaN in the picture");
+    pipeline->ReleaseGraphicsResources(window);
+    plain->ReleaseGraphicsResources(window);
+  }
+
+  // A new topology every frame: no velocity for it, the ball beside it blurred.
+  {
+    vtkNew<vtkRenderer> renderer;
+    auto window = vtkGBufferTest::MakeWindow(renderer, 200, 150);
+    vtkNew<vtkRTAnalyticSource> wavelet;
+    wavelet->SetWholeExtent(-10, 10, -10, 10, -10, 10);
+    vtkNew<vtkContourFilter> contour;
+    contour->SetInputConnection(wavelet->GetOutputPort());
+    contour->SetValue(0, 150);
+    vtkNew<vtkPolyDataMapper> contourMapper;
+    contourMapper->SetInputConnection(contour->GetOutputPort());
+    contourMapper->ScalarVisibilityOff();
+    vtkNew<vtkActor> surface;
+    surface->SetMapper(contourMapper);
+    surface->SetPosition(-12, 0, 0);
+    renderer->AddActor(surface);
+    vtkNew<vtkSphereSource> ballSource;
+    ballSource->SetRadius(4);
+    vtkNew<vtkPolyDataMapper> ballMapper;
+    ballMapper->SetInputConnection(ballSource->GetOutputPort());
+    vtkNew<vtkActor> ball;
+    ball->SetMapper(ballMapper);
+    ball->SetPosition(12, 0, 0);
+    renderer->AddActor(ball);
+    renderer->ResetCamera();
+    vtkNew<vtkDeferredPipeline> pipeline;
+    pipeline->MotionBlurOn();
+    renderer->SetPass(pipeline);
+    window->Render();
+    for (int frame = 1; frame <= 3; ++frame)
+    {
+      contour->SetValue(0, 150 + 10 * frame);
+      ball->AddPosition(0, 1.0, 0);
+      window->Render();
+    }
+    // The contour's pixels (left half) have no velocity; the ball's do.
+    vtkNew<vtkImageData> velocity;
+    check(pipeline->GetGBufferPass()->ReadChannel(vtkGBufferPass::VELOCITY, velocity),
+      "velocity reads back");
+    vtkDataArray* v = velocity->GetPointData()->GetScalars();
+    double left = 0.0, right = 0.0;
+    for (vtkIdType k = 0; v && k < v->GetNumberOfTuples(); ++k)
+    {
+      const double speed = std::hypot(v->GetComponent(k, 0), v->GetComponent(k, 1));
+      (k % 200 < 100 ? left : right) = std::max(k % 200 < 100 ? left : right, speed);
+    }
+    std::printf("new topology every frame: largest speed %.3f px on the contour's side, %.3f on "
+                "the ball's\n",
+      left, right);
+    check(left == 0.0, "a new topology gets no velocity");
+    check(right > 1.0 && pipeline->GetMotionBlurApplied(), "the ball beside it is blurred");
+    pipeline->ReleaseGraphicsResources(window);
+  }
+  return check.ExitCode();
+}
