@@ -64,7 +64,7 @@ vtkStandardNewMacro(vtkRadiusMotionBlurPass);
 vtkRadiusMotionBlurPass::vtkRadiusMotionBlurPass()
   : DelegatePass(nullptr)
   , GBufferPass(vtkGBufferPass::New())
-  , Method(RADIUS)
+  , Method(COVERAGE)
   , Shutter(0.5)
   , MaximumRadius(16)
   , NumberOfSamples(16)

@@ -16,12 +16,12 @@
  *
  * Methods (SetMethod(); derivations and measurements in
  * Documentation/design.md):
- * - RADIUS (default): the design notes' radius gather, corrected and
- *   bounded (coverage weights, surface-aware depth test).
+ * - RADIUS: the design notes' radius gather, corrected and bounded
+ *   (coverage weights, surface-aware depth test).
  * - CAMERA_ONLY: GPU Gems 3, chapter 27; camera motion only.
  * - RECONSTRUCTION: McGuire et al. 2012's reconstruction filter.
- * - COVERAGE: this module's depth-layered filter, the most accurate
- *   against accumulated subframes at RECONSTRUCTION's cost.
+ * - COVERAGE (default): this module's depth-layered filter, the most
+ *   accurate against accumulated subframes at RECONSTRUCTION's cost.
  *
  * Cost: the delegate draws into the target as usual; its colour is copied
  * into a texture (one blit), and the blur is drawn as one quad per tile of
@@ -69,9 +69,9 @@ public:
 
   ///@{
   /**
-   * The blur method; see the class description. Default RADIUS (the design
-   * notes' method); COVERAGE is the most accurate. An unknown value is
-   * refused with a warning.
+   * The blur method; see the class description. Default COVERAGE, the most
+   * accurate on the report's scenes (Documentation/design.md); RADIUS is
+   * the design notes' method. An unknown value is refused with a warning.
    */
   virtual void SetMethod(int method);
   vtkGetMacro(Method, int);

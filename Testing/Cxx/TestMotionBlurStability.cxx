@@ -212,8 +212,9 @@ int TestMotionBlurStability(int, char*[])
   vtkNew<vtkRadiusMotionBlurPass> blur;
   vtkNew<vtkTest::ErrorObserver> warnings;
   blur->AddObserver(vtkCommand::WarningEvent, warnings);
+  const int method = blur->GetMethod();
   blur->SetMethod(7);
-  check(warnings->GetWarning() != 0 && blur->GetMethod() == vtkRadiusMotionBlurPass::RADIUS,
+  check(warnings->GetWarning() != 0 && blur->GetMethod() == method,
     "an unknown method is refused with a warning");
   return check.ExitCode();
 }
