@@ -107,7 +107,8 @@ public:
   /**
    * Largest blur radius in pixels (half a streak); faster motion is
    * clamped. Also the tile size of the velocity maxima (8 at the least).
-   * Default 16.
+   * Default 32: with COVERAGE closer to accumulation than 16 on four of the
+   * six report scenes at about the same cost (Documentation/design.md).
    */
   vtkSetClampMacro(MaximumRadius, int, 1, 64);
   vtkGetMacro(MaximumRadius, int);
