@@ -11,6 +11,7 @@ set(classes
   vtkGBufferShaderInjection
   vtkGBufferVolumeFront
   vtkGBufferTargets
+  vtkMotionBlurSubFrames
   vtkRadiusMotionBlurPass)
 
 # Shaders are kept as .glsl files and turned into C strings at build time.
@@ -24,6 +25,7 @@ set(shader_files
   glsl/vtkGBufferWindowPositionFS.glsl
   glsl/vtkMotionBlurCommon.glsl
   glsl/vtkMotionBlurFS.glsl
+  glsl/vtkMotionBlurSubFramesFS.glsl
   glsl/vtkMotionBlurTileMaxFS.glsl
   glsl/vtkMotionBlurTilesVS.glsl
   glsl/vtkSSAOBlurFS.glsl

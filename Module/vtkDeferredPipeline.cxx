@@ -465,6 +465,10 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   }
   stages.push_back({ "Overlays", 0, vtkDeferredPropCompositor::HasOverlays(s) ? "" : "no 2D props",
     [&]() { this->NumberOfRenderedProps += compositor->RenderOverlays(s); } });
+  stages.push_back({ "Subframes", 0,
+    !this->MotionBlur ? "motion blur disabled"
+                      : (blur->GetSubFrames() < 2 ? "one subframe a frame" : ""),
+    [&]() { blur->AccumulateSubFrame(s); } });
 
   // ---- The G-buffer holds what the running stages read. ----
   int channels = 0;

@@ -6,6 +6,7 @@
 #include "vtkGBufferPass.h"
 #include "vtkGBufferVolumeFront.h"
 #include "vtkMatrix4x4.h"
+#include "vtkMotionBlurSubFrames.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
@@ -48,6 +49,7 @@ public:
   vtkSmartPointer<vtkOpenGLVertexArrayObject> TileArray;
   int StillFrames = 0;           // consecutive frames without motion
   bool LastFrameBlurred = false; // for HoldMotion
+  vtkNew<vtkMotionBlurSubFrames> SubFrames;
 };
 
 namespace
@@ -70,6 +72,7 @@ vtkRadiusMotionBlurPass::vtkRadiusMotionBlurPass()
   , NumberOfSamples(16)
   , BlurNonOpaqueProps(false)
   , HoldMotion(false)
+  , SubFrames(1)
   , BlurApplied(false)
   , Internals(new vtkInternals)
 {
@@ -205,6 +208,34 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
     this->BlurFrame(s, gbuffer);
   }
   internals.LastFrameBlurred = this->BlurApplied;
+  this->AccumulateSubFrame(s);
+}
+
+//------------------------------------------------------------------------------
+void vtkRadiusMotionBlurPass::SetSubFrames(int subFrames)
+{
+  subFrames = std::min(std::max(subFrames, 1), 64);
+  if (subFrames != this->SubFrames)
+  {
+    this->SubFrames = subFrames;
+    this->Internals->SubFrames->Restart(); // a new output frame starts now
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkRadiusMotionBlurPass::AccumulateSubFrame(const vtkRenderState* s)
+{
+  vtkInternals& internals = *this->Internals;
+  if (this->SubFrames < 2)
+  {
+    if (internals.SubFrames->GetAllocatedBytes() > 0)
+    {
+      internals.SubFrames->ReleaseGraphicsResources(s->GetRenderer()->GetRenderWindow());
+    }
+    return true;
+  }
+  return internals.SubFrames->Accumulate(s, this->SubFrames);
 }
 
 //------------------------------------------------------------------------------
@@ -439,7 +470,8 @@ vtkTypeInt64 vtkRadiusMotionBlurPass::GetAllocatedBytes()
   vtkInternals& internals = *this->Internals;
   return vtkDeferredPassUtilities::TextureBytes(internals.Color) +
     vtkDeferredPassUtilities::TextureBytes(internals.TileMax) +
-    vtkDeferredPassUtilities::TextureBytes(internals.NeighbourMax);
+    vtkDeferredPassUtilities::TextureBytes(internals.NeighbourMax) +
+    internals.SubFrames->GetAllocatedBytes();
 }
 
 //------------------------------------------------------------------------------
@@ -472,6 +504,7 @@ void vtkRadiusMotionBlurPass::ReleaseGraphicsResources(vtkWindow* w)
     internals.TileArray = nullptr;
   }
   this->ReleaseOwnTargets(w);
+  internals.SubFrames->ReleaseGraphicsResources(w);
   if (internals.Framebuffer)
   {
     internals.Framebuffer->ReleaseGraphicsResources(w);
@@ -495,6 +528,7 @@ void vtkRadiusMotionBlurPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfSamples: " << this->NumberOfSamples << "\n";
   os << indent << "BlurNonOpaqueProps: " << this->BlurNonOpaqueProps << "\n";
   os << indent << "HoldMotion: " << this->HoldMotion << "\n";
+  os << indent << "SubFrames: " << this->SubFrames << "\n";
   os << indent << "BlurApplied: " << this->BlurApplied << "\n";
   os << indent << "GBufferPass: " << this->GBufferPass << "\n";
   os << indent << "DelegatePass: " << this->DelegatePass << "\n";

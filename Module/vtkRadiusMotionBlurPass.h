@@ -149,6 +149,28 @@ public:
   vtkBooleanMacro(HoldMotion, bool);
   ///@}
 
+  ///@{
+  /**
+   * Subframes per output frame (default 1). As with
+   * vtkSimpleMotionBlurPass, the application renders K times per output
+   * frame, moving the scene to K evenly spaced times; each render is
+   * blurred over its own part of the shutter with the motion since the
+   * previous render, and every K-th Render() shows their average (the
+   * others show the last average). The count starts at the first render
+   * after this is set. Clamped to 1..64. See vtkMotionBlurSubFrames.
+   */
+  virtual void SetSubFrames(int subFrames);
+  vtkGetMacro(SubFrames, int);
+  ///@}
+
+  /**
+   * Add the picture of the framebuffer bound now as one of SubFrames
+   * subframes (vtkDeferredPipeline's last stage; Render() does it itself).
+   * Returns true on renders that completed an output frame (always with
+   * one subframe).
+   */
+  bool AccumulateSubFrame(const vtkRenderState* s);
+
   /**
    * Whether the last Render() blurred (false on a static frame).
    */
@@ -196,6 +218,7 @@ protected:
   int NumberOfSamples;
   bool BlurNonOpaqueProps;
   bool HoldMotion;
+  int SubFrames;
   bool BlurApplied;
 
 private:

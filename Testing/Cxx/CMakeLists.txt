@@ -48,6 +48,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestMotionBlurStatic.cxx,NO_VALID
   TestMotionBlurHold.cxx,NO_VALID
   TestMotionBlurDeforming.cxx,NO_VALID
+  TestMotionBlurSubFrames.cxx,NO_VALID
   TestMotionBlurStability.cxx,NO_VALID
   TestMotionBlurReference.cxx,NO_VALID
   TestMotionBlurTargets.cxx,NO_VALID

@@ -65,7 +65,8 @@ int TestDeferredPipelineReport(int, char*[])
     window->Render();
     vtkDeferredFrameReport* report = pipeline->GetFrameReport();
     report->Print(cout);
-    check(report->GetNumberOfStages() == 10, "ten stages reported");
+    check(report->GetNumberOfStages() == 11, "eleven stages reported");
+    check(Reason(pipeline, "Subframes") == "one subframe a frame", "one subframe: no accumulation");
     check(Reason(pipeline, "Volume front") == "no volume with VTK's GPU ray-cast mapper",
       "no volume: no volume front");
     check(Ran(pipeline, "G-buffer") && Ran(pipeline, "SSAO") && Ran(pipeline, "Deferred lighting"),
