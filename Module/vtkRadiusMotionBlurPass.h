@@ -157,7 +157,11 @@ public:
    * blurred over its own part of the shutter with the motion since the
    * previous render, and every K-th Render() shows their average (the
    * others show the last average). The count starts at the first render
-   * after this is set. Clamped to 1..64. See vtkMotionBlurSubFrames.
+   * after this is set. Velocity is per render, so each render is blurred
+   * over Shutter of the interval since the previous one: for the K renders
+   * to tile an output frame's shutter, space them evenly across the whole
+   * frame interval with Shutter 1, or across the shutter with no gap
+   * between output frames. Clamped to 1..64. See vtkMotionBlurSubFrames.
    */
   virtual void SetSubFrames(int subFrames);
   vtkGetMacro(SubFrames, int);
