@@ -21,7 +21,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingVolumeOpenGL2
   RenderingAnnotation RenderingLabel
   InteractionStyle InteractionWidgets
-  FiltersCore FiltersSources FiltersGeneral FiltersModeling FiltersGeometry
+  FiltersCore FiltersSources FiltersGeneral FiltersModeling FiltersGeometry FiltersTexture
+  RenderingImage
   ImagingCore ImagingSources IOImage IOPLY IOXML IOExodus IOLegacy IOChemistry IOGeometry
   DomainsChemistry DomainsChemistryOpenGL2
   TestingCore TestingRendering

@@ -33,7 +33,7 @@ target_include_directories(ReportMotionBlur PRIVATE "${CMAKE_SOURCE_DIR}/Example
 target_link_libraries(ReportMotionBlur PRIVATE
   vtkDeferred::RenderingDeferred vtkDeferredReference
   VTK::ChartsCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling
-  VTK::FiltersSources VTK::IOImage VTK::RenderingContext2D VTK::RenderingContextOpenGL2
+  VTK::FiltersSources VTK::FiltersTexture VTK::ImagingCore VTK::IOImage VTK::RenderingContext2D VTK::RenderingContextOpenGL2
   VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::ViewsContext2D)
 vtk_module_autoinit(TARGETS ReportMotionBlur
   MODULES vtkDeferred::RenderingDeferred VTK::RenderingContextOpenGL2 VTK::RenderingFreeType

@@ -13,7 +13,10 @@
 // orbiting a focal object (the design notes' two cases), a fast sphere
 // crossing a textured background, a thin fast rod, and a near sphere moving
 // over a far textured square moving the other way; and nine copies of the
-// turning model (45 actors), where a subframe costs more. Every method blurs
+// turning model (45 actors), where a subframe costs more; and four added
+// after the default method was chosen, none tuned on: a textured ball that
+// spins and moves over a textured floor, a camera dolly, a sheet whose
+// points warp (deforming data) and a fine isosurface. Every method blurs
 // vtkDeferredLightingPass's frame (sharing its G-buffer) and, marked
 // "(forward)", VTK's own rendering (vtkRenderStepsPass, with a G-buffer of
 // its own for velocity and depth), which is what vtkSimpleMotionBlurPass
@@ -28,26 +31,32 @@
 #include "vtkChartXY.h"
 #include "vtkContextScene.h"
 #include "vtkContextView.h"
+#include "vtkContourFilter.h"
 #include "vtkCylinderSource.h"
-#include "vtkPlaneSource.h"
-#include "vtkPolyDataMapper.h"
-#include "vtkSphereSource.h"
-#include "vtkUnsignedCharArray.h"
 #include "vtkDeferredLightingPass.h"
 #include "vtkDeferredPipeline.h"
+#include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
+#include "vtkPlaneSource.h"
 #include "vtkPlot.h"
 #include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
+#include "vtkRTAnalyticSource.h"
 #include "vtkRadiusMotionBlurPass.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSimpleMotionBlurPass.h"
+#include "vtkSphereSource.h"
 #include "vtkTable.h"
+#include "vtkTextureMapToPlane.h"
+#include "vtkTextureMapToSphere.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkWarpVector.h"
 #include "vtkWindowToImageFilter.h"
 
 #include "vtkDeferredDemoScene.h"
@@ -130,7 +139,8 @@ std::function<void(double)> BuildScene(const std::string& name, vtkRenderer* ren
     }
     start->DeepCopy(camera);
     const bool orbit = name == "camera_orbit";
-    return [renderer, scene, start, orbit](double t) {
+    return [renderer, scene, start, orbit](double t)
+    {
       if (orbit)
       {
         renderer->GetActiveCamera()->DeepCopy(start);
@@ -143,13 +153,34 @@ std::function<void(double)> BuildScene(const std::string& name, vtkRenderer* ren
       renderer->ResetCameraClippingRange();
     };
   }
+  if (name == "fine_isosurface")
+  {
+    // A heavy scene: a fine isosurface of several million triangles, whose
+    // forward frame costs more than 150 ms here, turning.
+    vtkNew<vtkRTAnalyticSource> wavelet;
+    wavelet->SetWholeExtent(-90, 90, -90, 90, -90, 90);
+    vtkNew<vtkContourFilter> contour;
+    contour->SetInputConnection(wavelet->GetOutputPort());
+    contour->SetValue(0, 160);
+    contour->ComputeScalarsOff();
+    auto surface = AddActor(renderer, contour->GetOutputPort());
+    surface->GetProperty()->SetColor(0.9, 0.7, 0.4);
+    renderer->ResetCamera();
+    renderer->GetActiveCamera()->Elevation(20);
+    return [renderer, surface](double t)
+    {
+      surface->SetOrientation(0, 0, 6.0 * t);
+      renderer->ResetCameraClippingRange();
+    };
+  }
   if (name == "heavy_scene")
   {
     // Nine copies of the demo scene (45 actors): rendering a subframe costs
     // more, blurring one does not.
     auto scenes = std::make_shared<std::vector<vtkDeferredDemo::Scene>>(
       vtkDeferredDemo::AddSceneGrid(renderer, 3));
-    return [renderer, scenes](double t) {
+    return [renderer, scenes](double t)
+    {
       for (auto& scene : *scenes)
       {
         scene.Isosurface->SetOrientation(0, 0, 20.0 * t);
@@ -162,6 +193,75 @@ std::function<void(double)> BuildScene(const std::string& name, vtkRenderer* ren
   camera->SetViewAngle(30);
   camera->SetClippingRange(1, 100);
   renderer->SetBackground(0.15, 0.16, 0.2);
+  if (name == "spinning_ball")
+  {
+    // Not tuned on: a textured ball that spins and moves about 34 pixels a
+    // frame at 1280x720... over a textured floor.
+    AddTexturedSquare(renderer, 20.0, -2.0);
+    vtkNew<vtkSphereSource> ball;
+    ball->SetRadius(1.6);
+    ball->SetThetaResolution(48);
+    ball->SetPhiResolution(24);
+    vtkNew<vtkTextureMapToSphere> map;
+    map->SetInputConnection(ball->GetOutputPort());
+    map->PreventSeamOff();
+    auto mover = AddActor(renderer, map->GetOutputPort());
+    mover->SetTexture(vtkDeferredDemo::MakeCheckerTexture(8));
+    return [mover](double t)
+    {
+      mover->SetOrientation(0, 0, 25.0 * t);
+      mover->SetPosition(-1.0 + 0.9 * t, 0.2 * t, 1);
+    };
+  }
+  if (name == "dolly")
+  {
+    // Not tuned on: the camera moves toward a textured wall and a ball:
+    // motion grows from the centre outwards.
+    AddTexturedSquare(renderer, 20.0, -2.0);
+    vtkNew<vtkSphereSource> ball;
+    ball->SetRadius(1.5);
+    ball->SetThetaResolution(32);
+    ball->SetPhiResolution(16);
+    auto still = AddActor(renderer, ball->GetOutputPort());
+    still->GetProperty()->SetColor(0.3, 0.7, 1.0);
+    still->SetPosition(2.0, 1.0, 0);
+    return [camera](double t)
+    {
+      camera->SetPosition(0, 0, 20.0 - 2.5 * t);
+      camera->SetFocalPoint(0, 0, 0);
+    };
+  }
+  if (name == "warping_sheet")
+  {
+    // Not tuned on: deforming data, a sheet warped by a changing vector
+    // field (its points move, its actor does not).
+    vtkNew<vtkPlaneSource> plane;
+    plane->SetOrigin(-6, -4, 0);
+    plane->SetPoint1(6, -4, 0);
+    plane->SetPoint2(-6, 4, 0);
+    plane->SetResolution(60, 40);
+    vtkNew<vtkTextureMapToPlane> map;
+    map->SetInputConnection(plane->GetOutputPort());
+    map->Update();
+    auto field = vtkSmartPointer<vtkPolyData>::New();
+    field->DeepCopy(map->GetOutput());
+    vtkNew<vtkDoubleArray> vectors;
+    vectors->SetName("shift");
+    vectors->SetNumberOfComponents(3);
+    for (vtkIdType i = 0; i < field->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      field->GetPoint(i, p);
+      const double v[3] = { std::sin(0.8 * p[1]), 0.5 * std::cos(0.6 * p[0]), 0.0 };
+      vectors->InsertNextTuple(v);
+    }
+    field->GetPointData()->SetVectors(vectors);
+    auto warp = vtkSmartPointer<vtkWarpVector>::New();
+    warp->SetInputData(field);
+    auto sheet = AddActor(renderer, warp->GetOutputPort());
+    sheet->SetTexture(vtkDeferredDemo::MakeCheckerTexture(16));
+    return [warp](double t) { warp->SetScaleFactor(1.2 * t); };
+  }
   if (name == "fast_object" || name == "thin_object")
   {
     AddTexturedSquare(renderer, 20.0, -2.0);
@@ -193,7 +293,8 @@ std::function<void(double)> BuildScene(const std::string& name, vtkRenderer* ren
   ball->SetPhiResolution(16);
   auto near = AddActor(renderer, ball->GetOutputPort());
   near->GetProperty()->SetColor(1.0, 0.55, 0.2);
-  return [near, far](double t) {
+  return [near, far](double t)
+  {
     near->SetPosition(-1.5 + 1.5 * t, 0, 2);
     far->SetPosition(1.5 - 1.5 * t, 0, 0);
   };
@@ -214,7 +315,8 @@ int main(int argc, char* argv[])
   int width = 1280, height = 720, frames = 5, subframes = 256;
   std::string out = "out/motion_blur";
   const std::vector<std::string> allScenes = { "turning_model", "camera_orbit", "fast_object",
-    "thin_object", "opposing", "heavy_scene" };
+    "thin_object", "opposing", "heavy_scene", "spinning_ball", "dolly", "warping_sheet",
+    "fine_isosurface" };
   std::vector<std::string> chosen = allScenes;
   bool quick = false;
   for (int i = 1; i < argc; ++i)
@@ -491,7 +593,7 @@ int main(int argc, char* argv[])
     view->GetScene()->AddItem(chart);
   }
   vtkBenchmark::WritePNG(view->GetRenderWindow(), (out + "/report_motion_blur.png"));
-  std::printf("CSV: %s/report_motion_blur.csv\nplot: %s/report_motion_blur.png\n", out.c_str(),
-    out.c_str());
+  std::printf(
+    "CSV: %s/report_motion_blur.csv\nplot: %s/report_motion_blur.png\n", out.c_str(), out.c_str());
   return EXIT_SUCCESS;
 }
