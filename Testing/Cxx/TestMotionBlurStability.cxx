@@ -3,11 +3,11 @@
 // pixels (clamped: nothing changes farther than two blur radii from the
 // geometry's edges), an actor's first frame, an actor scaled to zero, a
 // 180 degree turn in one frame, a blur radius of 1, a 1x1 window, NaN and
-// infinite velocities; nothing crashes and no pixel turns black.
+// infinite velocities; and with 3 subframes a frame, a 1e7 jump, a removed
+// and a new prop, a 1x1 window. Nothing crashes and no pixel turns black.
 #include "vtkMotionBlurTestUtilities.h"
 
 #include "vtkCullerCollection.h"
-
 #include "vtkObjectFactory.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkTestErrorObserver.h"
@@ -199,14 +199,49 @@ int TestMotionBlurStability(int, char*[])
       // changes it; where none is, nothing may be smeared at all.
       poisoned.Renderer->SetPass(steps);
       poisoned.Window->Render();
-      const int difference =
-        vtkMotionBlurTest::MaxDifference(picture, vtkDeferredLightingTest::Capture(poisoned.Window));
+      const int difference = vtkMotionBlurTest::MaxDifference(
+        picture, vtkDeferredLightingTest::Capture(poisoned.Window));
       check(whole ? difference == 0 : difference > 0,
         whole ? "only NaN and infinite velocities: the frame stays sharp"
               : "the pixels with usable velocities still blur");
     }
     poisoned.Blur->ReleaseGraphicsResources(poisoned.Window);
     steps->ReleaseGraphicsResources(poisoned.Window);
+  }
+
+  // Subframes (3 an output frame), every method: motion, a jump of 1e7 and
+  // back, a removed and a new prop, and a 1x1 window.
+  for (int method = 0; method <= vtkRadiusMotionBlurPass::COVERAGE; ++method)
+  {
+    Setup sub = MakeSetup(method, 200, 150);
+    sub.Blur->SetSubFrames(3);
+    sub.Window->Render();
+    int black = 0;
+    for (int render = 0; render < 8; ++render)
+    {
+      sub.Ball->AddPosition(render == 3 ? 1e7 : (render == 4 ? -1e7 : 0.3), 0, 0);
+      if (render == 5)
+      {
+        sub.Renderer->RemoveActor(sub.Ball);
+      }
+      if (render == 6)
+      {
+        sub.Renderer->AddActor(sub.Ball);
+      }
+      sub.Window->Render();
+      black += BlackPixels(vtkDeferredLightingTest::Capture(sub.Window));
+    }
+    check(black == 0, "subframes through stiff motion: no black pixels");
+    sub.Blur->ReleaseGraphicsResources(sub.Window);
+    Setup tiny = MakeSetup(method, 1, 1);
+    tiny.Blur->SetSubFrames(3);
+    for (int render = 0; render < 4; ++render)
+    {
+      tiny.Ball->AddPosition(0.5, 0, 0);
+      tiny.Window->Render();
+    }
+    check(vtkDeferredLightingTest::Capture(tiny.Window).size() == 3, "subframes in a 1x1 window");
+    tiny.Blur->ReleaseGraphicsResources(tiny.Window);
   }
 
   vtkNew<vtkRadiusMotionBlurPass> blur;
