@@ -183,6 +183,22 @@ inline void BeginViewport(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, const
   }
 }
 
+/// Copy the colour of `target` (a framebuffer and its draw buffer, as
+/// GL_DRAW_FRAMEBUFFER_BINDING and GL_DRAW_BUFFER0 gave them) in `viewport`
+/// (x, y, w, h) to (0, 0) of the draw framebuffer bound now; a blit, which
+/// also resolves a multisampled target. The target's read buffer is kept.
+inline void CopyTargetColor(
+  vtkOpenGLState* ostate, int target, int targetBuffer, const int viewport[4])
+{
+  ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<unsigned int>(target));
+  int targetReadBuffer = GL_NONE;
+  ostate->vtkglGetIntegerv(GL_READ_BUFFER, &targetReadBuffer);
+  ostate->vtkglReadBuffer(static_cast<unsigned int>(targetBuffer));
+  glBlitFramebuffer(viewport[0], viewport[1], viewport[0] + viewport[2], viewport[1] + viewport[3],
+    0, 0, viewport[2], viewport[3], GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  ostate->vtkglReadBuffer(static_cast<unsigned int>(targetReadBuffer));
+}
+
 /// GPU memory of a texture in bytes (0 for nullptr or one not allocated).
 inline vtkTypeInt64 TextureBytes(vtkTextureObject* texture)
 {

@@ -110,13 +110,7 @@ bool vtkMotionBlurSubFrames::Accumulate(const vtkRenderState* s, int subFrames)
     fbo->Bind(GL_FRAMEBUFFER);
     fbo->AddColorAttachment(0, internals.Copy);
     fbo->ActivateDrawBuffers(1);
-    ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<unsigned int>(target));
-    int targetReadBuffer = GL_NONE;
-    ostate->vtkglGetIntegerv(GL_READ_BUFFER, &targetReadBuffer);
-    ostate->vtkglReadBuffer(static_cast<unsigned int>(targetBuffer));
-    glBlitFramebuffer(viewport[0], viewport[1], viewport[0] + w, viewport[1] + h, 0, 0, w, h,
-      GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    ostate->vtkglReadBuffer(static_cast<unsigned int>(targetReadBuffer));
+    vtkDeferredPassUtilities::CopyTargetColor(ostate, target, targetBuffer, viewport);
     // Into the sum.
     fbo->Bind(GL_FRAMEBUFFER);
     fbo->AddColorAttachment(0, internals.Sum);

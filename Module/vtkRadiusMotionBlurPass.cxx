@@ -340,13 +340,7 @@ bool vtkRadiusMotionBlurPass::BlurFrame(
     fbo->Bind(GL_FRAMEBUFFER);
     fbo->AddColorAttachment(0, internals.Color);
     fbo->ActivateDrawBuffers(1);
-    ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<unsigned int>(target));
-    int targetReadBuffer = GL_NONE;
-    ostate->vtkglGetIntegerv(GL_READ_BUFFER, &targetReadBuffer);
-    ostate->vtkglReadBuffer(static_cast<unsigned int>(targetBuffer));
-    glBlitFramebuffer(viewport[0], viewport[1], viewport[0] + w, viewport[1] + h, 0, 0, w, h,
-      GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    ostate->vtkglReadBuffer(static_cast<unsigned int>(targetReadBuffer)); // the target's own state
+    vtkDeferredPassUtilities::CopyTargetColor(ostate, target, targetBuffer, viewport);
 
     // Tile maxima of the blur vectors, then their 3 x 3 neighbourhood maxima.
     ostate->vtkglViewport(0, 0, tw, th);
