@@ -324,7 +324,8 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
 
   // ---- Decisions that several stages share. ----
   bool motion = false;
-  bool keepVelocity = false; // velocity stays over a few still frames
+  bool keepVelocity = false;                       // velocity stays over a few still frames
+  gbuffer->SetFollowDeformation(this->MotionBlur); // moving points are motion too
   if (this->MotionBlur)
   {
     if (!state.TrackedLastFrame)

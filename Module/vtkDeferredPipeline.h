@@ -26,6 +26,9 @@
  *   blur reads DEPTH and VELOCITY and runs after the opaque frame (after
  *   translucent props and volumes too with its BlurNonOpaqueProps on, or
  *   when volumes have a front);
+ * - with the blur's SetSubFrames(K) > 1, a last stage sums K renders and
+ *   shows their average every K-th one; with the blur on, the G-buffer
+ *   follows deforming data (vtkGBufferPass::SetFollowDeformation());
  * - volumes drawn by VTK's GPU ray caster get a front when SSAO or blur
  *   runs (vtkGBufferVolumeFront, GetVolumeFront()): SSAO's occluders and
  *   blur's depth and velocity include it;

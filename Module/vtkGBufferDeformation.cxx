@@ -189,6 +189,13 @@ void vtkGBufferDeformation::EndFrame(vtkTypeUInt64 frame)
 }
 
 //------------------------------------------------------------------------------
+void vtkGBufferDeformation::Clear(vtkWindow* w)
+{
+  this->ReleaseGraphicsResources(w);
+  this->Internals->Records.clear();
+}
+
+//------------------------------------------------------------------------------
 int vtkGBufferDeformation::GetNumberOfMappers() const
 {
   return static_cast<int>(this->Internals->Records.size());

@@ -83,6 +83,11 @@ public:
   void EndFrame(vtkTypeUInt64 frame);
 
   /**
+   * Forget every mapper and give the points and buffers back.
+   */
+  void Clear(vtkWindow* w);
+
+  /**
    * Number of mappers whose points are kept.
    */
   int GetNumberOfMappers() const;

@@ -121,6 +121,7 @@ vtkGBufferPass::vtkGBufferPass()
   , NumberOfGBufferDraws(0)
   , NumberOfMovingDraws(0)
   , RepeatMotion(false)
+  , FollowDeformation(false)
   , NumberOfInjectionFailures(0)
   , Size{ 0, 0 }
   , Internals(new vtkInternals)
@@ -249,7 +250,7 @@ bool vtkGBufferPass::PredictMotion(const vtkRenderState* s)
   }
   // Deforming data: points that changed (brought up to date first, as the
   // render would).
-  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  for (int i = 0; this->FollowDeformation && i < s->GetPropArrayCount(); ++i)
   {
     vtkPolyDataMapper* mapper = DeformableMapper(s->GetPropArray()[i]);
     if (mapper && s->GetPropArray()[i]->GetVisibility())
@@ -265,9 +266,23 @@ bool vtkGBufferPass::PredictMotion(const vtkRenderState* s)
 }
 
 //------------------------------------------------------------------------------
+int vtkGBufferPass::GetNumberOfFollowedMappers() const
+{
+  return this->Internals->Deformation->GetNumberOfMappers();
+}
+
+//------------------------------------------------------------------------------
 void vtkGBufferPass::TrackDeformation(const vtkRenderState* s)
 {
   vtkInternals& internals = *this->Internals;
+  if (!this->FollowDeformation && !(this->Channels & (1 << VELOCITY)))
+  {
+    if (internals.Deformation->GetNumberOfMappers() > 0)
+    {
+      internals.Deformation->Clear(s->GetRenderer()->GetRenderWindow());
+    }
+    return;
+  }
   const vtkTypeUInt64 frame = internals.Tracker->GetFrameCount();
   for (int i = 0; i < s->GetPropArrayCount(); ++i)
   {

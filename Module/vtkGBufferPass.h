@@ -340,6 +340,27 @@ public:
    */
   void RepeatLastMotion();
 
+  ///@{
+  /**
+   * Follow deforming data: keep a copy of the points of each actor drawn by
+   * VTK's plain poly-data mapper, so that points that move (a warp, a time
+   * step) predict motion and get velocity (vtkGBufferDeformation). Off by
+   * default, and then only frames that write VELOCITY keep them: a
+   * G-buffer without motion blur holds no copy of anyone's points.
+   * vtkDeferredPipeline turns it on with motion blur, and
+   * vtkRadiusMotionBlurPass for the G-buffer it reads.
+   */
+  vtkSetMacro(FollowDeformation, bool);
+  vtkGetMacro(FollowDeformation, bool);
+  vtkBooleanMacro(FollowDeformation, bool);
+  ///@}
+
+  /**
+   * Number of mappers whose points the G-buffer keeps (see
+   * SetFollowDeformation()).
+   */
+  int GetNumberOfFollowedMappers() const;
+
   /**
    * Whether anything moved on screen in the last frame: the camera, or a
    * tracked prop's model matrix. False on a static frame and on the first
@@ -427,6 +448,7 @@ protected:
   int NumberOfGBufferDraws;
   int NumberOfMovingDraws;
   bool RepeatMotion; // the next Render() repeats the last frame's motion
+  bool FollowDeformation;
   int NumberOfInjectionFailures;
   int Size[2];
   vtkTimeStamp ShaderStageTime; // when the mapper shaders must change

@@ -170,6 +170,7 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   // is written on moving frames, and dropped after a few still ones, so a
   // still scene allocates and writes no velocity (the G-buffer tracks props
   // without it).
+  gbuffer->FollowDeformationOn(); // points that move are motion too
   bool motion = renWin && w > 0 && h > 0 && gbuffer->PredictMotion(s);
   if (!motion && renWin && w > 0 && h > 0 && this->HoldMotion && internals.LastFrameBlurred)
   {

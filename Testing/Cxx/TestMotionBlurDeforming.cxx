@@ -87,11 +87,21 @@ int TestMotionBlurDeforming(int, char*[])
     window->Render();
     const std::vector<float> blurred = vtkReferenceMotionBlur::Capture(window);
     const bool applied = pipeline->GetMotionBlurApplied();
+    check(pipeline->GetGBufferPass()->GetNumberOfFollowedMappers() == 1,
+      "with motion blur the sheet's points are kept");
     vtkNew<vtkDeferredPipeline> plain;
     plain->LightingOff();
     renderer->SetPass(plain);
     window->Render();
     const std::vector<float> sharp = vtkReferenceMotionBlur::Capture(window);
+    vtkNew<vtkDeferredPipeline> lit;
+    lit->SetMaximumForwardLights(0); // a G-buffer, without motion blur
+    renderer->SetPass(lit);
+    window->Render();
+    check(lit->GetGBufferPass()->GetNumberOfFollowedMappers() == 0,
+      "without motion blur no one's points are kept");
+    lit->ReleaseGraphicsResources(window);
+    renderer->SetPass(plain);
     const std::vector<float> reference =
       vtkReferenceMotionBlur::Accumulate(window, setTime, 1.0, 64);
     const double blurError = vtkReferenceMotionBlur::RMSE(blurred, reference);
