@@ -81,16 +81,19 @@ public:
 
 namespace
 {
-// The mapper of an actor drawn by VTK's plain poly-data mapper, whose
-// vertices are its input's points one to one (deforming data is followed
-// through them), or nullptr.
+// Whether a mapper is VTK's plain poly-data mapper, whose vertices are its
+// input's points one to one (deforming data is followed through them).
+bool IsDeformable(vtkAbstractMapper* mapper)
+{
+  return mapper && !strcmp(mapper->GetClassName(), "vtkOpenGLPolyDataMapper");
+}
+
+// The mapper of an actor IsDeformable() takes, or nullptr.
 vtkPolyDataMapper* DeformableMapper(vtkProp* prop)
 {
   vtkActor* actor = vtkActor::SafeDownCast(prop);
   vtkMapper* mapper = actor ? actor->GetMapper() : nullptr;
-  return mapper && !strcmp(mapper->GetClassName(), "vtkOpenGLPolyDataMapper")
-    ? static_cast<vtkPolyDataMapper*>(mapper)
-    : nullptr;
+  return IsDeformable(mapper) ? static_cast<vtkPolyDataMapper*>(mapper) : nullptr;
 }
 
 // The very view and projection matrices VTK's mappers use (row-major; VTK
@@ -651,7 +654,7 @@ bool vtkGBufferPass::PostReplaceShaderValues(std::string& vertexShader, std::str
   }
   vtkActor* actor = vtkActor::SafeDownCast(prop);
   const bool prelit = actor && actor->GetProperty()->GetInterpolation() == VTK_PBR;
-  const bool deformable = !strcmp(mapper->GetClassName(), "vtkOpenGLPolyDataMapper");
+  const bool deformable = IsDeformable(mapper);
   int attachments[vtkGBufferTargets::NUMBER_OF_TARGETS];
   for (int t = 0; t < vtkGBufferTargets::NUMBER_OF_TARGETS; ++t)
   {
