@@ -1,13 +1,15 @@
 // ReportMotionBlur: motion blur error against run time, for the four
 // methods of vtkRadiusMotionBlurPass and VTK's vtkSimpleMotionBlurPass
-// (2 to 32 subframes), against the temporal integral over the shutter
+// (1 to 32 subframes), against the temporal integral over the shutter
 // (256 stratified subframes, transforms interpolated).
 //
 //   ReportMotionBlur [--size W H] [--frames N] [--subframes S] [--out DIR]
-//                    [--scenes a,b,...] [--quick]
+//                    [--scenes a,b,...] [--quick] [--plot CSV]
 //
-// --quick measures only radius 32 with 16 samples and 2 and 8 subframes
-// (for trying a change; the committed results use the full grid).
+// --quick measures only radius 32 with 16 samples, 1, 2 and 8 subframes of
+// vtkSimpleMotionBlurPass and 1 and 2 of ours (for trying a change; the
+// committed results use the full grid). --plot draws the plot of a CSV
+// this program wrote, into DIR, without measuring.
 //
 // Scenes: a model turning in front of a static camera and the camera
 // orbiting a focal object (the design notes' two cases), a fast sphere
@@ -16,15 +18,18 @@
 // turning model (45 actors), where a subframe costs more; and four added
 // after the default method was chosen, none tuned on: a textured ball that
 // spins and moves over a textured floor, a camera dolly, a sheet whose
-// points warp (deforming data) and a fine isosurface. Every method blurs
-// vtkDeferredLightingPass's frame (sharing its G-buffer) and, marked
-// "(forward)", VTK's own rendering (vtkRenderStepsPass, with a G-buffer of
-// its own for velocity and depth), which is what vtkSimpleMotionBlurPass
-// accumulates; the two differ by at most 1/255. CAMERA_ONLY (forward) is in
-// the CSV, not the plot. Milliseconds are medians of N blurred frames
-// (vtkSimpleMotionBlurPass: the K renders one blurred picture needs); RMSE
-// over all pixels in [0, 1]. Writes DIR/report_motion_blur.csv, .png (VTK
-// charts) and, per scene, the reference and the pictures of each method.
+// points warp (deforming data) and a fine isosurface of 1.5 million
+// triangles (the heavy scene). Every method blurs vtkDeferredLightingPass's
+// frame (sharing its G-buffer) and, marked "(forward)", VTK's own rendering
+// (vtkRenderStepsPass, with a G-buffer of its own for velocity and depth),
+// which is what vtkSimpleMotionBlurPass accumulates; the two differ by at
+// most 1/255. "METHOD subframes" rows are SetSubFrames(K), K = 1, 2, 4, 8,
+// at the default radius and samples: K blurred renders an output frame.
+// CAMERA_ONLY (forward) is in the CSV, not the plot. Milliseconds are
+// medians over N output frames of all the renders one output frame needs;
+// RMSE over all pixels in [0, 1]. Writes DIR/report_motion_blur.csv, .png
+// (VTK charts) and, per scene, the reference and the pictures of each
+// method.
 #include "vtkActor.h"
 #include "vtkAxis.h"
 #include "vtkCamera.h"
@@ -155,10 +160,10 @@ std::function<void(double)> BuildScene(const std::string& name, vtkRenderer* ren
   }
   if (name == "fine_isosurface")
   {
-    // A heavy scene: a fine isosurface of several million triangles, whose
-    // forward frame costs more than 150 ms here, turning.
+    // The heavy scene: a fine isosurface of 1.5 million triangles, whose
+    // forward frame costs more than 150 ms at 1280x720 here, turning.
     vtkNew<vtkRTAnalyticSource> wavelet;
-    wavelet->SetWholeExtent(-90, 90, -90, 90, -90, 90);
+    wavelet->SetWholeExtent(-150, 150, -150, 150, -150, 150);
     vtkNew<vtkContourFilter> contour;
     contour->SetInputConnection(wavelet->GetOutputPort());
     contour->SetValue(0, 160);
@@ -308,6 +313,103 @@ struct Row
   double Milliseconds;
   double RMSE;
 };
+
+// The plot: per scene, RMSE against ms per output frame, one series per
+// method (lines for subframe counts).
+void Plot(
+  const std::vector<Row>& rows, const std::vector<std::string>& scenes, const std::string& path)
+{
+  vtkNew<vtkContextView> view;
+  view->GetRenderWindow()->SetOffScreenRendering(1);
+  const int gridRows = static_cast<int>((scenes.size() + 2) / 3);
+  view->GetRenderWindow()->SetSize(1500, 400 * gridRows);
+  view->GetRenderer()->SetBackground(1, 1, 1);
+  const int series = 13;
+  const char* methods[series] = { "RADIUS", "CAMERA_ONLY", "RECONSTRUCTION",
+    "vtkSimpleMotionBlurPass", "sharp frame", "RADIUS (forward)", "RECONSTRUCTION (forward)",
+    "sharp frame (forward)", "COVERAGE", "COVERAGE (forward)", "RADIUS subframes",
+    "RECONSTRUCTION subframes", "COVERAGE subframes" };
+  const unsigned char colors[series][3] = { { 40, 90, 200 }, { 60, 160, 60 }, { 130, 50, 170 },
+    { 220, 30, 30 }, { 90, 90, 90 }, { 120, 170, 240 }, { 200, 140, 230 }, { 170, 170, 170 },
+    { 230, 150, 0 }, { 250, 210, 90 }, { 20, 50, 140 }, { 90, 20, 120 }, { 170, 100, 0 } };
+  for (size_t s = 0; s < scenes.size(); ++s)
+  {
+    vtkNew<vtkChartXY> chart;
+    chart->SetTitle(scenes[s].c_str());
+    chart->SetShowLegend(s == 0);
+    chart->SetAutoSize(false);
+    chart->SetSize(vtkRectf(10.f + 495.f * (s % 3),
+      10.f + 400.f * static_cast<float>(gridRows - 1 - static_cast<int>(s / 3)), 480, 380));
+    chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("ms per output frame");
+    chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
+    chart->GetAxis(vtkAxis::LEFT)->SetTitle("RMSE against accumulation");
+    for (int m = 0; m < series; ++m)
+    {
+      std::vector<std::pair<double, double>> points;
+      for (const Row& row : rows)
+      {
+        if (row.Scene == scenes[s] && row.Method == methods[m])
+        {
+          points.emplace_back(row.Milliseconds, row.RMSE);
+        }
+      }
+      std::sort(points.begin(), points.end());
+      vtkNew<vtkTable> table;
+      vtkNew<vtkFloatArray> x;
+      x->SetName("ms");
+      vtkNew<vtkFloatArray> y;
+      y->SetName(methods[m]);
+      for (const auto& point : points)
+      {
+        x->InsertNextValue(static_cast<float>(point.first));
+        y->InsertNextValue(static_cast<float>(point.second));
+      }
+      table->AddColumn(x);
+      table->AddColumn(y);
+      // Settings of one method (radius x samples) do not lie on one curve:
+      // points; subframe counts (vtkSimpleMotionBlurPass's, ours) do: lines.
+      const bool curve = m == 3 || m >= 10;
+      vtkPlot* plot = chart->AddPlot(curve ? vtkChart::LINE : vtkChart::POINTS);
+      plot->SetInputData(table, 0, 1);
+      plot->SetColor(colors[m][0], colors[m][1], colors[m][2], 255);
+      plot->SetWidth(2.0);
+    }
+    view->GetScene()->AddItem(chart);
+  }
+  vtkBenchmark::WritePNG(view->GetRenderWindow(), path);
+}
+
+// Rows of a CSV this program wrote (for --plot).
+std::vector<Row> ReadRows(const std::string& path, std::vector<std::string>& scenes)
+{
+  std::vector<Row> rows;
+  std::ifstream csv(path);
+  std::string line;
+  std::getline(csv, line); // header
+  while (std::getline(csv, line))
+  {
+    // scene,method,"setting",width,height,median_ms,rmse
+    const size_t q0 = line.find('"');
+    const size_t q1 = line.find('"', q0 + 1);
+    if (q0 == std::string::npos || q1 == std::string::npos)
+    {
+      continue;
+    }
+    const std::vector<std::string> head = vtkBenchmark::SplitList(line.substr(0, q0));
+    const std::vector<std::string> tail = vtkBenchmark::SplitList(line.substr(q1 + 2));
+    if (head.size() < 2 || tail.size() < 4)
+    {
+      continue;
+    }
+    rows.push_back({ head[0], head[1], line.substr(q0 + 1, q1 - q0 - 1), std::atof(tail[2].c_str()),
+      std::atof(tail[3].c_str()) });
+    if (std::find(scenes.begin(), scenes.end(), head[0]) == scenes.end())
+    {
+      scenes.push_back(head[0]);
+    }
+  }
+  return rows;
+}
 }
 
 int main(int argc, char* argv[])
@@ -319,6 +421,7 @@ int main(int argc, char* argv[])
     "fine_isosurface" };
   std::vector<std::string> chosen = allScenes;
   bool quick = false;
+  std::string plotOnly; // a CSV to plot, measuring nothing
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
@@ -347,11 +450,15 @@ int main(int argc, char* argv[])
     {
       quick = true;
     }
+    else if (arg == "--plot" && i + 1 < argc)
+    {
+      plotOnly = argv[++i];
+    }
     else
     {
       std::fprintf(stderr,
         "usage: %s [--size W H] [--frames N] [--subframes S] [--out DIR] [--scenes a,b,...] "
-        "[--quick]\n",
+        "[--quick] [--plot CSV]\n",
         argv[0]);
       return EXIT_FAILURE;
     }
@@ -359,6 +466,19 @@ int main(int argc, char* argv[])
   if (std::system(("mkdir -p \"" + out + "\"").c_str()) != 0)
   {
     return EXIT_FAILURE;
+  }
+  if (!plotOnly.empty())
+  {
+    std::vector<std::string> plotted;
+    const std::vector<Row> read = ReadRows(plotOnly, plotted);
+    if (read.empty())
+    {
+      std::fprintf(stderr, "no rows in %s\n", plotOnly.c_str());
+      return EXIT_FAILURE;
+    }
+    Plot(read, plotted, out + "/report_motion_blur.png");
+    std::printf("plot: %s/report_motion_blur.png\n", out.c_str());
+    return EXIT_SUCCESS;
   }
   const double shutter = 0.5;
   std::vector<std::string> scenes;
@@ -375,7 +495,10 @@ int main(int argc, char* argv[])
   const std::vector<int> sampleCounts =
     quick ? std::vector<int>{ 16 } : std::vector<int>{ 8, 16, 32 };
   const std::vector<int> subframeCounts =
-    quick ? std::vector<int>{ 2, 8 } : std::vector<int>{ 2, 4, 8, 16, 32 };
+    quick ? std::vector<int>{ 1, 2, 8 } : std::vector<int>{ 1, 2, 4, 8, 16, 32 };
+  // Our blurred subframes: the issue's curve.
+  const std::vector<int> subframeCurve =
+    quick ? std::vector<int>{ 1, 2 } : std::vector<int>{ 1, 2, 4, 8 };
   const char* methodNames[4] = { "RADIUS", "CAMERA_ONLY", "RECONSTRUCTION", "COVERAGE" };
   std::vector<Row> rows;
 
@@ -485,6 +608,51 @@ int main(int argc, char* argv[])
     }
     forwardSteps->ReleaseGraphicsResources(window);
 
+    // Blurred subframes (SetSubFrames(K), default radius and samples): K
+    // renders an output frame at K evenly spaced times that tile the
+    // shutter, each blurred over the motion since the render before
+    // (Shutter 1). Output frames follow each other without a gap, so that
+    // the first render of a frame moves from the last of the one before.
+    for (const int method : { 0, 2, 3 })
+    {
+      for (int k : subframeCurve)
+      {
+        vtkNew<vtkDeferredPipeline> pipeline;
+        pipeline->SetMaximumForwardLights(0);
+        pipeline->MotionBlurOn();
+        vtkRadiusMotionBlurPass* blur = pipeline->GetMotionBlurPass();
+        blur->SetMethod(method);
+        blur->SetShutter(1.0);
+        blur->SetSubFrames(k);
+        renderer->SetPass(pipeline);
+        std::vector<double> times;
+        for (int frame = -frames; frame <= 0; ++frame)
+        {
+          double total = 0.0;
+          for (int i = 0; i < k; ++i)
+          {
+            setTime(1.0 + shutter * (frame + (i + 0.5) / k - 0.5));
+            total += vtkBenchmark::TimedRender(window);
+          }
+          if (frame > -frames) // the first builds the programs and has no motion
+          {
+            times.push_back(total);
+          }
+        }
+        const std::vector<float> picture = vtkReferenceMotionBlur::Capture(window);
+        rows.push_back({ name, std::string(methodNames[method]) + " subframes",
+          std::to_string(k) + " subframes, radius " + std::to_string(blur->GetMaximumRadius()) +
+            ", " + std::to_string(blur->GetNumberOfSamples()) + " samples",
+          vtkBenchmark::Median(times), vtkReferenceMotionBlur::RMSE(reference, picture) });
+        if (k == 4 && method == 3)
+        {
+          WritePicture(out + "/" + name + "_COVERAGE_4_subframes.png", picture, width, height);
+        }
+        renderer->SetPass(lighting);
+        pipeline->ReleaseGraphicsResources(window);
+      }
+    }
+
     for (int k : subframeCounts)
     {
       // vtkSimpleMotionBlurPass hands its delegate no framebuffer in the
@@ -539,60 +707,7 @@ int main(int argc, char* argv[])
         << "," << row.Milliseconds << "," << row.RMSE << "\n";
   }
 
-  vtkNew<vtkContextView> view;
-  view->GetRenderWindow()->SetOffScreenRendering(1);
-  view->GetRenderWindow()->SetSize(1500, 800);
-  view->GetRenderer()->SetBackground(1, 1, 1);
-  const int series = 10;
-  const char* methods[series] = { "RADIUS", "CAMERA_ONLY", "RECONSTRUCTION",
-    "vtkSimpleMotionBlurPass", "sharp frame", "RADIUS (forward)", "RECONSTRUCTION (forward)",
-    "sharp frame (forward)", "COVERAGE", "COVERAGE (forward)" };
-  const unsigned char colors[series][3] = { { 40, 90, 200 }, { 60, 160, 60 }, { 130, 50, 170 },
-    { 200, 60, 40 }, { 90, 90, 90 }, { 120, 170, 240 }, { 200, 140, 230 }, { 170, 170, 170 },
-    { 230, 150, 0 }, { 250, 210, 90 } };
-  for (size_t s = 0; s < scenes.size(); ++s)
-  {
-    vtkNew<vtkChartXY> chart;
-    chart->SetTitle(scenes[s].c_str());
-    chart->SetShowLegend(s == 0);
-    chart->SetAutoSize(false);
-    chart->SetSize(vtkRectf(10.f + 495.f * (s % 3), 10.f + 395.f * (1 - s / 3), 480, 380));
-    chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("ms per blurred frame");
-    chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
-    chart->GetAxis(vtkAxis::LEFT)->SetTitle("RMSE against accumulation");
-    for (int m = 0; m < series; ++m)
-    {
-      std::vector<std::pair<double, double>> points;
-      for (const Row& row : rows)
-      {
-        if (row.Scene == scenes[s] && row.Method == methods[m])
-        {
-          points.emplace_back(row.Milliseconds, row.RMSE);
-        }
-      }
-      std::sort(points.begin(), points.end());
-      vtkNew<vtkTable> table;
-      vtkNew<vtkFloatArray> x;
-      x->SetName("ms");
-      vtkNew<vtkFloatArray> y;
-      y->SetName(methods[m]);
-      for (const auto& point : points)
-      {
-        x->InsertNextValue(static_cast<float>(point.first));
-        y->InsertNextValue(static_cast<float>(point.second));
-      }
-      table->AddColumn(x);
-      table->AddColumn(y);
-      // Settings of one method (radius x samples) do not lie on one curve:
-      // points; vtkSimpleMotionBlurPass's subframe counts do: a line.
-      vtkPlot* plot = chart->AddPlot(m == 3 ? vtkChart::LINE : vtkChart::POINTS);
-      plot->SetInputData(table, 0, 1);
-      plot->SetColor(colors[m][0], colors[m][1], colors[m][2], 255);
-      plot->SetWidth(2.0);
-    }
-    view->GetScene()->AddItem(chart);
-  }
-  vtkBenchmark::WritePNG(view->GetRenderWindow(), (out + "/report_motion_blur.png"));
+  Plot(rows, scenes, out + "/report_motion_blur.png");
   std::printf(
     "CSV: %s/report_motion_blur.csv\nplot: %s/report_motion_blur.png\n", out.c_str(), out.c_str());
   return EXIT_SUCCESS;

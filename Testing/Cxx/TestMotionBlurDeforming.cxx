@@ -4,8 +4,9 @@
 // to 64 accumulated subframes than the sharp frame does; the same with the
 // whole mesh offset by 1e7 (no NaN, still blurred). A contour whose value
 // changes (a new topology every frame) gets no velocity and does not stop a
-// moving ball beside it from being blurred. Points that jump by 1e7 in one
-// frame, and NaN points, leave no NaN in the picture.
+// moving ball beside it from being blurred. For every method, alone and
+// with subframes, points that jump by 1e7 in one frame, and NaN points,
+// leave the velocity finite and no pixel black.
 #include "vtkMotionBlurTestUtilities.h"
 
 #include "vtkContourFilter.h"
@@ -106,35 +107,77 @@ int TestMotionBlurDeforming(int, char*[])
       vtkReferenceMotionBlur::Accumulate(window, setTime, 1.0, 64);
     const double blurError = vtkReferenceMotionBlur::RMSE(blurred, reference);
     const double sharpError = vtkReferenceMotionBlur::RMSE(sharp, reference);
-    bool finite = true;
-    for (float v : blurred)
+    vtkNew<vtkImageData> velocity;
+    pipeline->GetGBufferPass()->ReadChannel(vtkGBufferPass::VELOCITY, velocity);
+    vtkDataArray* speeds = velocity->GetPointData()->GetScalars();
+    bool finite = speeds != nullptr;
+    for (vtkIdType k = 0; finite && k < speeds->GetNumberOfValues(); ++k)
     {
-      finite = finite && std::isfinite(v);
+      finite = std::isfinite(speeds->GetVariantValue(k).ToDouble());
     }
     std::printf("offset %g: deforming sheet, RMSE against 64 subframes: blurred %.4f, sharp %.4f\n",
       offset, blurError, sharpError);
     check(applied, "the deforming sheet is blurred");
-    check(finite, "no NaN");
+    check(finite, "finite velocity");
     check(blurError < 0.75 * sharpError, "closer to the accumulated frame than the sharp one");
 
-    // Stiff cases: points that jump by 1e7 in one frame, then NaN points.
-    renderer->SetPass(pipeline);
-    setTime(1.0);
-    window->Render();
-    warp->SetScaleFactor(1e7);
-    window->Render();
-    const std::vector<float> jumped = vtkReferenceMotionBlur::Capture(window);
-    vtkPolyData* field = vtkPolyData::SafeDownCast(warp->GetInput());
-    field->GetPoints()->SetPoint(5, std::nan(""), 0, 0);
-    field->GetPoints()->Modified();
-    window->Render();
-    const std::vector<float> withNaN = vtkReferenceMotionBlur::Capture(window);
-    bool stiffFinite = true;
-    for (size_t k = 0; k < jumped.size(); ++k)
+    // Stiff cases, every method, alone and with 3 subframes an output
+    // frame: points that jump by 1e7 in one frame and back, then NaN
+    // points. The velocity channel stays finite (it is read back as float:
+    // the 8-bit picture could not show a NaN) and no pixel turns black: the
+    // sheet is drawn as a surface (lit, as its wireframe is not everywhere)
+    // over a blue background.
+    renderer->SetBackground(0.2, 0.2, 0.3);
+    sheet->GetProperty()->SetRepresentationToSurface();
+    for (int method = 0; method <= vtkRadiusMotionBlurPass::COVERAGE; ++method)
     {
-      stiffFinite = stiffFinite && std::isfinite(jumped[k]) && std::isfinite(withNaN[k]);
+      for (const int subFrames : { 1, 3 })
+      {
+        vtkNew<vtkDeferredPipeline> stiff;
+        stiff->LightingOff();
+        stiff->MotionBlurOn();
+        stiff->GetMotionBlurPass()->SetMethod(method);
+        stiff->GetMotionBlurPass()->SetSubFrames(subFrames);
+        renderer->SetPass(stiff);
+        warp->SetInputData(MakeField(offset));
+        int black = 0, notFinite = 0;
+        for (int render = 0; render < 7; ++render)
+        {
+          const double scales[5] = { 0.4, 0.8, 1e7, 0.8, 1.2 };
+          if (render < 5)
+          {
+            warp->SetScaleFactor(scales[render]);
+          }
+          else
+          {
+            vtkPolyData* field = vtkPolyData::SafeDownCast(warp->GetInput());
+            field->GetPoints()->SetPoint(5 + render, std::nan(""), 0, 0);
+            field->GetPoints()->Modified();
+          }
+          window->Render();
+          black += vtkMotionBlurTest::BlackPixels(vtkDeferredLightingTest::Capture(window));
+          if (!stiff->GetFrameReport()->HasChannel(vtkGBufferPass::VELOCITY))
+          {
+            continue; // (no motion: the NaN point stays where it is)
+          }
+          vtkNew<vtkImageData> velocity;
+          stiff->GetGBufferPass()->ReadChannel(vtkGBufferPass::VELOCITY, velocity);
+          vtkDataArray* v = velocity->GetPointData()->GetScalars();
+          for (vtkIdType k = 0; v && k < v->GetNumberOfValues(); ++k)
+          {
+            notFinite += std::isfinite(v->GetVariantValue(k).ToDouble()) ? 0 : 1;
+          }
+        }
+        if (black || notFinite)
+        {
+          std::printf("method %d, %d subframes: %d black pixels, %d non-finite velocities\n",
+            method, subFrames, black, notFinite);
+        }
+        check(black == 0 && notFinite == 0,
+          "a 1e7 jump of the points and NaN points: finite velocity, no black pixels");
+        stiff->ReleaseGraphicsResources(window);
+      }
     }
-    check(stiffFinite, "a 1e7 jump of the points and NaN points: no NaN in the picture");
     pipeline->ReleaseGraphicsResources(window);
     plain->ReleaseGraphicsResources(window);
   }

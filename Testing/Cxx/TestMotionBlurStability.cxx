@@ -3,8 +3,9 @@
 // pixels (clamped: nothing changes farther than two blur radii from the
 // geometry's edges), an actor's first frame, an actor scaled to zero, a
 // 180 degree turn in one frame, a blur radius of 1, a 1x1 window, NaN and
-// infinite velocities; and with 3 subframes a frame, a 1e7 jump, a removed
-// and a new prop, a 1x1 window. Nothing crashes and no pixel turns black.
+// infinite velocities; and with 3 subframes a frame, a still frame (sharp),
+// a 1e7 jump, a 180 degree turn, a removed and a new prop, NaN and infinite
+// velocities, a 1x1 window. Nothing crashes and no pixel turns black.
 #include "vtkMotionBlurTestUtilities.h"
 
 #include "vtkCullerCollection.h"
@@ -18,50 +19,9 @@
 
 namespace
 {
-// A G-buffer whose velocity channel gets NaN and infinities written into
-// it after it is filled, as a broken matrix upstream would leave it: rows
-// [Begin, End) get NaN, +inf and -inf in turn (all rows when Begin = 0 and
-// End = the height).
-class vtkPoisonedGBufferPass : public vtkGBufferPass
-{
-public:
-  static vtkPoisonedGBufferPass* New();
-  vtkTypeMacro(vtkPoisonedGBufferPass, vtkGBufferPass);
-  int Begin = 0;
-  int End = 0;
-  void Render(const vtkRenderState* s) override
-  {
-    this->Superclass::Render(s);
-    vtkTextureObject* velocity = this->GetChannelTexture(VELOCITY);
-    if (!velocity || this->End <= this->Begin)
-    {
-      return;
-    }
-    const float bad[3] = { std::numeric_limits<float>::quiet_NaN(),
-      std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity() };
-    const int w = static_cast<int>(velocity->GetWidth());
-    const int rows = this->End - this->Begin;
-    std::vector<float> values(2 * static_cast<size_t>(w) * rows);
-    for (size_t k = 0; k < values.size(); ++k)
-    {
-      values[k] = bad[(k / (2 * w)) % 3];
-    }
-    velocity->Activate();
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, this->Begin, w, rows, GL_RG, GL_FLOAT, values.data());
-    velocity->Deactivate();
-  }
-};
-vtkStandardNewMacro(vtkPoisonedGBufferPass);
 
-int BlackPixels(const std::vector<unsigned char>& rgb)
-{
-  int black = 0;
-  for (size_t k = 0; k + 2 < rgb.size(); k += 3)
-  {
-    black += (rgb[k] == 0 && rgb[k + 1] == 0 && rgb[k + 2] == 0) ? 1 : 0;
-  }
-  return black;
-}
+using vtkMotionBlurTest::BlackPixels;
+using vtkMotionBlurTest::vtkPoisonedGBufferPass;
 
 struct Setup
 {
@@ -209,15 +169,27 @@ int TestMotionBlurStability(int, char*[])
     steps->ReleaseGraphicsResources(poisoned.Window);
   }
 
-  // Subframes (3 an output frame), every method: motion, a jump of 1e7 and
-  // back, a removed and a new prop, and a 1x1 window.
+  // Subframes (3 an output frame), every method: a still output frame is
+  // the sharp one (zero velocity); motion, a jump of 1e7 and back, a 180
+  // degree turn, a removed and a new prop; NaN and infinite velocities; and
+  // a 1x1 window.
   for (int method = 0; method <= vtkRadiusMotionBlurPass::COVERAGE; ++method)
   {
     Setup sub = MakeSetup(method, 200, 150);
     sub.Blur->SetSubFrames(3);
+    for (int render = 0; render < 6; ++render)
+    {
+      sub.Window->Render();
+    }
+    const std::vector<unsigned char> still = vtkDeferredLightingTest::Capture(sub.Window);
+    sub.Renderer->SetPass(sub.Lighting);
     sub.Window->Render();
+    check(
+      vtkMotionBlurTest::MaxDifference(still, vtkDeferredLightingTest::Capture(sub.Window)) <= 1,
+      "subframes of a still scene: the sharp frame");
+    sub.Renderer->SetPass(sub.Blur);
     int black = 0;
-    for (int render = 0; render < 8; ++render)
+    for (int render = 0; render < 9; ++render)
     {
       sub.Ball->AddPosition(render == 3 ? 1e7 : (render == 4 ? -1e7 : 0.3), 0, 0);
       if (render == 5)
@@ -228,11 +200,35 @@ int TestMotionBlurStability(int, char*[])
       {
         sub.Renderer->AddActor(sub.Ball);
       }
+      if (render == 8)
+      {
+        sub.Ball->RotateZ(180.0);
+      }
       sub.Window->Render();
       black += BlackPixels(vtkDeferredLightingTest::Capture(sub.Window));
     }
     check(black == 0, "subframes through stiff motion: no black pixels");
     sub.Blur->ReleaseGraphicsResources(sub.Window);
+
+    Setup poisoned = MakeSetup(method, 200, 150);
+    vtkNew<vtkRenderStepsPass> steps;
+    vtkNew<vtkPoisonedGBufferPass> gbuffer;
+    gbuffer->Begin = 60;
+    gbuffer->End = 90;
+    poisoned.Blur->SetDelegatePass(steps);
+    poisoned.Blur->SetGBufferPass(gbuffer);
+    poisoned.Blur->SetSubFrames(3);
+    black = 0;
+    for (int render = 0; render < 7; ++render)
+    {
+      poisoned.Ball->AddPosition(0.2, 0, 0);
+      poisoned.Window->Render();
+      black += BlackPixels(vtkDeferredLightingTest::Capture(poisoned.Window));
+    }
+    check(poisoned.Blur->GetBlurApplied(), "subframes with NaN velocities go through the blur");
+    check(black == 0, "subframes with NaN and infinite velocities: no black pixels");
+    poisoned.Blur->ReleaseGraphicsResources(poisoned.Window);
+    steps->ReleaseGraphicsResources(poisoned.Window);
     Setup tiny = MakeSetup(method, 1, 1);
     tiny.Blur->SetSubFrames(3);
     for (int render = 0; render < 4; ++render)
