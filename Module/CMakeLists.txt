@@ -5,6 +5,7 @@ set(classes
   vtkDeferredPipeline
   vtkDeferredPropCompositor
   vtkDeferredSSAOPass
+  vtkDeferredTemporalAntiAliasing
   vtkGBufferDeformation
   vtkGBufferForwardDepth
   vtkGBufferPass
@@ -28,10 +29,12 @@ set(shader_files
   glsl/vtkMotionBlurSubFramesFS.glsl
   glsl/vtkMotionBlurTileMaxFS.glsl
   glsl/vtkMotionBlurTilesVS.glsl
+  glsl/vtkSSAOAccumulateFS.glsl
   glsl/vtkSSAOBlurFS.glsl
   glsl/vtkSSAODisplayFS.glsl
   glsl/vtkSSAOFS.glsl
-  glsl/vtkSSAOSampleFS.glsl)
+  glsl/vtkSSAOSampleFS.glsl
+  glsl/vtkTemporalAntiAliasingFS.glsl)
 
 set(shader_sources)
 set(shader_headers)

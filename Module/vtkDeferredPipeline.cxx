@@ -53,11 +53,13 @@ int Bit(int channel)
 }
 
 // What one renderer needs of its own: the G-buffer (with the motion
-// tracker, whose matrices belong to that renderer's camera and props).
+// tracker, whose matrices belong to that renderer's camera and props) and
+// the anti-aliasing history (of its pixels).
 struct RendererState
 {
   vtkWeakPointer<vtkRenderer> Renderer;
   vtkSmartPointer<vtkGBufferPass> GBuffer;
+  vtkSmartPointer<vtkDeferredTemporalAntiAliasing> AntiAliasing;
   int StillFrames = 0;
   bool TrackedLastFrame = false;
   bool LastFrameBlurred = false; // for the blur's HoldMotion
@@ -95,6 +97,7 @@ public:
     this->ForwardOpaquePass = vtkDeferredPassUtilities::NewLightsAndOpaquePass();
     this->Renderers.emplace_back();
     this->Renderers.back().GBuffer = vtkSmartPointer<vtkGBufferPass>::New();
+    this->Renderers.back().AntiAliasing = vtkSmartPointer<vtkDeferredTemporalAntiAliasing>::New();
     this->Current = &this->Renderers.back();
   }
 
@@ -114,13 +117,14 @@ public:
     {
       if (!state.Renderer && state.GBuffer->GetAllocatedBytes() == 0)
       {
-        state = RendererState{ ren, state.GBuffer, 0, false };
+        state = RendererState{ ren, state.GBuffer, state.AntiAliasing, 0, false };
         state.GBuffer->GetMotionTracker()->Reset();
+        state.AntiAliasing->ResetHistory();
         return state;
       }
     }
-    this->Renderers.push_back(
-      RendererState{ ren, vtkSmartPointer<vtkGBufferPass>::New(), 0, false });
+    this->Renderers.push_back(RendererState{ ren, vtkSmartPointer<vtkGBufferPass>::New(),
+      vtkSmartPointer<vtkDeferredTemporalAntiAliasing>::New(), 0, false });
     return this->Renderers.back();
   }
 
@@ -248,6 +252,7 @@ vtkDeferredPipeline::vtkDeferredPipeline()
   : Lighting(true)
   , SSAO(false)
   , MotionBlur(false)
+  , AntiAliasing(false)
   , MaximumForwardLights(1)
   , StageTiming(false)
   , Internals(new vtkInternals)
@@ -281,6 +286,11 @@ vtkRadiusMotionBlurPass* vtkDeferredPipeline::GetMotionBlurPass()
 vtkGBufferVolumeFront* vtkDeferredPipeline::GetVolumeFront()
 {
   return this->Internals->VolumeFront;
+}
+
+vtkDeferredTemporalAntiAliasing* vtkDeferredPipeline::GetTemporalAntiAliasing()
+{
+  return this->Internals->Current->AntiAliasing;
 }
 
 //------------------------------------------------------------------------------
@@ -324,13 +334,18 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
 
   // ---- Decisions that several stages share. ----
   bool motion = false;
-  bool keepVelocity = false;                       // velocity stays over a few still frames
-  gbuffer->SetFollowDeformation(this->MotionBlur); // moving points are motion too
-  if (this->MotionBlur)
+  bool keepVelocity = false; // velocity stays over a few still frames
+  // Motion blur and anti-aliasing's reprojection read velocity (the latter
+  // runs with deferred lighting only).
+  const bool tracking = this->MotionBlur || (this->AntiAliasing && this->Lighting);
+  gbuffer->SetFollowDeformation(tracking); // moving points are motion too
+  vtkDeferredTemporalAntiAliasing* antiAliasing = state.AntiAliasing;
+  if (tracking)
   {
     if (!state.TrackedLastFrame)
     {
       tracker->Reset(); // a gap in the tracking: start again with zero velocity
+      antiAliasing->ResetHistory();
     }
     motion = gbuffer->PredictMotion(s);
     if (!motion && this->MotionBlur && internals.BlurPass->GetHoldMotion() &&
@@ -349,7 +364,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   // props into it and again forward would make VTK rebuild their shaders
   // twice a frame (a change in the number of render passes on a prop).
   const bool forwardCheaper = this->Lighting && !this->SSAO && !this->MotionBlur &&
-    this->MaximumForwardLights > 0 && lights <= this->MaximumForwardLights;
+    !this->AntiAliasing && this->MaximumForwardLights > 0 && lights <= this->MaximumForwardLights;
   const bool deferred = this->Lighting && !forwardCheaper;
   vtkRadiusMotionBlurPass* blur = internals.BlurPass;
   vtkDeferredSSAOPass* ssao = internals.SSAOPass;
@@ -439,6 +454,21 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     stages.push_back({ "Forward props", 0, "forward lighting draws every prop", nullptr });
     stages.push_back(ssaoStage); // after the opaque frame: it darkens the colour
   }
+  // Anti-aliasing: after the opaque frame, before the blur smears it and
+  // before what has no jitter (translucent props, volumes, overlays).
+  const bool antiAliasingRuns = this->AntiAliasing && deferred;
+  stages.push_back(
+    { "Anti-aliasing", Bit(vtkGBufferPass::DEPTH) | (motion ? Bit(vtkGBufferPass::VELOCITY) : 0),
+      !this->AntiAliasing
+        ? std::string("disabled")
+        : (deferred ? std::string() : std::string("needs deferred lighting (the jitter)")),
+      [&]()
+      {
+        if (haveGBuffer)
+        {
+          antiAliasing->Resolve(s, gbuffer, motion);
+        }
+      } });
   const std::string blurReason = !this->MotionBlur
     ? std::string("disabled")
     : (tracker->GetFrameCount() == 0 ? std::string("first frame: nothing to compare with")
@@ -504,6 +534,10 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   {
     blur->ReleaseGraphicsResources(renWin);
   }
+  if (!antiAliasingRuns && antiAliasing->GetAllocatedBytes() > 0)
+  {
+    antiAliasing->ReleaseGraphicsResources(renWin);
+  }
   if (!translucent)
   {
     compositor->ReleaseTranslucentResources(renWin); // (if it holds any)
@@ -517,6 +551,12 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     StageScope scope(timers, report, "G-buffer", gbufferRuns, "no running stage reads it", timing);
     if (gbufferRuns)
     {
+      double jitter[2] = { 0.0, 0.0 };
+      if (antiAliasingRuns)
+      {
+        antiAliasing->GetJitter(jitter);
+      }
+      gbuffer->SetJitter(jitter);
       gbuffer->SetChannels(channels);
       gbuffer->DisplayEnabledOff();
       gbuffer->Render(s);
@@ -525,11 +565,11 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
         this->NumberOfRenderedProps += gbuffer->GetNumberOfRenderedProps(); // (else drawn again)
       }
     }
-    else if (this->MotionBlur)
+    else if (tracking)
     {
       gbuffer->TrackFrame(s); // no drawing: the matrices for the next moving frame
     }
-    state.TrackedLastFrame = gbufferRuns || this->MotionBlur;
+    state.TrackedLastFrame = gbufferRuns || tracking;
   }
   haveGBuffer =
     gbufferRuns && gbuffer->GetWidth() == viewport[2] && gbuffer->GetHeight() == viewport[3];
@@ -575,7 +615,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     volumeFront->GetAllocatedBytes();
   for (const RendererState& other : internals.Renderers)
   {
-    bytes += other.GBuffer->GetAllocatedBytes();
+    bytes += other.GBuffer->GetAllocatedBytes() + other.AntiAliasing->GetAllocatedBytes();
   }
   report->SetAllocatedBytes(bytes);
   report->SetChannels(gbuffer->GetAllocatedChannels());
@@ -595,6 +635,7 @@ void vtkDeferredPipeline::ReleaseGraphicsResources(vtkWindow* w)
     if (!state.Renderer || state.Renderer->GetRenderWindow() == w)
     {
       state.GBuffer->ReleaseGraphicsResources(w);
+      state.AntiAliasing->ReleaseGraphicsResources(w);
       state.TrackedLastFrame = false;
       state.StillFrames = 0;
     }
@@ -613,6 +654,7 @@ void vtkDeferredPipeline::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Lighting: " << this->Lighting << "\n";
   os << indent << "SSAO: " << this->SSAO << "\n";
   os << indent << "MotionBlur: " << this->MotionBlur << "\n";
+  os << indent << "AntiAliasing: " << this->AntiAliasing << "\n";
   os << indent << "MaximumForwardLights: " << this->MaximumForwardLights << "\n";
   os << indent << "StageTiming: " << this->StageTiming << "\n";
   os << indent << "Renderers: " << this->Internals->Renderers.size() << "\n";

@@ -32,6 +32,9 @@
  * - volumes drawn by VTK's GPU ray caster get a front when SSAO or blur
  *   runs (vtkGBufferVolumeFront, GetVolumeFront()): SSAO's occluders and
  *   blur's depth and velocity include it;
+ * - temporal anti-aliasing (SetAntiAliasing()) reads DEPTH, and VELOCITY
+ *   on frames with motion; it runs after the opaque frame, before the
+ *   blur, translucent props, volumes and overlays;
  * - motion blur runs only on frames where the camera or a prop moved;
  *   velocity stays allocated for 8 still frames (a change of channels
  *   makes the mappers rebuild their shaders), then is released;
@@ -60,12 +63,13 @@
 #include "vtkRenderingDeferredModule.h" // for export macro
 
 // The stages and the report, so that their settings are at hand.
-#include "vtkDeferredFrameReport.h"  // for GetFrameReport()
-#include "vtkDeferredLightingPass.h" // for GetLightingPass()
-#include "vtkDeferredSSAOPass.h"     // for GetSSAOPass()
-#include "vtkGBufferPass.h"          // for GetGBufferPass()
-#include "vtkGBufferVolumeFront.h"    // for GetVolumeFront()
-#include "vtkRadiusMotionBlurPass.h" // for GetMotionBlurPass()
+#include "vtkDeferredFrameReport.h"          // for GetFrameReport()
+#include "vtkDeferredLightingPass.h"         // for GetLightingPass()
+#include "vtkDeferredSSAOPass.h"             // for GetSSAOPass()
+#include "vtkDeferredTemporalAntiAliasing.h" // for GetTemporalAntiAliasing()
+#include "vtkGBufferPass.h"                  // for GetGBufferPass()
+#include "vtkGBufferVolumeFront.h"           // for GetVolumeFront()
+#include "vtkRadiusMotionBlurPass.h"         // for GetMotionBlurPass()
 
 #include <memory> // for std::unique_ptr
 
@@ -106,7 +110,20 @@ public:
 
   ///@{
   /**
-   * With lighting on and SSAO and blur off, light forward (VTK's shaders) when the
+   * Temporal anti-aliasing (default off): the G-buffer is drawn with a
+   * sub-pixel jitter and each frame is blended into a history reprojected
+   * with the velocity (vtkDeferredTemporalAntiAliasing,
+   * GetTemporalAntiAliasing()). Needs deferred lighting; overlays stay
+   * sharp (drawn after it).
+   */
+  vtkSetMacro(AntiAliasing, bool);
+  vtkGetMacro(AntiAliasing, bool);
+  vtkBooleanMacro(AntiAliasing, bool);
+  ///@}
+
+  ///@{
+  /**
+   * With lighting on and SSAO, blur and anti-aliasing off, light forward (VTK's shaders) when the
    * renderer has at most this many lights switched on: the picture is the
    * same and a G-buffer costs more than it saves. 0: always deferred.
    * Default 1 (see Documentation/design.md for the measurement).
@@ -141,6 +158,13 @@ public:
   ///@}
 
   /**
+   * The anti-aliasing stage of the renderer last drawn (one per renderer,
+   * as the G-buffer: its history is of that renderer's pixels), for its
+   * settings and state (GetConverged()).
+   */
+  vtkDeferredTemporalAntiAliasing* GetTemporalAntiAliasing();
+
+  /**
    * What the last Render() ran, left out and why, and cost. Waits for the
    * GPU times of that frame (the render window's context is made current).
    */
@@ -170,6 +194,7 @@ protected:
   bool Lighting;
   bool SSAO;
   bool MotionBlur;
+  bool AntiAliasing;
   int MaximumForwardLights;
   bool StageTiming;
 

@@ -23,9 +23,11 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include "vtkDeferredMotionTracker.h"
 #include "vtkGBufferVolumeFront.h"
 
 #include "vtkGBufferCommon.h"
+#include "vtkSSAOAccumulateFS.h"
 #include "vtkSSAOBlurFS.h"
 #include "vtkSSAODisplayFS.h"
 #include "vtkSSAOFS.h"
@@ -47,8 +49,20 @@ public:
   std::unique_ptr<vtkOpenGLQuadHelper> OcclusionQuad;
   std::unique_ptr<vtkOpenGLQuadHelper> BlurQuad;
   std::unique_ptr<vtkOpenGLQuadHelper> DisplayQuad;
-  int Size[2] = { 0, 0 };        // AO target
-  int GBufferSize[2] = { 0, 0 }; // G-buffer of the last computation
+  std::unique_ptr<vtkOpenGLQuadHelper> AccumulateQuad;
+  // Temporal accumulation: the mean so far (two, read one, write the
+  // other), and what it is the mean of.
+  vtkSmartPointer<vtkTextureObject> History[2];
+  int Newest = 0;
+  int AccumulatedFrames = 0;
+  vtkTypeUInt64 AccumulatedFrame = 0; // the G-buffer's frame count then
+  vtkGBufferPass* AccumulatedGBuffer = nullptr;
+  double AccumulatedRadius = 0.0;
+  vtkMTimeType AccumulatedMTime = 0;
+  unsigned int NoiseFrame = 0;
+  vtkTextureObject* Result = nullptr; // the occlusion readers take: Targets[0] or History
+  int Size[2] = { 0, 0 };             // AO target
+  int GBufferSize[2] = { 0, 0 };      // G-buffer of the last computation
   vtkGBufferPass* LastGBuffer = nullptr;
   bool WarnedEmptyViewport = false;
 };
@@ -66,6 +80,9 @@ vtkDeferredSSAOPass::vtkDeferredSSAOPass()
   , NumberOfSteps(6)
   , BlurRadius(3)
   , HalfResolution(true)
+  , TemporalAccumulation(false)
+  , MaximumAccumulatedFrames(16)
+  , NumberOfAccumulatedFrames(0)
   , DarkenWholeColor(false)
   , MaximumPixelRadius(256.0)
   , OccludeUnlitProps(false)
@@ -218,6 +235,12 @@ bool vtkDeferredSSAOPass::ComputeAmbientOcclusion(
   occlusion->SetUniformf("maximumPixelRadius", static_cast<float>(this->MaximumPixelRadius));
   occlusion->SetUniformi("directions", this->NumberOfDirections);
   occlusion->SetUniformi("steps", this->NumberOfSteps);
+  // A new rotation every frame (golden-ratio steps) when frames add up.
+  occlusion->SetUniformf("noiseOffset",
+    this->TemporalAccumulation
+      ? static_cast<float>(std::fmod(internals.NoiseFrame * 0.6180339887, 1.0))
+      : 0.f);
+  internals.NoiseFrame = this->TemporalAccumulation ? internals.NoiseFrame + 1 : 0;
   internals.OcclusionQuad->Render();
   if (occluders != viewDepth)
   {
@@ -248,10 +271,76 @@ bool vtkDeferredSSAOPass::ComputeAmbientOcclusion(
       source->Deactivate();
     }
   }
+  internals.Result = internals.Targets[0];
+  this->NumberOfAccumulatedFrames = 1;
+  if (this->TemporalAccumulation)
+  {
+    this->Accumulate(gbuffer, renWin);
+  }
   fbo->RemoveColorAttachments(1);
   ostate->PopFramebufferBindings();
   vtkOpenGLCheckErrorMacro("failed after vtkDeferredSSAOPass::ComputeAmbientOcclusion");
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredSSAOPass::Accumulate(vtkGBufferPass* gbuffer, vtkOpenGLRenderWindow* renWin)
+{
+  // With this pass's framebuffer bound and its viewport set.
+  vtkInternals& internals = *this->Internals;
+  const int w = internals.Size[0];
+  const int h = internals.Size[1];
+  bool resized = false;
+  for (auto& history : internals.History)
+  {
+    resized = resized ||
+      (history &&
+        (static_cast<int>(history->GetWidth()) != w ||
+          static_cast<int>(history->GetHeight()) != h));
+    vtkDeferredPassUtilities::ReserveTarget(
+      history, renWin, w, h, GL_RG32F, GL_RG, GL_FLOAT, 2, VTK_FLOAT);
+  }
+  // A still frame right after the last one, of the same G-buffer, radius
+  // and settings, continues the mean.
+  vtkDeferredMotionTracker* tracker = gbuffer->GetMotionTracker();
+  const bool continues = internals.AccumulatedFrames > 0 && !resized &&
+    internals.AccumulatedGBuffer == gbuffer &&
+    gbuffer->GetFrameCount() == internals.AccumulatedFrame + 1 && tracker->GetFrameCount() > 1 &&
+    !tracker->GetMotionDetected() && !tracker->GetCameraMoved() &&
+    internals.AccumulatedRadius == this->WorldRadius &&
+    internals.AccumulatedMTime == this->GetMTime();
+  const int frames =
+    continues ? std::min(internals.AccumulatedFrames + 1, this->MaximumAccumulatedFrames) : 1;
+  vtkShaderProgram* accumulate = vtkDeferredPassUtilities::ReadyQuad(
+    internals.AccumulateQuad, renWin, internals.AccumulateQuad ? "" : vtkSSAOAccumulateFS);
+  if (!accumulate)
+  {
+    vtkErrorMacro("Could not build the ambient occlusion accumulation shader.");
+    return;
+  }
+  const int next = 1 - internals.Newest;
+  vtkTextureObject* now = internals.Targets[0];
+  vtkTextureObject* before = internals.History[internals.Newest];
+  internals.Framebuffer->AddColorAttachment(0, internals.History[next]);
+  internals.Framebuffer->ActivateDrawBuffers(1);
+  now->Activate();
+  before->Activate();
+  const float size[2] = { static_cast<float>(w), static_cast<float>(h) };
+  accumulate->SetUniformi("aoTexture", now->GetTextureUnit());
+  accumulate->SetUniformi("historyTexture", before->GetTextureUnit());
+  accumulate->SetUniform2f("aoSize", size);
+  accumulate->SetUniformf("weight", 1.f / static_cast<float>(frames));
+  internals.AccumulateQuad->Render();
+  before->Deactivate();
+  now->Deactivate();
+  internals.Newest = next;
+  internals.Result = internals.History[next];
+  internals.AccumulatedFrames = frames;
+  internals.AccumulatedFrame = gbuffer->GetFrameCount();
+  internals.AccumulatedGBuffer = gbuffer;
+  internals.AccumulatedRadius = this->WorldRadius;
+  internals.AccumulatedMTime = this->GetMTime();
+  this->NumberOfAccumulatedFrames = frames;
 }
 
 //------------------------------------------------------------------------------
@@ -264,7 +353,7 @@ std::string vtkDeferredSSAOPass::GetSampleShaderCode()
 void vtkDeferredSSAOPass::SetSampleShaderParameters(vtkShaderProgram* program)
 {
   vtkInternals& internals = *this->Internals;
-  vtkTextureObject* ao = internals.Targets[0];
+  vtkTextureObject* ao = internals.Result;
   ao->Activate();
   program->SetUniformi("aoTexture", ao->GetTextureUnit());
   const float scale[2] = { static_cast<float>(internals.Size[0]) /
@@ -277,9 +366,9 @@ void vtkDeferredSSAOPass::SetSampleShaderParameters(vtkShaderProgram* program)
 //------------------------------------------------------------------------------
 void vtkDeferredSSAOPass::DeactivateSampleTextures()
 {
-  if (this->Internals->Targets[0])
+  if (this->Internals->Result)
   {
-    this->Internals->Targets[0]->Deactivate();
+    this->Internals->Result->Deactivate();
   }
 }
 
@@ -333,7 +422,7 @@ bool vtkDeferredSSAOPass::DrawOcclusion(
     vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
   vtkTextureObject* depth = gbuffer->GetDepthTexture();
   vtkTextureObject* viewDepth = gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH);
-  if (!renWin || !depth || !viewDepth || !internals.Targets[0])
+  if (!renWin || !depth || !viewDepth || !internals.Result)
   {
     return false;
   }
@@ -425,15 +514,17 @@ bool vtkDeferredSSAOPass::ApplyToTarget(const vtkRenderState* s, vtkGBufferPass*
 //------------------------------------------------------------------------------
 vtkTypeInt64 vtkDeferredSSAOPass::GetAllocatedBytes()
 {
-  return vtkDeferredPassUtilities::TextureBytes(this->Internals->Targets[0]) +
-    vtkDeferredPassUtilities::TextureBytes(this->Internals->Targets[1]);
+  const vtkInternals& internals = *this->Internals;
+  using vtkDeferredPassUtilities::TextureBytes;
+  return TextureBytes(internals.Targets[0]) + TextureBytes(internals.Targets[1]) +
+    TextureBytes(internals.History[0]) + TextureBytes(internals.History[1]);
 }
 
 //------------------------------------------------------------------------------
 bool vtkDeferredSSAOPass::ReadAmbientOcclusion(vtkImageData* output)
 {
   vtkInternals& internals = *this->Internals;
-  if (!output || !internals.Targets[0] || !internals.LastGBuffer)
+  if (!output || !internals.Result || !internals.LastGBuffer)
   {
     vtkWarningMacro("ReadAmbientOcclusion: nothing computed yet.");
     return false;
@@ -447,7 +538,7 @@ bool vtkDeferredSSAOPass::ReadAmbientOcclusion(vtkImageData* output)
   std::vector<float> ao(static_cast<size_t>(aoWidth) * aoHeight * 2);
   ostate->PushFramebufferBindings();
   internals.Framebuffer->Bind(GL_FRAMEBUFFER);
-  internals.Framebuffer->AddColorAttachment(0, internals.Targets[0]);
+  internals.Framebuffer->AddColorAttachment(0, internals.Result);
   internals.Framebuffer->ActivateReadBuffer(0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, aoWidth, aoHeight, GL_RG, GL_FLOAT, ao.data());
@@ -523,7 +614,8 @@ bool vtkDeferredSSAOPass::ReadAmbientOcclusion(vtkImageData* output)
 void vtkDeferredSSAOPass::ReleaseGraphicsResources(vtkWindow* w)
 {
   vtkInternals& internals = *this->Internals;
-  for (auto* quad : { &internals.OcclusionQuad, &internals.BlurQuad, &internals.DisplayQuad })
+  for (auto* quad : { &internals.OcclusionQuad, &internals.BlurQuad, &internals.DisplayQuad,
+         &internals.AccumulateQuad })
   {
     if (*quad)
     {
@@ -531,14 +623,18 @@ void vtkDeferredSSAOPass::ReleaseGraphicsResources(vtkWindow* w)
       quad->reset();
     }
   }
-  for (auto& target : internals.Targets)
+  for (auto* target :
+    { &internals.Targets[0], &internals.Targets[1], &internals.History[0], &internals.History[1] })
   {
-    if (target)
+    if (*target)
     {
-      target->ReleaseGraphicsResources(w);
-      target = nullptr;
+      (*target)->ReleaseGraphicsResources(w);
+      *target = nullptr;
     }
   }
+  internals.Result = nullptr;
+  internals.AccumulatedFrames = 0;
+  internals.AccumulatedGBuffer = nullptr;
   if (internals.Framebuffer)
   {
     internals.Framebuffer->ReleaseGraphicsResources(w);
@@ -560,6 +656,9 @@ void vtkDeferredSSAOPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfSteps: " << this->NumberOfSteps << "\n";
   os << indent << "BlurRadius: " << this->BlurRadius << "\n";
   os << indent << "HalfResolution: " << this->HalfResolution << "\n";
+  os << indent << "TemporalAccumulation: " << this->TemporalAccumulation << "\n";
+  os << indent << "MaximumAccumulatedFrames: " << this->MaximumAccumulatedFrames << "\n";
+  os << indent << "NumberOfAccumulatedFrames: " << this->NumberOfAccumulatedFrames << "\n";
   os << indent << "DarkenWholeColor: " << this->DarkenWholeColor << "\n";
   os << indent << "MaximumPixelRadius: " << this->MaximumPixelRadius << "\n";
   os << indent << "OccludeUnlitProps: " << this->OccludeUnlitProps << "\n";

@@ -105,6 +105,32 @@ public:
 
   ///@{
   /**
+   * Temporal accumulation (default off): each frame samples with another
+   * rotation, and on still frames the occlusion is the mean of the frames
+   * so far, up to MaximumAccumulatedFrames (the newest weighs 1 / n), so
+   * fewer samples a frame reach the error of more. It restarts when the
+   * G-buffer's motion tracker sees the camera or a prop move, on a new
+   * size, a frame without it, or a change of settings; points that move
+   * inside their actor (deforming data) are not seen. With it, one
+   * direction a frame and a blur radius of 1 (a quarter of the default
+   * samples) reach after 16 still frames at most the default's error
+   * (TestSSAOTemporal, ReportSSAO).
+   */
+  vtkSetMacro(TemporalAccumulation, bool);
+  vtkGetMacro(TemporalAccumulation, bool);
+  vtkBooleanMacro(TemporalAccumulation, bool);
+  vtkSetClampMacro(MaximumAccumulatedFrames, int, 1, 1024);
+  vtkGetMacro(MaximumAccumulatedFrames, int);
+  ///@}
+
+  /**
+   * Frames in the occlusion of the last computation (1 without temporal
+   * accumulation).
+   */
+  vtkGetMacro(NumberOfAccumulatedFrames, int);
+
+  ///@{
+  /**
    * Compute the occlusion at half resolution and upsample it by depth.
    * Default on: on the report's scenes it costs 35 to 55 % of full
    * resolution for the same error.
@@ -212,6 +238,9 @@ protected:
   // framebuffer: as grey with its depth, or multiplied into the colour.
   bool DrawOcclusion(const vtkRenderState* s, vtkGBufferPass* gbuffer, bool darkenTarget);
 
+  // Temporal accumulation of the occlusion just computed (Targets[0]).
+  void Accumulate(vtkGBufferPass* gbuffer, vtkOpenGLRenderWindow* renWin);
+
   vtkGBufferPass* GBufferPass;
   double Radius;
   bool RadiusRelativeToScene;
@@ -221,6 +250,9 @@ protected:
   int NumberOfSteps;
   int BlurRadius;
   bool HalfResolution;
+  bool TemporalAccumulation;
+  int MaximumAccumulatedFrames;
+  int NumberOfAccumulatedFrames;
   bool DarkenWholeColor;
   double MaximumPixelRadius;
   bool OccludeUnlitProps;

@@ -68,7 +68,8 @@ public:
   vtkNew<vtkDeferredPropCompositor> Compositor;
   vtkNew<vtkGBufferForwardDepth> ForwardDepth;
   vtkNew<vtkGBufferDeformation> Deformation;
-  vtkNew<vtkMatrix4x4> Projection; // of the last frame, row-major
+  vtkNew<vtkMatrix4x4> Projection;      // of the last frame, row-major
+  vtkNew<vtkMatrix4x4> DrawnProjection; // the same with the jitter
   vtkNew<vtkPropCollection> NoProps;
   std::unique_ptr<vtkOpenGLQuadHelper> DisplayQuad;
   vtkSmartPointer<vtkSequencePass> DefaultGeometryPass;
@@ -127,6 +128,7 @@ vtkGBufferPass::vtkGBufferPass()
   , FollowDeformation(false)
   , NumberOfInjectionFailures(0)
   , Size{ 0, 0 }
+  , Jitter{ 0.0, 0.0 }
   , Internals(new vtkInternals)
 {
 }
@@ -356,6 +358,19 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
   vtkNew<vtkMatrix4x4> view;
   CameraMatrices(ren, view, internals.Projection);
   ren->GetActiveCamera()->GetClippingRange(internals.ClippingRange);
+  // The jitter moves normalized device x and y by 2 jitter / size: rows 0
+  // and 1 of the projection gain that times row 3 (w).
+  internals.DrawnProjection->DeepCopy(internals.Projection);
+  for (int column = 0; column < 4; ++column)
+  {
+    const double w = internals.Projection->GetElement(3, column);
+    for (int row = 0; row < 2; ++row)
+    {
+      internals.DrawnProjection->SetElement(row, column,
+        internals.Projection->GetElement(row, column) +
+          2.0 * this->Jitter[row] / std::max(row == 0 ? width : height, 1) * w);
+    }
+  }
   vtkDeferredMotionTracker* tracker = internals.Tracker;
   const bool repeat = this->RepeatMotion && tracker->GetFrameCount() > 0;
   this->RepeatMotion = false;
@@ -681,6 +696,20 @@ bool vtkGBufferPass::SetShaderParameters(vtkShaderProgram* program, vtkAbstractM
   ++this->NumberOfGBufferDraws;
   const float size[2] = { static_cast<float>(this->Size[0]), static_cast<float>(this->Size[1]) };
   program->SetUniform2f("gbViewportSize", size);
+  // Only what VTK's vertex shader drew (its position tag) is jittered.
+  const bool jittered = program->IsUniformUsed("gbJitterClip");
+  if (jittered)
+  {
+    const float clip[2] = { static_cast<float>(2.0 * this->Jitter[0] / std::max(size[0], 1.f)),
+      static_cast<float>(2.0 * this->Jitter[1] / std::max(size[1], 1.f)) };
+    program->SetUniform2f("gbJitterClip", clip);
+  }
+  if (program->IsUniformUsed("gbJitterPixels"))
+  {
+    const float pixels[2] = { jittered ? static_cast<float>(this->Jitter[0]) : 0.f,
+      jittered ? static_cast<float>(this->Jitter[1]) : 0.f };
+    program->SetUniform2f("gbJitterPixels", pixels);
+  }
   if (program->IsUniformUsed("gbClipToVC"))
   {
     vtkNew<vtkMatrix4x4> clipToVC;
@@ -786,7 +815,7 @@ void vtkGBufferPass::ReconstructViewPosition(
   double x, double y, double depth, double position[3]) const
 {
   // C++ twin of gbReconstructPositionVC() in vtkGBufferCommon.glsl.
-  const double* p = this->Internals->Projection->GetData();
+  const double* p = this->Internals->DrawnProjection->GetData();
   const double ndcX = 2.0 * x / std::max(this->Size[0], 1) - 1.0;
   const double ndcY = 2.0 * y / std::max(this->Size[1], 1) - 1.0;
   const double z = -depth;
@@ -961,7 +990,7 @@ void vtkGBufferPass::GetViewMatrix(vtkMatrix4x4* m) const
 
 void vtkGBufferPass::GetProjectionMatrix(vtkMatrix4x4* m) const
 {
-  this->Internals->Tracker->GetProjectionMatrix(m);
+  m->DeepCopy(this->Internals->DrawnProjection);
 }
 
 void vtkGBufferPass::GetPreviousViewMatrix(vtkMatrix4x4* m) const
@@ -1001,6 +1030,7 @@ void vtkGBufferPass::PrintSelf(ostream& os, vtkIndent indent)
   os << "\n";
   os << indent << "DisplayChannel: " << GetChannelName(this->DisplayChannel) << "\n";
   os << indent << "DisplayEnabled: " << this->DisplayEnabled << "\n";
+  os << indent << "Jitter: " << this->Jitter[0] << " " << this->Jitter[1] << "\n";
   os << indent << "VelocityDisplayScale: " << this->VelocityDisplayScale << "\n";
   os << indent << "Size: " << this->Size[0] << " x " << this->Size[1] << "\n";
   os << indent << "FrameCount: " << this->FrameCount << "\n";

@@ -288,7 +288,9 @@ public:
    * The camera matrices of the last frame and of the one before it
    * (row-major, VTK convention: view = world to view coordinates, projection
    * = view to clip coordinates as VTK's mappers use them). Before the second
-   * frame the previous matrices equal the current ones.
+   * frame the previous matrices equal the current ones. GetProjectionMatrix()
+   * is the one the G-buffer was drawn with, Jitter included (what a reader
+   * reconstructs positions with); the previous one, as velocity, has none.
    */
   void GetViewMatrix(vtkMatrix4x4* m) const;
   void GetProjectionMatrix(vtkMatrix4x4* m) const;
@@ -339,6 +341,18 @@ public:
    * vtkRadiusMotionBlurPass::SetHoldMotion()).
    */
   void RepeatLastMotion();
+
+  ///@{
+  /**
+   * A sub-pixel shift of what the G-buffer draws, in pixels (temporal
+   * anti-aliasing: vtkDeferredTemporalAntiAliasing), applied to the
+   * projection of the mapper shaders it rewrites. Velocity does not see
+   * it. Default (0, 0). Props drawn forward, translucent props and volumes
+   * are not shifted.
+   */
+  vtkSetVector2Macro(Jitter, double);
+  vtkGetVector2Macro(Jitter, double);
+  ///@}
 
   ///@{
   /**
@@ -451,6 +465,7 @@ protected:
   bool FollowDeformation;
   int NumberOfInjectionFailures;
   int Size[2];
+  double Jitter[2];
   vtkTimeStamp ShaderStageTime; // when the mapper shaders must change
 
 private:

@@ -127,6 +127,14 @@ void vtkGBufferShaderInjection::Fill(std::string& vertexShader, std::string& geo
   // A mapper whose points move (deforming data) gets last frame's points as
   // an attribute (vtkGBufferDeformation binds them); their clip position is
   // interpolated, which is exact: it is linear on each triangle.
+  // Temporal anti-aliasing's sub-pixel jitter (gbJitterClip: 0 without
+  // it) shifts what the vertex shader drew; velocity takes it off again.
+  if (vertexTagged)
+  {
+    InsertBeforeMain(vertexShader, "uniform vec2 gbJitterClip;\n");
+    vtkShaderProgram::Substitute(vertexShader, "//VTK::GBuffer::Impl",
+      "gl_Position.xy += gbJitterClip * gl_Position.w;\n  //VTK::GBuffer::Impl", false);
+  }
   const bool deforming = wantVelocity && deformable && vertexTagged;
   if (deforming)
   {

@@ -1,7 +1,8 @@
 //VTK::System::Dec
 // vtkMotionBlurSubFramesFS.glsl: vtkMotionBlurSubFrames' one operation, a
 // picture times a factor: added into the sum (blending on), the sum times
-// 1/K into the output, the output copied into the target.
+// 1/K into the output, the output copied into the target. Also
+// vtkDeferredTemporalAntiAliasing's copy of its resolve into the target.
 
 //VTK::Output::Dec
 

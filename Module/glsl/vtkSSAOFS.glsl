@@ -30,6 +30,7 @@ uniform float radius;          // world units
 uniform float pixelsPerUnit;   // screen pixels per world unit at view depth 1 (perspective) or anywhere (parallel)
 uniform float maximumPixelRadius;
 uniform int directions;
+uniform float noiseOffset; // 0, or a new rotation every frame (temporal accumulation)
 uniform int steps;
 
 //VTK::GBufferCommon::Dec
@@ -81,7 +82,7 @@ void main()
     gl_FragData[0] = vec4(1.0, viewDepth, 0.0, 1.0);
     return;
   }
-  float noise = gbNoise(vec2(pixel));
+  float noise = fract(gbNoise(vec2(pixel)) + noiseOffset);
   float jitter = fract(noise * 7.31);
   float visibility = 0.0;
   const float pi = 3.14159265358979;

@@ -66,3 +66,16 @@ vtk_module_autoinit(TARGETS BenchmarkRealScenes
   MODULES vtkDeferred::RenderingDeferred VTK::RenderingContextOpenGL2 VTK::RenderingFreeType
           VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle
           VTK::DomainsChemistryOpenGL2)
+
+add_executable(ReportAntiAliasing ReportAntiAliasing.cxx)
+target_include_directories(ReportAntiAliasing PRIVATE "${CMAKE_SOURCE_DIR}/Examples")
+target_compile_definitions(ReportAntiAliasing PRIVATE
+  VTKDEFERRED_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data")
+target_link_libraries(ReportAntiAliasing PRIVATE
+  vtkDeferred::RenderingDeferred vtkDeferredReference
+  VTK::ChartsCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersModeling VTK::FiltersSources
+  VTK::FiltersGeneral VTK::ImagingCore VTK::IOGeometry VTK::IOImage VTK::RenderingContext2D VTK::RenderingContextOpenGL2
+  VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::ViewsContext2D)
+vtk_module_autoinit(TARGETS ReportAntiAliasing
+  MODULES vtkDeferred::RenderingDeferred VTK::RenderingContextOpenGL2 VTK::RenderingFreeType
+          VTK::RenderingOpenGL2)

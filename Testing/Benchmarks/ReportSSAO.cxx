@@ -8,7 +8,11 @@
 // For each scene (isosurface, spheres, molecule, terrain) the occlusion is
 // rendered alone (AO only: vtkDeferredSSAOPass's grey output; for
 // vtkSSAOPass, white ambient-only materials, so the picture is its
-// occlusion factor). Frame times are medians of N frames (after two that
+// occlusion factor). "vtkDeferredSSAOPass temporal" is its temporal
+// accumulation at a quarter of the default samples (1 direction of 6 steps,
+// blur radius 1) after 1, 4 and 16 still
+// frames (the time: a frame while accumulating; in the plot the three
+// points stand at that one time). Frame times are medians of N frames (after two that
 // build shaders), timed until the GPU is done; errors are RMSE and mean
 // absolute error over covered pixels. Writes DIR/report_ssao.csv,
 // DIR/report_ssao.png (error against milliseconds, VTK charts) and, per
@@ -65,8 +69,8 @@ double TimeFrames(vtkRenderWindow* window, int frames)
   return vtkBenchmark::Median(times);
 }
 
-void WriteGrey(const std::string& path, const std::vector<float>& values, int w, int h,
-  double scale = 1.0)
+void WriteGrey(
+  const std::string& path, const std::vector<float>& values, int w, int h, double scale = 1.0)
 {
   vtkNew<vtkImageData> image;
   image->SetDimensions(w, h, 1);
@@ -186,11 +190,12 @@ int main(int argc, char* argv[])
       renderer, ssao->GetGBufferPass(), radius, rays, reference, covered);
     const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("%s: radius %g, reference with %d rays per pixel in %.1f s\n", name.c_str(),
-      radius, rays, seconds);
+    std::printf("%s: radius %g, reference with %d rays per pixel in %.1f s\n", name.c_str(), radius,
+      rays, seconds);
     WriteGrey(out + "/" + name + "_reference.png", reference, width, height);
 
-    auto readOurs = [&]() {
+    auto readOurs = [&]()
+    {
       vtkNew<vtkImageData> image;
       ssao->ReadAmbientOcclusion(image);
       vtkDataArray* values = image->GetPointData()->GetScalars();
@@ -209,8 +214,7 @@ int main(int argc, char* argv[])
       const double ms = TimeFrames(window, frames);
       const std::vector<float> ours = readOurs();
       Row row{ name, "vtkDeferredSSAOPass",
-        std::to_string(setting[0]) + "x" + std::to_string(setting[1]) +
-          (setting[2] ? " half" : ""),
+        std::to_string(setting[0]) + "x" + std::to_string(setting[1]) + (setting[2] ? " half" : ""),
         2 * setting[0] * setting[1], ms, 0, 0 };
       vtkReferenceAmbientOcclusion::Compare(ours, reference, covered, row.RMSE, row.MAE);
       rows.push_back(row);
@@ -221,6 +225,35 @@ int main(int argc, char* argv[])
           Difference(ours, reference), width, height, 4.0);
       }
     }
+    // Temporal accumulation at a quarter of the default samples (1 x 6 at
+    // half resolution, blur radius 1, against 4 x 6, blur 3): the error
+    // after 1, 4 and 16 still frames; the time is that of a frame once
+    // accumulating.
+    ssao->SetNumberOfDirections(1);
+    ssao->SetNumberOfSteps(6);
+    ssao->SetHalfResolution(true);
+    ssao->SetBlurRadius(1);
+    ssao->TemporalAccumulationOn();
+    const size_t firstTemporal = rows.size();
+    for (int frame = 1; frame <= 16; ++frame)
+    {
+      window->Render();
+      if (frame == 1 || frame == 4 || frame == 16)
+      {
+        Row row{ name, "vtkDeferredSSAOPass temporal",
+          "1x6 half blur 1 / " + std::to_string(ssao->GetNumberOfAccumulatedFrames()) + " frames",
+          12, 0, 0, 0 };
+        vtkReferenceAmbientOcclusion::Compare(readOurs(), reference, covered, row.RMSE, row.MAE);
+        rows.push_back(row);
+      }
+    }
+    const double temporalMs = TimeFrames(window, frames);
+    for (size_t r = firstTemporal; r < rows.size(); ++r)
+    {
+      rows[r].Milliseconds = temporalMs;
+    }
+    ssao->TemporalAccumulationOff();
+    ssao->SetBlurRadius(3);
     ssao->ReleaseGraphicsResources(window);
 
     vtkNew<vtkRenderStepsPass> steps;
@@ -257,14 +290,14 @@ int main(int argc, char* argv[])
 
   std::ofstream csv(out + "/report_ssao.csv");
   csv << "scene,method,setting,samples,width,height,median_ms,rmse,mae\n";
-  std::printf("%dx%d, median of %d frames, reference %d rays per pixel\n", width, height, frames,
-    rays);
+  std::printf(
+    "%dx%d, median of %d frames, reference %d rays per pixel\n", width, height, frames, rays);
   std::printf("%-11s %-20s %-12s %8s %10s %8s %8s\n", "scene", "method", "setting", "samples",
     "median ms", "RMSE", "MAE");
   for (const Row& row : rows)
   {
-    std::printf("%-11s %-20s %-12s %8d %10.2f %8.4f %8.4f\n", row.Scene.c_str(),
-      row.Method.c_str(), row.Setting.c_str(), row.Samples, row.Milliseconds, row.RMSE, row.MAE);
+    std::printf("%-11s %-20s %-12s %8d %10.2f %8.4f %8.4f\n", row.Scene.c_str(), row.Method.c_str(),
+      row.Setting.c_str(), row.Samples, row.Milliseconds, row.RMSE, row.MAE);
     csv << row.Scene << "," << row.Method << "," << row.Setting << "," << row.Samples << ","
         << width << "," << height << "," << row.Milliseconds << "," << row.RMSE << "," << row.MAE
         << "\n";
@@ -289,9 +322,10 @@ int main(int argc, char* argv[])
     chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("median ms per frame (1280x720)");
     chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
     chart->GetAxis(vtkAxis::LEFT)->SetTitle("RMSE against ray-traced AO");
-    const char* methods[2] = { "vtkDeferredSSAOPass", "vtkSSAOPass" };
-    const unsigned char colors[2][3] = { { 40, 90, 200 }, { 200, 60, 40 } };
-    for (int m = 0; m < 2; ++m)
+    const char* methods[3] = { "vtkDeferredSSAOPass", "vtkSSAOPass",
+      "vtkDeferredSSAOPass temporal" };
+    const unsigned char colors[3][3] = { { 40, 90, 200 }, { 200, 60, 40 }, { 60, 160, 60 } };
+    for (int m = 0; m < 3; ++m)
     {
       vtkNew<vtkTable> table;
       vtkNew<vtkFloatArray> x;

@@ -22,6 +22,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestRealDataMultiblock.cxx
   TestRealDataViewports.cxx
   TestRealDataCaffeine.cxx
+  TestTemporalAntiAliasingImage.cxx
   TestGBufferVelocityActor.cxx,NO_VALID
   TestGBufferVelocityCamera.cxx,NO_VALID
   TestGBufferTracker.cxx,NO_VALID
@@ -45,6 +46,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestSSAOReference.cxx,NO_VALID
   TestSSAOStability.cxx,NO_VALID
   TestSSAOUnlit.cxx,NO_VALID
+  TestSSAOTemporal.cxx,NO_VALID
   TestMotionBlurStatic.cxx,NO_VALID
   TestMotionBlurHold.cxx,NO_VALID
   TestMotionBlurDeforming.cxx,NO_VALID
@@ -52,6 +54,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestMotionBlurStability.cxx,NO_VALID
   TestMotionBlurReference.cxx,NO_VALID
   TestMotionBlurTargets.cxx,NO_VALID
+  TestTemporalAntiAliasing.cxx,NO_VALID
   )
 vtk_test_cxx_executable(vtkDeferredCxxTests tests RENDERING_FACTORY)
 target_link_libraries(vtkDeferredCxxTests PRIVATE vtkDeferredReference)

@@ -65,7 +65,8 @@ int TestDeferredPipelineReport(int, char*[])
     window->Render();
     vtkDeferredFrameReport* report = pipeline->GetFrameReport();
     report->Print(cout);
-    check(report->GetNumberOfStages() == 11, "eleven stages reported");
+    check(report->GetNumberOfStages() == 12, "twelve stages reported");
+    check(Reason(pipeline, "Anti-aliasing") == "disabled", "anti-aliasing off: left out, and why");
     check(Reason(pipeline, "Subframes") == "one subframe a frame", "one subframe: no accumulation");
     check(Reason(pipeline, "Volume front") == "no volume with VTK's GPU ray-cast mapper",
       "no volume: no volume front");
@@ -168,6 +169,12 @@ int TestDeferredPipelineReport(int, char*[])
       "SSAO over forward lighting: normals, depth and the material's unlit mark only");
     check(Reason(pipeline, "Deferred lighting") == "disabled: VTK's forward lighting",
       "lighting off, and why");
+    pipeline->AntiAliasingOn();
+    window->Render();
+    check(Reason(pipeline, "Anti-aliasing") == "needs deferred lighting (the jitter)",
+      "anti-aliasing over forward lighting: left out, and why");
+    check(pipeline->GetTemporalAntiAliasing()->GetAllocatedBytes() == 0, "and holds nothing");
+    pipeline->AntiAliasingOff();
     const vtkTypeInt64 expected = static_cast<vtkTypeInt64>(w) * h * (4 + 4 + 8 + 4) +
       pipeline->GetSSAOPass()->GetAllocatedBytes();
     check(report->GetAllocatedBytes() == expected,

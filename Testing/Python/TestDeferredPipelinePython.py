@@ -56,6 +56,16 @@ check(report.GetAllocatedBytes() == 0, "lighting only, one light: nothing held")
 check("forward shading is cheaper" in report.GetStageReason(report.FindStage("Deferred lighting")),
       "lit forward, and says why")
 
+# Temporal anti-aliasing: a still scene converges in 16 frames.
+pipeline.SetAntiAliasing(True)
+pipeline.GetTemporalAntiAliasing().SetMaximumHistoryFrames(16)
+for frame in range(16):
+    window.Render()
+report = pipeline.GetFrameReport()
+check(report.GetStageRan(report.FindStage("Anti-aliasing")), "anti-aliasing ran")
+check(pipeline.GetTemporalAntiAliasing().GetConverged(), "16 still frames: converged")
+pipeline.SetAntiAliasing(False)
+
 # Settings of the stages are reachable.
 pipeline.GetMotionBlurPass().SetMethod(pipeline.GetMotionBlurPass().COVERAGE)
 pipeline.GetSSAOPass().SetRadius(0.1)

@@ -1,0 +1,141 @@
+//VTK::System::Dec
+// vtkTemporalAntiAliasingFS.glsl: vtkDeferredTemporalAntiAliasing's resolve.
+// This frame was drawn with a sub-pixel jitter; the history (last resolve)
+// is fetched where this pixel's surface was last frame (the G-buffer's
+// velocity, which has no jitter, of the nearest surface around the pixel),
+// kept only if it belongs to the same surfaces (last frame's velocity
+// there agrees, its view depth lies within the depths around the pixel),
+// clamped to the colours around the pixel, and blended with this frame by
+// 1 / (frames accumulated). Writes the new history (colour) and
+// what the next frame compares with (velocity, view depth, frames).
+
+//VTK::Output::Dec
+
+in vec2 texCoord;
+
+uniform sampler2D currentColor;  // this frame, jittered (nearest)
+uniform sampler2D historyColor;  // last resolve (linear)
+uniform sampler2D historyMotion; // last frame's velocity, view depth, frames (nearest)
+uniform sampler2D velocityTexture;
+uniform sampler2D depthTexture;
+uniform vec2 size;
+uniform int haveHistory;
+uniform int haveVelocity;
+uniform float maximumFrames;       // frames a still pixel accumulates
+uniform float maximumMovingFrames; // and a moving one (its history is resampled)
+uniform float velocityTolerance;   // pixels, plus 10 % of the speed
+uniform float depthTolerance;      // relative
+uniform int clampHistory;
+
+// The history at `position` (pixels), Catmull-Rom filtered: sharper than
+// bilinear, which blurs a moving picture a little more at every frame. The
+// 4x4 texel weights are folded into 3x3 bilinear fetches (the middle two
+// taps of each axis share one fetch between them).
+vec3 catmullRom(sampler2D image, vec2 position)
+{
+  vec2 centre = floor(position - 0.5) + 0.5;
+  vec2 f = position - centre;
+  vec2 w0 = f * (-0.5 + f * (1.0 - 0.5 * f));
+  vec2 w1 = 1.0 + f * f * (-2.5 + 1.5 * f);
+  vec2 w2 = f * (0.5 + f * (2.0 - 1.5 * f));
+  vec2 w3 = f * f * (-0.5 + 0.5 * f);
+  vec2 w12 = w1 + w2;
+  vec2 at[3] = vec2[3]((centre - 1.0) / size, (centre + w2 / w12) / size, (centre + 2.0) / size);
+  vec2 weight[3] = vec2[3](w0, w12, w3);
+  vec3 sum = vec3(0.0);
+  for (int j = 0; j < 3; ++j)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      sum += texture(image, vec2(at[i].x, at[j].y)).rgb * (weight[i].x * weight[j].y);
+    }
+  }
+  return max(sum, vec3(0.0));
+}
+
+bool finite2(vec2 v)
+{
+  // NaN fails every comparison; infinity fails the bound.
+  return abs(v.x) < 1e30 && abs(v.y) < 1e30;
+}
+
+void main()
+{
+  vec2 fragment = texCoord * size; // this pixel's centre, in pixels
+  ivec2 pixel = ivec2(fragment);
+  ivec2 last = ivec2(size) - 1;
+  vec4 current = texelFetch(currentColor, pixel, 0);
+  // The 3x3 neighbourhood: its colour range (for clamping), its view depth
+  // range (the jitter moves edges across this pixel: either side's depth
+  // belongs here), and the velocity of its nearest surface (edges
+  // reproject with what is in front). (Its four-pixel cross costs 17 %
+  // less on llvmpipe and has 20-30 % more error: ReportAntiAliasing.)
+  vec3 lo = current.rgb;
+  vec3 hi = current.rgb;
+  vec3 moment1 = vec3(0.0);
+  vec3 moment2 = vec3(0.0);
+  float depth = texelFetch(depthTexture, pixel, 0).r;
+  float nearest = depth > 0.0 ? depth : 1e38;
+  float lowest = depth; // raw values: 0 (background) is the lowest
+  float highest = depth;
+  ivec2 nearestPixel = pixel;
+  for (int dy = -1; dy <= 1; ++dy)
+  {
+    for (int dx = -1; dx <= 1; ++dx)
+    {
+      ivec2 p = clamp(pixel + ivec2(dx, dy), ivec2(0), last);
+      vec3 c = texelFetch(currentColor, p, 0).rgb;
+      lo = min(lo, c);
+      hi = max(hi, c);
+      moment1 += c;
+      moment2 += c * c;
+      float d = texelFetch(depthTexture, p, 0).r; // 0: background
+      lowest = min(lowest, d);
+      highest = max(highest, d);
+      if (d > 0.0 && d < nearest)
+      {
+        nearest = d;
+        nearestPixel = p;
+      }
+    }
+  }
+  vec2 own = haveVelocity != 0 ? texelFetch(velocityTexture, pixel, 0).xy : vec2(0.0);
+  vec2 velocity = haveVelocity != 0 ? texelFetch(velocityTexture, nearestPixel, 0).xy : vec2(0.0);
+  bool usable = finite2(velocity) && finite2(own);
+  velocity = usable ? velocity : vec2(0.0);
+  own = usable ? own : vec2(0.0);
+  vec2 previous = fragment - velocity; // this surface's pixel last frame
+  float frames = 0.0;
+  vec3 history = current.rgb;
+  if (haveHistory != 0 && usable && all(greaterThanEqual(previous, vec2(0.0))) &&
+    all(lessThan(previous, size)))
+  {
+    vec4 motion = texelFetch(historyMotion, ivec2(previous), 0);
+    float tolerance = velocityTolerance + 0.1 * length(velocity);
+    bool sameMotion =
+      length(motion.xy - velocity) <= tolerance || length(motion.xy - own) <= tolerance;
+    // (Background, 0, only where the neighbourhood has some.)
+    bool sameDepth = motion.z >= (1.0 - depthTolerance) * lowest &&
+      motion.z <= (1.0 + depthTolerance) * highest;
+    if (sameMotion && sameDepth)
+    {
+      // (A still pixel reads its own texel: no filtering to pay for.)
+      history = dot(velocity, velocity) > 0.0 ? catmullRom(historyColor, previous)
+                                              : texelFetch(historyColor, pixel, 0).rgb;
+      frames = motion.w;
+    }
+  }
+  if (clampHistory != 0)
+  {
+    // Into the neighbourhood's colour range, narrowed to its mean +/- 1.25
+    // standard deviations (variance clipping: what lies outside most of the
+    // neighbourhood, a trail of something that moved, goes).
+    vec3 mean = moment1 / 9.0;
+    vec3 deviation = sqrt(max(moment2 / 9.0 - mean * mean, vec3(0.0)));
+    history = clamp(history, max(lo, mean - 1.25 * deviation), min(hi, mean + 1.25 * deviation));
+  }
+  bool moving = dot(velocity, velocity) > 1e-4;
+  frames = min(frames + 1.0, moving ? maximumMovingFrames : maximumFrames);
+  gl_FragData[0] = vec4(mix(history, current.rgb, 1.0 / frames), current.a);
+  gl_FragData[1] = vec4(velocity, depth, frames);
+}

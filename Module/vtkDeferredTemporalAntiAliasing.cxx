@@ -1,0 +1,335 @@
+#include "vtkDeferredTemporalAntiAliasing.h"
+
+#include "vtkCamera.h"
+#include "vtkDeferredPassUtilities.h"
+#include "vtkGBufferPass.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkRenderState.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include "vtkMotionBlurSubFramesFS.h"
+#include "vtkTemporalAntiAliasingFS.h"
+
+#include <glm/glm.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace
+{
+// The radical inverse of i in `base`: i's digits mirrored after the point.
+double RadicalInverse(int i, int base)
+{
+  double result = 0.0;
+  double scale = 1.0 / base;
+  for (; i > 0; i /= base, scale /= base)
+  {
+    result += (i % base) * scale;
+  }
+  return result;
+}
+
+glm::dmat4 FromVTK(vtkMatrix4x4* m)
+{
+  return glm::transpose(glm::make_mat4(m->GetData()));
+}
+}
+
+class vtkDeferredTemporalAntiAliasing::vtkInternals
+{
+public:
+  vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
+  vtkSmartPointer<vtkTextureObject> Current;   // this frame, jittered
+  vtkSmartPointer<vtkTextureObject> Color[2];  // history colours: last resolve, this one
+  vtkSmartPointer<vtkTextureObject> Motion[2]; // velocity, view depth, frames of each
+  std::unique_ptr<vtkOpenGLQuadHelper> Resolve;
+  std::unique_ptr<vtkOpenGLQuadHelper> Copy;
+  int Newest = 0; // index of the last resolve
+  bool HaveHistory = false;
+  unsigned long long FrameIndex = 0; // of the jitter sequence
+};
+
+vtkStandardNewMacro(vtkDeferredTemporalAntiAliasing);
+
+//------------------------------------------------------------------------------
+vtkDeferredTemporalAntiAliasing::vtkDeferredTemporalAntiAliasing()
+  : MaximumHistoryFrames(16)
+  , MaximumMovingHistoryFrames(2)
+  , JitterSequenceLength(16)
+  , VelocityTolerance(0.5)
+  , DepthTolerance(0.05)
+  , NeighborhoodClamping(true)
+  , CameraCutAngle(45.0)
+  , StillFrames(0)
+  , NumberOfHistoryResets(0)
+  , CameraCut(false)
+  , Internals(new vtkInternals)
+{
+}
+
+//------------------------------------------------------------------------------
+vtkDeferredTemporalAntiAliasing::~vtkDeferredTemporalAntiAliasing() = default;
+
+//------------------------------------------------------------------------------
+void vtkDeferredTemporalAntiAliasing::GetJitterOf(int k, double jitter[2])
+{
+  const int index = std::max(k, 0) + 1; // Halton's 0th point is the corner (0, 0)
+  jitter[0] = RadicalInverse(index, 2) - 0.5;
+  jitter[1] = RadicalInverse(index, 3) - 0.5;
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredTemporalAntiAliasing::GetJitter(double jitter[2]) const
+{
+  GetJitterOf(static_cast<int>(
+                this->Internals->FrameIndex % static_cast<unsigned>(this->JitterSequenceLength)),
+    jitter);
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredTemporalAntiAliasing::ResetHistory()
+{
+  if (this->Internals->HaveHistory)
+  {
+    ++this->NumberOfHistoryResets;
+  }
+  this->Internals->HaveHistory = false;
+  this->StillFrames = 0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredTemporalAntiAliasing::IsCameraCut(
+  vtkGBufferPass* gbuffer, const vtkRenderState* s) const
+{
+  // A turn of the view direction by more than CameraCutAngle, or the point
+  // the camera looks at (at its distance on the view axis) off last
+  // frame's screen: the history shows another view.
+  vtkNew<vtkMatrix4x4> view, previousView, previousProjection;
+  gbuffer->GetViewMatrix(view);
+  gbuffer->GetPreviousViewMatrix(previousView);
+  gbuffer->GetPreviousProjectionMatrix(previousProjection);
+  // Row 2 of a view matrix is the world direction of view +z.
+  const glm::dvec3 axis(view->GetElement(2, 0), view->GetElement(2, 1), view->GetElement(2, 2));
+  const glm::dvec3 previousAxis(
+    previousView->GetElement(2, 0), previousView->GetElement(2, 1), previousView->GetElement(2, 2));
+  const double lengths = glm::length(axis) * glm::length(previousAxis);
+  if (!(lengths > 0.0) ||
+    glm::dot(axis, previousAxis) < lengths * std::cos(glm::radians(this->CameraCutAngle)))
+  {
+    return true;
+  }
+  const double distance = s->GetRenderer()->GetActiveCamera()->GetDistance();
+  const glm::dvec4 world = glm::inverse(FromVTK(view)) * glm::dvec4(0.0, 0.0, -distance, 1.0);
+  const glm::dvec4 clip = FromVTK(previousProjection) * FromVTK(previousView) * world;
+  if (!(clip.w > 0.0) || !std::isfinite(clip.x) || !std::isfinite(clip.y))
+  {
+    return true;
+  }
+  return std::abs(clip.x) > clip.w || std::abs(clip.y) > clip.w;
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredTemporalAntiAliasing::Resolve(
+  const vtkRenderState* s, vtkGBufferPass* gbuffer, bool moving)
+{
+  vtkInternals& internals = *this->Internals;
+  vtkOpenGLRenderWindow* renWin =
+    vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
+  int viewport[4];
+  vtkGBufferPass::GetRenderViewport(s, viewport);
+  const int w = viewport[2];
+  const int h = viewport[3];
+  vtkTextureObject* depth = gbuffer ? gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH) : nullptr;
+  vtkTextureObject* velocity =
+    moving && gbuffer ? gbuffer->GetChannelTexture(vtkGBufferPass::VELOCITY) : nullptr;
+  if (!renWin || w < 1 || h < 1 || !depth || gbuffer->GetWidth() != w ||
+    gbuffer->GetHeight() != h || (moving && !velocity))
+  {
+    this->ResetHistory();
+    return false;
+  }
+
+  using vtkDeferredPassUtilities::ReserveTarget;
+  const bool resized = internals.Current &&
+    (static_cast<int>(internals.Current->GetWidth()) != w ||
+      static_cast<int>(internals.Current->GetHeight()) != h);
+  ReserveTarget(
+    internals.Current, renWin, w, h, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, VTK_UNSIGNED_CHAR);
+  for (int k = 0; k < 2; ++k)
+  {
+    const bool made = internals.Color[k] != nullptr;
+    ReserveTarget(internals.Color[k], renWin, w, h, GL_RGBA16F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT);
+    if (!made)
+    {
+      // Reprojection reads between texels.
+      internals.Color[k]->SetMinificationFilter(vtkTextureObject::Linear);
+      internals.Color[k]->SetMagnificationFilter(vtkTextureObject::Linear);
+    }
+    // Half floats: velocity to 1/1024 pixel at a pixel a frame, view depth
+    // to 1e-3 relative (the tolerance is 0.05), frames exactly.
+    ReserveTarget(internals.Motion[k], renWin, w, h, GL_RGBA16F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT);
+  }
+  this->CameraCut = internals.HaveHistory && this->IsCameraCut(gbuffer, s);
+  if (resized || this->CameraCut)
+  {
+    this->ResetHistory(); // the history holds other pixels, or another view
+  }
+  if (!internals.Framebuffer)
+  {
+    internals.Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    internals.Framebuffer->SetContext(renWin);
+  }
+  // Both are built here; each is made current again just before its draw
+  // (uniforms go to the program bound).
+  if (!vtkDeferredPassUtilities::ReadyQuad(
+        internals.Copy, renWin, internals.Copy ? "" : vtkMotionBlurSubFramesFS) ||
+    !vtkDeferredPassUtilities::ReadyQuad(
+      internals.Resolve, renWin, internals.Resolve ? "" : vtkTemporalAntiAliasingFS))
+  {
+    vtkErrorMacro("Could not build the anti-aliasing shaders.");
+    return false;
+  }
+
+  vtkOpenGLState* ostate = renWin->GetState();
+  int target = 0;
+  int targetBuffer = GL_BACK;
+  ostate->vtkglGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+  ostate->vtkglGetIntegerv(GL_DRAW_BUFFER0, &targetBuffer);
+  const int last = internals.Newest;
+  const int next = 1 - last;
+  {
+    vtkDeferredPassUtilities::ScopedOwnTargetState saved(ostate); // depth, blend, scissor off
+    ostate->PushFramebufferBindings();
+    vtkOpenGLFramebufferObject* fbo = internals.Framebuffer;
+    fbo->Bind(GL_FRAMEBUFFER);
+    fbo->AddColorAttachment(0, internals.Current);
+    fbo->ActivateDrawBuffers(1);
+    vtkDeferredPassUtilities::CopyTargetColor(ostate, target, targetBuffer, viewport);
+    fbo->Bind(GL_FRAMEBUFFER);
+    fbo->AddColorAttachment(0, internals.Color[next]);
+    fbo->AddColorAttachment(1, internals.Motion[next]);
+    fbo->ActivateDrawBuffers(2);
+    ostate->vtkglViewport(0, 0, w, h);
+    vtkShaderProgram* resolve = vtkDeferredPassUtilities::ReadyQuad(internals.Resolve, renWin, "");
+    internals.Current->Activate();
+    internals.Color[last]->Activate();
+    internals.Motion[last]->Activate();
+    depth->Activate();
+    resolve->SetUniformi("currentColor", internals.Current->GetTextureUnit());
+    resolve->SetUniformi("historyColor", internals.Color[last]->GetTextureUnit());
+    resolve->SetUniformi("historyMotion", internals.Motion[last]->GetTextureUnit());
+    resolve->SetUniformi("depthTexture", depth->GetTextureUnit());
+    if (velocity)
+    {
+      velocity->Activate();
+      resolve->SetUniformi("velocityTexture", velocity->GetTextureUnit());
+    }
+    else
+    {
+      resolve->SetUniformi("velocityTexture", depth->GetTextureUnit()); // (not read)
+    }
+    const float size[2] = { static_cast<float>(w), static_cast<float>(h) };
+    resolve->SetUniform2f("size", size);
+    resolve->SetUniformi("haveHistory", internals.HaveHistory ? 1 : 0);
+    resolve->SetUniformi("haveVelocity", velocity ? 1 : 0);
+    resolve->SetUniformf("maximumFrames", static_cast<float>(this->MaximumHistoryFrames));
+    resolve->SetUniformf(
+      "maximumMovingFrames", static_cast<float>(this->MaximumMovingHistoryFrames));
+    resolve->SetUniformf("velocityTolerance", static_cast<float>(this->VelocityTolerance));
+    resolve->SetUniformf("depthTolerance", static_cast<float>(this->DepthTolerance));
+    resolve->SetUniformi("clampHistory", this->NeighborhoodClamping ? 1 : 0);
+    internals.Resolve->Render();
+    if (velocity)
+    {
+      velocity->Deactivate();
+    }
+    depth->Deactivate();
+    internals.Motion[last]->Deactivate();
+    internals.Color[last]->Deactivate();
+    internals.Current->Deactivate();
+    fbo->RemoveColorAttachments(2);
+    ostate->PopFramebufferBindings();
+
+    // The resolved frame into the target.
+    ostate->vtkglViewport(viewport[0], viewport[1], w, h);
+    vtkShaderProgram* copy = vtkDeferredPassUtilities::ReadyQuad(internals.Copy, renWin, "");
+    internals.Color[next]->Activate();
+    copy->SetUniformi("source", internals.Color[next]->GetTextureUnit());
+    copy->SetUniformf("scale", 1.f);
+    internals.Copy->Render();
+    internals.Color[next]->Deactivate();
+  }
+  internals.Newest = next;
+  internals.HaveHistory = true;
+  this->StillFrames = moving ? 0 : this->StillFrames + 1;
+  ++internals.FrameIndex;
+  vtkOpenGLCheckErrorMacro("failed after vtkDeferredTemporalAntiAliasing::Resolve");
+  return true;
+}
+
+//------------------------------------------------------------------------------
+vtkTypeInt64 vtkDeferredTemporalAntiAliasing::GetAllocatedBytes() const
+{
+  const vtkInternals& internals = *this->Internals;
+  using vtkDeferredPassUtilities::TextureBytes;
+  return TextureBytes(internals.Current) + TextureBytes(internals.Color[0]) +
+    TextureBytes(internals.Color[1]) + TextureBytes(internals.Motion[0]) +
+    TextureBytes(internals.Motion[1]);
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredTemporalAntiAliasing::ReleaseGraphicsResources(vtkWindow* w)
+{
+  vtkInternals& internals = *this->Internals;
+  for (auto* texture : { &internals.Current, &internals.Color[0], &internals.Color[1],
+         &internals.Motion[0], &internals.Motion[1] })
+  {
+    if (*texture)
+    {
+      (*texture)->ReleaseGraphicsResources(w);
+      *texture = nullptr;
+    }
+  }
+  if (internals.Framebuffer)
+  {
+    internals.Framebuffer->ReleaseGraphicsResources(w);
+    internals.Framebuffer = nullptr;
+  }
+  for (auto* quad : { &internals.Resolve, &internals.Copy })
+  {
+    if (*quad)
+    {
+      (*quad)->ReleaseGraphicsResources(w);
+      quad->reset();
+    }
+  }
+  this->ResetHistory();
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredTemporalAntiAliasing::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "MaximumHistoryFrames: " << this->MaximumHistoryFrames << "\n";
+  os << indent << "MaximumMovingHistoryFrames: " << this->MaximumMovingHistoryFrames << "\n";
+  os << indent << "JitterSequenceLength: " << this->JitterSequenceLength << "\n";
+  os << indent << "VelocityTolerance: " << this->VelocityTolerance << "\n";
+  os << indent << "DepthTolerance: " << this->DepthTolerance << "\n";
+  os << indent << "NeighborhoodClamping: " << this->NeighborhoodClamping << "\n";
+  os << indent << "CameraCutAngle: " << this->CameraCutAngle << "\n";
+  os << indent << "StillFrames: " << this->StillFrames << "\n";
+  os << indent << "NumberOfHistoryResets: " << this->NumberOfHistoryResets << "\n";
+  os << indent << "AllocatedBytes: " << this->GetAllocatedBytes() << "\n";
+}

@@ -1,0 +1,196 @@
+/**
+ * @class   vtkDeferredTemporalAntiAliasing
+ * @brief   Temporal anti-aliasing of the deferred frame: jitter, reprojection, history.
+ *
+ * The G-buffer is single-sampled, so a deferred frame has the jagged edges
+ * of a window without multisampling. This stage of vtkDeferredPipeline
+ * spreads the samples over time instead: each frame the G-buffer is drawn
+ * with a sub-pixel jitter of the projection (GetJitter(), a Halton 2, 3
+ * sequence of JitterSequenceLength offsets; vtkGBufferPass::SetJitter()),
+ * and Resolve() blends the frame into a history:
+ *
+ * - the history is fetched where the pixel's surface was last frame, with
+ *   the G-buffer's velocity (which has no jitter: velocity, SSAO and motion
+ *   blur see the same motion with or without this stage);
+ * - it is rejected where it does not belong to the same surface: where
+ *   last frame's velocity or view depth there disagree with this pixel's
+ *   (VelocityTolerance, DepthTolerance: disocclusions);
+ * - it is clamped to the colours of the pixel's 3x3 neighbourhood
+ *   (NeighborhoodClamping), which removes ghosts of what moved away;
+ * - the blend gives this frame 1 / n, n the frames accumulated at that
+ *   pixel, up to MaximumHistoryFrames (MaximumMovingHistoryFrames where the
+ *   pixel moves: its history is resampled each frame).
+ *
+ * On a still scene the history converges to the average of the jittered
+ * frames (GetConverged()). The history restarts on a new size, after a
+ * frame without it, on a camera cut (GetCameraCut(): see CameraCutAngle)
+ * and on ResetHistory(). Overlays
+ * (2D props, text) are drawn after the resolve, without jitter, so they
+ * stay sharp. Props VTK draws forward and VTK's translucent props and
+ * volumes have no jitter and gain nothing.
+ */
+
+#ifndef vtkDeferredTemporalAntiAliasing_h
+#define vtkDeferredTemporalAntiAliasing_h
+
+#include "vtkObject.h"
+#include "vtkRenderingDeferredModule.h" // for export macro
+
+#include <memory> // for std::unique_ptr
+
+class vtkGBufferPass;
+class vtkRenderState;
+class vtkWindow;
+
+class VTKRENDERINGDEFERRED_EXPORT vtkDeferredTemporalAntiAliasing : public vtkObject
+{
+public:
+  static vtkDeferredTemporalAntiAliasing* New();
+  vtkTypeMacro(vtkDeferredTemporalAntiAliasing, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Frames a still pixel accumulates (the blend gives the newest 1 / n).
+   * Default 16: after 16 still frames the picture is the average of 16
+   * jittered ones.
+   */
+  vtkSetClampMacro(MaximumHistoryFrames, int, 1, 256);
+  vtkGetMacro(MaximumHistoryFrames, int);
+  ///@}
+
+  ///@{
+  /**
+   * Frames a moving pixel accumulates: its history is resampled and trails
+   * what moved a little at every frame, so it is kept short. Default 2, the
+   * lowest error of 2, 4 and 8 on the report's moving scenes
+   * (Documentation/design.md).
+   */
+  vtkSetClampMacro(MaximumMovingHistoryFrames, int, 1, 256);
+  vtkGetMacro(MaximumMovingHistoryFrames, int);
+  ///@}
+
+  ///@{
+  /**
+   * Length of the jitter sequence (Halton 2, 3), at least 1. Default 16.
+   */
+  vtkSetClampMacro(JitterSequenceLength, int, 1, 1024);
+  vtkGetMacro(JitterSequenceLength, int);
+  ///@}
+
+  ///@{
+  /**
+   * History is kept where last frame's velocity at the reprojected pixel
+   * is within VelocityTolerance pixels (plus 10 % of the speed) of this
+   * pixel's, and its view depth within DepthTolerance (relative). Defaults
+   * 0.5 pixel and 0.05.
+   */
+  vtkSetClampMacro(VelocityTolerance, double, 0.0, 1e6);
+  vtkGetMacro(VelocityTolerance, double);
+  vtkSetClampMacro(DepthTolerance, double, 0.0, 1e6);
+  vtkGetMacro(DepthTolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Clamp the history to the colours of the pixel's 3x3 neighbourhood
+   * (their range, narrowed to mean +/- 1.25 standard deviations). Default on.
+   */
+  vtkSetMacro(NeighborhoodClamping, bool);
+  vtkGetMacro(NeighborhoodClamping, bool);
+  vtkBooleanMacro(NeighborhoodClamping, bool);
+  ///@}
+
+  ///@{
+  /**
+   * A camera cut restarts the history: the view direction turned by more
+   * than this many degrees in one frame (default 45), or the point the
+   * camera looks at was off last frame's screen.
+   */
+  vtkSetClampMacro(CameraCutAngle, double, 0.0, 180.0);
+  vtkGetMacro(CameraCutAngle, double);
+  ///@}
+
+  /**
+   * The jitter of the next frame, in pixels (each in [-0.5, 0.5)).
+   */
+  void GetJitter(double jitter[2]) const;
+
+  /**
+   * The k-th jitter of the sequence (k from 0), in pixels: Halton bases 2
+   * and 3 of k + 1, minus 0.5. GL-free (tested in C++).
+   */
+  static void GetJitterOf(int k, double jitter[2]);
+
+  /**
+   * Blend the frame in the framebuffer bound now (the state's viewport,
+   * drawn with GetJitter()) into the history and write the result back.
+   * The G-buffer must hold this frame's view depth, and its velocity when
+   * `moving` (nothing moved otherwise). Advances the jitter. Returns false
+   * and changes nothing when the G-buffer does not match the viewport.
+   */
+  bool Resolve(const vtkRenderState* s, vtkGBufferPass* gbuffer, bool moving);
+
+  /**
+   * Forget the history: the next Resolve() starts again.
+   */
+  void ResetHistory();
+
+  /**
+   * Frames resolved since the history last restarted without anything
+   * moving (0 after a reset or a moving frame).
+   */
+  vtkGetMacro(StillFrames, int);
+
+  /**
+   * Whether the history has converged: MaximumHistoryFrames still frames.
+   */
+  bool GetConverged() const { return this->StillFrames >= this->MaximumHistoryFrames; }
+
+  /**
+   * Times the history restarted (a new size, a gap, a camera cut, a
+   * reset) since construction.
+   */
+  vtkGetMacro(NumberOfHistoryResets, int);
+
+  /**
+   * Whether the last Resolve() found a camera cut.
+   */
+  vtkGetMacro(CameraCut, bool);
+
+  /**
+   * GPU memory of the history and the copy of the frame.
+   */
+  vtkTypeInt64 GetAllocatedBytes() const;
+
+  /**
+   * Release the textures and shaders (the history restarts).
+   */
+  void ReleaseGraphicsResources(vtkWindow* w);
+
+protected:
+  vtkDeferredTemporalAntiAliasing();
+  ~vtkDeferredTemporalAntiAliasing() override;
+
+  int MaximumHistoryFrames;
+  int MaximumMovingHistoryFrames;
+  int JitterSequenceLength;
+  double VelocityTolerance;
+  double DepthTolerance;
+  bool NeighborhoodClamping;
+  double CameraCutAngle;
+  int StillFrames;
+  int NumberOfHistoryResets;
+  bool CameraCut;
+
+private:
+  vtkDeferredTemporalAntiAliasing(const vtkDeferredTemporalAntiAliasing&) = delete;
+  void operator=(const vtkDeferredTemporalAntiAliasing&) = delete;
+
+  bool IsCameraCut(vtkGBufferPass* gbuffer, vtkRenderState const* s) const;
+
+  class vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif

@@ -1,0 +1,442 @@
+// ReportAntiAliasing: anti-aliasing error against run time, for the
+// pipeline's temporal anti-aliasing (after 1, 4 and 16 frames), VTK's
+// forward rendering without anti-aliasing, with FXAA and on a multisampled
+// window (8 samples asked; the CSV says how many the driver gave), and the
+// deferred frame without anti-aliasing; against 64x supersampling of the
+// same frame (vtkReferenceAntiAliasing: 8 x 8 sub-pixel shifts of the
+// projection, box filtered).
+//
+//   ReportAntiAliasing [--size W H] [--frames N] [--out DIR] [--scenes a,b,...]
+//
+// Scenes: the demo scene still, the gears (real data, Testing/Data) still,
+// the demo scene with the camera orbiting 0.5 degree a frame, and a red
+// ball moving 10 pixels a frame over a floor of green and blue tiles (no
+// red anywhere else: "ghost" is the largest red, /255, outside the ball
+// and 2 pixels around it, after 16 moving frames). Milliseconds are
+// medians of N frames (temporal anti-aliasing: frames after the first 16);
+// the moving scenes are measured at their last frame. Writes
+// DIR/report_anti_aliasing.csv, .png (VTK charts) and, per scene, the
+// pictures of the reference and each method.
+#include "vtkActor.h"
+#include "vtkAxis.h"
+#include "vtkCamera.h"
+#include "vtkChartXY.h"
+#include "vtkContextScene.h"
+#include "vtkContextView.h"
+#include "vtkDeferredPipeline.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPlaneSource.h"
+#include "vtkPlot.h"
+#include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkPolyDataNormals.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSTLReader.h"
+#include "vtkSphereSource.h"
+#include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
+
+#include "vtkDeferredDemoScene.h"
+#include "vtkReferenceAntiAliasing.h"
+
+#include "vtkBenchmarkUtilities.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace
+{
+void WritePicture(const std::string& path, const std::vector<float>& rgb, int w, int h)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(w, h, 1);
+  vtkNew<vtkUnsignedCharArray> colors;
+  colors->SetNumberOfComponents(3);
+  colors->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
+  for (size_t k = 0; k < rgb.size(); ++k)
+  {
+    colors->SetValue(static_cast<vtkIdType>(k),
+      static_cast<unsigned char>(std::min(255.f, std::max(0.f, rgb[k] * 255.f + 0.5f))));
+  }
+  image->GetPointData()->SetScalars(colors);
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(path.c_str());
+  writer->Write();
+}
+
+struct Scene
+{
+  std::function<void(double)> SetTime; // t = 0 is the measured frame, one unit a frame
+  vtkSmartPointer<vtkActor> Ball;      // the moving ball (ghost scene)
+  std::vector<vtkSmartPointer<vtkActor>> Floor;
+};
+
+// Build scene `name` into the renderer of a w x h viewport.
+Scene BuildScene(const std::string& name, vtkRenderer* renderer, int h)
+{
+  Scene scene;
+  scene.SetTime = [](double) {};
+  if (name == "still_demo" || name == "camera_orbit")
+  {
+    vtkDeferredDemo::AddScene(renderer);
+    if (name == "camera_orbit")
+    {
+      auto start = vtkSmartPointer<vtkCamera>::New();
+      start->DeepCopy(renderer->GetActiveCamera());
+      scene.SetTime = [renderer, start](double t)
+      {
+        renderer->GetActiveCamera()->DeepCopy(start);
+        renderer->GetActiveCamera()->Azimuth(0.5 * t);
+        renderer->ResetCameraClippingRange();
+      };
+    }
+    return scene;
+  }
+  if (name == "still_gears")
+  {
+    vtkNew<vtkSTLReader> reader;
+    reader->SetFileName(VTKDEFERRED_DATA_DIR "/gears.stl");
+    vtkNew<vtkPolyDataNormals> normals;
+    normals->SetInputConnection(reader->GetOutputPort());
+    normals->SetFeatureAngle(40);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(normals->GetOutputPort());
+    vtkNew<vtkActor> gears;
+    gears->SetMapper(mapper);
+    gears->GetProperty()->SetColor(0.85, 0.8, 0.7);
+    gears->GetProperty()->SetSpecular(0.3);
+    gears->GetProperty()->SetSpecularPower(30);
+    renderer->AddActor(gears);
+    renderer->SetBackground(0.15, 0.16, 0.2);
+    renderer->ResetCamera();
+    renderer->GetActiveCamera()->Elevation(35);
+    renderer->GetActiveCamera()->Azimuth(20);
+    renderer->GetActiveCamera()->Zoom(1.3);
+    renderer->ResetCameraClippingRange();
+    return scene;
+  }
+  // moving_object: a red ball over green and blue tiles, 10 pixels a frame.
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(0, 0, 12);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetViewAngle(30);
+  camera->SetClippingRange(1, 100);
+  renderer->SetBackground(0.0, 0.1, 0.3);
+  for (int i = -8; i <= 8; ++i)
+  {
+    for (int j = -5; j <= 5; ++j)
+    {
+      vtkNew<vtkPlaneSource> tile;
+      tile->SetOrigin(0.8 * i - 0.4, 0.8 * j - 0.4, -1);
+      tile->SetPoint1(0.8 * i + 0.4, 0.8 * j - 0.4, -1);
+      tile->SetPoint2(0.8 * i - 0.4, 0.8 * j + 0.4, -1);
+      vtkNew<vtkPolyDataMapper> mapper;
+      mapper->SetInputConnection(tile->GetOutputPort());
+      auto actor = vtkSmartPointer<vtkActor>::New();
+      actor->SetMapper(mapper);
+      actor->GetProperty()->SetColor(0.0, (i + j) % 2 ? 0.8 : 0.3, (i + j) % 2 ? 0.3 : 0.8);
+      renderer->AddActor(actor);
+      scene.Floor.push_back(actor);
+    }
+  }
+  vtkNew<vtkSphereSource> source;
+  source->SetRadius(0.8);
+  source->SetThetaResolution(32);
+  source->SetPhiResolution(16);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(source->GetOutputPort());
+  scene.Ball = vtkSmartPointer<vtkActor>::New();
+  scene.Ball->SetMapper(mapper);
+  scene.Ball->GetProperty()->SetColor(1.0, 0.0, 0.0);
+  renderer->AddActor(scene.Ball);
+  // Pixels per unit at the ball's depth (12): 10 pixels a frame.
+  const double perUnit = 0.5 * h / std::tan(15.0 * 3.14159265358979 / 180.0) / 12.0;
+  vtkActor* ball = scene.Ball;
+  scene.SetTime = [ball, perUnit](double t) { ball->SetPosition(10.0 * t / perUnit, 0.0, 0); };
+  return scene;
+}
+
+// The largest red value (of 255) outside the pixels within 2 of the ball.
+int Ghost(const std::vector<float>& picture, const std::vector<float>& footprint, int w, int h)
+{
+  int worst = 0;
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      bool near = false;
+      for (int dj = -2; dj <= 2 && !near; ++dj)
+      {
+        for (int di = -2; di <= 2 && !near; ++di)
+        {
+          const int x = std::min(std::max(i + di, 0), w - 1);
+          const int y = std::min(std::max(j + dj, 0), h - 1);
+          near = footprint[3 * (static_cast<size_t>(y) * w + x)] > 0.f;
+        }
+      }
+      if (!near)
+      {
+        worst = std::max(worst,
+          static_cast<int>(std::lround(255.0 * picture[3 * (static_cast<size_t>(j) * w + i)])));
+      }
+    }
+  }
+  return worst;
+}
+
+struct Row
+{
+  std::string Scene;
+  std::string Method;
+  int Frames;
+  double Milliseconds;
+  double RMSE;
+  int Ghost;
+};
+}
+
+int main(int argc, char* argv[])
+{
+  int width = 1280, height = 720, frames = 10;
+  std::string out = "out/anti_aliasing";
+  const std::vector<std::string> allScenes = { "still_demo", "still_gears", "camera_orbit",
+    "moving_object" };
+  std::vector<std::string> scenes = allScenes;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    if (arg == "--size" && i + 2 < argc)
+    {
+      width = std::atoi(argv[++i]);
+      height = std::atoi(argv[++i]);
+    }
+    else if (arg == "--frames" && i + 1 < argc)
+    {
+      frames = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (arg == "--out" && i + 1 < argc)
+    {
+      out = argv[++i];
+    }
+    else if (arg == "--scenes" && i + 1 < argc)
+    {
+      scenes = vtkBenchmark::SplitList(argv[++i]);
+    }
+    else
+    {
+      std::fprintf(
+        stderr, "usage: %s [--size W H] [--frames N] [--out DIR] [--scenes a,b,...]\n", argv[0]);
+      return EXIT_FAILURE;
+    }
+  }
+  for (const std::string& name : scenes)
+  {
+    if (std::find(allScenes.begin(), allScenes.end(), name) == allScenes.end())
+    {
+      std::fprintf(stderr, "unknown scene %s\n", name.c_str());
+      return EXIT_FAILURE;
+    }
+  }
+  if (std::system(("mkdir -p \"" + out + "\"").c_str()) != 0)
+  {
+    return EXIT_FAILURE;
+  }
+  std::vector<Row> rows;
+  int samplesGiven = 0;
+  for (const std::string& name : scenes)
+  {
+    const std::string prefix = out + "/" + name;
+    auto window = vtkBenchmark::NewOffscreenWindow(width, height);
+    vtkNew<vtkRenderer> renderer;
+    window->AddRenderer(renderer);
+    Scene scene = BuildScene(name, renderer, height);
+    scene.SetTime(0.0);
+    const std::vector<float> reference = vtkReferenceAntiAliasing::Supersample(window, renderer, 8);
+    WritePicture(prefix + "_reference.png", reference, width, height);
+    std::vector<float> footprint;
+    if (scene.Ball)
+    {
+      for (auto& tile : scene.Floor)
+      {
+        tile->VisibilityOff();
+      }
+      window->Render();
+      footprint = vtkReferenceMotionBlur::Capture(window);
+      for (auto& tile : scene.Floor)
+      {
+        tile->VisibilityOn();
+      }
+    }
+    auto ghost = [&](const std::vector<float>& picture)
+    { return footprint.empty() ? -1 : Ghost(picture, footprint, width, height); };
+    // A picture of the measured frame, timed over `frames` renders.
+    auto measure = [&](vtkRenderWindow* win, const std::string& method, const std::string& file)
+    {
+      std::vector<double> times;
+      for (int frame = 0; frame < frames + 1; ++frame)
+      {
+        const double ms = vtkBenchmark::TimedRender(win);
+        if (frame > 0)
+        {
+          times.push_back(ms);
+        }
+      }
+      const std::vector<float> picture = vtkReferenceMotionBlur::Capture(win);
+      rows.push_back({ name, method, 1, vtkBenchmark::Median(times),
+        vtkReferenceMotionBlur::RMSE(reference, picture), ghost(picture) });
+      WritePicture(prefix + "_" + file + ".png", picture, width, height);
+    };
+    measure(window, "forward", "forward");
+    renderer->UseFXAAOn();
+    measure(window, "forward FXAA", "fxaa");
+    renderer->UseFXAAOff();
+    {
+      vtkNew<vtkRenderWindow> msaa;
+      msaa->SetOffScreenRendering(1);
+      msaa->SetMultiSamples(8);
+      msaa->SetSize(width, height);
+      vtkNew<vtkRenderer> msaaRenderer;
+      msaa->AddRenderer(msaaRenderer);
+      Scene copy = BuildScene(name, msaaRenderer, height);
+      copy.SetTime(0.0);
+      msaa->Render();
+      samplesGiven = msaa->GetMultiSamples();
+      measure(msaa, "forward MSAA " + std::to_string(samplesGiven) + "x", "msaa");
+    }
+    {
+      vtkNew<vtkDeferredPipeline> pipeline;
+      pipeline->SetMaximumForwardLights(0); // deferred, as with anti-aliasing
+      renderer->SetPass(pipeline);
+      measure(window, "deferred", "deferred");
+      renderer->SetPass(nullptr);
+      pipeline->ReleaseGraphicsResources(window);
+    }
+    {
+      // Temporal anti-aliasing: 16 frames up to the measured one (moving
+      // scenes move through them), then N more of the same frame, timed.
+      vtkNew<vtkDeferredPipeline> pipeline;
+      pipeline->AntiAliasingOn();
+      renderer->SetPass(pipeline);
+      const bool moving = name == "camera_orbit" || name == "moving_object";
+      for (int frame = 1; frame <= 16; ++frame)
+      {
+        scene.SetTime(frame - 16.0);
+        window->Render();
+        // (Moving scenes are measured at their last frame only.)
+        if (frame == 16 || (!moving && (frame == 1 || frame == 4)))
+        {
+          const std::vector<float> picture = vtkReferenceMotionBlur::Capture(window);
+          rows.push_back({ name, "temporal AA", frame, -1.0,
+            vtkReferenceMotionBlur::RMSE(reference, picture), ghost(picture) });
+          if (frame == 16)
+          {
+            WritePicture(prefix + "_temporal_16.png", picture, width, height);
+          }
+        }
+      }
+      // Time: moving scenes keep moving (at the frame rate of the ones
+      // before), still ones stay.
+      std::vector<double> times;
+      for (int frame = 1; frame <= frames; ++frame)
+      {
+        scene.SetTime(moving ? frame : 0.0);
+        times.push_back(vtkBenchmark::TimedRender(window));
+      }
+      for (Row& row : rows)
+      {
+        if (row.Scene == name && row.Method == "temporal AA")
+        {
+          row.Milliseconds = vtkBenchmark::Median(times);
+        }
+      }
+      scene.SetTime(0.0);
+      renderer->SetPass(nullptr);
+      pipeline->ReleaseGraphicsResources(window);
+    }
+    window->RemoveRenderer(renderer);
+  }
+
+  std::ofstream csv(out + "/report_anti_aliasing.csv");
+  csv << "scene,method,frames,width,height,median_ms,rmse,ghost\n";
+  std::printf("%dx%d, reference 64x supersampling, MSAA: %d samples given for 8 asked\n", width,
+    height, samplesGiven);
+  std::printf(
+    "%-14s %-20s %6s %10s %8s %6s\n", "scene", "method", "frames", "median ms", "RMSE", "ghost");
+  for (const Row& row : rows)
+  {
+    std::printf("%-14s %-20s %6d %10.2f %8.4f %6d\n", row.Scene.c_str(), row.Method.c_str(),
+      row.Frames, row.Milliseconds, row.RMSE, row.Ghost);
+    csv << row.Scene << "," << row.Method << "," << row.Frames << "," << width << "," << height
+        << "," << row.Milliseconds << "," << row.RMSE << "," << row.Ghost << "\n";
+  }
+
+  vtkNew<vtkContextView> view;
+  view->GetRenderWindow()->SetOffScreenRendering(1);
+  view->GetRenderWindow()->SetSize(1000, 800);
+  view->GetRenderer()->SetBackground(1, 1, 1);
+  const unsigned char colors[5][3] = { { 90, 90, 90 }, { 40, 90, 200 }, { 220, 30, 30 },
+    { 60, 160, 60 }, { 230, 150, 0 } };
+  for (size_t s = 0; s < scenes.size(); ++s)
+  {
+    vtkNew<vtkChartXY> chart;
+    chart->SetTitle(scenes[s].c_str());
+    chart->SetShowLegend(s == 0);
+    chart->SetAutoSize(false);
+    chart->SetSize(vtkRectf(10.f + 495.f * (s % 2), 10.f + 395.f * (1 - s / 2), 480, 380));
+    chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("ms per frame");
+    chart->GetAxis(vtkAxis::LEFT)->SetTitle("RMSE against 64x supersampling");
+    std::vector<std::string> methods;
+    for (const Row& row : rows)
+    {
+      if (row.Scene == scenes[s] &&
+        std::find(methods.begin(), methods.end(), row.Method) == methods.end())
+      {
+        methods.push_back(row.Method);
+      }
+    }
+    for (size_t m = 0; m < methods.size(); ++m)
+    {
+      vtkNew<vtkTable> table;
+      vtkNew<vtkFloatArray> x;
+      x->SetName("ms");
+      vtkNew<vtkFloatArray> y;
+      const std::string label =
+        methods[m] + (methods[m] == "temporal AA" ? " (1, 4, 16 frames)" : "");
+      y->SetName(label.c_str());
+      for (const Row& row : rows)
+      {
+        if (row.Scene == scenes[s] && row.Method == methods[m])
+        {
+          x->InsertNextValue(static_cast<float>(row.Milliseconds));
+          y->InsertNextValue(static_cast<float>(row.RMSE));
+        }
+      }
+      table->AddColumn(x);
+      table->AddColumn(y);
+      vtkPlot* plot = chart->AddPlot(vtkChart::POINTS);
+      plot->SetInputData(table, 0, 1);
+      const unsigned char* c = colors[m % 5];
+      plot->SetColor(c[0], c[1], c[2], 255);
+      plot->SetWidth(2.0);
+    }
+    view->GetScene()->AddItem(chart);
+  }
+  vtkBenchmark::WritePNG(view->GetRenderWindow(), out + "/report_anti_aliasing.png");
+  std::printf("CSV: %s/report_anti_aliasing.csv\nplot: %s/report_anti_aliasing.png\n", out.c_str(),
+    out.c_str());
+  return EXIT_SUCCESS;
+}
