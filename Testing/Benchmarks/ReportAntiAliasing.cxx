@@ -28,20 +28,17 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
-#include "vtkPlaneSource.h"
 #include "vtkPlot.h"
 #include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
-#include "vtkPolyDataNormals.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkSTLReader.h"
-#include "vtkSphereSource.h"
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 
 #include "vtkDeferredDemoScene.h"
+#include "vtkRealDataScenes.h"
 #include "vtkReferenceAntiAliasing.h"
 
 #include "vtkBenchmarkUtilities.h"
@@ -58,30 +55,10 @@
 
 namespace
 {
-void WritePicture(const std::string& path, const std::vector<float>& rgb, int w, int h)
-{
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(w, h, 1);
-  vtkNew<vtkUnsignedCharArray> colors;
-  colors->SetNumberOfComponents(3);
-  colors->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
-  for (size_t k = 0; k < rgb.size(); ++k)
-  {
-    colors->SetValue(static_cast<vtkIdType>(k),
-      static_cast<unsigned char>(std::min(255.f, std::max(0.f, rgb[k] * 255.f + 0.5f))));
-  }
-  image->GetPointData()->SetScalars(colors);
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputData(image);
-  writer->SetFileName(path.c_str());
-  writer->Write();
-}
-
 struct Scene
 {
-  std::function<void(double)> SetTime; // t = 0 is the measured frame, one unit a frame
-  vtkSmartPointer<vtkActor> Ball;      // the moving ball (ghost scene)
-  std::vector<vtkSmartPointer<vtkActor>> Floor;
+  std::function<void(double)> SetTime;         // t = 0 is the measured frame, one unit a frame
+  vtkReferenceAntiAliasing::RedBallScene Ball; // the ghost scene's (no ball elsewhere)
 };
 
 // Build scene `name` into the renderer of a w x h viewport.
@@ -107,95 +84,16 @@ Scene BuildScene(const std::string& name, vtkRenderer* renderer, int h)
   }
   if (name == "still_gears")
   {
-    vtkNew<vtkSTLReader> reader;
-    reader->SetFileName(VTKDEFERRED_DATA_DIR "/gears.stl");
-    vtkNew<vtkPolyDataNormals> normals;
-    normals->SetInputConnection(reader->GetOutputPort());
-    normals->SetFeatureAngle(40);
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(normals->GetOutputPort());
-    vtkNew<vtkActor> gears;
-    gears->SetMapper(mapper);
-    gears->GetProperty()->SetColor(0.85, 0.8, 0.7);
-    gears->GetProperty()->SetSpecular(0.3);
-    gears->GetProperty()->SetSpecularPower(30);
-    renderer->AddActor(gears);
-    renderer->SetBackground(0.15, 0.16, 0.2);
-    renderer->ResetCamera();
-    renderer->GetActiveCamera()->Elevation(35);
-    renderer->GetActiveCamera()->Azimuth(20);
-    renderer->GetActiveCamera()->Zoom(1.3);
-    renderer->ResetCameraClippingRange();
+    vtkRealDataScenes::AddGears(renderer, VTKDEFERRED_DATA_DIR);
     return scene;
   }
   // moving_object: a red ball over green and blue tiles, 10 pixels a frame.
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetPosition(0, 0, 12);
-  camera->SetFocalPoint(0, 0, 0);
-  camera->SetViewUp(0, 1, 0);
-  camera->SetViewAngle(30);
-  camera->SetClippingRange(1, 100);
-  renderer->SetBackground(0.0, 0.1, 0.3);
-  for (int i = -8; i <= 8; ++i)
-  {
-    for (int j = -5; j <= 5; ++j)
-    {
-      vtkNew<vtkPlaneSource> tile;
-      tile->SetOrigin(0.8 * i - 0.4, 0.8 * j - 0.4, -1);
-      tile->SetPoint1(0.8 * i + 0.4, 0.8 * j - 0.4, -1);
-      tile->SetPoint2(0.8 * i - 0.4, 0.8 * j + 0.4, -1);
-      vtkNew<vtkPolyDataMapper> mapper;
-      mapper->SetInputConnection(tile->GetOutputPort());
-      auto actor = vtkSmartPointer<vtkActor>::New();
-      actor->SetMapper(mapper);
-      actor->GetProperty()->SetColor(0.0, (i + j) % 2 ? 0.8 : 0.3, (i + j) % 2 ? 0.3 : 0.8);
-      renderer->AddActor(actor);
-      scene.Floor.push_back(actor);
-    }
-  }
-  vtkNew<vtkSphereSource> source;
-  source->SetRadius(0.8);
-  source->SetThetaResolution(32);
-  source->SetPhiResolution(16);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(source->GetOutputPort());
-  scene.Ball = vtkSmartPointer<vtkActor>::New();
-  scene.Ball->SetMapper(mapper);
-  scene.Ball->GetProperty()->SetColor(1.0, 0.0, 0.0);
-  renderer->AddActor(scene.Ball);
+  scene.Ball = vtkReferenceAntiAliasing::AddRedBallScene(renderer, 8, 5);
   // Pixels per unit at the ball's depth (12): 10 pixels a frame.
   const double perUnit = 0.5 * h / std::tan(15.0 * 3.14159265358979 / 180.0) / 12.0;
-  vtkActor* ball = scene.Ball;
+  vtkActor* ball = scene.Ball.Ball;
   scene.SetTime = [ball, perUnit](double t) { ball->SetPosition(10.0 * t / perUnit, 0.0, 0); };
   return scene;
-}
-
-// The largest red value (of 255) outside the pixels within 2 of the ball.
-int Ghost(const std::vector<float>& picture, const std::vector<float>& footprint, int w, int h)
-{
-  int worst = 0;
-  for (int j = 0; j < h; ++j)
-  {
-    for (int i = 0; i < w; ++i)
-    {
-      bool near = false;
-      for (int dj = -2; dj <= 2 && !near; ++dj)
-      {
-        for (int di = -2; di <= 2 && !near; ++di)
-        {
-          const int x = std::min(std::max(i + di, 0), w - 1);
-          const int y = std::min(std::max(j + dj, 0), h - 1);
-          near = footprint[3 * (static_cast<size_t>(y) * w + x)] > 0.f;
-        }
-      }
-      if (!near)
-      {
-        worst = std::max(worst,
-          static_cast<int>(std::lround(255.0 * picture[3 * (static_cast<size_t>(j) * w + i)])));
-      }
-    }
-  }
-  return worst;
 }
 
 struct Row
@@ -266,23 +164,16 @@ int main(int argc, char* argv[])
     Scene scene = BuildScene(name, renderer, height);
     scene.SetTime(0.0);
     const std::vector<float> reference = vtkReferenceAntiAliasing::Supersample(window, renderer, 8);
-    WritePicture(prefix + "_reference.png", reference, width, height);
-    std::vector<float> footprint;
-    if (scene.Ball)
-    {
-      for (auto& tile : scene.Floor)
-      {
-        tile->VisibilityOff();
-      }
-      window->Render();
-      footprint = vtkReferenceMotionBlur::Capture(window);
-      for (auto& tile : scene.Floor)
-      {
-        tile->VisibilityOn();
-      }
-    }
+    vtkBenchmark::WritePicture(prefix + "_reference.png", reference, width, height);
+    const std::vector<float> footprint = scene.Ball.Ball
+      ? vtkReferenceAntiAliasing::Footprint(window, scene.Ball)
+      : std::vector<float>();
     auto ghost = [&](const std::vector<float>& picture)
-    { return footprint.empty() ? -1 : Ghost(picture, footprint, width, height); };
+    {
+      return footprint.empty()
+        ? -1
+        : vtkReferenceAntiAliasing::GhostRed(picture, footprint, width, height, 2);
+    };
     // A picture of the measured frame, timed over `frames` renders.
     auto measure = [&](vtkRenderWindow* win, const std::string& method, const std::string& file)
     {
@@ -298,7 +189,7 @@ int main(int argc, char* argv[])
       const std::vector<float> picture = vtkReferenceMotionBlur::Capture(win);
       rows.push_back({ name, method, 1, vtkBenchmark::Median(times),
         vtkReferenceMotionBlur::RMSE(reference, picture), ghost(picture) });
-      WritePicture(prefix + "_" + file + ".png", picture, width, height);
+      vtkBenchmark::WritePicture(prefix + "_" + file + ".png", picture, width, height);
     };
     measure(window, "forward", "forward");
     renderer->UseFXAAOn();
@@ -344,7 +235,7 @@ int main(int argc, char* argv[])
             vtkReferenceMotionBlur::RMSE(reference, picture), ghost(picture) });
           if (frame == 16)
           {
-            WritePicture(prefix + "_temporal_16.png", picture, width, height);
+            vtkBenchmark::WritePicture(prefix + "_temporal_16.png", picture, width, height);
           }
         }
       }

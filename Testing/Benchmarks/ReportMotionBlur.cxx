@@ -80,25 +80,6 @@
 
 namespace
 {
-void WritePicture(const std::string& path, const std::vector<float>& rgb, int w, int h)
-{
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(w, h, 1);
-  vtkNew<vtkUnsignedCharArray> colors;
-  colors->SetNumberOfComponents(3);
-  colors->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
-  for (size_t k = 0; k < rgb.size(); ++k)
-  {
-    colors->SetValue(static_cast<vtkIdType>(k),
-      static_cast<unsigned char>(std::min(255.f, std::max(0.f, rgb[k] * 255.f + 0.5f))));
-  }
-  image->GetPointData()->SetScalars(colors);
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputData(image);
-  writer->SetFileName(path.c_str());
-  writer->Write();
-}
-
 vtkSmartPointer<vtkActor> AddActor(vtkRenderer* renderer, vtkAlgorithmOutput* port)
 {
   vtkNew<vtkPolyDataMapper> mapper;
@@ -512,7 +493,7 @@ int main(int argc, char* argv[])
     renderer->SetPass(lighting);
     const std::vector<float> reference =
       vtkReferenceMotionBlur::Accumulate(window, setTime, shutter, subframes);
-    WritePicture(out + "/" + name + "_reference.png", reference, width, height);
+    vtkBenchmark::WritePicture(out + "/" + name + "_reference.png", reference, width, height);
     // The sharp frame, drawn by the lighting pass and by VTK's own
     // rendering (the delegate vtkSimpleMotionBlurPass is given).
     vtkNew<vtkRenderStepsPass> forwardSteps;
@@ -598,7 +579,7 @@ int main(int argc, char* argv[])
             vtkBenchmark::Median(times), vtkReferenceMotionBlur::RMSE(reference, picture) });
           if (radius == 32 && samples == 16 && !forward)
           {
-            WritePicture(
+            vtkBenchmark::WritePicture(
               out + "/" + name + "_" + methodNames[method] + ".png", picture, width, height);
           }
           renderer->SetPass(lighting);
@@ -646,7 +627,8 @@ int main(int argc, char* argv[])
           vtkBenchmark::Median(times), vtkReferenceMotionBlur::RMSE(reference, picture) });
         if (k == 4 && method == 3)
         {
-          WritePicture(out + "/" + name + "_COVERAGE_4_subframes.png", picture, width, height);
+          vtkBenchmark::WritePicture(
+            out + "/" + name + "_COVERAGE_4_subframes.png", picture, width, height);
         }
         renderer->SetPass(lighting);
         pipeline->ReleaseGraphicsResources(window);
@@ -684,7 +666,8 @@ int main(int argc, char* argv[])
         vtkBenchmark::Median(times), vtkReferenceMotionBlur::RMSE(reference, picture) });
       if (k == 8)
       {
-        WritePicture(out + "/" + name + "_vtkSimpleMotionBlurPass.png", picture, width, height);
+        vtkBenchmark::WritePicture(
+          out + "/" + name + "_vtkSimpleMotionBlurPass.png", picture, width, height);
       }
       renderer->SetPass(lighting);
       simple->SetDelegatePass(nullptr);

@@ -3,17 +3,20 @@
 #ifndef vtkBenchmarkUtilities_h
 #define vtkBenchmarkUtilities_h
 
+#include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
+#include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <functional>
 #include <cstdlib>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -65,6 +68,26 @@ inline bool ParseTimingArgument(
     return true;
   }
   return false;
+}
+
+/// Write an RGB picture (floats in [0, 1], rows from the bottom) as a PNG file.
+inline void WritePicture(const std::string& path, const std::vector<float>& rgb, int w, int h)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(w, h, 1);
+  vtkNew<vtkUnsignedCharArray> colors;
+  colors->SetNumberOfComponents(3);
+  colors->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
+  for (size_t k = 0; k < rgb.size(); ++k)
+  {
+    colors->SetValue(static_cast<vtkIdType>(k),
+      static_cast<unsigned char>(std::min(255.f, std::max(0.f, rgb[k] * 255.f + 0.5f))));
+  }
+  image->GetPointData()->SetScalars(colors);
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(path.c_str());
+  writer->Write();
 }
 
 /// Render a window (a chart view's, say) and write it as a PNG file.

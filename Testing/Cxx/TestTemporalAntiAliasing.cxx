@@ -14,12 +14,10 @@
 #include "vtkDeferredPipeline.h"
 #include "vtkDeferredTemporalAntiAliasing.h"
 #include "vtkImageData.h"
-#include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkReferenceAntiAliasing.h"
-#include "vtkSphereSource.h"
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
 
@@ -29,37 +27,6 @@
 
 namespace
 {
-// The largest red value outside the pixels within `margin` of where
-// `footprint` (a capture of the ball alone) is red.
-int RedOutside(const std::vector<unsigned char>& picture,
-  const std::vector<unsigned char>& footprint, int w, int h, int margin)
-{
-  int worst = 0;
-  for (int j = 0; j < h; ++j)
-  {
-    for (int i = 0; i < w; ++i)
-    {
-      bool near = false;
-      for (int dj = -margin; dj <= margin && !near; ++dj)
-      {
-        for (int di = -margin; di <= margin && !near; ++di)
-        {
-          const int x = std::min(std::max(i + di, 0), w - 1);
-          const int y = std::min(std::max(j + dj, 0), h - 1);
-          near = footprint[3 * (static_cast<size_t>(y) * w + x)] > 0;
-        }
-      }
-      if (!near)
-      {
-        worst = std::max(worst, int(picture[3 * (static_cast<size_t>(j) * w + i)]));
-      }
-    }
-  }
-  return worst;
-}
-
-// A red ball over a floor checkered in green and blue (no red anywhere but
-// the ball, no specular), moving `step` units a frame.
 // The deferred lighting pass over a G-buffer, then the anti-aliasing
 // resolve of that G-buffer (as the pipeline runs them), for a G-buffer the
 // test makes: one with NaN and infinite velocities.
@@ -79,41 +46,6 @@ public:
   }
 };
 vtkStandardNewMacro(vtkLightAndResolvePass);
-
-struct GhostScene
-{
-  vtkSmartPointer<vtkRenderer> Renderer;
-  vtkSmartPointer<vtkRenderWindow> Window;
-  vtkSmartPointer<vtkActor> Ball;
-};
-
-GhostScene MakeGhostScene()
-{
-  GhostScene scene;
-  scene.Renderer = vtkSmartPointer<vtkRenderer>::New();
-  scene.Window = vtkGBufferTest::MakeWindow(scene.Renderer, 200, 150);
-  vtkGBufferTest::SetCamera(scene.Renderer, 0, 0, 12, 30, 1, 100);
-  scene.Renderer->SetBackground(0.0, 0.1, 0.3);
-  for (int i = -5; i <= 5; ++i)
-  {
-    for (int j = -4; j <= 4; ++j)
-    {
-      auto tile = vtkGBufferTest::MakeSquare(0.8 * i, 0.8 * j, -1, 0.8, scene.Renderer);
-      tile->GetProperty()->SetColor(0.0, (i + j) % 2 ? 0.8 : 0.3, (i + j) % 2 ? 0.3 : 0.8);
-    }
-  }
-  vtkNew<vtkSphereSource> source;
-  source->SetRadius(0.8);
-  source->SetThetaResolution(32);
-  source->SetPhiResolution(16);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(source->GetOutputPort());
-  scene.Ball = vtkSmartPointer<vtkActor>::New();
-  scene.Ball->SetMapper(mapper);
-  scene.Ball->GetProperty()->SetColor(1.0, 0.0, 0.0);
-  scene.Renderer->AddActor(scene.Ball);
-  return scene;
-}
 }
 
 int TestTemporalAntiAliasing(int, char*[])
@@ -220,7 +152,10 @@ int TestTemporalAntiAliasing(int, char*[])
   // Ghosts: behind the moving ball, no red.
   for (int rejection = 1; rejection >= 0; --rejection)
   {
-    GhostScene scene = MakeGhostScene();
+    vtkNew<vtkRenderer> renderer;
+    auto window = vtkGBufferTest::MakeWindow(renderer, 200, 150);
+    vtkReferenceAntiAliasing::RedBallScene scene =
+      vtkReferenceAntiAliasing::AddRedBallScene(renderer, 5, 4);
     vtkNew<vtkDeferredPipeline> pipeline;
     pipeline->AntiAliasingOn();
     vtkDeferredTemporalAntiAliasing* taa = pipeline->GetTemporalAntiAliasing();
@@ -230,22 +165,17 @@ int TestTemporalAntiAliasing(int, char*[])
       taa->SetDepthTolerance(1e6);
       taa->NeighborhoodClampingOff();
     }
-    scene.Renderer->SetPass(pipeline);
+    renderer->SetPass(pipeline);
     // 0.4 units a frame: 10 pixels at the ball's depth.
     for (int frame = 0; frame < 12; ++frame)
     {
       scene.Ball->SetPosition(-2.0 + 0.4 * frame, 0.1 * frame, 0);
-      scene.Window->Render();
+      window->Render();
     }
-    const std::vector<unsigned char> picture = vtkDeferredLightingTest::Capture(scene.Window);
-    // The ball alone, where it is now.
-    vtkNew<vtkRenderer> alone;
-    auto aloneWindow = vtkGBufferTest::MakeWindow(alone, 200, 150);
-    vtkGBufferTest::SetCamera(alone, 0, 0, 12, 30, 1, 100);
-    alone->AddActor(scene.Ball);
-    aloneWindow->Render();
-    const std::vector<unsigned char> footprint = vtkDeferredLightingTest::Capture(aloneWindow);
-    const int red = RedOutside(picture, footprint, 200, 150, 2);
+    const std::vector<float> picture = vtkReferenceMotionBlur::Capture(window);
+    pipeline->AntiAliasingOff(); // the footprint is a plain frame
+    const int red = vtkReferenceAntiAliasing::GhostRed(
+      picture, vtkReferenceAntiAliasing::Footprint(window, scene), 200, 150, 2);
     std::printf("%s: largest red behind the ball after 12 moving frames: %d/255\n",
       rejection ? "with rejection and clamping" : "without them", red);
     if (rejection)
@@ -256,7 +186,7 @@ int TestTemporalAntiAliasing(int, char*[])
     {
       check(red > 4, "without rejection and clamping there is a ghost (the check can fail)");
     }
-    pipeline->ReleaseGraphicsResources(scene.Window);
+    pipeline->ReleaseGraphicsResources(window);
   }
 
   // A new size and a camera cut restart the history; text is drawn after.

@@ -308,6 +308,36 @@ inline Scene AddStHelens(vtkRenderer* renderer, const std::string& data)
   return scene;
 }
 
+/// The gears (gears.stl, a housing with nine gears: many edges and thin
+/// teeth, what anti-aliasing is measured on), still, seen from above.
+inline Scene AddGears(vtkRenderer* renderer, const std::string& data)
+{
+  Scene scene;
+  vtkNew<vtkSTLReader> reader;
+  reader->SetFileName((data + "/gears.stl").c_str());
+  reader->Update();
+  scene.Read = reader->GetOutput()->GetNumberOfCells() > 0;
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputConnection(reader->GetOutputPort());
+  normals->SetFeatureAngle(40);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(normals->GetOutputPort());
+  vtkNew<vtkActor> gears;
+  gears->SetMapper(mapper);
+  gears->GetProperty()->SetColor(0.85, 0.8, 0.7);
+  gears->GetProperty()->SetSpecular(0.3);
+  gears->GetProperty()->SetSpecularPower(30);
+  renderer->AddActor(gears);
+  renderer->SetBackground(0.15, 0.16, 0.2);
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Elevation(35);
+  renderer->GetActiveCamera()->Azimuth(20);
+  renderer->GetActiveCamera()->Zoom(1.3);
+  renderer->ResetCameraClippingRange();
+  scene.Turning = gears;
+  return scene;
+}
+
 /// The gears, the shark and the bunny as one multiblock through
 /// vtkCompositePolyDataMapper2, each block its own colour.
 inline Scene AddMultiblock(vtkRenderer* renderer, const std::string& data)
