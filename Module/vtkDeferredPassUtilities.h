@@ -183,17 +183,31 @@ inline void BeginViewport(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, const
   }
 }
 
-/// Copy the colour of `target` (a framebuffer and its draw buffer, as
-/// GL_DRAW_FRAMEBUFFER_BINDING and GL_DRAW_BUFFER0 gave them) in `viewport`
-/// (x, y, w, h) to (0, 0) of the draw framebuffer bound now; a blit, which
-/// also resolves a multisampled target. The target's read buffer is kept.
-inline void CopyTargetColor(
-  vtkOpenGLState* ostate, int target, int targetBuffer, const int viewport[4])
+/// Where drawing goes now: the draw framebuffer and its first draw buffer
+/// (a pass that reads back the frame it was given, then writes over it).
+struct DrawTarget
 {
-  ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<unsigned int>(target));
+  int Framebuffer = 0;
+  int Buffer = GL_BACK;
+};
+
+inline DrawTarget GetDrawTarget(vtkOpenGLState* ostate)
+{
+  DrawTarget target;
+  ostate->vtkglGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target.Framebuffer);
+  ostate->vtkglGetIntegerv(GL_DRAW_BUFFER0, &target.Buffer);
+  return target;
+}
+
+/// Copy the colour of `target` in `viewport` (x, y, w, h) to (0, 0) of the
+/// draw framebuffer bound now; a blit, which also resolves a multisampled
+/// target. The target's read buffer is kept.
+inline void CopyTargetColor(vtkOpenGLState* ostate, const DrawTarget& target, const int viewport[4])
+{
+  ostate->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<unsigned int>(target.Framebuffer));
   int targetReadBuffer = GL_NONE;
   ostate->vtkglGetIntegerv(GL_READ_BUFFER, &targetReadBuffer);
-  ostate->vtkglReadBuffer(static_cast<unsigned int>(targetBuffer));
+  ostate->vtkglReadBuffer(static_cast<unsigned int>(target.Buffer));
   glBlitFramebuffer(viewport[0], viewport[1], viewport[0] + viewport[2], viewport[1] + viewport[3],
     0, 0, viewport[2], viewport[3], GL_COLOR_BUFFER_BIT, GL_NEAREST);
   ostate->vtkglReadBuffer(static_cast<unsigned int>(targetReadBuffer));

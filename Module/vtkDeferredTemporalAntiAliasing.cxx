@@ -165,8 +165,9 @@ bool vtkDeferredTemporalAntiAliasing::Resolve(
   const bool resized = internals.Current &&
     (static_cast<int>(internals.Current->GetWidth()) != w ||
       static_cast<int>(internals.Current->GetHeight()) != h);
-  ReserveTarget(
-    internals.Current, renWin, w, h, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, VTK_UNSIGNED_CHAR);
+  // Half floats: a float target (inside vtkToneMappingPass, say) keeps its
+  // values above 1.
+  ReserveTarget(internals.Current, renWin, w, h, GL_RGBA16F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT);
   for (int k = 0; k < 2; ++k)
   {
     const bool made = internals.Color[k] != nullptr;
@@ -203,10 +204,8 @@ bool vtkDeferredTemporalAntiAliasing::Resolve(
   }
 
   vtkOpenGLState* ostate = renWin->GetState();
-  int target = 0;
-  int targetBuffer = GL_BACK;
-  ostate->vtkglGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
-  ostate->vtkglGetIntegerv(GL_DRAW_BUFFER0, &targetBuffer);
+  const vtkDeferredPassUtilities::DrawTarget target =
+    vtkDeferredPassUtilities::GetDrawTarget(ostate);
   const int last = internals.Newest;
   const int next = 1 - last;
   {
@@ -216,7 +215,7 @@ bool vtkDeferredTemporalAntiAliasing::Resolve(
     fbo->Bind(GL_FRAMEBUFFER);
     fbo->AddColorAttachment(0, internals.Current);
     fbo->ActivateDrawBuffers(1);
-    vtkDeferredPassUtilities::CopyTargetColor(ostate, target, targetBuffer, viewport);
+    vtkDeferredPassUtilities::CopyTargetColor(ostate, target, viewport);
     fbo->Bind(GL_FRAMEBUFFER);
     fbo->AddColorAttachment(0, internals.Color[next]);
     fbo->AddColorAttachment(1, internals.Motion[next]);

@@ -85,10 +85,8 @@ bool vtkMotionBlurSubFrames::Accumulate(const vtkRenderState* s, int subFrames)
   }
 
   vtkOpenGLState* ostate = renWin->GetState();
-  int target = 0;
-  int targetBuffer = GL_BACK;
-  ostate->vtkglGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
-  ostate->vtkglGetIntegerv(GL_DRAW_BUFFER0, &targetBuffer);
+  const vtkDeferredPassUtilities::DrawTarget target =
+    vtkDeferredPassUtilities::GetDrawTarget(ostate);
   vtkOpenGLFramebufferObject* fbo = internals.Framebuffer;
   // Draw `source` x `scale` into the bound framebuffer's (x, y, w, h).
   auto draw = [&](vtkTextureObject* source, float scale, int x, int y)
@@ -110,7 +108,7 @@ bool vtkMotionBlurSubFrames::Accumulate(const vtkRenderState* s, int subFrames)
     fbo->Bind(GL_FRAMEBUFFER);
     fbo->AddColorAttachment(0, internals.Copy);
     fbo->ActivateDrawBuffers(1);
-    vtkDeferredPassUtilities::CopyTargetColor(ostate, target, targetBuffer, viewport);
+    vtkDeferredPassUtilities::CopyTargetColor(ostate, target, viewport);
     // Into the sum.
     fbo->Bind(GL_FRAMEBUFFER);
     fbo->AddColorAttachment(0, internals.Sum);

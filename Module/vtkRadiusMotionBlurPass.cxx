@@ -264,19 +264,17 @@ bool vtkRadiusMotionBlurPass::BlurFrame(
     return false;
   }
   vtkOpenGLState* ostate = renWin->GetState();
-  int target = 0;
-  int targetBuffer = GL_BACK;
-  ostate->vtkglGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
-  ostate->vtkglGetIntegerv(GL_DRAW_BUFFER0, &targetBuffer);
+  const vtkDeferredPassUtilities::DrawTarget target =
+    vtkDeferredPassUtilities::GetDrawTarget(ostate);
 
   // Its colour is copied into a texture for the gather (a blit also
   // resolves a multisampled target); its depth stays in the target. A float
   // target (inside vtkToneMappingPass, say) is copied as float, so bright
   // values are not clipped at 1 before tone mapping.
   int componentType = GL_UNSIGNED_NORMALIZED;
-  if (target != 0)
+  if (target.Framebuffer != 0)
   {
-    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, static_cast<GLenum>(targetBuffer),
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, static_cast<GLenum>(target.Buffer),
       GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &componentType);
   }
   const bool floatTarget = componentType == GL_FLOAT;
@@ -341,7 +339,7 @@ bool vtkRadiusMotionBlurPass::BlurFrame(
     fbo->Bind(GL_FRAMEBUFFER);
     fbo->AddColorAttachment(0, internals.Color);
     fbo->ActivateDrawBuffers(1);
-    vtkDeferredPassUtilities::CopyTargetColor(ostate, target, targetBuffer, viewport);
+    vtkDeferredPassUtilities::CopyTargetColor(ostate, target, viewport);
 
     // Tile maxima of the blur vectors, then their 3 x 3 neighbourhood maxima.
     ostate->vtkglViewport(0, 0, tw, th);

@@ -117,16 +117,12 @@ int main(int argc, char* argv[])
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
-    if (arg == "--size" && i + 2 < argc)
+    int rounds = 1; // (--rounds: not used, one window)
+    if (vtkBenchmark::ParseTimingArgument(argc, argv, i, width, height, frames, rounds))
     {
-      width = std::atoi(argv[++i]);
-      height = std::atoi(argv[++i]);
+      continue;
     }
-    else if (arg == "--frames" && i + 1 < argc)
-    {
-      frames = std::max(1, std::atoi(argv[++i]));
-    }
-    else if (arg == "--out" && i + 1 < argc)
+    if (arg == "--out" && i + 1 < argc)
     {
       out = argv[++i];
     }
