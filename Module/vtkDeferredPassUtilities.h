@@ -221,7 +221,14 @@ inline vtkTypeInt64 TextureBytes(vtkTextureObject* texture)
     return 0;
   }
   const int type = texture->GetVTKDataType();
-  const int typeSize = type == VTK_FLOAT ? 4 : (type == VTK_UNSIGNED_SHORT ? 2 : 1);
+  int typeSize = type == VTK_FLOAT ? 4 : (type == VTK_UNSIGNED_SHORT ? 2 : 1);
+  // Half floats are uploaded as VTK_FLOAT but stored in two bytes.
+  const unsigned int format =
+    texture->GetInternalFormat(type, static_cast<int>(texture->GetComponents()), false);
+  if (format == GL_RGBA16F || format == GL_RG16F || format == GL_R16F || format == GL_RGB16F)
+  {
+    typeSize = 2;
+  }
   return static_cast<vtkTypeInt64>(texture->GetWidth()) * texture->GetHeight() *
     texture->GetComponents() * typeSize;
 }

@@ -333,7 +333,8 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   vtkDeferredMotionTracker* tracker = gbuffer->GetMotionTracker();
 
   // ---- Decisions that several stages share. ----
-  bool motion = false;
+  bool motion = false;       // velocity is written: what moved, or the blur's held motion
+  bool moved = false;        // something really moved (anti-aliasing reprojects by it)
   bool keepVelocity = false; // velocity stays over a few still frames
   // Motion blur and anti-aliasing's reprojection read velocity (the latter
   // runs with deferred lighting only).
@@ -348,6 +349,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
       antiAliasing->ResetHistory();
     }
     motion = gbuffer->PredictMotion(s);
+    moved = motion;
     if (!motion && this->MotionBlur && internals.BlurPass->GetHoldMotion() &&
       state.LastFrameBlurred)
     {
@@ -458,7 +460,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   // before what has no jitter (translucent props, volumes, overlays).
   const bool antiAliasingRuns = this->AntiAliasing && deferred;
   stages.push_back(
-    { "Anti-aliasing", Bit(vtkGBufferPass::DEPTH) | (motion ? Bit(vtkGBufferPass::VELOCITY) : 0),
+    { "Anti-aliasing", Bit(vtkGBufferPass::DEPTH) | (moved ? Bit(vtkGBufferPass::VELOCITY) : 0),
       !this->AntiAliasing
         ? std::string("disabled")
         : (deferred ? std::string() : std::string("needs deferred lighting (the jitter)")),
@@ -466,7 +468,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
       {
         if (haveGBuffer)
         {
-          antiAliasing->Resolve(s, gbuffer, motion);
+          antiAliasing->Resolve(s, gbuffer, moved); // (a held blur is a still frame)
         }
       } });
   const std::string blurReason = !this->MotionBlur

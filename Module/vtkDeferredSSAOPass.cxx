@@ -277,6 +277,18 @@ bool vtkDeferredSSAOPass::ComputeAmbientOcclusion(
   {
     this->Accumulate(gbuffer, renWin);
   }
+  else
+  {
+    for (auto& history : internals.History) // switched off: nothing held for it
+    {
+      if (history)
+      {
+        history->ReleaseGraphicsResources(renWin);
+        history = nullptr;
+      }
+    }
+    internals.AccumulatedFrames = 0;
+  }
   fbo->RemoveColorAttachments(1);
   ostate->PopFramebufferBindings();
   vtkOpenGLCheckErrorMacro("failed after vtkDeferredSSAOPass::ComputeAmbientOcclusion");
@@ -298,7 +310,7 @@ void vtkDeferredSSAOPass::Accumulate(vtkGBufferPass* gbuffer, vtkOpenGLRenderWin
         (static_cast<int>(history->GetWidth()) != w ||
           static_cast<int>(history->GetHeight()) != h));
     vtkDeferredPassUtilities::ReserveTarget(
-      history, renWin, w, h, GL_RG32F, GL_RG, GL_FLOAT, 2, VTK_FLOAT);
+      history, renWin, w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT);
   }
   // A still frame right after the last one, of the same G-buffer, radius
   // and settings, continues the mean.
@@ -329,7 +341,8 @@ void vtkDeferredSSAOPass::Accumulate(vtkGBufferPass* gbuffer, vtkOpenGLRenderWin
   accumulate->SetUniformi("aoTexture", now->GetTextureUnit());
   accumulate->SetUniformi("historyTexture", before->GetTextureUnit());
   accumulate->SetUniform2f("aoSize", size);
-  accumulate->SetUniformf("weight", 1.f / static_cast<float>(frames));
+  accumulate->SetUniformi("restart", continues ? 0 : 1);
+  accumulate->SetUniformf("maximumFrames", static_cast<float>(this->MaximumAccumulatedFrames));
   internals.AccumulateQuad->Render();
   before->Deactivate();
   now->Deactivate();

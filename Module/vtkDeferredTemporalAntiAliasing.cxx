@@ -93,9 +93,21 @@ void vtkDeferredTemporalAntiAliasing::GetJitterOf(int k, double jitter[2])
 //------------------------------------------------------------------------------
 void vtkDeferredTemporalAntiAliasing::GetJitter(double jitter[2]) const
 {
-  GetJitterOf(static_cast<int>(
-                this->Internals->FrameIndex % static_cast<unsigned>(this->JitterSequenceLength)),
-    jitter);
+  // The sequence's own mean is taken off, so that the jitters average to
+  // the pixel's centre (and a sequence of one does not jitter).
+  const int length = this->JitterSequenceLength;
+  double mean[2] = { 0.0, 0.0 };
+  for (int k = 0; k < length; ++k)
+  {
+    double offset[2];
+    GetJitterOf(k, offset);
+    mean[0] += offset[0] / length;
+    mean[1] += offset[1] / length;
+  }
+  GetJitterOf(
+    static_cast<int>(this->Internals->FrameIndex % static_cast<unsigned>(length)), jitter);
+  jitter[0] -= mean[0];
+  jitter[1] -= mean[1];
 }
 
 //------------------------------------------------------------------------------
@@ -178,9 +190,8 @@ bool vtkDeferredTemporalAntiAliasing::Resolve(
       internals.Color[k]->SetMinificationFilter(vtkTextureObject::Linear);
       internals.Color[k]->SetMagnificationFilter(vtkTextureObject::Linear);
     }
-    // Half floats: velocity to 1/1024 pixel at a pixel a frame, view depth
-    // to 1e-3 relative (the tolerance is 0.05), frames exactly.
-    ReserveTarget(internals.Motion[k], renWin, w, h, GL_RGBA16F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT);
+    // Full floats: view depths in any unit (half floats end at 65504).
+    ReserveTarget(internals.Motion[k], renWin, w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT);
   }
   this->CameraCut = internals.HaveHistory && this->IsCameraCut(gbuffer, s);
   if (resized || this->CameraCut)
@@ -329,6 +340,8 @@ void vtkDeferredTemporalAntiAliasing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NeighborhoodClamping: " << this->NeighborhoodClamping << "\n";
   os << indent << "CameraCutAngle: " << this->CameraCutAngle << "\n";
   os << indent << "StillFrames: " << this->StillFrames << "\n";
+  os << indent << "Converged: " << this->GetConverged() << "\n";
+  os << indent << "CameraCut: " << this->CameraCut << "\n";
   os << indent << "NumberOfHistoryResets: " << this->NumberOfHistoryResets << "\n";
   os << indent << "AllocatedBytes: " << this->GetAllocatedBytes() << "\n";
 }

@@ -12,9 +12,12 @@
  * - the history is fetched where the pixel's surface was last frame, with
  *   the G-buffer's velocity (which has no jitter: velocity, SSAO and motion
  *   blur see the same motion with or without this stage);
- * - it is rejected where it does not belong to the same surface: where
- *   last frame's velocity or view depth there disagree with this pixel's
- *   (VelocityTolerance, DepthTolerance: disocclusions);
+ * - it is rejected where it does not belong to the same surfaces: where
+ *   last frame's velocity there disagrees with this pixel's (or its
+ *   nearest neighbour's) by more than VelocityTolerance, or last frame's
+ *   view depth there lies outside the range of the pixel's 3x3
+ *   neighbourhood by more than DepthTolerance (disocclusions; the range,
+ *   since the jitter moves edges across pixels);
  * - it is clamped to the colours of the pixel's 3x3 neighbourhood
  *   (NeighborhoodClamping), which removes ghosts of what moved away;
  * - the blend gives this frame 1 / n, n the frames accumulated at that
@@ -26,8 +29,15 @@
  * frame without it, on a camera cut (GetCameraCut(): see CameraCutAngle)
  * and on ResetHistory(). Overlays
  * (2D props, text) are drawn after the resolve, without jitter, so they
- * stay sharp. Props VTK draws forward and VTK's translucent props and
- * volumes have no jitter and gain nothing.
+ * stay sharp.
+ *
+ * Limits: props VTK draws forward have zero velocity in the G-buffer, so
+ * when they move their history trails (the colour clamp bounds it);
+ * translucent props and volumes are drawn after the resolve against the
+ * jittered depth, so where they meet opaque surfaces their edges move by up
+ * to half a pixel from frame to frame; imposters and splats are not
+ * jittered; a renderer in a layer above others, or one that does not erase,
+ * gets its whole viewport resolved (lower layers included).
  */
 
 #ifndef vtkDeferredTemporalAntiAliasing_h
@@ -112,7 +122,8 @@ public:
   ///@}
 
   /**
-   * The jitter of the next frame, in pixels (each in [-0.5, 0.5)).
+   * The jitter of the next frame, in pixels: the sequence's point minus the
+   * sequence's mean (the jitters average to the pixel's centre).
    */
   void GetJitter(double jitter[2]) const;
 
@@ -126,8 +137,9 @@ public:
    * Blend the frame in the framebuffer bound now (the state's viewport,
    * drawn with GetJitter()) into the history and write the result back.
    * The G-buffer must hold this frame's view depth, and its velocity when
-   * `moving` (nothing moved otherwise). Advances the jitter. Returns false
-   * and changes nothing when the G-buffer does not match the viewport.
+   * `moving` (nothing moved otherwise). Advances the jitter. When the
+   * G-buffer does not match the viewport it draws nothing, restarts the
+   * history and returns false; false too if its shaders do not build.
    */
   bool Resolve(const vtkRenderState* s, vtkGBufferPass* gbuffer, bool moving);
 

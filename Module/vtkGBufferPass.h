@@ -287,7 +287,7 @@ public:
   /**
    * The camera matrices of the last frame and of the one before it
    * (row-major, VTK convention: view = world to view coordinates, projection
-   * = view to clip coordinates as VTK's mappers use them). Before the second
+   * = view to clip coordinates). Before the second
    * frame the previous matrices equal the current ones. GetProjectionMatrix()
    * is the one the G-buffer was drawn with, Jitter included (what a reader
    * reconstructs positions with); the previous one, as velocity, has none.
@@ -348,7 +348,9 @@ public:
    * anti-aliasing: vtkDeferredTemporalAntiAliasing), applied to the
    * projection of the mapper shaders it rewrites. Velocity does not see
    * it. Default (0, 0). Props drawn forward, translucent props and volumes
-   * are not shifted.
+   * are not shifted, nor are point-Gaussian splats and sphere and stick
+   * imposters (no VTK position tag to shift at, or a surface computed per
+   * fragment): readers rebuild their positions up to the jitter off.
    */
   vtkSetVector2Macro(Jitter, double);
   vtkGetVector2Macro(Jitter, double);

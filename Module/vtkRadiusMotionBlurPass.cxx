@@ -431,6 +431,9 @@ bool vtkRadiusMotionBlurPass::BlurFrame(
   vtkNew<vtkMatrix4x4> glMatrix;
   vtkMatrix4x4::Transpose(cameraMotion, glMatrix);
   blur->SetUniformMatrix("cameraPrevVCToClip", glMatrix);
+  const float jitter[2] = { static_cast<float>(gbuffer->GetJitter()[0]),
+    static_cast<float>(gbuffer->GetJitter()[1]) };
+  blur->SetUniform2f("jitter", jitter);
   {
     // The renderer's scissor (its viewport, or the camera's scissor
     // rectangle) is kept; the quads are clipped to the viewport.

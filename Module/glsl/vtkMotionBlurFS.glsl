@@ -31,6 +31,7 @@ uniform float shutter;
 uniform float maximumRadius;
 uniform float softDepth;             // world units over which depth order fades
 uniform mat4 cameraPrevVCToClip;     // CAMERA_ONLY
+uniform vec2 jitter;                 // CAMERA_ONLY: the G-buffer's jitter (pixels), not motion
 uniform vec4 gbProjRow0;
 uniform vec4 gbProjRow1;
 uniform vec4 gbProjRow3;
@@ -148,7 +149,7 @@ void main()
   vec3 position = gbReconstructPositionVC(ndc, viewDepth, gbProjRow0, gbProjRow1, gbProjRow3);
   vec4 previous = cameraPrevVCToClip * vec4(position, 1.0);
   vec2 velocity = abs(previous.w) > 1e-30
-    ? (vec2(pixel) + 0.5) - (previous.xy / previous.w * 0.5 + 0.5) * size
+    ? (vec2(pixel) + 0.5 - jitter) - (previous.xy / previous.w * 0.5 + 0.5) * size
     : vec2(0.0);
   vec2 v = gbBlurVector(velocity);
   vec4 sum = vec4(0.0);

@@ -112,8 +112,10 @@ void main()
   {
     vec4 motion = texelFetch(historyMotion, ivec2(previous), 0);
     float tolerance = velocityTolerance + 0.1 * length(velocity);
-    bool sameMotion =
-      length(motion.xy - velocity) <= tolerance || length(motion.xy - own) <= tolerance;
+    // (A still frame has no velocity to compare: the first one after motion
+    // keeps what the depth test lets through.)
+    bool sameMotion = haveVelocity == 0 || length(motion.xy - velocity) <= tolerance ||
+      length(motion.xy - own) <= tolerance;
     // (Background, 0, only where the neighbourhood has some.)
     bool sameDepth = motion.z >= (1.0 - depthTolerance) * lowest &&
       motion.z <= (1.0 + depthTolerance) * highest;
