@@ -22,3 +22,17 @@ vtk_module_autoinit(TARGETS vtkdeferred-render
   MODULES vtkDeferred::RenderingDeferred VTK::DomainsChemistryOpenGL2 VTK::RenderingFreeType
           VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
 install(TARGETS vtkdeferred-render RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
+# Programs users copy from (each run by a test: Testing/Tools/TestExamples.py).
+set(example_modules
+  vtkDeferred::RenderingDeferred VTK::CommonCore VTK::CommonDataModel VTK::CommonMath
+  VTK::DomainsChemistry VTK::DomainsChemistryOpenGL2 VTK::FiltersCore VTK::FiltersSources
+  VTK::IOChemistry VTK::IOGeometry VTK::IOImage VTK::IOLegacy VTK::IOPLY VTK::RenderingCore
+  VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::TestingRendering VTK::InteractionStyle)
+foreach (example IN ITEMS QuickStart Turntable ManyLights DepthCues SceneRegressionTest)
+  add_executable(vtkDeferred${example} ${example}.cxx)
+  target_link_libraries(vtkDeferred${example} PRIVATE ${example_modules})
+  vtk_module_autoinit(TARGETS vtkDeferred${example}
+    MODULES vtkDeferred::RenderingDeferred VTK::DomainsChemistryOpenGL2 VTK::RenderingFreeType
+            VTK::RenderingOpenGL2 VTK::InteractionStyle)
+endforeach ()

@@ -11,3 +11,19 @@ add_test(NAME vtkDeferredTools-TestRenderCommand
 set_tests_properties(vtkDeferredTools-TestRenderCommand PROPERTIES
   ENVIRONMENT "LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
   FAIL_REGULAR_EXPRESSION "FAILED|Traceback")
+
+# The example programs run and write their pictures; the regression-test
+# example compares its picture with its baseline, as an application would.
+add_test(NAME vtkDeferredTools-TestExamples
+  COMMAND "${tools_python}" "${CMAKE_CURRENT_SOURCE_DIR}/TestExamples.py"
+          "$<TARGET_FILE_DIR:vtkDeferredQuickStart>" "${CMAKE_SOURCE_DIR}/Testing/Data"
+          "${CMAKE_SOURCE_DIR}/Examples" "${CMAKE_BINARY_DIR}/Testing/Temporary/Examples")
+set_tests_properties(vtkDeferredTools-TestExamples PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${VTKDEFERRED_PYTHON_DESTINATION};LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
+  FAIL_REGULAR_EXPRESSION "FAILED|Traceback")
+add_test(NAME vtkDeferredTools-SceneRegressionTest
+  COMMAND "$<TARGET_FILE:vtkDeferredSceneRegressionTest>" "${CMAKE_SOURCE_DIR}/Testing/Data"
+          -V "${CMAKE_SOURCE_DIR}/Examples/Baseline/SceneRegressionTest.png"
+          -T "${CMAKE_BINARY_DIR}/Testing/Temporary")
+set_tests_properties(vtkDeferredTools-SceneRegressionTest PROPERTIES
+  ENVIRONMENT "LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
