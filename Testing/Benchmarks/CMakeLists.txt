@@ -79,3 +79,16 @@ target_link_libraries(ReportAntiAliasing PRIVATE
 vtk_module_autoinit(TARGETS ReportAntiAliasing
   MODULES vtkDeferred::RenderingDeferred VTK::RenderingContextOpenGL2 VTK::RenderingFreeType
           VTK::RenderingOpenGL2)
+
+# vtkdeferred-bench: runs the reports and writes one report.md (a script,
+# next to the programs it runs).
+get_filename_component(bench_bin "${CMAKE_BINARY_DIR}/bin" ABSOLUTE)
+if (CMAKE_RUNTIME_OUTPUT_DIRECTORY)
+  set(bench_bin "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+endif ()
+configure_file(vtkdeferred-bench.py "${bench_bin}/vtkdeferred-bench" COPYONLY)
+configure_file(MotionBlurSpeedup.py "${bench_bin}/MotionBlurSpeedup.py" COPYONLY)
+file(CHMOD "${bench_bin}/vtkdeferred-bench" PERMISSIONS
+  OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+install(PROGRAMS vtkdeferred-bench.py DESTINATION "${CMAKE_INSTALL_BINDIR}" RENAME vtkdeferred-bench)
+install(FILES MotionBlurSpeedup.py DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -27,3 +27,13 @@ add_test(NAME vtkDeferredTools-SceneRegressionTest
           -T "${CMAKE_BINARY_DIR}/Testing/Temporary")
 set_tests_properties(vtkDeferredTools-SceneRegressionTest PROPERTIES
   ENVIRONMENT "LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+# One report: vtkdeferred-bench all --quick (about a minute), and collect.
+add_test(NAME vtkDeferredTools-TestBench
+  COMMAND "${tools_python}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBench.py"
+          "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/vtkdeferred-bench"
+          "${CMAKE_SOURCE_DIR}/Testing/Benchmarks/Results"
+          "${CMAKE_BINARY_DIR}/Testing/Temporary/Bench")
+set_tests_properties(vtkDeferredTools-TestBench PROPERTIES
+  ENVIRONMENT "LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
+  FAIL_REGULAR_EXPRESSION "FAILED|Traceback" TIMEOUT 900)

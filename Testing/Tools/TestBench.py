@@ -1,0 +1,57 @@
+"""vtkdeferred-bench: `all --quick` runs every report and writes report.md
+with a section and a table for each effect, the machine and the run times;
+`collect` rewrites it from results already there; bad arguments exit 2.
+
+  python3 TestBench.py BENCH RESULTS_DIR WORK_DIR
+"""
+import os
+import shutil
+import subprocess
+import sys
+
+bench, results, work = sys.argv[1:4]
+failures = []
+
+
+def check(ok, what):
+    print(("ok: " if ok else "FAILED: ") + what)
+    if not ok:
+        failures.append(what)
+
+
+def report_ok(path, what):
+    try:
+        text = open(path).read()
+    except OSError:
+        check(False, what + ": report.md written")
+        return
+    for section in ("Deferred lighting", "Ambient occlusion", "Motion blur", "Anti-aliasing",
+                    "Real scenes"):
+        part = text.split("## " + section)[1].split("\n## ")[0] if "## " + section in text else ""
+        check(part.count("\n|") > 3 and "No " not in part.split("\n")[2],
+              "%s: a table for %s" % (what, section))
+    check("OpenGL:" in text and "cores" in text, what + ": the machine")
+
+
+shutil.rmtree(work, ignore_errors=True)
+quick = os.path.join(work, "quick")
+result = subprocess.run([bench, "all", "--out", quick, "--quick"], capture_output=True, text=True)
+check(result.returncode == 0, "all --quick runs (exit %d: %s)" % (result.returncode,
+                                                                  result.stderr.strip()[-300:]))
+report_ok(os.path.join(quick, "report.md"), "all --quick")
+check("Run times:" in open(os.path.join(quick, "report.md")).read(), "all --quick: the run times")
+
+copy = os.path.join(work, "results")
+shutil.copytree(results, copy)
+os.remove(os.path.join(copy, "report.md")) if os.path.exists(os.path.join(copy, "report.md")) else None
+result = subprocess.run([bench, "collect", "--out", copy], capture_output=True, text=True)
+check(result.returncode == 0, "collect on the committed results")
+report_ok(os.path.join(copy, "report.md"), "collect")
+
+for args in (["frobnicate", "--out", work], ["all"], ["collect", "--out", os.path.join(work, "none")],
+             ["all", "--out", work, "--fast"]):
+    result = subprocess.run([bench] + args, capture_output=True, text=True)
+    check(result.returncode == 2 and result.stderr.startswith("vtkdeferred-bench:") and
+          len(result.stderr.strip().splitlines()) == 1, "bad arguments %s: one line, exit 2" % args)
+print("%d failures" % len(failures))
+sys.exit(1 if failures else 0)
