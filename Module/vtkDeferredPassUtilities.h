@@ -21,6 +21,8 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -211,6 +213,34 @@ inline void CopyTargetColor(vtkOpenGLState* ostate, const DrawTarget& target, co
   glBlitFramebuffer(viewport[0], viewport[1], viewport[0] + viewport[2], viewport[1] + viewport[3],
     0, 0, viewport[2], viewport[3], GL_COLOR_BUFFER_BIT, GL_NEAREST);
   ostate->vtkglReadBuffer(static_cast<unsigned int>(targetReadBuffer));
+}
+
+/// The body of a floating-point setter: a value that is not finite (NaN,
+/// infinities) is refused with a warning and the member keeps its value;
+/// one outside [lowest, highest] is clamped, with a warning. Modified() only
+/// when the member changes.
+inline void SetFinite(
+  vtkObject* self, const char* name, double& member, double value, double lowest, double highest)
+{
+  if (!std::isfinite(value))
+  {
+    vtkWarningWithObjectMacro(self,
+      "Set" << name << "(" << value << ") refused: not a finite number; " << name << " stays "
+            << member << ".");
+    return;
+  }
+  const double clamped = std::min(std::max(value, lowest), highest);
+  if (clamped != value)
+  {
+    vtkWarningWithObjectMacro(self,
+      "Set" << name << "(" << value << ") clamped to " << clamped << " (from " << lowest << " to "
+            << highest << ").");
+  }
+  if (member != clamped)
+  {
+    member = clamped;
+    self->Modified();
+  }
 }
 
 /// GPU memory of a texture in bytes (0 for nullptr or one not allocated).

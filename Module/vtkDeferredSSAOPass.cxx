@@ -103,9 +103,9 @@ vtkDeferredSSAOPass::~vtkDeferredSSAOPass()
 //------------------------------------------------------------------------------
 void vtkDeferredSSAOPass::SetRadius(double radius)
 {
-  if (!(radius >= 0.0))
+  if (!(radius >= 0.0) || !std::isfinite(radius))
   {
-    vtkWarningMacro("SetRadius(" << radius << ") refused: the radius must be 0 or more.");
+    vtkWarningMacro("SetRadius(" << radius << ") refused: the radius must be finite, 0 or more.");
     return;
   }
   if (radius != this->Radius)
@@ -675,4 +675,17 @@ void vtkDeferredSSAOPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DarkenWholeColor: " << this->DarkenWholeColor << "\n";
   os << indent << "MaximumPixelRadius: " << this->MaximumPixelRadius << "\n";
   os << indent << "OccludeUnlitProps: " << this->OccludeUnlitProps << "\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredSSAOPass::SetIntensity(double value)
+{
+  vtkDeferredPassUtilities::SetFinite(this, "Intensity", this->Intensity, value, 0.01, 16.0);
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredSSAOPass::SetMaximumPixelRadius(double value)
+{
+  vtkDeferredPassUtilities::SetFinite(
+    this, "MaximumPixelRadius", this->MaximumPixelRadius, value, 1.0, 4096.0);
 }

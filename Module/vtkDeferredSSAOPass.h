@@ -80,7 +80,7 @@ public:
    * Exponent applied to the visibility (1: the physical quantity; larger
    * darkens). Default 1.
    */
-  vtkSetClampMacro(Intensity, double, 0.01, 16.0);
+  virtual void SetIntensity(double value);
   vtkGetMacro(Intensity, double);
   ///@}
 
@@ -167,7 +167,7 @@ public:
    * Longest screen-space search, in pixels, however large the radius
    * (keeps a huge radius finite in cost). Default 256.
    */
-  vtkSetClampMacro(MaximumPixelRadius, double, 1.0, 4096.0);
+  virtual void SetMaximumPixelRadius(double value);
   vtkGetMacro(MaximumPixelRadius, double);
   ///@}
 

@@ -345,3 +345,24 @@ void vtkDeferredTemporalAntiAliasing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfHistoryResets: " << this->NumberOfHistoryResets << "\n";
   os << indent << "AllocatedBytes: " << this->GetAllocatedBytes() << "\n";
 }
+
+//------------------------------------------------------------------------------
+void vtkDeferredTemporalAntiAliasing::SetVelocityTolerance(double value)
+{
+  vtkDeferredPassUtilities::SetFinite(
+    this, "VelocityTolerance", this->VelocityTolerance, value, 0.0, 1e6);
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredTemporalAntiAliasing::SetDepthTolerance(double value)
+{
+  vtkDeferredPassUtilities::SetFinite(
+    this, "DepthTolerance", this->DepthTolerance, value, 0.0, 1e6);
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredTemporalAntiAliasing::SetCameraCutAngle(double value)
+{
+  vtkDeferredPassUtilities::SetFinite(
+    this, "CameraCutAngle", this->CameraCutAngle, value, 0.0, 180.0);
+}

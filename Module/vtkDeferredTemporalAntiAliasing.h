@@ -95,9 +95,9 @@ public:
    * pixel's, and its view depth within DepthTolerance (relative). Defaults
    * 0.5 pixel and 0.05.
    */
-  vtkSetClampMacro(VelocityTolerance, double, 0.0, 1e6);
+  virtual void SetVelocityTolerance(double value);
   vtkGetMacro(VelocityTolerance, double);
-  vtkSetClampMacro(DepthTolerance, double, 0.0, 1e6);
+  virtual void SetDepthTolerance(double value);
   vtkGetMacro(DepthTolerance, double);
   ///@}
 
@@ -117,7 +117,7 @@ public:
    * than this many degrees in one frame (default 45), or the point the
    * camera looks at was off last frame's screen.
    */
-  vtkSetClampMacro(CameraCutAngle, double, 0.0, 180.0);
+  virtual void SetCameraCutAngle(double value);
   vtkGetMacro(CameraCutAngle, double);
   ///@}
 

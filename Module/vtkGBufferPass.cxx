@@ -1048,3 +1048,18 @@ void vtkGBufferPass::PrintSelf(ostream& os, vtkIndent indent)
     os << "(none: lights and opaque props)\n";
   }
 }
+
+//------------------------------------------------------------------------------
+void vtkGBufferPass::SetVelocityDisplayScale(double value)
+{
+  vtkDeferredPassUtilities::SetFinite(
+    this, "VelocityDisplayScale", this->VelocityDisplayScale, value, 1e-6, 1e6);
+}
+
+//------------------------------------------------------------------------------
+void vtkGBufferPass::SetJitter(double x, double y)
+{
+  // A shift of up to a pixel either way (a jitter); anything else is not one.
+  vtkDeferredPassUtilities::SetFinite(this, "Jitter x", this->Jitter[0], x, -1.0, 1.0);
+  vtkDeferredPassUtilities::SetFinite(this, "Jitter y", this->Jitter[1], y, -1.0, 1.0);
+}

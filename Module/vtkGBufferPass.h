@@ -148,7 +148,7 @@ public:
    * Speed in pixels per frame shown fully saturated in the velocity display.
    * Default 16.
    */
-  vtkSetClampMacro(VelocityDisplayScale, double, 1e-6, 1e6);
+  virtual void SetVelocityDisplayScale(double value);
   vtkGetMacro(VelocityDisplayScale, double);
   ///@}
 
@@ -352,7 +352,8 @@ public:
    * imposters (no VTK position tag to shift at, or a surface computed per
    * fragment): readers rebuild their positions up to the jitter off.
    */
-  vtkSetVector2Macro(Jitter, double);
+  virtual void SetJitter(double x, double y);
+  void SetJitter(const double jitter[2]) { this->SetJitter(jitter[0], jitter[1]); }
   vtkGetVector2Macro(Jitter, double);
   ///@}
 

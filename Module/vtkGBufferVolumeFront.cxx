@@ -374,3 +374,10 @@ void vtkGBufferVolumeFront::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OpacityThreshold: " << this->OpacityThreshold << "\n";
   os << indent << "AllocatedBytes: " << this->GetAllocatedBytes() << "\n";
 }
+
+//------------------------------------------------------------------------------
+void vtkGBufferVolumeFront::SetOpacityThreshold(double value)
+{
+  vtkDeferredPassUtilities::SetFinite(
+    this, "OpacityThreshold", this->OpacityThreshold, value, 0.001, 1.0);
+}

@@ -52,7 +52,7 @@ public:
    * front. Default 0.3: where it hides a third of what lies behind (on
    * the carotid's faint volume 0.5 marks only its densest vessels).
    */
-  vtkSetClampMacro(OpacityThreshold, double, 0.001, 1.0);
+  virtual void SetOpacityThreshold(double value);
   vtkGetMacro(OpacityThreshold, double);
   ///@}
 

@@ -529,3 +529,9 @@ void vtkRadiusMotionBlurPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GBufferPass: " << this->GBufferPass << "\n";
   os << indent << "DelegatePass: " << this->DelegatePass << "\n";
 }
+
+//------------------------------------------------------------------------------
+void vtkRadiusMotionBlurPass::SetShutter(double value)
+{
+  vtkDeferredPassUtilities::SetFinite(this, "Shutter", this->Shutter, value, 0.0, 1.0);
+}

@@ -99,7 +99,7 @@ public:
   /**
    * Fraction of the frame interval the shutter is open. Default 0.5.
    */
-  vtkSetClampMacro(Shutter, double, 0.0, 1.0);
+  virtual void SetShutter(double value);
   vtkGetMacro(Shutter, double);
   ///@}
 
