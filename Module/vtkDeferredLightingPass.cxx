@@ -22,6 +22,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 #include "vtkTransform.h"
+#include "vtkWeakPointer.h"
 #include "vtk_glew.h"
 
 #include "vtkDeferredLightingFS.h"
@@ -106,6 +107,7 @@ class vtkDeferredLightingPass::vtkInternals
 {
 public:
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+  vtkWeakPointer<vtkWindow> LastWindow; // the window it last drew in
   vtkSmartPointer<vtkTextureObject> LightTexture;
   vtkSmartPointer<vtkTextureObject> TileTexture;
   vtkSmartPointer<vtkTextureObject> TileIndexTexture;
@@ -142,9 +144,12 @@ vtkDeferredLightingPass::vtkDeferredLightingPass()
 //------------------------------------------------------------------------------
 vtkDeferredLightingPass::~vtkDeferredLightingPass()
 {
-  if (this->Internals->Quad)
+  // Destroyed while its window lives (a renderer given another pass, say):
+  // give back what it holds, quietly. A window already gone took the GL
+  // objects with its context.
+  if (this->Internals->LastWindow)
   {
-    vtkErrorMacro("ReleaseGraphicsResources() was not called before destruction.");
+    this->ReleaseGraphicsResources(this->Internals->LastWindow);
   }
   if (this->GBufferPass)
   {
@@ -399,6 +404,7 @@ bool vtkDeferredLightingPass::RenderLighting(
   vtkInternals& internals = *this->Internals;
   vtkRenderer* ren = s->GetRenderer();
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  this->Internals->LastWindow = renWin;
   int viewport[4];
   vtkGBufferPass::GetRenderViewport(s, viewport);
   if (!renWin || !gbuffer || gbuffer->GetWidth() != viewport[2] ||

@@ -21,6 +21,7 @@
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
+#include "vtkWeakPointer.h"
 #include "vtk_glew.h"
 
 #include "vtkDeferredMotionTracker.h"
@@ -56,14 +57,17 @@ public:
   int Newest = 0;
   int AccumulatedFrames = 0;
   vtkTypeUInt64 AccumulatedFrame = 0; // the G-buffer's frame count then
-  vtkGBufferPass* AccumulatedGBuffer = nullptr;
+  // Weak: a G-buffer replaced and deleted since (a new one may take its
+  // address) is not read, nor taken for the one accumulated over.
+  vtkWeakPointer<vtkGBufferPass> AccumulatedGBuffer;
   double AccumulatedRadius = 0.0;
   vtkMTimeType AccumulatedMTime = 0;
   unsigned int NoiseFrame = 0;
-  vtkTextureObject* Result = nullptr; // the occlusion readers take: Targets[0] or History
-  int Size[2] = { 0, 0 };             // AO target
-  int GBufferSize[2] = { 0, 0 };      // G-buffer of the last computation
-  vtkGBufferPass* LastGBuffer = nullptr;
+  vtkTextureObject* Result = nullptr;         // the occlusion readers take: Targets[0] or History
+  int Size[2] = { 0, 0 };                     // AO target
+  int GBufferSize[2] = { 0, 0 };              // G-buffer of the last computation
+  vtkWeakPointer<vtkGBufferPass> LastGBuffer; // of the last computation
+  vtkWeakPointer<vtkWindow> LastWindow;       // the window it last drew in
   bool WarnedEmptyViewport = false;
 };
 
@@ -93,9 +97,12 @@ vtkDeferredSSAOPass::vtkDeferredSSAOPass()
 //------------------------------------------------------------------------------
 vtkDeferredSSAOPass::~vtkDeferredSSAOPass()
 {
-  if (this->Internals->Framebuffer)
+  // Destroyed while its window lives (a renderer given another pass, say):
+  // give back what it holds, quietly. A window already gone took the GL
+  // objects with its context.
+  if (this->Internals->LastWindow)
   {
-    vtkErrorMacro("ReleaseGraphicsResources() was not called before destruction.");
+    this->ReleaseGraphicsResources(this->Internals->LastWindow);
   }
   this->GBufferPass->Delete();
 }
@@ -131,6 +138,7 @@ bool vtkDeferredSSAOPass::ComputeAmbientOcclusion(
   vtkInternals& internals = *this->Internals;
   vtkRenderer* ren = s->GetRenderer();
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  internals.LastWindow = renWin;
   vtkTextureObject* viewDepth = gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH);
   vtkTextureObject* normals = gbuffer->GetChannelTexture(vtkGBufferPass::NORMAL);
   const int width = gbuffer->GetWidth();
@@ -537,9 +545,11 @@ vtkTypeInt64 vtkDeferredSSAOPass::GetAllocatedBytes()
 bool vtkDeferredSSAOPass::ReadAmbientOcclusion(vtkImageData* output)
 {
   vtkInternals& internals = *this->Internals;
-  if (!output || !internals.Result || !internals.LastGBuffer)
+  if (!output || !internals.Result || !internals.LastGBuffer ||
+    internals.LastGBuffer->GetWidth() != internals.GBufferSize[0] ||
+    internals.LastGBuffer->GetHeight() != internals.GBufferSize[1])
   {
-    vtkWarningMacro("ReadAmbientOcclusion: nothing computed yet.");
+    vtkWarningMacro("ReadAmbientOcclusion: nothing computed yet, or its G-buffer is gone.");
     return false;
   }
   vtkOpenGLRenderWindow* renWin =

@@ -42,6 +42,7 @@
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
+#include "vtkWeakPointer.h"
 #include "vtk_glew.h"
 
 #include "vtkGBufferCommon.h"
@@ -76,6 +77,7 @@ public:
   double ClippingRange[2] = { 0.0, 1.0 };
   bool WarnedEmptyViewport = false;
   std::set<std::string> WarnedMissingTags;
+  vtkWeakPointer<vtkWindow> LastWindow; // the window it last drew in
 
   vtkInternals() { this->DefaultGeometryPass = vtkDeferredPassUtilities::NewLightsAndOpaquePass(); }
 };
@@ -137,9 +139,12 @@ vtkGBufferPass::vtkGBufferPass()
 vtkGBufferPass::~vtkGBufferPass()
 {
   this->SetDelegatePass(nullptr);
-  if (this->Internals->Targets->GetFramebuffer() || this->Internals->DisplayQuad)
+  // Destroyed while its window lives (a renderer given another pass, say):
+  // give back what it holds, quietly. A window already gone took the GL
+  // objects with its context.
+  if (this->Internals->LastWindow)
   {
-    vtkErrorMacro("ReleaseGraphicsResources() was not called before destruction.");
+    this->ReleaseGraphicsResources(this->Internals->LastWindow);
   }
 }
 
@@ -350,6 +355,7 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
   {
     return;
   }
+  internals.LastWindow = renWin;
   vtkOpenGLState* ostate = renWin->GetState();
   const int width = viewport[2];
   const int height = viewport[3];

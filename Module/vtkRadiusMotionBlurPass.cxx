@@ -39,6 +39,7 @@ class vtkRadiusMotionBlurPass::vtkInternals
 {
 public:
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
+  vtkWeakPointer<vtkWindow> LastWindow; // the window it last drew in
   vtkSmartPointer<vtkTextureObject> Color;
   bool ColorIsFloat = false;
   vtkSmartPointer<vtkTextureObject> TileMax;
@@ -81,9 +82,12 @@ vtkRadiusMotionBlurPass::vtkRadiusMotionBlurPass()
 //------------------------------------------------------------------------------
 vtkRadiusMotionBlurPass::~vtkRadiusMotionBlurPass()
 {
-  if (this->Internals->Framebuffer)
+  // Destroyed while its window lives (a renderer given another pass, say):
+  // give back what it holds, quietly. A window already gone took the GL
+  // objects with its context.
+  if (this->Internals->LastWindow)
   {
-    vtkErrorMacro("ReleaseGraphicsResources() was not called before destruction.");
+    this->ReleaseGraphicsResources(this->Internals->LastWindow);
   }
   this->SetDelegatePass(nullptr);
   this->GBufferPass->Delete();
@@ -248,6 +252,7 @@ bool vtkRadiusMotionBlurPass::BlurFrame(
   vtkInternals& internals = *this->Internals;
   vtkRenderer* ren = s->GetRenderer();
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  this->Internals->LastWindow = renWin;
   int viewport[4];
   vtkGBufferPass::GetRenderViewport(s, viewport);
   const int w = viewport[2];
