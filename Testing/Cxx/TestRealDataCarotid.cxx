@@ -52,8 +52,11 @@ int TestRealDataCarotid(int argc, char* argv[])
   {
     vtkNew<vtkPropCollection> others;
     vtkCollectionSimpleIterator it;
-    renderer->GetActors()->InitTraversal(it);
-    while (vtkActor* actor = renderer->GetActors()->GetNextActor(it))
+    // One collection: GetActors() rebuilds it at each call (AddressSanitizer
+    // found the iterator reading a freed item).
+    vtkActorCollection* actors = renderer->GetActors();
+    actors->InitTraversal(it);
+    while (vtkActor* actor = actors->GetNextActor(it))
     {
       actor->VisibilityOff();
       others->AddItem(actor);
