@@ -57,6 +57,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestTemporalAntiAliasing.cxx,NO_VALID
   TestSetterGuards.cxx,NO_VALID
   TestReleaseOnDestruction.cxx,NO_VALID
+  TestGLFreeUnits.cxx,NO_VALID
   )
 vtk_test_cxx_executable(vtkDeferredCxxTests tests RENDERING_FACTORY)
 target_link_libraries(vtkDeferredCxxTests PRIVATE vtkDeferredReference)
