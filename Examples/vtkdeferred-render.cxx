@@ -28,7 +28,10 @@
 #include "vtkDeferredPipeline.h"
 #include "vtkImageData.h"
 #include "vtkImageDataGeometryFilter.h"
+#include "vtkLight.h"
 #include "vtkLookupTable.h"
+#include "vtkMath.h"
+#include "vtkMinimalStandardRandomSequence.h"
 #include "vtkMolecule.h"
 #include "vtkMoleculeMapper.h"
 #include "vtkNew.h"
@@ -56,8 +59,6 @@
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLStructuredGridReader.h"
 #include "vtkXMLUnstructuredGridReader.h"
-
-#include "vtkDeferredDemoScene.h" // AddColouredLights
 
 #include <sys/stat.h>
 
@@ -594,6 +595,50 @@ void AddData(const std::string& path, vtkDataObject* data, const Options& option
   renderer->AddActor(actor);
 }
 
+// A dim headlight and `count` coloured point lights at random places in the
+// data's bounds (grown by a tenth), each at full strength a quarter of
+// their diagonal away (quadratic attenuation), together about three lights.
+void AddLights(vtkRenderer* renderer, int count)
+{
+  double bounds[6];
+  renderer->ComputeVisiblePropBounds(bounds);
+  if (!vtkMath::AreBoundsInitialized(bounds))
+  {
+    return;
+  }
+  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  renderer->RemoveAllLights();
+  vtkNew<vtkLight> head;
+  head->SetLightTypeToHeadlight();
+  head->SetIntensity(0.3);
+  renderer->AddLight(head);
+  vtkNew<vtkMinimalStandardRandomSequence> random;
+  random->SetSeed(3);
+  const double reach = 0.25 * std::max(diagonal, 1e-30);
+  for (int i = 0; i < count; ++i)
+  {
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToSceneLight();
+    light->SetPositional(true);
+    light->SetConeAngle(180);
+    double rgb[3];
+    vtkMath::HSVToRGB(random->GetNextRangeValue(0, 1), 0.8, 1.0, rgb, rgb + 1, rgb + 2);
+    light->SetColor(rgb);
+    double position[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      const double grow = 0.1 * (bounds[2 * k + 1] - bounds[2 * k]);
+      position[k] = random->GetNextRangeValue(bounds[2 * k] - grow, bounds[2 * k + 1] + grow);
+    }
+    light->SetPosition(position);
+    light->SetAttenuationValues(0.0, 0.0, 1.0 / (reach * reach));
+    light->SetIntensity(std::min(1.0, 3.0 / count)); // together about three full lights
+    renderer->AddLight(light);
+  }
+}
+
 void WritePNG(vtkRenderWindow* window, const std::string& path)
 {
   vtkNew<vtkWindowToImageFilter> capture;
@@ -645,7 +690,7 @@ int main(int argc, char* argv[])
   }
   if (options.Lights > 0)
   {
-    vtkDeferredDemo::AddColouredLights(renderer, options.Lights);
+    AddLights(renderer, options.Lights);
   }
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);

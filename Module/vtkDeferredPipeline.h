@@ -1,7 +1,7 @@
 /**
  * @class   vtkDeferredPipeline
- * @brief   Deferred lighting, SSAO and motion blur in one render pass that runs only what a frame
- * needs.
+ * @brief   Deferred lighting, SSAO, motion blur and temporal anti-aliasing in one render pass
+ * that runs only what a frame needs.
  *
  * vtkDeferredPipeline is the one pass an application sets on a renderer:
  *
