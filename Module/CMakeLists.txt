@@ -6,6 +6,7 @@ set(classes
   vtkDeferredPropCompositor
   vtkDeferredSSAOPass
   vtkDeferredTemporalAntiAliasing
+  vtkGBufferCodec
   vtkGBufferDeformation
   vtkGBufferForwardDepth
   vtkGBufferPass

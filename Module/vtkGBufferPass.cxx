@@ -3,6 +3,7 @@
 #include "vtkDeferredMotionTracker.h"
 #include "vtkDeferredPassUtilities.h"
 #include "vtkDeferredPropCompositor.h"
+#include "vtkGBufferCodec.h"
 #include "vtkGBufferDeformation.h"
 #include "vtkGBufferForwardDepth.h"
 #include "vtkGBufferShaderInjection.h"
@@ -820,17 +821,8 @@ vtkOpenGLFramebufferObject* vtkGBufferPass::GetFramebuffer()
 void vtkGBufferPass::ReconstructViewPosition(
   double x, double y, double depth, double position[3]) const
 {
-  // C++ twin of gbReconstructPositionVC() in vtkGBufferCommon.glsl.
-  const double* p = this->Internals->DrawnProjection->GetData();
-  const double ndcX = 2.0 * x / std::max(this->Size[0], 1) - 1.0;
-  const double ndcY = 2.0 * y / std::max(this->Size[1], 1) - 1.0;
-  const double z = -depth;
-  const double w = p[14] * z + p[15];
-  const double vy = (ndcY * w - p[6] * z - p[7]) / p[5];
-  const double vx = (ndcX * w - p[1] * vy - p[2] * z - p[3]) / p[0];
-  position[0] = vx;
-  position[1] = vy;
-  position[2] = z;
+  vtkGBufferCodec::ReconstructViewPosition(this->Internals->DrawnProjection->GetData(),
+    this->Size[0], this->Size[1], x, y, depth, position);
 }
 
 //------------------------------------------------------------------------------
@@ -844,26 +836,9 @@ vtkSmartPointer<vtkFloatArray> NewArray(const char* name, int components, vtkIdT
   array->SetNumberOfTuples(tuples);
   return array;
 }
-
-// C++ twin of gbDecodeNormal() in vtkGBufferCommon.glsl.
-void DecodeNormal(float ex, float ey, float n[3])
-{
-  const float fx = ex * 2.f - 1.f;
-  const float fy = ey * 2.f - 1.f;
-  n[0] = fx;
-  n[1] = fy;
-  n[2] = 1.f - std::abs(fx) - std::abs(fy);
-  const float t = std::max(-n[2], 0.f);
-  n[0] -= t * (n[0] >= 0.f ? 1.f : -1.f);
-  n[1] -= t * (n[1] >= 0.f ? 1.f : -1.f);
-  const float length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-  for (int i = 0; i < 3; ++i)
-  {
-    n[i] /= length;
-  }
-}
 }
 
+//------------------------------------------------------------------------------
 bool vtkGBufferPass::ReadChannel(int channel, vtkImageData* output)
 {
   if (!output)
@@ -920,11 +895,12 @@ bool vtkGBufferPass::ReadChannel(int channel, vtkImageData* output)
     {
       const std::vector<float> encoded = read(vtkGBufferTargets::NORMAL, 2);
       auto normals = NewArray("Normal", 3, n);
-      float v[3];
       for (vtkIdType i = 0; i < n; ++i)
       {
-        DecodeNormal(encoded[2 * i], encoded[2 * i + 1], v);
-        normals->SetTypedTuple(i, v);
+        const double e[2] = { encoded[2 * i], encoded[2 * i + 1] };
+        double v[3];
+        vtkGBufferCodec::DecodeNormal(e, v);
+        normals->SetTuple(i, v);
       }
       pd->SetScalars(normals);
       break;

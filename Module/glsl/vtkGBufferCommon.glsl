@@ -1,7 +1,7 @@
 // vtkGBufferCommon.glsl
 // Encodings shared by the G-buffer writer (vtkGBufferPass's mapper shader
 // replacements) and every pass that reads the G-buffer. Keep the C++ twins in
-// vtkGBufferPass.cxx (DecodeNormal, ReconstructViewPosition) in step.
+// vtkGBufferCodec (EncodeNormal, DecodeNormal, ReconstructViewPosition) in step.
 
 // The MATERIAL channel's alpha: the specular power of a fragment the
 // deferred lighting lights (>= 0), -1 for one VTK draws unlit (lighting
@@ -21,14 +21,14 @@ vec2 gbSignNotZero(vec2 v)
 
 // Octahedral encoding of a view-space normal into [0,1]^2 (Cigolle et al.
 // 2014). Stored in RG16 unorm this keeps the angle within 0.005 degree.
-// A zero-length or NaN normal is stored as (0,0,1), facing the camera, so
+// A zero-length, NaN or infinite normal is stored as (0,0,1), facing the camera, so
 // that readers never see NaN.
 vec2 gbEncodeNormal(vec3 n)
 {
   // Written with selects rather than branches: this runs for every fragment
   // of every opaque prop.
   float l1 = abs(n.x) + abs(n.y) + abs(n.z);
-  bool usable = l1 > 1e-30; // false for zero length and NaN
+  bool usable = l1 > 1e-30 && l1 < 1e30; // false for zero length, NaN and infinite
   vec2 p = n.xy / (usable ? l1 : 1.0);
   vec2 folded = (1.0 - abs(p.yx)) * gbSignNotZero(p);
   p = n.z < 0.0 ? folded : p;

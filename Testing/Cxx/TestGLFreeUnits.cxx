@@ -2,16 +2,25 @@
 // culling uses (where a light's largest contribution falls to 1/512, VTK's
 // attenuation 1 / (a0 + a1 d + a2 d^2)), with directional, unattenuated,
 // negative and negligible lights; and the anti-aliasing's Halton jitter
-// sequence against its closed form. (The motion tracker has its own
+// sequence against its closed form; the G-buffer's octahedral normal codec
+// (through the RG16 storage) and its position reconstruction for
+// perspective, parallel and off-axis projections, with the twins of
+// vtkGBufferCommon.glsl in vtkGBufferCodec. (The motion tracker has its own
 // GL-free test, TestDeferredMotionTracker.)
 #include "vtkGBufferTestUtilities.h"
 
+#include "vtkCamera.h"
 #include "vtkDeferredLightingPass.h"
 #include "vtkDeferredTemporalAntiAliasing.h"
+#include "vtkGBufferCodec.h"
 #include "vtkLight.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
 
 #include <cmath>
+#include <iostream>
 #include <limits>
+#include <string>
 
 int TestGLFreeUnits(int, char*[])
 {
@@ -69,5 +78,127 @@ int TestGLFreeUnits(int, char*[])
   double j[2];
   taa->GetJitter(j);
   check(j[0] == 0.0 && j[1] == 0.0, "a sequence of one does not jitter");
+
+  // The normal codec, through 16-bit unsigned normalized storage (RG16):
+  // directions spread over the sphere (a Fibonacci lattice), the axes, the
+  // octahedron's folds, and lengths far from 1.
+  double worstAngle = 0.0;
+  const auto angleOf = [](const double a[3], const double b[3])
+  {
+    const double c = vtkMath::Dot(a, b) / (vtkMath::Norm(a) * vtkMath::Norm(b));
+    return vtkMath::DegreesFromRadians(std::acos(std::min(std::max(c, -1.0), 1.0)));
+  };
+  const auto roundTrip = [&](const double n[3])
+  {
+    double e[2];
+    vtkGBufferCodec::EncodeNormal(n, e);
+    for (double& v : e)
+    {
+      v = std::round(v * 65535.0) / 65535.0;
+    }
+    double d[3];
+    vtkGBufferCodec::DecodeNormal(e, d);
+    worstAngle = std::max(worstAngle, angleOf(n, d));
+    return std::abs(vtkMath::Norm(d) - 1.0) < 1e-12;
+  };
+  bool unit = true;
+  const int count = 20000;
+  for (int i = 0; i < count; ++i)
+  {
+    const double z = 1.0 - (2.0 * i + 1.0) / count;
+    const double r = std::sqrt(1.0 - z * z);
+    const double phi = i * vtkMath::Pi() * (3.0 - std::sqrt(5.0));
+    const double n[3] = { r * std::cos(phi), r * std::sin(phi), z };
+    unit = roundTrip(n) && unit;
+  }
+  const double special[][3] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 },
+    { 0, 0, -1 }, { 1, 1, 0 }, { -1, 1, -1e-9 }, { 3e7, -4e7, 5e7 }, { 0.5, -0.5, -1e-12 } };
+  for (const auto& n : special)
+  {
+    const double before = worstAngle;
+    unit = roundTrip(n) && unit;
+    if (worstAngle > before && worstAngle > 0.005)
+    {
+      std::cout << "  worst at (" << n[0] << ", " << n[1] << ", " << n[2] << ")\n";
+    }
+  }
+  std::cout << "normal codec: worst angle after RG16 storage " << worstAngle << " degree\n";
+  check(unit, "decoded normals have unit length");
+  check(worstAngle < 0.005, "the normal survives RG16 storage within 0.005 degree");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  const double degenerate[][3] = { { 0, 0, 0 }, { 1e-31, 0, -1e-31 }, { nan, 0, 1 }, { 0, nan, 0 },
+    { inf, 0, 0 }, { inf, -inf, 1 } };
+  bool camera = true;
+  for (const auto& n : degenerate)
+  {
+    double e[2];
+    double d[3];
+    vtkGBufferCodec::EncodeNormal(n, e);
+    vtkGBufferCodec::DecodeNormal(e, d);
+    camera = camera && e[0] == 0.5 && e[1] == 0.5 && d[2] == 1.0;
+  }
+  check(camera, "zero, NaN and infinite normals face the camera");
+  const double outside[2] = { -3.0, nan };
+  double clamped[3];
+  vtkGBufferCodec::DecodeNormal(outside, clamped);
+  check(std::isfinite(clamped[0]) && std::isfinite(clamped[1]) && std::isfinite(clamped[2]),
+    "an encoding outside [0,1] or NaN decodes to a finite normal");
+
+  // Position reconstruction: project known view-space points with VTK's
+  // own projection, then rebuild them from their pixel and view depth.
+  struct Projection
+  {
+    const char* Name;
+    bool Parallel;
+    double WindowCenter[2];
+    double Near, Far;
+  };
+  const double nearFar[][2] = { { 0.1, 100 }, { 1e-3, 1e7 } };
+  for (const Projection& c : { Projection{ "perspective", false, { 0, 0 }, 0, 0 },
+         Projection{ "parallel", true, { 0, 0 }, 0, 0 },
+         Projection{ "off-axis", false, { 0.3, -0.2 }, 0, 0 } })
+  {
+    for (const auto& range : nearFar)
+    {
+      vtkNew<vtkCamera> cam;
+      cam->SetParallelProjection(c.Parallel);
+      cam->SetParallelScale(3.0);
+      cam->SetViewAngle(40);
+      cam->SetWindowCenter(c.WindowCenter[0], c.WindowCenter[1]);
+      cam->SetClippingRange(range[0], range[1]);
+      const int width = 400;
+      const int height = 300;
+      vtkMatrix4x4* m =
+        cam->GetProjectionTransformMatrix(static_cast<double>(width) / height, -1, 1);
+      double worst = 0.0;
+      for (const double depth : { 0.5, 2.0, 17.0, 90.0 })
+      {
+        for (const double fx : { -0.9, -0.3, 0.0, 0.45, 0.8 })
+        {
+          for (const double fy : { -0.7, 0.1, 0.6 })
+          {
+            // A view-space point at that depth whose ndc is (fx, fy).
+            double p[3] = { 0, 0, -depth };
+            const double* e = m->GetData();
+            const double w = e[14] * p[2] + e[15];
+            p[1] = (fy * w - e[6] * p[2] - e[7]) / e[5];
+            p[0] = (fx * w - e[1] * p[1] - e[2] * p[2] - e[3]) / e[0];
+            const double in[4] = { p[0], p[1], p[2], 1.0 };
+            double clip[4];
+            m->MultiplyPoint(in, clip);
+            const double px = (clip[0] / clip[3] + 1.0) * 0.5 * width;
+            const double py = (clip[1] / clip[3] + 1.0) * 0.5 * height;
+            double q[3];
+            vtkGBufferCodec::ReconstructViewPosition(e, width, height, px, py, depth, q);
+            worst = std::max(worst, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)) / depth);
+          }
+        }
+      }
+      std::cout << c.Name << " near " << range[0] << " far " << range[1]
+                << ": worst relative position error " << worst << "\n";
+      check(worst < 1e-12, (std::string(c.Name) + ": the position is the projected one").c_str());
+    }
+  }
   return check.ExitCode();
 }
