@@ -1,5 +1,6 @@
 set(classes
   vtkDeferredFrameReport
+  vtkDeferredLightBinning
   vtkDeferredLightingPass
   vtkDeferredMotionTracker
   vtkDeferredPipeline

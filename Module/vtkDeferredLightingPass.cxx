@@ -3,6 +3,7 @@
 #include "vtkDeferredPassUtilities.h"
 
 #include "vtkCamera.h"
+#include "vtkDeferredLightBinning.h"
 #include "vtkDeferredSSAOPass.h"
 #include "vtkGBufferPass.h"
 #include "vtkLight.h"
@@ -50,51 +51,6 @@ struct LightRecord
   double PositionVC[3];
 };
 
-// Normalized device x and y bounds of the projection of a sphere (centre c,
-// radius r, view coordinates, in front of the camera) by VTK's projection p
-// (row-major). For a perspective projection the extremes of x / -z lie on
-// the tangents from the eye to the sphere's outline in the xz plane (and
-// likewise for y), which is tighter than projecting a bounding box.
-void SphereBounds(const double* p, const double* c, double r, double lo[2], double hi[2])
-{
-  const bool perspective = p[14] != 0.0;
-  for (int k = 0; k < 2; ++k)
-  {
-    const double scale = p[5 * k];     // P00 or P11
-    const double shear = p[4 * k + 2]; // P02 or P12 (off-axis projections)
-    if (!perspective)
-    {
-      const double centre = scale * c[k] + shear * c[2] + p[4 * k + 3];
-      const double extent = std::abs(scale) * r + std::abs(shear) * r;
-      lo[k] = centre - extent;
-      hi[k] = centre + extent;
-      continue;
-    }
-    const double a = c[k];
-    const double b = c[2];
-    const double d = std::sqrt(a * a + b * b);
-    lo[k] = -VTK_DOUBLE_MAX;
-    hi[k] = VTK_DOUBLE_MAX;
-    if (d <= r)
-    {
-      continue; // the eye is inside: everything
-    }
-    const double alpha = std::asin(r / d);
-    const double theta = std::atan2(a, -b); // angle from the view axis (-z)
-    const double halfPi = 2.0 * std::atan(1.0);
-    // Tangent directions at theta -/+ alpha; beyond 90 degrees the bound is
-    // unlimited on that side.
-    if (theta - alpha > -halfPi)
-    {
-      lo[k] = scale * std::tan(theta - alpha) - shear;
-    }
-    if (theta + alpha < halfPi)
-    {
-      hi[k] = scale * std::tan(theta + alpha) - shear;
-    }
-  }
-}
-
 void Upload(vtkTextureObject* texture, int width, int height, int components, float* data)
 {
   static const unsigned int formats[5] = { 0, GL_R32F, GL_RG32F, GL_RGB32F, GL_RGBA32F };
@@ -113,7 +69,7 @@ public:
   vtkSmartPointer<vtkTextureObject> TileIndexTexture;
   std::vector<LightRecord> Lights;
   std::vector<float> LightTexels;
-  std::vector<std::vector<int>> TileLights;
+  vtkNew<vtkDeferredLightBinning> Binning;
   std::vector<float> TileRanges;
   std::vector<float> TileIndices;
   int Complexity = 0;
@@ -288,70 +244,38 @@ void vtkDeferredLightingPass::UpdateLights(
 
   // Bin ranged lights into screen tiles by the projected bounds of their
   // sphere of influence.
-  this->NumberOfTiledLights = 0;
-  this->NumberOfTileEntries = 0;
-  const int tile = std::max(this->TileSize, 1);
-  internals.TilesX = tiling ? (width + tile - 1) / tile : 1;
-  internals.TilesY = tiling ? (height + tile - 1) / tile : 1;
-  internals.TileLights.assign(static_cast<size_t>(internals.TilesX) * internals.TilesY, {});
+  vtkDeferredLightBinning* binning = internals.Binning;
+  binning->RemoveAllLights();
   if (tiling)
   {
-    vtkNew<vtkMatrix4x4> projectionMatrix;
-    gbuffer->GetProjectionMatrix(projectionMatrix);
-    const double* p = projectionMatrix->GetData();
-    double clipping[2];
-    camera->GetClippingRange(clipping);
     for (int i = this->NumberOfGlobalLights; i < this->NumberOfLights; ++i)
     {
-      const LightRecord& light = internals.Lights[i];
-      const double r = light.Range;
-      const double* c = light.PositionVC;
-      if (r <= 0.0 || c[2] - r > -clipping[0] || c[2] + r < -clipping[1])
-      {
-        continue; // negligible, or wholly outside the clipping range
-      }
-      int box[4] = { 0, 0, internals.TilesX - 1, internals.TilesY - 1 };
-      if (c[2] + r < -clipping[0])
-      {
-        // In front of the near plane: exact bounds of the projected sphere.
-        double lo[2];
-        double hi[2];
-        SphereBounds(p, c, r, lo, hi);
-        const int size[2] = { width, height };
-        const int tiles[2] = { internals.TilesX, internals.TilesY };
-        bool visible = true;
-        for (int k = 0; k < 2; ++k)
-        {
-          const double first = std::floor((lo[k] * 0.5 + 0.5) * size[k] / tile);
-          const double last = std::floor((hi[k] * 0.5 + 0.5) * size[k] / tile);
-          visible = visible && last >= 0.0 && first < tiles[k];
-          box[k] = static_cast<int>(std::max(first, 0.0));
-          box[k + 2] = static_cast<int>(std::min(last, tiles[k] - 1.0));
-        }
-        if (!visible)
-        {
-          continue;
-        }
-      }
-      ++this->NumberOfTiledLights;
-      for (int ty = box[1]; ty <= box[3]; ++ty)
-      {
-        for (int tx = box[0]; tx <= box[2]; ++tx)
-        {
-          internals.TileLights[static_cast<size_t>(ty) * internals.TilesX + tx].push_back(i);
-        }
-      }
+      binning->AddLight(internals.Lights[i].PositionVC, internals.Lights[i].Range, i);
     }
   }
-  internals.TileRanges.assign(internals.TileLights.size() * 2, 0.f);
+  vtkNew<vtkMatrix4x4> projectionMatrix;
+  gbuffer->GetProjectionMatrix(projectionMatrix);
+  double clipping[2];
+  camera->GetClippingRange(clipping);
+  binning->Bin(projectionMatrix->GetData(), clipping, tiling ? width : 1, tiling ? height : 1,
+    tiling ? this->TileSize : 1);
+  internals.TilesX = binning->GetNumberOfTilesX();
+  internals.TilesY = binning->GetNumberOfTilesY();
+  this->NumberOfTiledLights = binning->GetNumberOfBinnedLights();
+  internals.TileRanges.assign(static_cast<size_t>(internals.TilesX) * internals.TilesY * 2, 0.f);
   internals.TileIndices.clear();
-  for (size_t t = 0; t < internals.TileLights.size(); ++t)
+  for (int ty = 0; ty < internals.TilesY; ++ty)
   {
-    internals.TileRanges[2 * t] = static_cast<float>(internals.TileIndices.size());
-    internals.TileRanges[2 * t + 1] = static_cast<float>(internals.TileLights[t].size());
-    for (int light : internals.TileLights[t])
+    for (int tx = 0; tx < internals.TilesX; ++tx)
     {
-      internals.TileIndices.push_back(static_cast<float>(light));
+      const size_t t = static_cast<size_t>(ty) * internals.TilesX + tx;
+      const int n = binning->GetNumberOfTileLights(tx, ty);
+      internals.TileRanges[2 * t] = static_cast<float>(internals.TileIndices.size());
+      internals.TileRanges[2 * t + 1] = static_cast<float>(n);
+      for (int k = 0; k < n; ++k)
+      {
+        internals.TileIndices.push_back(static_cast<float>(binning->GetTileLight(tx, ty, k)));
+      }
     }
   }
   this->NumberOfTileEntries = static_cast<int>(internals.TileIndices.size());

@@ -1,6 +1,6 @@
 // CPU parts tested without a window or GL: the light range that tiled
-// culling uses (where a light's largest contribution falls to 1/512, VTK's
-// attenuation 1 / (a0 + a1 d + a2 d^2)), with directional, unattenuated,
+// culling uses and its tile binning (conservative and tight) (where a light's largest contribution
+// falls to 1/512, VTK's attenuation 1 / (a0 + a1 d + a2 d^2)), with directional, unattenuated,
 // negative and negligible lights; and the anti-aliasing's Halton jitter
 // sequence against its closed form; the G-buffer's octahedral normal codec
 // (through the RG16 storage) and its position reconstruction for
@@ -10,6 +10,7 @@
 #include "vtkGBufferTestUtilities.h"
 
 #include "vtkCamera.h"
+#include "vtkDeferredLightBinning.h"
 #include "vtkDeferredLightingPass.h"
 #include "vtkDeferredTemporalAntiAliasing.h"
 #include "vtkGBufferCodec.h"
@@ -17,9 +18,12 @@
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 
+#include <array>
+#include <climits>
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <random>
 #include <string>
 
 int TestGLFreeUnits(int, char*[])
@@ -200,5 +204,142 @@ int TestGLFreeUnits(int, char*[])
       check(worst < 1e-12, (std::string(c.Name) + ": the position is the projected one").c_str());
     }
   }
+
+  // Tile binning: every tile a light's sphere covers lists it (sampled on
+  // the sphere's surface), and the listed box is the sampled one within a
+  // tile on each side.
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  int missing = 0;
+  int loose = 0;
+  int binned = 0;
+  for (const bool parallel : { false, true })
+  {
+    for (const double centerX : { 0.0, 0.35 })
+    {
+      vtkNew<vtkCamera> cam;
+      cam->SetParallelProjection(parallel);
+      cam->SetParallelScale(6.0);
+      cam->SetWindowCenter(centerX, 0.0);
+      cam->SetClippingRange(0.5, 60.0);
+      const int width = 320;
+      const int height = 200;
+      const int tile = 16;
+      vtkMatrix4x4* m =
+        cam->GetProjectionTransformMatrix(static_cast<double>(width) / height, -1, 1);
+      vtkNew<vtkDeferredLightBinning> binning;
+      std::vector<std::array<double, 4>> spheres;
+      for (int i = 0; i < 60; ++i)
+      {
+        const double z = -(3.0 + 20.0 * (uniform(random) + 1.0));
+        const double c[3] = { 12.0 * uniform(random), 8.0 * uniform(random), z };
+        const double r = 0.2 + 2.0 * (uniform(random) + 1.0);
+        spheres.push_back({ c[0], c[1], c[2], r });
+        binning->AddLight(c, r, i);
+      }
+      double clipping[2];
+      cam->GetClippingRange(clipping);
+      binning->Bin(m->GetData(), clipping, width, height, tile);
+      binned += binning->GetNumberOfBinnedLights();
+      for (int i = 0; i < static_cast<int>(spheres.size()); ++i)
+      {
+        const auto& sp = spheres[i];
+        int sampled[4] = { INT_MAX, INT_MAX, INT_MIN, INT_MIN };
+        for (int k = 0; k < 4000; ++k)
+        {
+          const double zs = 1.0 - (2.0 * k + 1.0) / 4000;
+          const double rs = std::sqrt(1.0 - zs * zs);
+          const double phi = k * vtkMath::Pi() * (3.0 - std::sqrt(5.0));
+          const double in[4] = { sp[0] + sp[3] * rs * std::cos(phi),
+            sp[1] + sp[3] * rs * std::sin(phi), sp[2] + sp[3] * zs, 1.0 };
+          if (-in[2] < clipping[0] || -in[2] > clipping[1])
+          {
+            continue;
+          }
+          double clip[4];
+          m->MultiplyPoint(in, clip);
+          const int tx =
+            static_cast<int>(std::floor((clip[0] / clip[3] * 0.5 + 0.5) * width / tile));
+          const int ty =
+            static_cast<int>(std::floor((clip[1] / clip[3] * 0.5 + 0.5) * height / tile));
+          // The sampled box, unclipped (the listed box bounds the whole
+          // sphere, clipped to the image afterwards).
+          sampled[0] = std::min(sampled[0], tx);
+          sampled[1] = std::min(sampled[1], ty);
+          sampled[2] = std::max(sampled[2], tx);
+          sampled[3] = std::max(sampled[3], ty);
+          if (tx < 0 || ty < 0 || tx >= binning->GetNumberOfTilesX() ||
+            ty >= binning->GetNumberOfTilesY())
+          {
+            continue;
+          }
+          bool listed = false;
+          for (int l = 0; l < binning->GetNumberOfTileLights(tx, ty); ++l)
+          {
+            listed = listed || binning->GetTileLight(tx, ty, l) == i;
+          }
+          missing += listed ? 0 : 1;
+        }
+        // The listed box.
+        int listedBox[4] = { binning->GetNumberOfTilesX(), binning->GetNumberOfTilesY(), -1, -1 };
+        for (int ty = 0; ty < binning->GetNumberOfTilesY(); ++ty)
+        {
+          for (int tx = 0; tx < binning->GetNumberOfTilesX(); ++tx)
+          {
+            for (int l = 0; l < binning->GetNumberOfTileLights(tx, ty); ++l)
+            {
+              if (binning->GetTileLight(tx, ty, l) == i)
+              {
+                listedBox[0] = std::min(listedBox[0], tx);
+                listedBox[1] = std::min(listedBox[1], ty);
+                listedBox[2] = std::max(listedBox[2], tx);
+                listedBox[3] = std::max(listedBox[3], ty);
+              }
+            }
+          }
+        }
+        const int lastTile[2] = { binning->GetNumberOfTilesX() - 1,
+          binning->GetNumberOfTilesY() - 1 };
+        const bool inside = sampled[2] >= 0 && sampled[3] >= 0 && sampled[0] <= lastTile[0] &&
+          sampled[1] <= lastTile[1];
+        for (int k = 0; k < 2; ++k)
+        {
+          sampled[k] = std::max(sampled[k], 0);
+          sampled[k + 2] = std::min(sampled[k + 2], lastTile[k]);
+        }
+        if (inside && sp[2] + sp[3] < -clipping[0])
+        {
+          for (int k = 0; k < 2; ++k)
+          {
+            const bool isLoose =
+              sampled[k] - listedBox[k] > 1 || listedBox[k + 2] - sampled[k + 2] > 1;
+            loose += isLoose ? 1 : 0;
+            if (isLoose)
+            {
+              std::cout << "  loose: parallel " << parallel << " centre " << centerX << " axis "
+                        << k << " sampled " << sampled[k] << ".." << sampled[k + 2] << " listed "
+                        << listedBox[k] << ".." << listedBox[k + 2] << " sphere " << sp[0] << " "
+                        << sp[1] << " " << sp[2] << " r " << sp[3] << "\n";
+            }
+          }
+        }
+      }
+    }
+  }
+  std::cout << "tile binning: " << binned << " lights binned, " << missing
+            << " covered tiles missing a light, " << loose << " loose bounds\n";
+  check(binned > 100, "the test scene bins lights");
+  check(missing == 0, "binning is conservative: every covered tile lists the light");
+  check(loose == 0, "binning is tight: the listed box is the covered one within a tile");
+  vtkNew<vtkDeferredLightBinning> odd;
+  const double nanCenter[3] = { nan, 0, -5 };
+  const double behind[3] = { 0, 0, 10 };
+  odd->AddLight(nanCenter, 1.0, 0);
+  odd->AddLight(behind, 1.0, 1);
+  const double identity[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, -0.2, 0, 0, -1, 0 };
+  const double range[2] = { 0.1, 100 };
+  odd->Bin(identity, range, 1, 1, 0);
+  check(odd->GetNumberOfTilesX() == 1 && odd->GetNumberOfBinnedLights() == 0,
+    "a NaN light and one behind the eye are left out; a 1x1 image has one tile");
   return check.ExitCode();
 }
