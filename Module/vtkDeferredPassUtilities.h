@@ -19,6 +19,7 @@
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
+#include "vtkTextureUnitManager.h"
 #include "vtk_glew.h"
 
 #include <algorithm>
@@ -62,15 +63,36 @@ inline vtkSmartPointer<vtkSequencePass> NewLightsAndOpaquePass()
   return sequence;
 }
 
+/// Texture units a frame of the module needs at most at once (the lighting
+/// pass reads seven textures; GL 3.2 guarantees 16).
+constexpr int MinimumTextureUnits = 8;
+
 /// The OpenGL window and pixel rectangle (GetRenderViewport()) a state
-/// draws into, or nullptr when there is no OpenGL window or the rectangle
-/// is empty; then `pass` warns once until a frame can be drawn again.
+/// draws into, or nullptr when there is no OpenGL window, the rectangle is
+/// empty, or the window has too few texture units (VTK 9.1 leaves none after
+/// the window's own ReleaseGraphicsResources()); then `pass` warns once
+/// until a frame can be drawn again.
 inline vtkOpenGLRenderWindow* BeginFrame(
   vtkObject* pass, const vtkRenderState* s, int viewport[4], bool& warned)
 {
   vtkOpenGLRenderWindow* renWin =
     vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
   vtkGBufferPass::GetRenderViewport(s, viewport);
+  vtkTextureUnitManager* units = renWin ? renWin->GetTextureUnitManager() : nullptr;
+  const int unitCount = units ? units->GetNumberOfTextureUnits() : 0;
+  if (renWin && viewport[2] > 0 && viewport[3] > 0 && unitCount < MinimumTextureUnits)
+  {
+    if (!warned)
+    {
+      vtkWarningWithObjectMacro(pass,
+        "The render window has " << unitCount << " texture units (VTK 9.1 leaves none after "
+                                 << "the window's ReleaseGraphicsResources(), and its own drawing "
+                                 << "there is wrong too); " << pass->GetClassName()
+                                 << " draws nothing in it.");
+      warned = true;
+    }
+    return nullptr;
+  }
   if (!renWin || viewport[2] < 1 || viewport[3] < 1)
   {
     if (!warned)

@@ -62,7 +62,8 @@ struct RendererState
   vtkSmartPointer<vtkDeferredTemporalAntiAliasing> AntiAliasing;
   int StillFrames = 0;
   bool TrackedLastFrame = false;
-  bool LastFrameBlurred = false; // for the blur's HoldMotion
+  bool LastFrameBlurred = false;    // for the blur's HoldMotion
+  bool WarnedEmptyViewport = false; // per renderer: another's frames do not re-arm it
 };
 
 // One stage of the frame: its report entry and its GPU timer.
@@ -89,7 +90,6 @@ public:
   std::vector<StageTimer> Timers;
   vtkWeakPointer<vtkOpenGLRenderWindow> TimerWindow;
   bool TimersPending = false;
-  bool WarnedEmptyViewport = false;
   std::set<std::string> WarnedForward; // props described once
 
   vtkInternals()
@@ -318,16 +318,16 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
 
   vtkRenderer* ren = s->GetRenderer();
   int viewport[4];
+  RendererState& state = internals.StateOf(ren);
   vtkOpenGLRenderWindow* renWin =
-    vtkDeferredPassUtilities::BeginFrame(this, s, viewport, internals.WarnedEmptyViewport);
+    vtkDeferredPassUtilities::BeginFrame(this, s, viewport, state.WarnedEmptyViewport);
   if (!renWin)
   {
-    report->AddStage("G-buffer", false, "empty viewport");
-    internals.StateOf(ren).TrackedLastFrame = false; // the next frame starts afresh
+    report->AddStage("G-buffer", false, "nothing to draw into (see the warning)");
+    state.TrackedLastFrame = false; // the next frame starts afresh
     return;
   }
 
-  RendererState& state = internals.StateOf(ren);
   internals.Current = &state;
   vtkGBufferPass* gbuffer = state.GBuffer;
   vtkDeferredMotionTracker* tracker = gbuffer->GetMotionTracker();

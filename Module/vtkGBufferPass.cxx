@@ -77,6 +77,7 @@ public:
   vtkSmartPointer<vtkSequencePass> DefaultGeometryPass;
   double ClippingRange[2] = { 0.0, 1.0 };
   bool WarnedEmptyViewport = false;
+  bool WarnedTargets = false;
   std::set<std::string> WarnedMissingTags;
   vtkWeakPointer<vtkWindow> LastWindow; // the window it last drew in
 
@@ -361,6 +362,38 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
   const int width = viewport[2];
   const int height = viewport[3];
 
+  // The targets first: a frame they cannot hold changes nothing else (the
+  // tracker does not advance), and readers see an empty G-buffer rather
+  // than last frame's.
+  int wanted = this->Channels;
+  if (this->DisplayEnabled)
+  {
+    wanted |= 1 << this->DisplayChannel;
+  }
+  ostate->PushFramebufferBindings();
+  bool layoutChanged = false;
+  if (!internals.Targets->Update(renWin, wanted, width, height, layoutChanged))
+  {
+    ostate->PopFramebufferBindings();
+    this->Size[0] = this->Size[1] = 0;
+    if (!internals.WarnedTargets)
+    {
+      vtkWarningMacro("The G-buffer cannot be made at " << width << "x" << height << ": "
+                                                        << internals.Targets->GetLastError()
+                                                        << "; frames draw nothing until it can.");
+      internals.WarnedTargets = true;
+    }
+    return;
+  }
+  internals.WarnedTargets = false;
+  if (layoutChanged)
+  {
+    // The mapper shaders write one output per attachment: rebuild them.
+    this->ShaderStageTime.Modified();
+  }
+  this->Size[0] = width;
+  this->Size[1] = height;
+
   ++this->FrameCount;
   vtkNew<vtkMatrix4x4> view;
   CameraMatrices(ren, view, internals.Projection);
@@ -400,26 +433,7 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
   {
     this->TrackDeformation(s);
   }
-
-  int wanted = this->Channels;
-  if (this->DisplayEnabled)
-  {
-    wanted |= 1 << this->DisplayChannel;
-  }
-  ostate->PushFramebufferBindings();
-  bool layoutChanged = false;
-  if (!internals.Targets->Update(renWin, wanted, width, height, layoutChanged))
-  {
-    ostate->PopFramebufferBindings();
-    return;
-  }
-  if (layoutChanged)
-  {
-    // The mapper shaders write one output per attachment: rebuild them.
-    this->ShaderStageTime.Modified();
-  }
-  this->Size[0] = width;
-  this->Size[1] = height;
+  // (The targets' framebuffer is bound, from above.)
 
   {
     vtkOpenGLState::ScopedglViewport savedViewport(ostate);
@@ -857,6 +871,11 @@ bool vtkGBufferPass::ReadChannel(int channel, vtkImageData* output)
   {
     vtkWarningMacro("ReadChannel: channel " << GetChannelName(channel)
                                             << " was not rendered (request it before Render()).");
+    return false;
+  }
+  if (this->Size[0] < 1 || this->Size[1] < 1)
+  {
+    vtkWarningMacro("ReadChannel: the last frame's G-buffer could not be made.");
     return false;
   }
   vtkOpenGLRenderWindow* renWin =

@@ -260,7 +260,8 @@ public:
 
   ///@{
   /**
-   * Size in pixels of the G-buffer of the last frame (0 before the first).
+   * Size in pixels of the G-buffer of the last frame (0 before the first,
+   * and after a frame whose G-buffer could not be made).
    */
   int GetWidth() const { return this->Size[0]; }
   int GetHeight() const { return this->Size[1]; }

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <array>
+#include <string>
 
 namespace
 {
@@ -56,6 +57,7 @@ class vtkGBufferTargets::vtkInternals
 {
 public:
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
+  std::string LastError;
   vtkSmartPointer<vtkTextureObject> DepthTexture;
   vtkSmartPointer<vtkTextureObject> Textures[NUMBER_OF_TARGETS];
   int Attachment[NUMBER_OF_TARGETS];
@@ -108,7 +110,25 @@ bool vtkGBufferTargets::Update(
   vtkOpenGLRenderWindow* renWin, int channelMask, int width, int height, bool& layoutChanged)
 {
   vtkInternals& internals = *this->Internals;
+  internals.LastError.clear();
   layoutChanged = channelMask != internals.AllocatedChannels;
+  // Beyond the GL's limits no texture can be allocated (and the driver's
+  // error would leave the framebuffer incomplete).
+  GLint maxTexture = 0;
+  GLint maxFramebuffer[2] = { 0, 0 };
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
+  glGetIntegerv(GL_MAX_FRAMEBUFFER_WIDTH, maxFramebuffer);
+  glGetIntegerv(GL_MAX_FRAMEBUFFER_HEIGHT, maxFramebuffer + 1);
+  const int maxWidth =
+    std::min<int>(maxTexture, maxFramebuffer[0] > 0 ? maxFramebuffer[0] : maxTexture);
+  const int maxHeight =
+    std::min<int>(maxTexture, maxFramebuffer[1] > 0 ? maxFramebuffer[1] : maxTexture);
+  if (width < 1 || height < 1 || width > maxWidth || height > maxHeight)
+  {
+    internals.LastError = "the size is outside this GL's limits (1x1 to " +
+      std::to_string(maxWidth) + "x" + std::to_string(maxHeight) + ")";
+    return false;
+  }
   if (!internals.Framebuffer)
   {
     internals.Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
@@ -190,7 +210,8 @@ bool vtkGBufferTargets::Update(
   const char* status = nullptr;
   if (!vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_FRAMEBUFFER, status))
   {
-    vtkErrorMacro("G-buffer framebuffer is incomplete: " << (status ? status : "?"));
+    internals.LastError =
+      std::string("the framebuffer is incomplete (") + (status ? status : "?") + ")";
     return false;
   }
   return true;
@@ -217,6 +238,11 @@ void vtkGBufferTargets::Clear()
 int vtkGBufferTargets::GetAttachment(int target) const
 {
   return target >= 0 && target < NUMBER_OF_TARGETS ? this->Internals->Attachment[target] : -1;
+}
+
+const char* vtkGBufferTargets::GetLastError() const
+{
+  return this->Internals->LastError.c_str();
 }
 
 int vtkGBufferTargets::GetNumberOfAttachments() const

@@ -58,11 +58,17 @@ public:
    * Make the targets of the channels in `channelMask` exist at the size,
    * bind the framebuffer (GL_FRAMEBUFFER) with all of them as draw buffers.
    * `layoutChanged` tells whether the attachments changed (the mapper
-   * shaders then write other outputs). Returns false if the framebuffer is
-   * incomplete.
+   * shaders then write other outputs). Returns false, allocating nothing
+   * more, if the size is outside the GL's limits, and false if the
+   * framebuffer is incomplete; GetLastError() then says which.
    */
   bool Update(
     vtkOpenGLRenderWindow* renWin, int channelMask, int width, int height, bool& layoutChanged);
+
+  /**
+   * Why the last Update() failed ("" if it did not).
+   */
+  const char* GetLastError() const;
 
   /**
    * Clear every attached target to its neutral value and the depth to 1

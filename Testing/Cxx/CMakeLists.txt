@@ -26,6 +26,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestGBufferVelocityActor.cxx,NO_VALID
   TestGBufferVelocityCamera.cxx,NO_VALID
   TestGBufferTracker.cxx,NO_VALID
+  TestGBufferTargetFailure.cxx,NO_VALID
   TestDeferredPipelineBadInput.cxx,NO_VALID
   TestDeferredPipelineAssembly.cxx,NO_VALID
   TestDeferredPipelineReport.cxx,NO_VALID
@@ -57,6 +58,8 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestTemporalAntiAliasing.cxx,NO_VALID
   TestSetterGuards.cxx,NO_VALID
   TestReleaseOnDestruction.cxx,NO_VALID
+  TestReleaseWindow.cxx,NO_VALID
+  TestSoak.cxx,NO_VALID
   TestGLFreeUnits.cxx,NO_VALID
   )
 vtk_test_cxx_executable(vtkDeferredCxxTests tests RENDERING_FACTORY)

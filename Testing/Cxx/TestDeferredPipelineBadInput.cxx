@@ -6,50 +6,15 @@
 #include "vtkMotionBlurTestUtilities.h"
 
 #include "vtkDeferredPipeline.h"
-#include "vtkObjectFactory.h"
-#include "vtkOutputWindow.h"
+#include "vtkDeferredTestOutput.h"
 #include "vtkProperty.h"
 #include "vtkRenderStepsPass.h"
-#include "vtk_glew.h"
 
 #include <string>
 
 namespace
 {
-// Counts what VTK would print as errors and warnings.
-class CountingOutputWindow : public vtkOutputWindow
-{
-public:
-  static CountingOutputWindow* New();
-  vtkTypeMacro(CountingOutputWindow, vtkOutputWindow);
-  void DisplayErrorText(const char* text) override { this->Count(text); }
-  void DisplayWarningText(const char* text) override { this->Count(text); }
-  void DisplayGenericWarningText(const char* text) override { this->Count(text); }
-  int Messages = 0;
-
-private:
-  void Count(const char* text)
-  {
-    // vtkLODActor's own deprecation noise is VTK's, not the pipeline's.
-    if (!std::string(text).empty() && std::string(text).find("deprecated") == std::string::npos)
-    {
-      ++this->Messages;
-      std::printf("MESSAGE: %s\n", text);
-    }
-  }
-};
-vtkStandardNewMacro(CountingOutputWindow);
-
-int GLErrors(vtkRenderWindow* window)
-{
-  window->MakeCurrent();
-  int errors = 0;
-  while (glGetError() != GL_NO_ERROR && errors < 100)
-  {
-    ++errors;
-  }
-  return errors;
-}
+using vtkDeferredTest::GLErrors;
 
 void Configure(vtkDeferredPipeline* pipeline)
 {
@@ -76,8 +41,8 @@ std::vector<unsigned char> Fresh(vtkRenderWindow* window, vtkRenderer* renderer)
 int TestDeferredPipelineBadInput(int, char*[])
 {
   vtkGBufferTest::Checker check;
-  vtkNew<CountingOutputWindow> output;
-  vtkOutputWindow::SetInstance(output);
+  vtkNew<vtkDeferredTest::CountingOutputWindow> output;
+  vtkDeferredTest::ScopedOutputWindow scopedOutput(output);
   int glErrors = 0;
 
   vtkNew<vtkRenderer> renderer;
@@ -198,9 +163,8 @@ int TestDeferredPipelineBadInput(int, char*[])
     separateRight->ReleaseGraphicsResources(twin);
   }
 
-  std::printf("GL errors: %d, messages printed: %d\n", glErrors, output->Messages);
+  std::printf("GL errors: %d, messages printed: %d\n", glErrors, output->Errors + output->Warnings);
   check(glErrors == 0, "no GL error");
-  check(output->Messages == 0, "no error or warning printed");
-  vtkOutputWindow::SetInstance(nullptr);
+  check(output->Errors + output->Warnings == 0, "no error or warning printed");
   return check.ExitCode();
 }

@@ -9,41 +9,18 @@
 #include "vtkCallbackCommand.h"
 #include "vtkDeferredPipeline.h"
 #include "vtkDeferredSSAOPass.h"
+#include "vtkDeferredTestOutput.h"
 #include "vtkImageData.h"
-#include "vtkOutputWindow.h"
 #include "vtkRadiusMotionBlurPass.h"
 #include "vtkTestErrorObserver.h"
 
 #include <string>
 
-namespace
-{
-// Counts the errors VTK prints (an object's error with no observer).
-class vtkCountingOutputWindow : public vtkOutputWindow
-{
-public:
-  static vtkCountingOutputWindow* New();
-  vtkTypeMacro(vtkCountingOutputWindow, vtkOutputWindow);
-  int Errors = 0;
-  std::string Last;
-  void DisplayErrorText(const char* text) override
-  {
-    ++this->Errors;
-    this->Last = text;
-  }
-  void DisplayText(const char*) override {}
-  void DisplayWarningText(const char*) override {}
-  void DisplayGenericWarningText(const char*) override {}
-};
-vtkStandardNewMacro(vtkCountingOutputWindow);
-}
-
 int TestReleaseOnDestruction(int, char*[])
 {
   vtkGBufferTest::Checker check;
-  vtkNew<vtkCountingOutputWindow> output;
-  vtkSmartPointer<vtkOutputWindow> previous = vtkOutputWindow::GetInstance();
-  vtkOutputWindow::SetInstance(output);
+  vtkNew<vtkDeferredTest::CountingOutputWindow> output;
+  vtkDeferredTest::ScopedOutputWindow scopedOutput(output);
 
   vtkNew<vtkRenderer> renderer;
   auto window = vtkGBufferTest::MakeWindow(renderer, 160, 120);
@@ -128,6 +105,5 @@ int TestReleaseOnDestruction(int, char*[])
   }
   check(
     output->Errors == 0, ("a pass outliving its window: no error (" + output->Last + ")").c_str());
-  vtkOutputWindow::SetInstance(previous);
   return check.ExitCode();
 }
