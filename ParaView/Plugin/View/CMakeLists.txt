@@ -1,0 +1,3 @@
+vtk_module_add_module(vtkDeferred::DeferredView
+  CLASSES vtkPVDeferredRenderView)
+paraview_add_server_manager_xmls(XMLS DeferredRenderView.xml)

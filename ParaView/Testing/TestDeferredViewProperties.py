@@ -1,0 +1,181 @@
+"""The vtkDeferred plugin's view, DeferredRenderView, with every property
+switched on and off (pvbatch or pvpython, 1 or more MPI ranks).
+
+    scripts/vtkdeferred-pvbatch ParaView/Testing/TestDeferredViewProperties.py
+    xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" \
+      mpirun --allow-run-as-root --oversubscribe -np 2 \
+      scripts/vtkdeferred-pvbatch ParaView/Testing/TestDeferredViewProperties.py
+
+Loads the plugin with LoadDistributedPlugin (the wrapper puts its folder on
+PV_PLUGIN_PATH), draws a contour of the Wavelet in a DeferredRenderView,
+switches DeferredLighting, SSAO, MotionBlur and AntiAliasing on and off with a
+render after each, checks in the root rank's frame report that the stage ran
+or was left out as asked, sets each setting and reads it back, checks that
+NaN is refused (the value stays, a warning is printed), and saves
+screenshots (VTKDEFERRED_TEST_OUTPUT, default build/paraview/Testing/Temporary)
+that must not be blank.
+"""
+import math
+import os
+import sys
+
+from paraview.simple import *
+from paraview import servermanager
+
+failures = []
+
+
+def check(ok, what):
+    print(("ok:     " if ok else "FAILED: ") + what)
+    if not ok:
+        failures.append(what)
+    return ok
+
+
+ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+print("ranks: %d" % ranks)
+
+here = os.path.dirname(os.path.abspath(__file__))
+out_dir = os.environ.get("VTKDEFERRED_TEST_OUTPUT") or os.path.join(
+    here, "..", "..", "build", "paraview", "Testing", "Temporary")
+out_dir = os.path.abspath(out_dir)
+os.makedirs(out_dir, exist_ok=True)
+
+# --- the plugin ---------------------------------------------------------------
+LoadDistributedPlugin("vtkDeferred", remote=False, ns=globals())
+
+wavelet = Wavelet()
+contour = Contour(Input=wavelet, ContourBy=["POINTS", "RTData"], Isosurfaces=[157.0])
+view = CreateView("DeferredRenderView")
+check(view is not None and view.GetXMLName() == "DeferredRenderView", "CreateView('DeferredRenderView')")
+view.ViewSize = [400, 300]
+view.OrientationAxesVisibility = 0
+display = Show(contour, view)
+ColorBy(display, None)  # solid white: the light and the occlusion show best
+ResetCamera(view)
+view.CameraPosition = [40.0, 30.0, 50.0]
+view.CameraFocalPoint = [0.0, 0.0, 0.0]
+view.CameraViewUp = [0.0, 1.0, 0.0]
+ResetCamera(view)
+
+
+def report():
+    """The root rank's frame report after the last render, as {stage: line}."""
+    view.UpdatePropertyInformation()
+    text = view.GetProperty("FrameReport").GetElement(0) or ""
+    lines = {}
+    for line in text.splitlines():
+        name, _, rest = line.partition(": ")
+        lines[name] = rest
+    return lines
+
+
+def info(name):
+    view.UpdatePropertyInformation()
+    return view.GetProperty(name + "Info").GetElement(0)
+
+
+def render(turn=0.0):
+    if turn:
+        view.GetActiveCamera().Azimuth(turn)
+    Render(view)
+    return report()
+
+
+def blank(path):
+    """True when the image has (almost) a single colour."""
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    w, h, _ = image.GetDimensions()
+    pixels = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3]
+    background = pixels[0, 0].astype(int)
+    differing = (abs(pixels.astype(int) - background).max(axis=2) > 8).sum()
+    print("%s: %dx%d, %d pixels (%.1f %%) differ from the background" %
+          (os.path.basename(path), w, h, differing, 100.0 * differing / (w * h)))
+    return differing < 0.01 * w * h
+
+
+def screenshot(name):
+    path = os.path.join(out_dir, "%s-np%d.png" % (name, ranks))
+    SaveScreenshot(path, view, ImageResolution=[400, 300])
+    check(os.path.exists(path) and not blank(path), "%s is not blank" % path)
+    return path
+
+
+# --- defaults -----------------------------------------------------------------
+stages = render()
+print("first frame:\n  " + "\n  ".join("%s: %s" % kv for kv in stages.items()))
+check(view.DeferredLighting == 1 and view.SSAO == 0 and view.MotionBlur == 0 and view.AntiAliasing == 0,
+      "defaults: DeferredLighting 1, SSAO 0, MotionBlur 0, AntiAliasing 0")
+check(stages.get("G-buffer") == "ran" and stages.get("Deferred lighting") == "ran",
+      "default frame: G-buffer and deferred lighting ran (%s)" % stages.get("Deferred lighting"))
+screenshot("DeferredRenderView-lighting")
+
+# --- every switch on and off, a render after each -----------------------------
+# (property, report stage, turn the camera so that the frame has motion)
+switches = [
+    ("SSAO", "SSAO", 0.0),
+    ("MotionBlur", "Motion blur", 5.0),
+    ("AntiAliasing", "Anti-aliasing", 0.0),
+    ("DeferredLighting", "Deferred lighting", 0.0),
+]
+for prop, stage, turn in switches:
+    default = view.GetPropertyValue(prop)
+    for value in (1 - default, default):
+        view.SetPropertyWithName(prop, value)
+        stages = render(turn)
+        ran = stages.get(stage) == "ran"
+        check(ran == bool(value), "%s=%d: %s %s (%s)" %
+              (prop, value, stage, "ran" if ran else "left out", stages.get(stage)))
+
+# SSAO over forward lighting, and every effect at once.
+view.DeferredLighting = 0
+view.SSAO = 1
+stages = render()
+check(stages.get("SSAO") == "ran" and stages.get("Deferred lighting") != "ran",
+      "SSAO over forward lighting: SSAO ran, deferred lighting left out")
+view.DeferredLighting = 1
+view.MotionBlur = 1
+view.AntiAliasing = 1
+for i in range(3):
+    stages = render(3.0)
+check(all(stages.get(s) == "ran" for s in ("SSAO", "Deferred lighting", "Motion blur", "Anti-aliasing")),
+      "every effect on: SSAO, deferred lighting, motion blur and anti-aliasing ran")
+view.MotionBlur = 0
+view.AntiAliasing = 0
+stages = render()
+screenshot("DeferredRenderView-ssao")
+view.SSAO = 0
+
+# --- settings: set, read back, NaN refused ------------------------------------
+settings = [("SSAORadius", 0.1), ("SSAOIntensity", 2.0), ("MotionBlurShutter", 0.25)]
+for prop, value in settings:
+    view.SetPropertyWithName(prop, value)
+    render()
+    check(abs(info(prop) - value) < 1e-12, "%s=%g reaches the pipeline (%g)" % (prop, value, info(prop)))
+    print("setting %s to NaN (a warning follows):" % prop)
+    sys.stdout.flush()
+    view.SetPropertyWithName(prop, float("nan"))
+    render()
+    kept = info(prop)
+    check(not math.isnan(kept) and abs(kept - value) < 1e-12, "%s=NaN refused, stays %g" % (prop, kept))
+    view.SetPropertyWithName(prop, value)  # the proxy's own value back to a number
+view.MotionBlurSamples = 8
+render()
+check(info("MotionBlurSamples") == 8, "MotionBlurSamples=8 reaches the pipeline (%d)" % info("MotionBlurSamples"))
+
+# Back to the defaults, one more frame.
+for prop, value in [("SSAORadius", 0.05), ("SSAOIntensity", 1.0), ("MotionBlurShutter", 0.5),
+                    ("MotionBlurSamples", 16)]:
+    view.SetPropertyWithName(prop, value)
+render()
+screenshot("DeferredRenderView-final")
+
+if failures:
+    print("TestDeferredViewProperties: %d FAILED (np %d)" % (len(failures), ranks))
+    sys.exit(1)
+print("TestDeferredViewProperties: OK (np %d)" % ranks)
