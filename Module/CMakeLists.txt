@@ -1,4 +1,5 @@
 set(classes
+  vtkDeferredCompositedEffects
   vtkDeferredFrameReport
   vtkDeferredLightBinning
   vtkDeferredLightingPass
@@ -10,6 +11,7 @@ set(classes
   vtkGBufferCodec
   vtkGBufferDeformation
   vtkGBufferForwardDepth
+  vtkGBufferFromDepth
   vtkGBufferPass
   vtkGBufferShaderInjection
   vtkGBufferVolumeFront
@@ -19,10 +21,12 @@ set(classes
 
 # Shaders are kept as .glsl files and turned into C strings at build time.
 set(shader_files
+  glsl/vtkDeferredCopyFS.glsl
   glsl/vtkDeferredLightingFS.glsl
   glsl/vtkGBufferCommon.glsl
   glsl/vtkGBufferDisplayFS.glsl
   glsl/vtkGBufferForwardDepthFS.glsl
+  glsl/vtkGBufferFromDepthFS.glsl
   glsl/vtkGBufferVelocityFS.glsl
   glsl/vtkGBufferVolumeFrontFS.glsl
   glsl/vtkGBufferWindowPositionFS.glsl

@@ -243,6 +243,13 @@ bool vtkDeferredMotionTracker::GetPreviousViewToClip(vtkProp* prop, vtkMatrix4x4
 }
 
 //------------------------------------------------------------------------------
+void vtkDeferredMotionTracker::GetCameraPreviousViewToClip(vtkMatrix4x4* matrix) const
+{
+  const auto& internals = *this->Internals;
+  ToVTK(internals.PreviousProjection * internals.PreviousView * internals.InverseView, matrix);
+}
+
+//------------------------------------------------------------------------------
 bool vtkDeferredMotionTracker::IsPropMoving(vtkProp* prop) const
 {
   const Entry* entry = this->Internals->Find(prop, this->FrameCount);

@@ -98,6 +98,13 @@ public:
   bool GetPreviousViewToClip(vtkProp* prop, vtkMatrix4x4* matrix) const;
 
   /**
+   * This frame's view coordinates to last frame's clip coordinates for what
+   * did not move in the world: the camera's motion alone (double precision,
+   * row-major). The projection on a first frame.
+   */
+  void GetCameraPreviousViewToClip(vtkMatrix4x4* matrix) const;
+
+  /**
    * Whether a prop tracked in this frame moved on screen (itself or the
    * camera) since the last frame.
    */

@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <memory>
 #include <string>
 
@@ -127,11 +128,11 @@ inline vtkShaderProgram* ReadyQuad(
 
 /// Rows 0, 1 and 3 of the G-buffer's projection, as gbReconstructPositionVC()
 /// in vtkGBufferCommon.glsl takes them (uniforms gbProjRow0/1/3).
-inline void SetProjectionRows(vtkShaderProgram* program, vtkGBufferPass* gbuffer)
+/// Rows of a (row-major) projection as uniforms gbProjRow<row>.
+inline void SetProjectionRows(
+  vtkShaderProgram* program, vtkMatrix4x4* projection, std::initializer_list<int> rows)
 {
-  vtkNew<vtkMatrix4x4> projection;
-  gbuffer->GetProjectionMatrix(projection);
-  for (int row : { 0, 1, 3 })
+  for (int row : rows)
   {
     const float values[4] = { static_cast<float>(projection->GetElement(row, 0)),
       static_cast<float>(projection->GetElement(row, 1)),
@@ -139,6 +140,24 @@ inline void SetProjectionRows(vtkShaderProgram* program, vtkGBufferPass* gbuffer
       static_cast<float>(projection->GetElement(row, 3)) };
     program->SetUniform4f(("gbProjRow" + std::to_string(row)).c_str(), values);
   }
+}
+
+/// A (row-major) VTK matrix as a mat4 uniform (GL takes column-major).
+inline void SetMatrixUniform(vtkShaderProgram* program, const char* name, vtkMatrix4x4* matrix)
+{
+  float values[16];
+  for (int k = 0; k < 16; ++k)
+  {
+    values[k] = static_cast<float>(matrix->GetElement(k % 4, k / 4));
+  }
+  program->SetUniformMatrix4x4(name, values);
+}
+
+inline void SetProjectionRows(vtkShaderProgram* program, vtkGBufferPass* gbuffer)
+{
+  vtkNew<vtkMatrix4x4> projection;
+  gbuffer->GetProjectionMatrix(projection);
+  SetProjectionRows(program, projection, { 0, 1, 3 });
 }
 
 /// A texture read texel by texel: nearest filtering, clamped at the edges.

@@ -1,6 +1,7 @@
 #include "vtkGBufferDeformation.h"
 
 #include "vtkDataArray.h"
+#include "vtkDeferredPassUtilities.h"
 #include "vtkFloatArray.h"
 #include "vtkMapper.h"
 #include "vtkMath.h"
@@ -147,12 +148,7 @@ bool vtkGBufferDeformation::Bind(vtkMapper* mapper, vtkShaderProgram* program,
   }
   vtkNew<vtkMatrix4x4> toClip;
   vtkMatrix4x4::Multiply4x4(previousMCToClip, translate, toClip);
-  float values[16];
-  for (int k = 0; k < 16; ++k)
-  {
-    values[k] = static_cast<float>(toClip->GetElement(k % 4, k / 4)); // column-major for GL
-  }
-  program->SetUniformMatrix4x4("gbPrevMCToClip", values);
+  vtkDeferredPassUtilities::SetMatrixUniform(program, "gbPrevMCToClip", toClip);
   return true;
 }
 

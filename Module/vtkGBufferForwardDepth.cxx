@@ -146,14 +146,7 @@ int vtkGBufferForwardDepth::Render(const vtkRenderState* s, vtkPropCollection* p
   internals.Depth[1]->Activate();
   program->SetUniformi("depthBefore", internals.Depth[0]->GetTextureUnit());
   program->SetUniformi("depthAfter", internals.Depth[1]->GetTextureUnit());
-  for (int row : { 2, 3 })
-  {
-    const float values[4] = { static_cast<float>(projection->GetElement(row, 0)),
-      static_cast<float>(projection->GetElement(row, 1)),
-      static_cast<float>(projection->GetElement(row, 2)),
-      static_cast<float>(projection->GetElement(row, 3)) };
-    program->SetUniform4f(("gbProjRow" + std::to_string(row)).c_str(), values);
-  }
+  vtkDeferredPassUtilities::SetProjectionRows(program, projection, { 2, 3 });
   internals.Quad->Render();
   internals.Depth[1]->Deactivate();
   internals.Depth[0]->Deactivate();

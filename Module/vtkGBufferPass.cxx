@@ -6,6 +6,7 @@
 #include "vtkGBufferCodec.h"
 #include "vtkGBufferDeformation.h"
 #include "vtkGBufferForwardDepth.h"
+#include "vtkGBufferFromDepth.h"
 #include "vtkGBufferShaderInjection.h"
 #include "vtkGBufferTargets.h"
 
@@ -70,6 +71,7 @@ public:
   vtkNew<vtkDeferredPropCompositor> Compositor;
   vtkNew<vtkGBufferForwardDepth> ForwardDepth;
   vtkNew<vtkGBufferDeformation> Deformation;
+  vtkNew<vtkGBufferFromDepth> FromDepth;
   vtkNew<vtkMatrix4x4> Projection;      // of the last frame, row-major
   vtkNew<vtkMatrix4x4> DrawnProjection; // the same with the jitter
   vtkNew<vtkPropCollection> NoProps;
@@ -470,6 +472,82 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
 }
 
 //------------------------------------------------------------------------------
+bool vtkGBufferPass::FillFromDepth(const vtkRenderState* s, vtkTextureObject* windowDepth)
+{
+  vtkOpenGLClearErrorMacro();
+  this->NumberOfRenderedProps = 0;
+  this->NumberOfGBufferDraws = 0;
+  this->NumberOfMovingDraws = 0;
+  vtkInternals& internals = *this->Internals;
+  vtkRenderer* ren = s->GetRenderer();
+  int viewport[4];
+  vtkOpenGLRenderWindow* renWin =
+    vtkDeferredPassUtilities::BeginFrame(this, s, viewport, internals.WarnedEmptyViewport);
+  if (!renWin)
+  {
+    this->Size[0] = this->Size[1] = 0;
+    return false;
+  }
+  const int width = viewport[2];
+  const int height = viewport[3];
+  if (!windowDepth || static_cast<int>(windowDepth->GetWidth()) != width ||
+    static_cast<int>(windowDepth->GetHeight()) != height)
+  {
+    vtkWarningMacro("FillFromDepth: the depth texture is not of the viewport's size ("
+      << width << "x" << height << ").");
+    this->Size[0] = this->Size[1] = 0;
+    return false;
+  }
+  internals.LastWindow = renWin;
+  vtkOpenGLState* ostate = renWin->GetState();
+  ostate->PushFramebufferBindings();
+  bool layoutChanged = false;
+  if (!internals.Targets->Update(renWin, this->Channels, width, height, layoutChanged))
+  {
+    ostate->PopFramebufferBindings();
+    this->Size[0] = this->Size[1] = 0;
+    if (!internals.WarnedTargets)
+    {
+      vtkWarningMacro("The G-buffer cannot be made at "
+        << width << "x" << height << ": " << internals.Targets->GetLastError() << ".");
+      internals.WarnedTargets = true;
+    }
+    return false;
+  }
+  internals.WarnedTargets = false;
+  this->Size[0] = width;
+  this->Size[1] = height;
+  ++this->FrameCount;
+
+  // The camera alone moves what a depth image shows.
+  vtkNew<vtkMatrix4x4> view;
+  CameraMatrices(ren, view, internals.Projection);
+  ren->GetActiveCamera()->GetClippingRange(internals.ClippingRange);
+  internals.DrawnProjection->DeepCopy(internals.Projection);
+  vtkDeferredMotionTracker* tracker = internals.Tracker;
+  tracker->BeginFrame(view, internals.Projection);
+  tracker->EndFrame();
+  vtkNew<vtkMatrix4x4> viewToLastClip;
+  tracker->GetCameraPreviousViewToClip(viewToLastClip);
+  bool drawn = false;
+  {
+    vtkOpenGLState::ScopedglScissor savedScissor(ostate);
+    vtkOpenGLState::ScopedglEnableDisable savedScissorTest(ostate, GL_SCISSOR_TEST);
+    vtkOpenGLState::ScopedglDepthMask savedDepthMask(ostate);
+    ostate->vtkglDisable(GL_SCISSOR_TEST);
+    ostate->vtkglDepthMask(GL_TRUE);
+    internals.Targets->Clear();
+    drawn = internals.FromDepth->Render(
+      renWin, windowDepth, internals.Targets, internals.Projection, viewToLastClip);
+  }
+  ostate->PopFramebufferBindings();
+  this->NumberOfGBufferDraws = drawn ? 1 : 0;
+  this->NumberOfMovingDraws = drawn && tracker->GetCameraMoved() ? 1 : 0;
+  vtkOpenGLCheckErrorMacro("failed after vtkGBufferPass::FillFromDepth");
+  return drawn;
+}
+
+//------------------------------------------------------------------------------
 void vtkGBufferPass::GetRenderViewport(const vtkRenderState* s, int viewport[4])
 {
   viewport[0] = viewport[1] = viewport[2] = viewport[3] = 0;
@@ -736,12 +814,7 @@ bool vtkGBufferPass::SetShaderParameters(vtkShaderProgram* program, vtkAbstractM
     vtkNew<vtkMatrix4x4> clipToVC;
     internals.Tracker->GetProjectionMatrix(clipToVC);
     clipToVC->Invert();
-    float m[16];
-    for (int k = 0; k < 16; ++k)
-    {
-      m[k] = static_cast<float>(clipToVC->GetElement(k % 4, k / 4));
-    }
-    program->SetUniformMatrix4x4("gbClipToVC", m);
+    vtkDeferredPassUtilities::SetMatrixUniform(program, "gbClipToVC", clipToVC);
   }
   if (program->IsUniformUsed("gbPrevVCToClip"))
   {
@@ -797,6 +870,7 @@ void vtkGBufferPass::ReleaseGraphicsResources(vtkWindow* w)
   internals.DefaultGeometryPass->ReleaseGraphicsResources(w);
   internals.Compositor->ReleaseGraphicsResources(w);
   internals.ForwardDepth->ReleaseGraphicsResources(w);
+  internals.FromDepth->ReleaseGraphicsResources(w);
   internals.Deformation->ReleaseGraphicsResources(w);
   if (internals.DisplayQuad)
   {

@@ -250,6 +250,19 @@ public:
   bool ReadChannel(int channel, vtkImageData* output);
 
   /**
+   * Make this frame's G-buffer from a window depth texture instead of
+   * drawing props: for effects that run on a composited image (see
+   * vtkDeferredCompositedEffects), where only colour and depth exist. The
+   * channels requested get: DEPTH the view depth (and the depth attachment
+   * `windowDepth`'s values), NORMAL the normal of the surface the depth
+   * describes, MATERIAL lit everywhere covered, VELOCITY the camera's motion
+   * (the tracker follows the camera alone); ALBEDO stays cleared.
+   * `windowDepth` must be of the state's viewport size. Returns false, with
+   * a warning, when it cannot (then the G-buffer has size 0).
+   */
+  bool FillFromDepth(const vtkRenderState* s, vtkTextureObject* windowDepth);
+
+  /**
    * View-space position of the pixel centre (x, y) (in G-buffer pixels,
    * possibly fractional) at linear view depth `depth`, using the projection
    * of the last frame. The GLSL twin is gbReconstructPositionVC() in

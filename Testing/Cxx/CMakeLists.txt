@@ -60,6 +60,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestReleaseOnDestruction.cxx,NO_VALID
   TestReleaseWindow.cxx,NO_VALID
   TestSoak.cxx,NO_VALID
+  TestCompositedEffects.cxx,NO_VALID
   TestGLFreeUnits.cxx,NO_VALID
   )
 vtk_test_cxx_executable(vtkDeferredCxxTests tests RENDERING_FACTORY)

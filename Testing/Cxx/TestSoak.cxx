@@ -166,7 +166,15 @@ int TestSoak(int, char*[])
   // here (5 MiB from frame 1,000 to 6,000, as with the pipeline; 2.3 to
   // 3.7 MiB measured for this test's frames 200 to 1,000). A G-buffer leaked
   // at each of its 16 resizes would add about 1 MiB each.
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer keeps freed memory in quarantine (256 MiB by default),
+  // so resident memory says nothing about leaks here; LeakSanitizer reports
+  // them at exit instead.
+  std::printf("memory bound not asserted under AddressSanitizer (its quarantine keeps freed "
+              "memory); LeakSanitizer checks for leaks at exit\n");
+#else
   check(growth < 8.0, "resident memory grows by less than 8 MiB after warm-up");
+#endif
   pipeline->ReleaseGraphicsResources(window);
   return check.ExitCode();
 }

@@ -1,0 +1,286 @@
+#include "vtkDeferredCompositedEffects.h"
+
+#include "vtkDeferredFrameReport.h"
+#include "vtkDeferredPassUtilities.h"
+#include "vtkDeferredSSAOPass.h"
+#include "vtkGBufferPass.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkRadiusMotionBlurPass.h"
+#include "vtkRenderState.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtkWeakPointer.h"
+#include "vtk_glew.h"
+
+#include "vtkDeferredCopyFS.h"
+
+class vtkDeferredCompositedEffects::vtkInternals
+{
+public:
+  vtkNew<vtkGBufferPass> GBuffer;
+  vtkNew<vtkDeferredSSAOPass> SSAO;
+  vtkNew<vtkRadiusMotionBlurPass> Blur;
+  vtkNew<vtkDeferredFrameReport> Report;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
+  vtkSmartPointer<vtkTextureObject> Color;
+  vtkSmartPointer<vtkTextureObject> Depth;
+  std::unique_ptr<vtkOpenGLQuadHelper> CopyQuad;
+  vtkWeakPointer<vtkWindow> LastWindow; // the window it last drew in
+  bool WarnedNoDelegate = false;
+  bool WarnedEmptyViewport = false;
+
+  // Only what a frame with effects uses; nothing on frames without.
+  void ReleaseFrame(vtkWindow* w)
+  {
+    for (vtkSmartPointer<vtkTextureObject>* texture : { &this->Color, &this->Depth })
+    {
+      if (*texture)
+      {
+        (*texture)->ReleaseGraphicsResources(w);
+        *texture = nullptr;
+      }
+    }
+    if (this->Framebuffer)
+    {
+      this->Framebuffer->ReleaseGraphicsResources(w);
+      this->Framebuffer = nullptr;
+    }
+    if (this->CopyQuad)
+    {
+      this->CopyQuad->ReleaseGraphicsResources(w);
+      this->CopyQuad.reset();
+    }
+    this->GBuffer->ReleaseGraphicsResources(w);
+    this->SSAO->ReleaseGraphicsResources(w);
+    this->Blur->ReleaseGraphicsResources(w);
+  }
+};
+
+vtkStandardNewMacro(vtkDeferredCompositedEffects);
+
+//------------------------------------------------------------------------------
+vtkDeferredCompositedEffects::vtkDeferredCompositedEffects()
+  : SSAO(false)
+  , MotionBlur(false)
+  , Internals(new vtkInternals)
+{
+  // The stages read this pass's G-buffer, never one of their own.
+  this->Internals->SSAO->SetGBufferPass(this->Internals->GBuffer);
+  this->Internals->Blur->SetGBufferPass(this->Internals->GBuffer);
+  // The SSAO pass's own setting that unlit props stay unoccluded cannot
+  // apply: a depth image does not say which props were lit.
+  this->Internals->SSAO->SetOccludeUnlitProps(true);
+}
+
+//------------------------------------------------------------------------------
+vtkDeferredCompositedEffects::~vtkDeferredCompositedEffects()
+{
+  // Destroyed while its window lives: give back what it holds, quietly.
+  if (this->Internals->LastWindow)
+  {
+    this->ReleaseGraphicsResources(this->Internals->LastWindow);
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkDeferredSSAOPass* vtkDeferredCompositedEffects::GetSSAOPass()
+{
+  return this->Internals->SSAO;
+}
+
+vtkRadiusMotionBlurPass* vtkDeferredCompositedEffects::GetMotionBlurPass()
+{
+  return this->Internals->Blur;
+}
+
+vtkGBufferPass* vtkDeferredCompositedEffects::GetGBufferPass()
+{
+  return this->Internals->GBuffer;
+}
+
+vtkDeferredFrameReport* vtkDeferredCompositedEffects::GetFrameReport()
+{
+  return this->Internals->Report;
+}
+
+//------------------------------------------------------------------------------
+vtkTypeInt64 vtkDeferredCompositedEffects::GetAllocatedBytes()
+{
+  vtkInternals& internals = *this->Internals;
+  return vtkDeferredPassUtilities::TextureBytes(internals.Color) +
+    vtkDeferredPassUtilities::TextureBytes(internals.Depth) +
+    internals.GBuffer->GetAllocatedBytes() + internals.SSAO->GetAllocatedBytes() +
+    internals.Blur->GetAllocatedBytes();
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
+{
+  vtkOpenGLClearErrorMacro();
+  this->NumberOfRenderedProps = 0;
+  vtkInternals& internals = *this->Internals;
+  vtkDeferredFrameReport* report = internals.Report;
+  report->Clear();
+  if (!this->DelegatePass)
+  {
+    if (!internals.WarnedNoDelegate)
+    {
+      vtkWarningMacro("No delegate pass: nothing to draw.");
+      internals.WarnedNoDelegate = true;
+    }
+    return;
+  }
+  internals.WarnedNoDelegate = false;
+  vtkRenderer* ren = s->GetRenderer();
+  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!this->SSAO && !this->MotionBlur)
+  {
+    // Nothing to do after compositing: the delegate draws straight in.
+    report->AddStage("Composited G-buffer", false, "no effect on");
+    report->AddStage("SSAO", false, "switched off");
+    report->AddStage("Motion blur", false, "switched off");
+    if (renWin)
+    {
+      internals.ReleaseFrame(renWin);
+    }
+    this->DelegatePass->Render(s);
+    this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
+    return;
+  }
+  int viewport[4];
+  if (!vtkDeferredPassUtilities::BeginFrame(this, s, viewport, internals.WarnedEmptyViewport))
+  {
+    report->AddStage("Composited G-buffer", false, "nothing to draw into (see the warning)");
+    this->DelegatePass->Render(s);
+    this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
+    return;
+  }
+  internals.LastWindow = renWin;
+  vtkOpenGLState* ostate = renWin->GetState();
+  const int w = viewport[2];
+  const int h = viewport[3];
+
+  // The delegate's frame (composited, when the delegate composites) into
+  // a colour and a depth texture.
+  vtkDeferredPassUtilities::ReserveTarget(
+    internals.Color, renWin, w, h, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, VTK_UNSIGNED_CHAR);
+  if (!internals.Depth)
+  {
+    internals.Depth = vtkDeferredPassUtilities::NewNearestTexture(renWin);
+    internals.Depth->AllocateDepth(w, h, vtkTextureObject::Float32);
+  }
+  else if (static_cast<int>(internals.Depth->GetWidth()) != w ||
+    static_cast<int>(internals.Depth->GetHeight()) != h)
+  {
+    internals.Depth->Resize(w, h);
+  }
+  if (!internals.Framebuffer)
+  {
+    internals.Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    internals.Framebuffer->SetContext(renWin);
+  }
+  vtkOpenGLFramebufferObject* fbo = internals.Framebuffer;
+  ostate->PushFramebufferBindings();
+  fbo->Bind(GL_FRAMEBUFFER);
+  fbo->AddColorAttachment(0, internals.Color);
+  fbo->AddDepthAttachment(internals.Depth);
+  fbo->ActivateDrawBuffers(1);
+  fbo->Resize(w, h);
+  vtkRenderState own(ren);
+  own.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
+  own.SetFrameBuffer(fbo);
+  this->DelegatePass->Render(&own);
+  this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
+
+  // A G-buffer from the depth, and the effects on the colour.
+  vtkGBufferPass* gbuffer = internals.GBuffer;
+  int channels = vtkGBufferPass::GetChannelBit(vtkGBufferPass::DEPTH);
+  if (this->SSAO)
+  {
+    channels |= vtkGBufferPass::GetChannelBit(vtkGBufferPass::NORMAL);
+    if (!internals.SSAO->GetOccludeUnlitProps())
+    {
+      channels |= vtkGBufferPass::GetChannelBit(vtkGBufferPass::MATERIAL); // all lit here
+    }
+  }
+  if (this->MotionBlur)
+  {
+    channels |= vtkGBufferPass::GetChannelBit(vtkGBufferPass::VELOCITY);
+  }
+  gbuffer->SetChannels(channels);
+  gbuffer->DisplayEnabledOff();
+  const bool haveGBuffer = gbuffer->FillFromDepth(&own, internals.Depth);
+  report->AddStage("Composited G-buffer", haveGBuffer, haveGBuffer ? "" : "could not be made");
+  fbo->Bind(GL_FRAMEBUFFER);
+  fbo->ActivateDrawBuffers(1);
+  bool occluded = false;
+  if (this->SSAO && haveGBuffer)
+  {
+    occluded = internals.SSAO->ComputeAmbientOcclusion(&own, gbuffer);
+    fbo->Bind(GL_FRAMEBUFFER);
+    fbo->ActivateDrawBuffers(1);
+    occluded = occluded && internals.SSAO->ApplyToTarget(&own, gbuffer);
+  }
+  report->AddStage(
+    "SSAO", occluded, occluded ? "" : (this->SSAO ? "no G-buffer or shader" : "switched off"));
+  bool blurred = false;
+  if (this->MotionBlur && haveGBuffer)
+  {
+    blurred = internals.Blur->BlurFrame(&own, gbuffer);
+  }
+  report->AddStage("Motion blur", blurred,
+    blurred ? "" : (this->MotionBlur ? "the camera did not move" : "switched off"));
+  fbo->Bind(GL_FRAMEBUFFER);
+  fbo->RemoveColorAttachments(1);
+  fbo->RemoveDepthAttachment();
+  ostate->PopFramebufferBindings();
+
+  // The result, colour and depth, into the target's viewport.
+  std::string fs; // the source is needed only to build the program
+  if (!internals.CopyQuad)
+  {
+    fs = vtkDeferredCopyFS;
+  }
+  vtkShaderProgram* program = vtkDeferredPassUtilities::ReadyQuad(internals.CopyQuad, renWin, fs);
+  if (!program)
+  {
+    vtkErrorMacro("Could not build the copy shader.");
+    return;
+  }
+  vtkOpenGLState::ScopedglViewport savedViewport(ostate);
+  vtkOpenGLState::ScopedglScissor savedScissor(ostate);
+  vtkOpenGLState::ScopedglEnableDisable savedScissorTest(ostate, GL_SCISSOR_TEST);
+  ostate->vtkglViewport(viewport[0], viewport[1], w, h);
+  ostate->vtkglScissor(viewport[0], viewport[1], w, h);
+  ostate->vtkglEnable(GL_SCISSOR_TEST);
+  internals.Color->Activate();
+  internals.Depth->Activate();
+  program->SetUniformi("colorTexture", internals.Color->GetTextureUnit());
+  program->SetUniformi("depthTexture", internals.Depth->GetTextureUnit());
+  vtkDeferredPassUtilities::RenderWithDepth(renWin, internals.CopyQuad.get());
+  internals.Depth->Deactivate();
+  internals.Color->Deactivate();
+  vtkOpenGLCheckErrorMacro("failed after vtkDeferredCompositedEffects::Render");
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredCompositedEffects::ReleaseGraphicsResources(vtkWindow* w)
+{
+  this->Internals->ReleaseFrame(w);
+  this->Superclass::ReleaseGraphicsResources(w);
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredCompositedEffects::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SSAO: " << this->SSAO << "\n";
+  os << indent << "MotionBlur: " << this->MotionBlur << "\n";
+  os << indent << "AllocatedBytes: " << this->GetAllocatedBytes() << "\n";
+}

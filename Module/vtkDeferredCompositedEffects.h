@@ -1,0 +1,102 @@
+/**
+ * @class   vtkDeferredCompositedEffects
+ * @brief   SSAO and motion blur on a composited frame (colour and depth only).
+ *
+ * In parallel rendering (ParaView's IceT, or any compositor that hands back
+ * colour and depth) each process draws its piece of the data; the effects
+ * that read neighbouring pixels would miss the occluders and surfaces of the
+ * other pieces if computed before compositing. This image-processing pass
+ * runs them once, after: its delegate draws (and composites) the frame into
+ * a colour and a depth texture, a G-buffer is made from that depth alone
+ * (vtkGBufferPass::FillFromDepth(): view depth, normals of the depth's
+ * surface, the camera's motion), then SSAO darkens the colour and the blur
+ * smears it, and the result, with its depth, goes to the target.
+ *
+ * Because it reads only the composited colour, depth and camera, the result
+ * is the same however the data is split over processes. What it cannot see:
+ * a prop's own motion (only the camera's is in a depth image), the
+ * G-buffer's exact normals (they come from depth differences), and which
+ * pixels VTK drew unlit (every covered pixel is occluded). Pixel-local work
+ * (deferred lighting) belongs before compositing: vtkDeferredPipeline with
+ * lighting alone, as the delegate's geometry pass.
+ *
+ * With both effects off the delegate draws straight into the target and the
+ * pass holds nothing. GetFrameReport() says what ran and why not.
+ */
+
+#ifndef vtkDeferredCompositedEffects_h
+#define vtkDeferredCompositedEffects_h
+
+#include "vtkImageProcessingPass.h"
+#include "vtkRenderingDeferredModule.h" // for export macro
+
+#include <memory> // for std::unique_ptr
+
+class vtkDeferredFrameReport;
+class vtkDeferredSSAOPass;
+class vtkGBufferPass;
+class vtkRadiusMotionBlurPass;
+
+class VTKRENDERINGDEFERRED_EXPORT vtkDeferredCompositedEffects : public vtkImageProcessingPass
+{
+public:
+  static vtkDeferredCompositedEffects* New();
+  vtkTypeMacro(vtkDeferredCompositedEffects, vtkImageProcessingPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Screen-space ambient occlusion of the composited frame. Default off.
+   */
+  vtkSetMacro(SSAO, bool);
+  vtkGetMacro(SSAO, bool);
+  vtkBooleanMacro(SSAO, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Motion blur of the camera's motion. Default off.
+   */
+  vtkSetMacro(MotionBlur, bool);
+  vtkGetMacro(MotionBlur, bool);
+  vtkBooleanMacro(MotionBlur, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The stages, for their settings (radius, intensity, shutter, ...).
+   */
+  vtkDeferredSSAOPass* GetSSAOPass();
+  vtkRadiusMotionBlurPass* GetMotionBlurPass();
+  vtkGBufferPass* GetGBufferPass();
+  ///@}
+
+  /**
+   * What the last Render() ran and left out, and why.
+   */
+  vtkDeferredFrameReport* GetFrameReport();
+
+  /**
+   * GPU memory held (colour and depth copies, G-buffer, stages), in bytes.
+   */
+  vtkTypeInt64 GetAllocatedBytes();
+
+  void Render(const vtkRenderState* s) override;
+  void ReleaseGraphicsResources(vtkWindow* w) override;
+
+protected:
+  vtkDeferredCompositedEffects();
+  ~vtkDeferredCompositedEffects() override;
+
+  bool SSAO;
+  bool MotionBlur;
+
+private:
+  vtkDeferredCompositedEffects(const vtkDeferredCompositedEffects&) = delete;
+  void operator=(const vtkDeferredCompositedEffects&) = delete;
+
+  class vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif

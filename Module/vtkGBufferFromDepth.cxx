@@ -1,0 +1,105 @@
+#include "vtkGBufferFromDepth.h"
+
+#include "vtkDeferredPassUtilities.h"
+#include "vtkGBufferTargets.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include "vtkGBufferCommon.h"
+#include "vtkGBufferFromDepthFS.h"
+
+#include <string>
+
+class vtkGBufferFromDepth::vtkInternals
+{
+public:
+  std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+  std::string QuadOutputs; // what the quad writes, for the attachments it was built for
+};
+
+vtkStandardNewMacro(vtkGBufferFromDepth);
+
+//------------------------------------------------------------------------------
+vtkGBufferFromDepth::vtkGBufferFromDepth()
+  : Internals(new vtkInternals)
+{
+}
+
+vtkGBufferFromDepth::~vtkGBufferFromDepth() = default;
+
+//------------------------------------------------------------------------------
+bool vtkGBufferFromDepth::Render(vtkOpenGLRenderWindow* renWin, vtkTextureObject* windowDepth,
+  vtkGBufferTargets* targets, vtkMatrix4x4* projection, vtkMatrix4x4* viewToLastClip)
+{
+  vtkInternals& internals = *this->Internals;
+  // What each target gets, attachment by attachment; albedo stays cleared.
+  using Targets = vtkGBufferTargets;
+  std::string outputs;
+  auto write = [&](int target, const char* value)
+  {
+    if (targets->GetAttachment(target) >= 0)
+    {
+      outputs +=
+        "  gl_FragData[" + std::to_string(targets->GetAttachment(target)) + "] = " + value + ";\n";
+    }
+  };
+  write(Targets::NORMAL, "vec4(gbEncodeNormal(normal), 0.0, 1.0)");
+  write(Targets::VIEW_DEPTH, "vec4(viewDepth, 0.0, 0.0, 1.0)");
+  write(Targets::MATERIAL, "vec4(0.0, 0.0, 0.0, 0.0)"); // lit, no specular
+  write(Targets::VELOCITY, "vec4(velocity, 0.0, 1.0)");
+  if (internals.Quad && internals.QuadOutputs != outputs)
+  {
+    internals.Quad.reset(); // the shader cache keeps the other layout's program
+  }
+  std::string fs; // the source is needed only to build the program
+  if (!internals.Quad)
+  {
+    fs = vtkGBufferFromDepthFS;
+    vtkShaderProgram::Substitute(fs, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
+    vtkShaderProgram::Substitute(fs, "//VTK::GBufferFromDepth::Impl", outputs);
+    internals.QuadOutputs = outputs;
+  }
+  vtkShaderProgram* program = vtkDeferredPassUtilities::ReadyQuad(internals.Quad, renWin, fs);
+  if (!program)
+  {
+    vtkErrorMacro("Could not build the G-buffer-from-depth shader.");
+    return false;
+  }
+  vtkOpenGLState* ostate = renWin->GetState();
+  vtkDeferredPassUtilities::ScopedOwnTargetState saved(ostate);
+  ostate->vtkglViewport(
+    0, 0, static_cast<int>(windowDepth->GetWidth()), static_cast<int>(windowDepth->GetHeight()));
+  targets->GetFramebuffer()->ActivateDrawBuffers(targets->GetNumberOfAttachments());
+  windowDepth->Activate();
+  program->SetUniformi("windowDepth", windowDepth->GetTextureUnit());
+  vtkDeferredPassUtilities::SetProjectionRows(program, projection, { 0, 1, 2, 3 });
+  vtkDeferredPassUtilities::SetMatrixUniform(program, "viewToLastClip", viewToLastClip);
+  vtkDeferredPassUtilities::RenderWithDepth(renWin, internals.Quad.get());
+  windowDepth->Deactivate();
+  vtkOpenGLCheckErrorMacro("failed after vtkGBufferFromDepth::Render");
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkGBufferFromDepth::ReleaseGraphicsResources(vtkWindow* w)
+{
+  if (this->Internals->Quad)
+  {
+    this->Internals->Quad->ReleaseGraphicsResources(w);
+    this->Internals->Quad.reset();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkGBufferFromDepth::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+}

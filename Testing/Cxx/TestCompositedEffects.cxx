@@ -1,0 +1,191 @@
+// vtkDeferredCompositedEffects (SSAO and motion blur after compositing, from
+// colour and depth alone) against the same effects from a full G-buffer
+// (vtkDeferredPipeline over forward lighting, where SSAO darkens the colour
+// the same way): on the ambient-occlusion test scenes the occlusion differs
+// little (normals from depth differences, not the mappers'), and a camera
+// orbit's velocity from depth equals the G-buffer's. Switched off, the pass
+// draws its delegate's picture unchanged and holds nothing; a still camera
+// leaves the blur out and says so; 1x1 and empty views draw without error.
+#include "vtkMotionBlurTestUtilities.h"
+
+#include "vtkAmbientOcclusionScenes.h"
+#include "vtkDeferredCompositedEffects.h"
+#include "vtkDeferredFrameReport.h"
+#include "vtkDeferredPipeline.h"
+#include "vtkDeferredTestOutput.h"
+
+#include <string>
+
+namespace
+{
+// Visibility (1 = open) of the last frame, and the window depth.
+std::vector<float> ReadVisibility(vtkDeferredSSAOPass* ssao)
+{
+  vtkNew<vtkImageData> image;
+  std::vector<float> values;
+  if (ssao->ReadAmbientOcclusion(image))
+  {
+    vtkDataArray* a = image->GetPointData()->GetScalars();
+    for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+    {
+      values.push_back(static_cast<float>(a->GetComponent(i, 0)));
+    }
+  }
+  return values;
+}
+}
+
+int TestCompositedEffects(int, char*[])
+{
+  vtkGBufferTest::Checker check;
+  vtkNew<vtkDeferredTest::CountingOutputWindow> output;
+  vtkDeferredTest::ScopedOutputWindow scopedOutput(output);
+  const int width = 240;
+  const int height = 160;
+
+  for (const std::string& name : vtkAmbientOcclusionScenes::Names())
+  {
+    vtkNew<vtkRenderer> renderer;
+    auto window = vtkGBufferTest::MakeWindow(renderer, width, height);
+    vtkAmbientOcclusionScenes::AddScene(renderer, name);
+    renderer->SetBackground(0.3, 0.3, 0.35); // (the scenes' own is black)
+
+    // The reference: a full G-buffer, SSAO over VTK's forward lighting.
+    vtkNew<vtkDeferredPipeline> full;
+    full->LightingOff();
+    full->SSAOOn();
+    full->GetSSAOPass()->SetOccludeUnlitProps(true);
+    renderer->SetPass(full);
+    window->Render();
+    const std::vector<float> expected = ReadVisibility(full->GetSSAOPass());
+    const std::vector<unsigned char> expectedImage = vtkDeferredLightingTest::Capture(window);
+    full->ReleaseGraphicsResources(window);
+
+    // Composited: the same forward frame as delegate, the effects after.
+    vtkNew<vtkDeferredPipeline> forward;
+    forward->LightingOff();
+    vtkNew<vtkDeferredCompositedEffects> effects;
+    effects->SetDelegatePass(forward);
+    effects->SSAOOn();
+    effects->GetSSAOPass()->SetRadius(full->GetSSAOPass()->GetRadius());
+    renderer->SetPass(effects);
+    window->Render();
+    const std::vector<float> visibility = ReadVisibility(effects->GetSSAOPass());
+    const std::vector<unsigned char> image = vtkDeferredLightingTest::Capture(window);
+    double sum = 0.0;
+    double occlusion = 0.0;
+    int covered = 0;
+    for (size_t i = 0; i < visibility.size() && i < expected.size(); ++i)
+    {
+      if (expected[i] < 1.0f || visibility[i] < 1.0f)
+      {
+        sum += (visibility[i] - expected[i]) * (visibility[i] - expected[i]);
+        occlusion += 1.0 - expected[i];
+        ++covered;
+      }
+    }
+    const double rmse = covered ? std::sqrt(sum / covered) : 1.0;
+    const double mean = covered ? occlusion / covered : 0.0;
+    int differing = 0;
+    const int worst = vtkMotionBlurTest::MaxDifference(image, expectedImage, &differing);
+    std::printf("%s: occlusion RMSE %.4f against the full G-buffer's (mean occlusion %.4f), "
+                "picture max %d/255, %.2f%% of values differ\n",
+      name.c_str(), rmse, mean, worst, 100.0 * differing / std::max<size_t>(image.size(), 1));
+    check(visibility.size() == expected.size() && covered > 100, "occlusion computed");
+    // Measured 0.0039 (spheres) to 0.0625 (the bumpy isosurface, whose
+    // mapper normals are smooth where depth differences give facets).
+    check(rmse < 0.07, "occlusion from depth alone is close to the full G-buffer's");
+    // (Forward lighting leaves some surfaces black in both pictures.)
+    const int black = vtkMotionBlurTest::BlackPixels(image);
+    const int blackFull = vtkMotionBlurTest::BlackPixels(expectedImage);
+    std::printf("  black pixels: %d, with the full G-buffer %d\n", black, blackFull);
+    check(
+      black <= blackFull + width * height / 1000, "no more black pixels than the full G-buffer's");
+    effects->ReleaseGraphicsResources(window);
+  }
+
+  // Camera motion: velocity from depth against the G-buffer's.
+  vtkNew<vtkRenderer> renderer;
+  auto window = vtkGBufferTest::MakeWindow(renderer, width, height);
+  vtkAmbientOcclusionScenes::AddScene(renderer, "spheres");
+  renderer->SetBackground(0.3, 0.3, 0.35);
+  vtkNew<vtkDeferredPipeline> full;
+  full->LightingOff();
+  full->MotionBlurOn();
+  vtkNew<vtkDeferredPipeline> forward;
+  forward->LightingOff();
+  vtkNew<vtkDeferredCompositedEffects> effects;
+  effects->SetDelegatePass(forward);
+  effects->MotionBlurOn();
+  double worstVelocity = 0.0;
+  double fastest = 0.0;
+  for (vtkRenderPass* pass :
+    { static_cast<vtkRenderPass*>(full), static_cast<vtkRenderPass*>(effects) })
+  {
+    renderer->SetPass(pass);
+    renderer->GetActiveCamera()->Azimuth(-2.0);
+    window->Render();
+    renderer->GetActiveCamera()->Azimuth(2.0);
+    window->Render();
+  }
+  // Both saw the same last move (azimuth 2 degrees): compare their velocity.
+  vtkNew<vtkImageData> a;
+  vtkNew<vtkImageData> b;
+  full->GetGBufferPass()->ReadChannel(vtkGBufferPass::VELOCITY, a);
+  effects->GetGBufferPass()->ReadChannel(vtkGBufferPass::VELOCITY, b);
+  vtkNew<vtkImageData> depth;
+  full->GetGBufferPass()->ReadChannel(vtkGBufferPass::DEPTH, depth);
+  vtkDataArray* va = a->GetPointData()->GetScalars();
+  vtkDataArray* vb = b->GetPointData()->GetScalars();
+  vtkDataArray* wd = depth->GetPointData()->GetArray("WindowDepth");
+  for (vtkIdType i = 0; va && vb && i < va->GetNumberOfTuples(); ++i)
+  {
+    if (wd->GetComponent(i, 0) < 1.0)
+    {
+      const double dx = va->GetComponent(i, 0) - vb->GetComponent(i, 0);
+      const double dy = va->GetComponent(i, 1) - vb->GetComponent(i, 1);
+      worstVelocity = std::max(worstVelocity, std::sqrt(dx * dx + dy * dy));
+      fastest = std::max(fastest, std::abs(va->GetComponent(i, 0)));
+    }
+  }
+  std::printf(
+    "camera orbit: fastest %.2f px, worst velocity difference %.2e px\n", fastest, worstVelocity);
+  check(fastest > 2.0, "the orbit moves pixels");
+  check(worstVelocity < 0.01, "velocity from depth is the G-buffer's (camera motion)");
+  check(effects->GetFrameReport()->GetStageRan(effects->GetFrameReport()->FindStage("Motion blur")),
+    "the blur ran on the orbit");
+  window->Render(); // a still frame
+  const int blurStage = effects->GetFrameReport()->FindStage("Motion blur");
+  check(!effects->GetFrameReport()->GetStageRan(blurStage) &&
+      std::string(effects->GetFrameReport()->GetStageReason(blurStage)) ==
+        "the camera did not move",
+    "a still frame leaves the blur out and says why");
+
+  // Off: the delegate's picture, nothing held.
+  effects->MotionBlurOff();
+  renderer->SetPass(forward);
+  window->Render();
+  const std::vector<unsigned char> plain = vtkDeferredLightingTest::Capture(window);
+  renderer->SetPass(effects);
+  window->Render();
+  const std::vector<unsigned char> off = vtkDeferredLightingTest::Capture(window);
+  check(vtkMotionBlurTest::MaxDifference(plain, off) == 0, "switched off: the delegate's picture");
+  check(effects->GetAllocatedBytes() == 0, "switched off: nothing held");
+
+  // 1x1 and an empty viewport: no error, no GL error.
+  effects->SSAOOn();
+  effects->MotionBlurOn();
+  window->SetSize(1, 1);
+  renderer->GetActiveCamera()->Azimuth(1.0);
+  window->Render();
+  window->SetSize(width, height);
+  renderer->SetViewport(0.5, 0.5, 0.5, 0.9);
+  window->Render();
+  renderer->SetViewport(0, 0, 1, 1);
+  window->Render();
+  check(output->Errors == 0, "no error printed");
+  check(vtkDeferredTest::GLErrors(window) == 0, "no GL error");
+  effects->ReleaseGraphicsResources(window);
+  full->ReleaseGraphicsResources(window);
+  return check.ExitCode();
+}
