@@ -78,6 +78,8 @@ vtkDeferredSSAOPass::vtkDeferredSSAOPass()
   : GBufferPass(vtkGBufferPass::New())
   , Radius(0.05)
   , RadiusRelativeToScene(true)
+  , ReferenceBounds{ 0, -1, 0, -1, 0, -1 }
+  , HasReferenceBounds(false)
   , WorldRadius(0.0)
   , Intensity(1.0)
   , NumberOfDirections(4)
@@ -105,6 +107,51 @@ vtkDeferredSSAOPass::~vtkDeferredSSAOPass()
     this->ReleaseGraphicsResources(this->Internals->LastWindow);
   }
   this->GBufferPass->Delete();
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredSSAOPass::SetReferenceBounds(const double bounds[6])
+{
+  bool valid = true;
+  for (int i = 0; i < 6; ++i)
+  {
+    valid = valid && std::isfinite(bounds[i]);
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    valid = valid && bounds[2 * i] <= bounds[2 * i + 1];
+  }
+  if (!valid)
+  {
+    vtkWarningMacro("SetReferenceBounds: bounds not finite or inverted ("
+      << bounds[0] << ", " << bounds[1] << ", " << bounds[2] << ", " << bounds[3] << ", "
+      << bounds[4] << ", " << bounds[5] << ") refused.");
+    return;
+  }
+  if (!this->HasReferenceBounds || !std::equal(bounds, bounds + 6, this->ReferenceBounds))
+  {
+    std::copy(bounds, bounds + 6, this->ReferenceBounds);
+    this->HasReferenceBounds = true;
+    this->Modified();
+  }
+}
+
+void vtkDeferredSSAOPass::UnsetReferenceBounds()
+{
+  if (this->HasReferenceBounds)
+  {
+    this->HasReferenceBounds = false;
+    this->Modified();
+  }
+}
+
+bool vtkDeferredSSAOPass::GetReferenceBounds(double bounds[6]) const
+{
+  if (this->HasReferenceBounds)
+  {
+    std::copy(this->ReferenceBounds, this->ReferenceBounds + 6, bounds);
+  }
+  return this->HasReferenceBounds;
 }
 
 //------------------------------------------------------------------------------
@@ -161,7 +208,7 @@ bool vtkDeferredSSAOPass::ComputeAmbientOcclusion(
     // The opaque props the G-buffer holds: an unrelated volume or overlay
     // does not change the occlusion of a surface.
     double bounds[6];
-    if (!gbuffer->GetHeldPropBounds(bounds))
+    if (!this->GetReferenceBounds(bounds) && !gbuffer->GetHeldPropBounds(bounds))
     {
       ren->ComputeVisiblePropBounds(bounds);
     }

@@ -77,6 +77,21 @@ public:
 
   ///@{
   /**
+   * The bounds RadiusRelativeToScene measures the scene by. Unset (the
+   * default, or after UnsetReferenceBounds()): the opaque props the
+   * G-buffer holds, else the renderer's visible props. Set them where the
+   * renderer sees only part of the data: in parallel rendering each
+   * process holds its own piece, and the radius must come from all of them
+   * (the ParaView view sets the global bounds). Bounds that are not finite
+   * or inverted are refused with a warning.
+   */
+  void SetReferenceBounds(const double bounds[6]);
+  void UnsetReferenceBounds();
+  bool GetReferenceBounds(double bounds[6]) const;
+  ///@}
+
+  ///@{
+  /**
    * Exponent applied to the visibility (1: the physical quantity; larger
    * darkens). Default 1.
    */
@@ -245,6 +260,8 @@ protected:
   double Radius;
   bool RadiusRelativeToScene;
   double WorldRadius;
+  double ReferenceBounds[6];
+  bool HasReferenceBounds;
   double Intensity;
   int NumberOfDirections;
   int NumberOfSteps;

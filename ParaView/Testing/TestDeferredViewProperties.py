@@ -10,7 +10,8 @@ Loads the plugin with LoadDistributedPlugin (the wrapper puts its folder on
 PV_PLUGIN_PATH), draws a contour of the Wavelet in a DeferredRenderView,
 switches DeferredLighting, SSAO, MotionBlur and AntiAliasing on and off with a
 render after each, checks in the root rank's frame report that the stage ran
-or was left out as asked, sets each setting and reads it back, checks that
+or was left out as asked (SSAO and motion blur run after compositing: their
+stages are "Composited SSAO" and "Composited Motion blur"), sets each setting and reads it back, checks that
 NaN is refused (the value stays, a warning is printed), and saves
 screenshots (VTKDEFERRED_TEST_OUTPUT, default build/paraview/Testing/Temporary)
 that must not be blank.
@@ -118,8 +119,8 @@ screenshot("DeferredRenderView-lighting")
 # --- every switch on and off, a render after each -----------------------------
 # (property, report stage, turn the camera so that the frame has motion)
 switches = [
-    ("SSAO", "SSAO", 0.0),
-    ("MotionBlur", "Motion blur", 5.0),
+    ("SSAO", "Composited SSAO", 0.0),
+    ("MotionBlur", "Composited Motion blur", 5.0),
     ("AntiAliasing", "Anti-aliasing", 0.0),
     ("DeferredLighting", "Deferred lighting", 0.0),
 ]
@@ -136,14 +137,14 @@ for prop, stage, turn in switches:
 view.DeferredLighting = 0
 view.SSAO = 1
 stages = render()
-check(stages.get("SSAO") == "ran" and stages.get("Deferred lighting") != "ran",
+check(stages.get("Composited SSAO") == "ran" and stages.get("Deferred lighting") != "ran",
       "SSAO over forward lighting: SSAO ran, deferred lighting left out")
 view.DeferredLighting = 1
 view.MotionBlur = 1
 view.AntiAliasing = 1
 for i in range(3):
     stages = render(3.0)
-check(all(stages.get(s) == "ran" for s in ("SSAO", "Deferred lighting", "Motion blur", "Anti-aliasing")),
+check(all(stages.get(s) == "ran" for s in ("Composited SSAO", "Deferred lighting", "Composited Motion blur", "Anti-aliasing")),
       "every effect on: SSAO, deferred lighting, motion blur and anti-aliasing ran")
 view.MotionBlur = 0
 view.AntiAliasing = 0

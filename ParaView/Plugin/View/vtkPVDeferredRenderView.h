@@ -9,9 +9,14 @@
  * view (as RenderViewWithEDL is) whose per-rank render pass, the one IceT
  * composites, is a vtkDeferredPipeline.
  *
- * First milestone: the whole pipeline runs per rank, before compositing, so
- * SSAO, motion blur and anti-aliasing see only the rank's own piece; a later
- * milestone runs them once on the composited image.
+ * What is local to a pixel runs on each rank before IceT composites: the
+ * G-buffer and deferred lighting (vtkDeferredPipeline as the render pass).
+ * What reads neighbouring pixels runs once, on the composited colour and
+ * depth: SSAO and motion blur (vtkDeferredCompositedEffects as the
+ * image-processing pass; its blur follows the camera's motion, the only
+ * motion a depth image holds). So their pictures do not depend on how the
+ * data is split. Temporal anti-aliasing still runs per rank (its 3x3
+ * neighbourhood sees each rank's piece).
  *
  * The settings forward to the pipeline's stages, whose setters refuse NaN
  * and infinities with a warning and clamp out-of-range values.
@@ -22,9 +27,14 @@
 #include "vtkDeferredViewModule.h" // for export macro
 #include "vtkPVRenderView.h"
 
+#include "vtkSmartPointer.h" // for the passes
+
 #include <string> // for FrameReportText
 
+class vtkDeferredCompositedEffects;
 class vtkDeferredPipeline;
+class vtkImageProcessingPass;
+class vtkRenderPass;
 
 class VTKDEFERREDVIEW_EXPORT vtkPVDeferredRenderView : public vtkPVRenderView
 {
@@ -82,20 +92,37 @@ public:
 
 #ifndef __VTK_WRAP__
   /**
-   * The pipeline, for settings the view has no property for (C++ only).
+   * The per-rank pipeline and the effects after compositing, for settings
+   * the view has no property for (C++ only).
    */
   vtkDeferredPipeline* GetPipeline();
+  vtkDeferredCompositedEffects* GetEffects()
+  {
+    return this->Effects;
+  }
 #endif
 
 protected:
   vtkPVDeferredRenderView();
   ~vtkPVDeferredRenderView() override;
 
+  /**
+   * Before each render: SSAO's radius is a fraction of the diagonal of the
+   * bounds of all ranks' geometry (ParaView's synchronized bounds), not of
+   * the root's own piece.
+   */
+  void Render(bool interactive, bool skip_rendering) override;
+
 private:
   vtkPVDeferredRenderView(const vtkPVDeferredRenderView&) = delete;
   void operator=(const vtkPVDeferredRenderView&) = delete;
 
-  vtkDeferredPipeline* Pipeline;
+  void UpdateEffects();
+
+  vtkDeferredPipeline* Pipeline;                       // per rank, before compositing
+  vtkDeferredCompositedEffects* Effects;               // once, on the composited image
+  vtkSmartPointer<vtkRenderPass> RenderPass;           // the pipeline, then FXAA if last
+  vtkSmartPointer<vtkImageProcessingPass> EffectsPass; // the effects
   std::string FrameReportText;
 };
 

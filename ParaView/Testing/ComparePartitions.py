@@ -1,0 +1,86 @@
+"""Partition invariance: each picture RenderPartitioned.py made at 2 and 4
+ranks against the same picture at 1 rank.
+
+    /usr/bin/python3 ParaView/Testing/ComparePartitions.py OUT_DIR [--check CONFIG ...] [--markdown FILE]
+
+Prints, per scene, configuration and rank count: the largest difference (of
+255), the share of pixels more than 1/255 and more than 3/255 off. The goal
+(issue 15): within 3/255 at all but 0.05 % of pixels, and at most 0.1 % of
+pixels above 1/255. With --check, exits 1 if a listed configuration misses
+it (the others are reported only). Runs with Debian's VTK (no ParaView).
+"""
+import argparse
+import glob
+import os
+import re
+import sys
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+GOAL_ABOVE3 = 0.05  # % of pixels
+GOAL_ABOVE1 = 0.1
+
+
+def load(path):
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    w, h, _ = image.GetDimensions()
+    return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3].astype(int)
+
+
+def compare(a, b):
+    if a.shape != b.shape:
+        return 255, 100.0, 100.0
+    d = np.abs(a - b).max(axis=2)
+    n = d.size
+    return int(d.max()), 100.0 * (d > 1).sum() / n, 100.0 * (d > 3).sum() / n
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("out_dir")
+    parser.add_argument("--check", nargs="*", default=[])
+    parser.add_argument("--markdown")
+    args = parser.parse_args()
+    rows = []
+    for one in sorted(glob.glob(os.path.join(args.out_dir, "*-np1.png"))):
+        match = re.match(r"(.+?)-(.+)-np1\.png$", os.path.basename(one))
+        scene, config = match.group(1), match.group(2)
+        reference = load(one)
+        for ranks in (2, 4):
+            other = one.replace("-np1.png", "-np%d.png" % ranks)
+            if not os.path.exists(other):
+                continue
+            worst, above1, above3 = compare(reference, load(other))
+            met = above3 <= GOAL_ABOVE3 and above1 <= GOAL_ABOVE1
+            rows.append((scene, config, ranks, worst, above1, above3, met))
+    if not rows:
+        print("ComparePartitions: no pictures in " + args.out_dir)
+        return 1
+    header = "| scene | configuration | ranks | max diff /255 | pixels > 1/255 | pixels > 3/255 | goal |"
+    lines = [header, "| --- | --- | --- | --- | --- | --- | --- |"]
+    for scene, config, ranks, worst, above1, above3, met in rows:
+        lines.append("| %s | %s | %d | %d | %.3f %% | %.3f %% | %s |" %
+                     (scene, config, ranks, worst, above1, above3, "met" if met else "missed"))
+    print("\n".join(lines))
+    if args.markdown:
+        with open(args.markdown, "w") as f:
+            f.write("\n".join(lines) + "\n")
+    missed = [r for r in rows if r[1] in args.check and not r[6]]
+    checked = [r for r in rows if r[1] in args.check]
+    for scene, config, ranks, worst, above1, above3, met in missed:
+        print("MISSED: %s %s at %d ranks: %.3f %% > 3/255, %.3f %% > 1/255" %
+              (scene, config, ranks, above3, above1))
+    absent = [c for c in args.check if c not in {r[1] for r in checked}]
+    if absent:
+        print("MISSED: no pictures of " + ", ".join(absent))
+        return 1
+    return 1 if missed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
