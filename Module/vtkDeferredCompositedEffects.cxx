@@ -1,8 +1,10 @@
 #include "vtkDeferredCompositedEffects.h"
 
+#include "vtkCamera.h"
 #include "vtkDeferredFrameReport.h"
 #include "vtkDeferredPassUtilities.h"
 #include "vtkDeferredSSAOPass.h"
+#include "vtkDeferredTemporalAntiAliasing.h"
 #include "vtkGBufferPass.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
@@ -26,6 +28,7 @@ public:
   vtkNew<vtkGBufferPass> GBuffer;
   vtkNew<vtkDeferredSSAOPass> SSAO;
   vtkNew<vtkRadiusMotionBlurPass> Blur;
+  vtkNew<vtkDeferredTemporalAntiAliasing> AntiAliasing;
   vtkNew<vtkDeferredFrameReport> Report;
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   vtkSmartPointer<vtkTextureObject> Color;
@@ -59,6 +62,7 @@ public:
     this->GBuffer->ReleaseGraphicsResources(w);
     this->SSAO->ReleaseGraphicsResources(w);
     this->Blur->ReleaseGraphicsResources(w);
+    this->AntiAliasing->ReleaseGraphicsResources(w);
   }
 };
 
@@ -68,6 +72,7 @@ vtkStandardNewMacro(vtkDeferredCompositedEffects);
 vtkDeferredCompositedEffects::vtkDeferredCompositedEffects()
   : SSAO(false)
   , MotionBlur(false)
+  , AntiAliasing(false)
   , Internals(new vtkInternals)
 {
   // The stages read this pass's G-buffer, never one of their own.
@@ -99,6 +104,11 @@ vtkRadiusMotionBlurPass* vtkDeferredCompositedEffects::GetMotionBlurPass()
   return this->Internals->Blur;
 }
 
+vtkDeferredTemporalAntiAliasing* vtkDeferredCompositedEffects::GetTemporalAntiAliasing()
+{
+  return this->Internals->AntiAliasing;
+}
+
 vtkGBufferPass* vtkDeferredCompositedEffects::GetGBufferPass()
 {
   return this->Internals->GBuffer;
@@ -116,7 +126,7 @@ vtkTypeInt64 vtkDeferredCompositedEffects::GetAllocatedBytes()
   return vtkDeferredPassUtilities::TextureBytes(internals.Color) +
     vtkDeferredPassUtilities::TextureBytes(internals.Depth) +
     internals.GBuffer->GetAllocatedBytes() + internals.SSAO->GetAllocatedBytes() +
-    internals.Blur->GetAllocatedBytes();
+    internals.Blur->GetAllocatedBytes() + internals.AntiAliasing->GetAllocatedBytes();
 }
 
 //------------------------------------------------------------------------------
@@ -139,11 +149,12 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
   internals.WarnedNoDelegate = false;
   vtkRenderer* ren = s->GetRenderer();
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  if (!this->SSAO && !this->MotionBlur)
+  if (!this->SSAO && !this->MotionBlur && !this->AntiAliasing)
   {
     // Nothing to do after compositing: the delegate draws straight in.
     report->AddStage("Composited G-buffer", false, "no effect on");
     report->AddStage("SSAO", false, "switched off");
+    report->AddStage("Anti-aliasing", false, "switched off");
     report->AddStage("Motion blur", false, "switched off");
     if (renWin)
     {
@@ -195,8 +206,23 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
   vtkRenderState own(ren);
   own.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
   own.SetFrameBuffer(fbo);
+  // Anti-aliasing: the frame drawn with the camera's window centre moved by
+  // the jitter (the content moves by -centre in normalized device units).
+  double jitter[2] = { 0.0, 0.0 };
+  vtkCamera* camera = ren->GetActiveCamera();
+  double centre[2];
+  camera->GetWindowCenter(centre);
+  if (this->AntiAliasing)
+  {
+    internals.AntiAliasing->GetJitter(jitter);
+    camera->SetWindowCenter(centre[0] - 2.0 * jitter[0] / w, centre[1] - 2.0 * jitter[1] / h);
+  }
   this->DelegatePass->Render(&own);
   this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
+  if (this->AntiAliasing)
+  {
+    camera->SetWindowCenter(centre[0], centre[1]);
+  }
 
   // A G-buffer from the depth, and the effects on the colour.
   vtkGBufferPass* gbuffer = internals.GBuffer;
@@ -209,11 +235,12 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
       channels |= vtkGBufferPass::GetChannelBit(vtkGBufferPass::MATERIAL); // all lit here
     }
   }
-  if (this->MotionBlur)
+  if (this->MotionBlur || this->AntiAliasing)
   {
     channels |= vtkGBufferPass::GetChannelBit(vtkGBufferPass::VELOCITY);
   }
   gbuffer->SetChannels(channels);
+  gbuffer->SetJitter(jitter);
   gbuffer->DisplayEnabledOff();
   const bool haveGBuffer = gbuffer->FillFromDepth(&own, internals.Depth);
   report->AddStage("Composited G-buffer", haveGBuffer, haveGBuffer ? "" : "could not be made");
@@ -229,9 +256,29 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
   }
   report->AddStage(
     "SSAO", occluded, occluded ? "" : (this->SSAO ? "no G-buffer or shader" : "switched off"));
+  bool resolved = false;
+  if (this->AntiAliasing && haveGBuffer)
+  {
+    fbo->Bind(GL_FRAMEBUFFER);
+    fbo->ActivateDrawBuffers(1);
+    resolved =
+      internals.AntiAliasing->Resolve(&own, gbuffer, gbuffer->GetNumberOfMovingDraws() > 0);
+  }
+  else
+  {
+    internals.AntiAliasing->ResetHistory(); // a later frame starts afresh
+    if (internals.AntiAliasing->GetAllocatedBytes() > 0)
+    {
+      internals.AntiAliasing->ReleaseGraphicsResources(renWin); // nothing held when off
+    }
+  }
+  report->AddStage("Anti-aliasing", resolved,
+    resolved ? "" : (this->AntiAliasing ? "no G-buffer or shader" : "switched off"));
   bool blurred = false;
   if (this->MotionBlur && haveGBuffer)
   {
+    fbo->Bind(GL_FRAMEBUFFER);
+    fbo->ActivateDrawBuffers(1);
     blurred = internals.Blur->BlurFrame(&own, gbuffer);
   }
   report->AddStage("Motion blur", blurred,
@@ -282,5 +329,6 @@ void vtkDeferredCompositedEffects::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SSAO: " << this->SSAO << "\n";
   os << indent << "MotionBlur: " << this->MotionBlur << "\n";
+  os << indent << "AntiAliasing: " << this->AntiAliasing << "\n";
   os << indent << "AllocatedBytes: " << this->GetAllocatedBytes() << "\n";
 }

@@ -1,6 +1,6 @@
 /**
  * @class   vtkDeferredCompositedEffects
- * @brief   SSAO and motion blur on a composited frame (colour and depth only).
+ * @brief   SSAO, anti-aliasing and motion blur on a composited frame (colour and depth only).
  *
  * In parallel rendering (ParaView's IceT, or any compositor that hands back
  * colour and depth) each process draws its piece of the data; the effects
@@ -9,8 +9,9 @@
  * runs them once, after: its delegate draws (and composites) the frame into
  * a colour and a depth texture, a G-buffer is made from that depth alone
  * (vtkGBufferPass::FillFromDepth(): view depth, normals of the depth's
- * surface, the camera's motion), then SSAO darkens the colour and the blur
- * smears it, and the result, with its depth, goes to the target.
+ * surface, the camera's motion), then SSAO darkens the colour, temporal
+ * anti-aliasing resolves it and the blur smears it, and the result, with its
+ * depth, goes to the target.
  *
  * Because it reads only the composited colour, depth and camera, the result
  * is the same however the data is split over processes. What it cannot see:
@@ -20,7 +21,7 @@
  * (deferred lighting) belongs before compositing: vtkDeferredPipeline with
  * lighting alone, as the delegate's geometry pass.
  *
- * With both effects off the delegate draws straight into the target and the
+ * With every effect off the delegate draws straight into the target and the
  * pass holds nothing. GetFrameReport() says what ran and why not.
  */
 
@@ -34,6 +35,7 @@
 
 class vtkDeferredFrameReport;
 class vtkDeferredSSAOPass;
+class vtkDeferredTemporalAntiAliasing;
 class vtkGBufferPass;
 class vtkRadiusMotionBlurPass;
 
@@ -64,10 +66,24 @@ public:
 
   ///@{
   /**
+   * Temporal anti-aliasing of the composited frame. The delegate draws each
+   * frame with the camera's window centre moved by the stage's sub-pixel
+   * jitter (every prop, on every process alike, since each process's pass
+   * follows the same sequence), and the resolve blends it into the history
+   * with the camera's motion. Default off.
+   */
+  vtkSetMacro(AntiAliasing, bool);
+  vtkGetMacro(AntiAliasing, bool);
+  vtkBooleanMacro(AntiAliasing, bool);
+  ///@}
+
+  ///@{
+  /**
    * The stages, for their settings (radius, intensity, shutter, ...).
    */
   vtkDeferredSSAOPass* GetSSAOPass();
   vtkRadiusMotionBlurPass* GetMotionBlurPass();
+  vtkDeferredTemporalAntiAliasing* GetTemporalAntiAliasing();
   vtkGBufferPass* GetGBufferPass();
   ///@}
 
@@ -90,6 +106,7 @@ protected:
 
   bool SSAO;
   bool MotionBlur;
+  bool AntiAliasing;
 
 private:
   vtkDeferredCompositedEffects(const vtkDeferredCompositedEffects&) = delete;

@@ -37,7 +37,8 @@ vtkGBufferFromDepth::~vtkGBufferFromDepth() = default;
 
 //------------------------------------------------------------------------------
 bool vtkGBufferFromDepth::Render(vtkOpenGLRenderWindow* renWin, vtkTextureObject* windowDepth,
-  vtkGBufferTargets* targets, vtkMatrix4x4* projection, vtkMatrix4x4* viewToLastClip)
+  vtkGBufferTargets* targets, vtkMatrix4x4* drawnProjection, vtkMatrix4x4* projection,
+  vtkMatrix4x4* viewToLastClip)
 {
   vtkInternals& internals = *this->Internals;
   // What each target gets, attachment by attachment; albedo stays cleared.
@@ -80,7 +81,8 @@ bool vtkGBufferFromDepth::Render(vtkOpenGLRenderWindow* renWin, vtkTextureObject
   targets->GetFramebuffer()->ActivateDrawBuffers(targets->GetNumberOfAttachments());
   windowDepth->Activate();
   program->SetUniformi("windowDepth", windowDepth->GetTextureUnit());
-  vtkDeferredPassUtilities::SetProjectionRows(program, projection, { 0, 1, 2, 3 });
+  vtkDeferredPassUtilities::SetProjectionRows(program, drawnProjection, { 0, 1, 2, 3 });
+  vtkDeferredPassUtilities::SetMatrixUniform(program, "viewToClip", projection);
   vtkDeferredPassUtilities::SetMatrixUniform(program, "viewToLastClip", viewToLastClip);
   vtkDeferredPassUtilities::RenderWithDepth(renWin, internals.Quad.get());
   windowDepth->Deactivate();

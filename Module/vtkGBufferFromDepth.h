@@ -36,13 +36,16 @@ public:
 
   /**
    * With the targets bound and cleared: write them from `windowDepth` (a
-   * depth texture of the targets' size). `projection` is this frame's
-   * (row-major), `viewToLastClip` takes this frame's view coordinates to
-   * last frame's clip coordinates. Returns false if the shader does not
-   * build.
+   * depth texture of the targets' size). `drawnProjection` is the one the
+   * depth was drawn with (row-major; jittered, for anti-aliasing),
+   * `projection` this frame's without the jitter, `viewToLastClip` takes
+   * this frame's view coordinates to last frame's clip coordinates: the
+   * velocity is the difference of the last two (no jitter in it). Returns
+   * false if the shader does not build.
    */
   bool Render(vtkOpenGLRenderWindow* renWin, vtkTextureObject* windowDepth,
-    vtkGBufferTargets* targets, vtkMatrix4x4* projection, vtkMatrix4x4* viewToLastClip);
+    vtkGBufferTargets* targets, vtkMatrix4x4* drawnProjection, vtkMatrix4x4* projection,
+    vtkMatrix4x4* viewToLastClip);
 
   /**
    * Release the shader.

@@ -116,6 +116,25 @@ void CameraMatrices(vtkRenderer* ren, vtkMatrix4x4* view, vtkMatrix4x4* projecti
   vtkMatrix4x4::Transpose(wcvc, view);
   vtkMatrix4x4::Transpose(vcdc, projection);
 }
+
+// The projection with a sub-pixel jitter (pixels) of a width x height
+// image: normalized device x and y move by 2 jitter / size, so rows 0 and 1
+// gain that times row 3 (w).
+void JitteredProjection(
+  vtkMatrix4x4* projection, const double jitter[2], int width, int height, vtkMatrix4x4* jittered)
+{
+  jittered->DeepCopy(projection);
+  for (int column = 0; column < 4; ++column)
+  {
+    const double w = projection->GetElement(3, column);
+    for (int row = 0; row < 2; ++row)
+    {
+      jittered->SetElement(row, column,
+        projection->GetElement(row, column) +
+          2.0 * jitter[row] / std::max(row == 0 ? width : height, 1) * w);
+    }
+  }
+}
 }
 
 vtkStandardNewMacro(vtkGBufferPass);
@@ -402,17 +421,7 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
   ren->GetActiveCamera()->GetClippingRange(internals.ClippingRange);
   // The jitter moves normalized device x and y by 2 jitter / size: rows 0
   // and 1 of the projection gain that times row 3 (w).
-  internals.DrawnProjection->DeepCopy(internals.Projection);
-  for (int column = 0; column < 4; ++column)
-  {
-    const double w = internals.Projection->GetElement(3, column);
-    for (int row = 0; row < 2; ++row)
-    {
-      internals.DrawnProjection->SetElement(row, column,
-        internals.Projection->GetElement(row, column) +
-          2.0 * this->Jitter[row] / std::max(row == 0 ? width : height, 1) * w);
-    }
-  }
+  JitteredProjection(internals.Projection, this->Jitter, width, height, internals.DrawnProjection);
   vtkDeferredMotionTracker* tracker = internals.Tracker;
   const bool repeat = this->RepeatMotion && tracker->GetFrameCount() > 0;
   this->RepeatMotion = false;
@@ -523,7 +532,9 @@ bool vtkGBufferPass::FillFromDepth(const vtkRenderState* s, vtkTextureObject* wi
   vtkNew<vtkMatrix4x4> view;
   CameraMatrices(ren, view, internals.Projection);
   ren->GetActiveCamera()->GetClippingRange(internals.ClippingRange);
-  internals.DrawnProjection->DeepCopy(internals.Projection);
+  // The depth was drawn with the jitter, if any (SetJitter()); velocity
+  // leaves it out, as in Render().
+  JitteredProjection(internals.Projection, this->Jitter, width, height, internals.DrawnProjection);
   vtkDeferredMotionTracker* tracker = internals.Tracker;
   tracker->BeginFrame(view, internals.Projection);
   tracker->EndFrame();
@@ -537,8 +548,8 @@ bool vtkGBufferPass::FillFromDepth(const vtkRenderState* s, vtkTextureObject* wi
     ostate->vtkglDisable(GL_SCISSOR_TEST);
     ostate->vtkglDepthMask(GL_TRUE);
     internals.Targets->Clear();
-    drawn = internals.FromDepth->Render(
-      renWin, windowDepth, internals.Targets, internals.Projection, viewToLastClip);
+    drawn = internals.FromDepth->Render(renWin, windowDepth, internals.Targets,
+      internals.DrawnProjection, internals.Projection, viewToLastClip);
   }
   ostate->PopFramebufferBindings();
   this->NumberOfGBufferDraws = drawn ? 1 : 0;

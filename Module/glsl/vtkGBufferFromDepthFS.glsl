@@ -3,7 +3,8 @@
 // (a composited frame, where only colour and depth exist): view depth,
 // the normal of the surface the depth describes (from the nearer-side
 // neighbours, so that edges take the normal of their own surface), every
-// covered pixel lit, and the camera's motion as velocity.
+// covered pixel lit, and the camera's motion as velocity (without the
+// sub-pixel jitter the depth may have been drawn with).
 
 //VTK::Output::Dec
 
@@ -14,6 +15,7 @@ uniform vec4 gbProjRow0;
 uniform vec4 gbProjRow1;
 uniform vec4 gbProjRow2;
 uniform vec4 gbProjRow3;
+uniform mat4 viewToClip;     // this frame's projection, without the jitter the depth has
 uniform mat4 viewToLastClip; // this frame's view coordinates to last frame's clip coordinates
 
 //VTK::GBufferCommon::Dec
@@ -60,9 +62,12 @@ void main()
   // Facing the camera (a lone pixel has no derivative: gbEncodeNormal()
   // then stores the camera-facing normal).
   normal = dot(normal, position) > 0.0 ? -normal : normal;
+  // Where the point is now and was last frame, both without the jitter.
+  vec4 now = viewToClip * vec4(position, 1.0);
   vec4 last = viewToLastClip * vec4(position, 1.0);
-  vec2 lastPixel = (last.xy / last.w * 0.5 + 0.5) * vec2(gbSize);
-  vec2 velocity = last.w > 0.0 ? gl_FragCoord.xy - lastPixel : vec2(0.0);
+  vec2 velocity = last.w > 0.0 && now.w > 0.0
+    ? (now.xy / now.w - last.xy / last.w) * 0.5 * vec2(gbSize)
+    : vec2(0.0);
   velocity = any(isnan(velocity)) || any(isinf(velocity)) ? vec2(0.0) : velocity;
   float viewDepth = -position.z;
   gl_FragDepth = depth;

@@ -31,7 +31,7 @@ uniform int clampHistory;
 // bilinear, which blurs a moving picture a little more at every frame. The
 // 4x4 texel weights are folded into 3x3 bilinear fetches (the middle two
 // taps of each axis share one fetch between them).
-vec3 catmullRom(sampler2D image, vec2 position)
+vec4 catmullRom(sampler2D image, vec2 position)
 {
   vec2 centre = floor(position - 0.5) + 0.5;
   vec2 f = position - centre;
@@ -42,15 +42,15 @@ vec3 catmullRom(sampler2D image, vec2 position)
   vec2 w12 = w1 + w2;
   vec2 at[3] = vec2[3]((centre - 1.0) / size, (centre + w2 / w12) / size, (centre + 2.0) / size);
   vec2 weight[3] = vec2[3](w0, w12, w3);
-  vec3 sum = vec3(0.0);
+  vec4 sum = vec4(0.0);
   for (int j = 0; j < 3; ++j)
   {
     for (int i = 0; i < 3; ++i)
     {
-      sum += texture(image, vec2(at[i].x, at[j].y)).rgb * (weight[i].x * weight[j].y);
+      sum += texture(image, vec2(at[i].x, at[j].y)) * (weight[i].x * weight[j].y);
     }
   }
-  return max(sum, vec3(0.0));
+  return max(sum, vec4(0.0));
 }
 
 bool finite2(vec2 v)
@@ -70,10 +70,13 @@ void main()
   // belongs here), and the velocity of its nearest surface (edges
   // reproject with what is in front). (Its four-pixel cross costs 17 %
   // less on llvmpipe and has 20-30 % more error: ReportAntiAliasing.)
-  vec3 lo = current.rgb;
-  vec3 hi = current.rgb;
-  vec3 moment1 = vec3(0.0);
-  vec3 moment2 = vec3(0.0);
+  // (Colour with its alpha: a composited frame has the background's
+  // transparent black around the data, which its compositor blends over
+  // the background afterwards; edges must blend alpha as they do colour.)
+  vec4 lo = current;
+  vec4 hi = current;
+  vec4 moment1 = vec4(0.0);
+  vec4 moment2 = vec4(0.0);
   float depth = texelFetch(depthTexture, pixel, 0).r;
   float nearest = depth > 0.0 ? depth : 1e38;
   float lowest = depth; // raw values: 0 (background) is the lowest
@@ -84,7 +87,7 @@ void main()
     for (int dx = -1; dx <= 1; ++dx)
     {
       ivec2 p = clamp(pixel + ivec2(dx, dy), ivec2(0), last);
-      vec3 c = texelFetch(currentColor, p, 0).rgb;
+      vec4 c = texelFetch(currentColor, p, 0);
       lo = min(lo, c);
       hi = max(hi, c);
       moment1 += c;
@@ -106,7 +109,7 @@ void main()
   own = usable ? own : vec2(0.0);
   vec2 previous = fragment - velocity; // this surface's pixel last frame
   float frames = 0.0;
-  vec3 history = current.rgb;
+  vec4 history = current;
   if (haveHistory != 0 && usable && all(greaterThanEqual(previous, vec2(0.0))) &&
     all(lessThan(previous, size)))
   {
@@ -123,7 +126,7 @@ void main()
     {
       // (A still pixel reads its own texel: no filtering to pay for.)
       history = dot(velocity, velocity) > 0.0 ? catmullRom(historyColor, previous)
-                                              : texelFetch(historyColor, pixel, 0).rgb;
+                                              : texelFetch(historyColor, pixel, 0);
       frames = motion.w;
     }
   }
@@ -132,12 +135,12 @@ void main()
     // Into the neighbourhood's colour range, narrowed to its mean +/- 1.25
     // standard deviations (variance clipping: what lies outside most of the
     // neighbourhood, a trail of something that moved, goes).
-    vec3 mean = moment1 / 9.0;
-    vec3 deviation = sqrt(max(moment2 / 9.0 - mean * mean, vec3(0.0)));
+    vec4 mean = moment1 / 9.0;
+    vec4 deviation = sqrt(max(moment2 / 9.0 - mean * mean, vec4(0.0)));
     history = clamp(history, max(lo, mean - 1.25 * deviation), min(hi, mean + 1.25 * deviation));
   }
   bool moving = dot(velocity, velocity) > 1e-4;
   frames = min(frames + 1.0, moving ? maximumMovingFrames : maximumFrames);
-  gl_FragData[0] = vec4(mix(history, current.rgb, 1.0 / frames), current.a);
+  gl_FragData[0] = mix(history, current, 1.0 / frames);
   gl_FragData[1] = vec4(velocity, depth, frames);
 }

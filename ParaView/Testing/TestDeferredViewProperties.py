@@ -10,8 +10,8 @@ Loads the plugin with LoadDistributedPlugin (the wrapper puts its folder on
 PV_PLUGIN_PATH), draws a contour of the Wavelet in a DeferredRenderView,
 switches DeferredLighting, SSAO, MotionBlur and AntiAliasing on and off with a
 render after each, checks in the root rank's frame report that the stage ran
-or was left out as asked (SSAO and motion blur run after compositing: their
-stages are "Composited SSAO" and "Composited Motion blur"), sets each setting and reads it back, checks that
+or was left out as asked (SSAO, anti-aliasing and motion blur run after compositing:
+their stages are "Composited ..."), sets each setting and reads it back, checks that
 NaN is refused (the value stays, a warning is printed), and saves
 screenshots (VTKDEFERRED_TEST_OUTPUT, default build/paraview/Testing/Temporary)
 that must not be blank.
@@ -121,7 +121,7 @@ screenshot("DeferredRenderView-lighting")
 switches = [
     ("SSAO", "Composited SSAO", 0.0),
     ("MotionBlur", "Composited Motion blur", 5.0),
-    ("AntiAliasing", "Anti-aliasing", 0.0),
+    ("AntiAliasing", "Composited Anti-aliasing", 0.0),
     ("DeferredLighting", "Deferred lighting", 0.0),
 ]
 for prop, stage, turn in switches:
@@ -144,7 +144,7 @@ view.MotionBlur = 1
 view.AntiAliasing = 1
 for i in range(3):
     stages = render(3.0)
-check(all(stages.get(s) == "ran" for s in ("Composited SSAO", "Deferred lighting", "Composited Motion blur", "Anti-aliasing")),
+check(all(stages.get(s) == "ran" for s in ("Composited SSAO", "Deferred lighting", "Composited Motion blur", "Composited Anti-aliasing")),
       "every effect on: SSAO, deferred lighting, motion blur and anti-aliasing ran")
 view.MotionBlur = 0
 view.AntiAliasing = 0

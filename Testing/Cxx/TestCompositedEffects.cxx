@@ -2,8 +2,9 @@
 // colour and depth alone) against the same effects from a full G-buffer
 // (vtkDeferredPipeline over forward lighting, where SSAO darkens the colour
 // the same way): on the ambient-occlusion test scenes the occlusion differs
-// little (normals from depth differences, not the mappers'), and a camera
-// orbit's velocity from depth equals the G-buffer's. Switched off, the pass
+// little (normals from depth differences, not the mappers'), a camera
+// orbit's velocity from depth equals the G-buffer's, and anti-aliasing
+// with a jittered camera converges as the pipeline's own does. Switched off, the pass
 // draws its delegate's picture unchanged and holds nothing; a still camera
 // leaves the blur out and says so; 1x1 and empty views draw without error.
 #include "vtkMotionBlurTestUtilities.h"
@@ -12,7 +13,9 @@
 #include "vtkDeferredCompositedEffects.h"
 #include "vtkDeferredFrameReport.h"
 #include "vtkDeferredPipeline.h"
+#include "vtkDeferredTemporalAntiAliasing.h"
 #include "vtkDeferredTestOutput.h"
+#include "vtkReferenceAntiAliasing.h"
 
 #include <string>
 
@@ -160,6 +163,55 @@ int TestCompositedEffects(int, char*[])
       std::string(effects->GetFrameReport()->GetStageReason(blurStage)) ==
         "the camera did not move",
     "a still frame leaves the blur out and says why");
+
+  // Anti-aliasing after compositing: the delegate drawn with a jittered
+  // camera, resolved from depth; a still scene converges as the pipeline's
+  // own anti-aliasing does.
+  {
+    vtkNew<vtkRenderer> aaRenderer;
+    auto aaWindow = vtkGBufferTest::MakeWindow(aaRenderer, 200, 150);
+    vtkDeferredDemo::AddScene(aaRenderer);
+    const std::vector<float> reference =
+      vtkReferenceAntiAliasing::Supersample(aaWindow, aaRenderer, 8);
+    vtkNew<vtkDeferredPipeline> lit;
+    aaRenderer->SetPass(lit);
+    aaWindow->Render();
+    const double plain =
+      vtkReferenceMotionBlur::RMSE(vtkReferenceMotionBlur::Capture(aaWindow), reference);
+    vtkNew<vtkDeferredCompositedEffects> aa;
+    aa->SetDelegatePass(lit);
+    aa->AntiAliasingOn();
+    aaRenderer->SetPass(aa);
+    double first = 0.0;
+    double last = 0.0;
+    for (int frame = 1; frame <= 16; ++frame)
+    {
+      aaWindow->Render();
+      const double e =
+        vtkReferenceMotionBlur::RMSE(vtkReferenceMotionBlur::Capture(aaWindow), reference);
+      first = frame == 1 ? e : first;
+      last = e;
+    }
+    vtkNew<vtkDeferredPipeline> own;
+    own->AntiAliasingOn();
+    aaRenderer->SetPass(own);
+    double pipelineError = 0.0;
+    for (int frame = 1; frame <= 16; ++frame)
+    {
+      aaWindow->Render();
+      pipelineError =
+        vtkReferenceMotionBlur::RMSE(vtkReferenceMotionBlur::Capture(aaWindow), reference);
+    }
+    std::printf("anti-aliasing, RMSE against 64x supersampling: none %.4f, composited after 1 / "
+                "16 frames %.4f / %.4f, the pipeline's own after 16 %.4f\n",
+      plain, first, last, pipelineError);
+    check(aa->GetTemporalAntiAliasing()->GetConverged(), "composited anti-aliasing converges");
+    check(last < 0.6 * plain, "converged: well under the error without anti-aliasing");
+    check(last < 1.25 * pipelineError, "converged: near the pipeline's own anti-aliasing");
+    aa->ReleaseGraphicsResources(aaWindow);
+    own->ReleaseGraphicsResources(aaWindow);
+    lit->ReleaseGraphicsResources(aaWindow);
+  }
 
   // Off: the delegate's picture, nothing held.
   effects->MotionBlurOff();

@@ -167,9 +167,11 @@ void vtkPVDeferredRenderView::UpdateEffects()
 {
   // What reads neighbouring pixels (SSAO, motion blur) runs once on the
   // composited image, from its colour and depth (IceT hands the depth over
-  // only when asked). With neither on, no image-processing pass: the view
-  // composites as a plain render view does.
-  const bool effects = this->Effects->GetSSAO() || this->Effects->GetMotionBlur();
+  // only when asked); anti-aliasing too (its jitter moves every rank's
+  // camera alike, its resolve reads neighbours). With neither on, no image-processing pass: the
+  // view composites as a plain render view does.
+  const bool effects =
+    this->Effects->GetSSAO() || this->Effects->GetMotionBlur() || this->Effects->GetAntiAliasing();
   if (!effects && this->SynchronizedRenderers->GetImageProcessingPass() && this->GetRenderWindow())
   {
     this->Effects->ReleaseGraphicsResources(this->GetRenderWindow()); // holds nothing when off
@@ -203,7 +205,6 @@ vtkDeferredPipeline* vtkPVDeferredRenderView::GetPipeline()
   }
 
 vtkPVDeferredRenderViewSwitch(DeferredLighting, Lighting);
-vtkPVDeferredRenderViewSwitch(AntiAliasing, AntiAliasing);
 #undef vtkPVDeferredRenderViewSwitch
 
 // The effects after compositing.
@@ -224,6 +225,7 @@ vtkPVDeferredRenderViewSwitch(AntiAliasing, AntiAliasing);
 
 vtkPVDeferredRenderViewEffect(SSAO);
 vtkPVDeferredRenderViewEffect(MotionBlur);
+vtkPVDeferredRenderViewEffect(AntiAliasing);
 #undef vtkPVDeferredRenderViewEffect
 
 //------------------------------------------------------------------------------
@@ -296,10 +298,11 @@ const char* vtkPVDeferredRenderView::GetFrameReportText()
   // This rank's pipeline, then the effects after compositing (prefixed).
   vtkDeferredFrameReport* report = this->Pipeline->GetFrameReport();
   vtkDeferredFrameReport* after = this->Effects->GetFrameReport();
-  if (!this->Effects->GetSSAO() && !this->Effects->GetMotionBlur())
+  if (!this->SynchronizedRenderers->GetImageProcessingPass())
   {
     // The pass is not in the view then: its last report is of another frame.
     text << "Composited SSAO: left out: switched off\n"
+         << "Composited Anti-aliasing: left out: switched off\n"
          << "Composited Motion blur: left out: switched off\n";
   }
   for (int i = 0;

@@ -12,11 +12,12 @@
  * What is local to a pixel runs on each rank before IceT composites: the
  * G-buffer and deferred lighting (vtkDeferredPipeline as the render pass).
  * What reads neighbouring pixels runs once, on the composited colour and
- * depth: SSAO and motion blur (vtkDeferredCompositedEffects as the
+ * depth: SSAO, anti-aliasing and motion blur (vtkDeferredCompositedEffects as the
  * image-processing pass; its blur follows the camera's motion, the only
  * motion a depth image holds). So their pictures do not depend on how the
- * data is split. Temporal anti-aliasing still runs per rank (its 3x3
- * neighbourhood sees each rank's piece).
+ * data is split. Temporal anti-aliasing runs there too: the jitter moves
+ * the camera's window centre on every rank alike, and the resolve follows
+ * the camera's motion.
  *
  * The settings forward to the pipeline's stages, whose setters refuse NaN
  * and infinities with a warning and clamp out-of-range values.
