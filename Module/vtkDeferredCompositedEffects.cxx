@@ -66,6 +66,44 @@ public:
   }
 };
 
+namespace
+{
+// The renderer draws on transparent black while it lives (no gradient or
+// textured background), then gets its background back.
+class ScopedTransparentBackground
+{
+public:
+  explicit ScopedTransparentBackground(vtkRenderer* renderer)
+    : Renderer(renderer)
+    , Alpha(renderer->GetBackgroundAlpha())
+    , Gradient(renderer->GetGradientBackground())
+    , Textured(renderer->GetTexturedBackground())
+  {
+    renderer->GetBackground(this->Colour);
+    renderer->SetBackground(0.0, 0.0, 0.0);
+    renderer->SetBackgroundAlpha(0.0);
+    renderer->SetGradientBackground(false);
+    renderer->SetTexturedBackground(false);
+  }
+  ~ScopedTransparentBackground()
+  {
+    this->Renderer->SetBackground(this->Colour);
+    this->Renderer->SetBackgroundAlpha(this->Alpha);
+    this->Renderer->SetGradientBackground(this->Gradient);
+    this->Renderer->SetTexturedBackground(this->Textured);
+  }
+  ScopedTransparentBackground(const ScopedTransparentBackground&) = delete;
+  ScopedTransparentBackground& operator=(const ScopedTransparentBackground&) = delete;
+
+private:
+  vtkRenderer* Renderer;
+  double Colour[3];
+  double Alpha;
+  bool Gradient;
+  bool Textured;
+};
+}
+
 vtkStandardNewMacro(vtkDeferredCompositedEffects);
 
 //------------------------------------------------------------------------------
@@ -217,7 +255,14 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
     internals.AntiAliasing->GetJitter(jitter);
     camera->SetWindowCenter(centre[0] - 2.0 * jitter[0] / w, centre[1] - 2.0 * jitter[1] / h);
   }
-  this->DelegatePass->Render(&own);
+  {
+    // The frame over transparent black, as compositors hand frames over
+    // (IceT's ranks draw so): the effects then work on premultiplied colour,
+    // whose blends commute with putting the background behind, done last.
+    // So one process and many give the same picture at the data's edges.
+    ScopedTransparentBackground transparent(ren);
+    this->DelegatePass->Render(&own);
+  }
   this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
   if (this->AntiAliasing)
   {
@@ -303,14 +348,26 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
   vtkOpenGLState::ScopedglViewport savedViewport(ostate);
   vtkOpenGLState::ScopedglScissor savedScissor(ostate);
   vtkOpenGLState::ScopedglEnableDisable savedScissorTest(ostate, GL_SCISSOR_TEST);
-  ostate->vtkglViewport(viewport[0], viewport[1], w, h);
-  ostate->vtkglScissor(viewport[0], viewport[1], w, h);
-  ostate->vtkglEnable(GL_SCISSOR_TEST);
+  // The renderer's background (colour, gradient, texture), as it would
+  // clear, then the frame over it (premultiplied: ONE, ONE_MINUS_SRC_ALPHA).
+  vtkDeferredPassUtilities::BeginViewport(renWin, ren, viewport);
   internals.Color->Activate();
   internals.Depth->Activate();
   program->SetUniformi("colorTexture", internals.Color->GetTextureUnit());
   program->SetUniformi("depthTexture", internals.Depth->GetTextureUnit());
-  vtkDeferredPassUtilities::RenderWithDepth(renWin, internals.CopyQuad.get());
+  {
+    vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(ostate);
+    vtkOpenGLState::ScopedglDepthMask savedDepthMask(ostate);
+    vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
+    vtkOpenGLState::ScopedglBlendFuncSeparate savedBlendFunc(ostate);
+    ostate->vtkglEnable(GL_DEPTH_TEST);
+    ostate->vtkglDepthFunc(GL_ALWAYS);
+    ostate->vtkglDepthMask(GL_TRUE);
+    ostate->vtkglEnable(GL_BLEND);
+    ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    internals.CopyQuad->Render();
+  }
   internals.Depth->Deactivate();
   internals.Color->Deactivate();
   vtkOpenGLCheckErrorMacro("failed after vtkDeferredCompositedEffects::Render");

@@ -1,6 +1,7 @@
 //VTK::System::Dec
-// vtkDeferredCopyFS.glsl: a frame's colour and depth, copied texel for
-// texel into the target bound (a full-screen quad of the textures' size).
+// vtkDeferredCopyFS.glsl: a frame's colour and depth, texel for texel, into
+// the target bound (a full-screen quad of the textures' size; blending, if
+// on, puts the colour over what is there).
 
 //VTK::Output::Dec
 
