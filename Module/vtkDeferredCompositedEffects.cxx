@@ -33,6 +33,7 @@ public:
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   vtkSmartPointer<vtkTextureObject> Color;
   vtkSmartPointer<vtkTextureObject> Depth;
+  int DepthFormat = -1;
   std::unique_ptr<vtkOpenGLQuadHelper> CopyQuad;
   vtkWeakPointer<vtkWindow> LastWindow; // the window it last drew in
   bool WarnedNoDelegate = false;
@@ -102,6 +103,33 @@ private:
   bool Gradient;
   bool Textured;
 };
+
+// The vtkTextureObject depth format of the draw framebuffer's depth.
+int TargetDepthFormat()
+{
+  GLint framebuffer = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
+  const GLenum attachment = framebuffer == 0 ? GL_DEPTH : GL_DEPTH_ATTACHMENT;
+  GLint type = GL_NONE;
+  GLint bits = 0;
+  glGetFramebufferAttachmentParameteriv(
+    GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
+  if (type == GL_NONE)
+  {
+    return vtkTextureObject::Fixed24; // no depth there: VTK's usual
+  }
+  GLint component = GL_UNSIGNED_NORMALIZED;
+  glGetFramebufferAttachmentParameteriv(
+    GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &component);
+  glGetFramebufferAttachmentParameteriv(
+    GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &bits);
+  if (component == GL_FLOAT)
+  {
+    return vtkTextureObject::Float32;
+  }
+  return bits <= 16 ? vtkTextureObject::Fixed16
+                    : (bits > 24 ? vtkTextureObject::Fixed32 : vtkTextureObject::Fixed24);
+}
 }
 
 vtkStandardNewMacro(vtkDeferredCompositedEffects);
@@ -219,10 +247,21 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
   // a colour and a depth texture.
   vtkDeferredPassUtilities::ReserveTarget(
     internals.Color, renWin, w, h, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, VTK_UNSIGNED_CHAR);
+  // The depth in the target's own format: VTK's volume mapper blits the
+  // depth of the framebuffer it draws into to a texture of that format, and
+  // a blit between depth formats is an error (the volume then ignores the
+  // opaque geometry).
+  const int depthFormat = TargetDepthFormat();
+  if (internals.Depth && internals.DepthFormat != depthFormat)
+  {
+    internals.Depth->ReleaseGraphicsResources(renWin);
+    internals.Depth = nullptr;
+  }
+  internals.DepthFormat = depthFormat;
   if (!internals.Depth)
   {
     internals.Depth = vtkDeferredPassUtilities::NewNearestTexture(renWin);
-    internals.Depth->AllocateDepth(w, h, vtkTextureObject::Float32);
+    internals.Depth->AllocateDepth(w, h, depthFormat);
   }
   else if (static_cast<int>(internals.Depth->GetWidth()) != w ||
     static_cast<int>(internals.Depth->GetHeight()) != h)

@@ -37,3 +37,38 @@ add_test(NAME vtkDeferredParaView.TestDeferredViewProperties-pvpython
 set_tests_properties(vtkDeferredParaView.TestDeferredViewProperties-pvpython PROPERTIES
   ENVIRONMENT "VTKDEFERRED_PARAVIEW_BUILD=${CMAKE_BINARY_DIR};VTKDEFERRED_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary/pvpython"
   TIMEOUT 300)
+
+# Partition invariance: RenderPartitioned.py draws every effect at 1, 2 and 4
+# ranks (4 oversubscribed), ComparePartitions.py then holds the 2- and 4-rank
+# pictures against the 1-rank ones (Debian's Python and VTK 9.1: no
+# PYTHONPATH), and the fresh 1-rank pictures of the contour against the
+# committed baselines in Baseline/. Fixtures order them: the compare tests
+# pull in and wait for the renders they read.
+set(partitions_dir "${CMAKE_BINARY_DIR}/Testing/Temporary/partitions")
+set(compare_partitions env -u PYTHONPATH /usr/bin/python3
+  "${CMAKE_CURRENT_SOURCE_DIR}/ComparePartitions.py")
+foreach (ranks IN ITEMS 1 2 4)
+  set(name vtkDeferredParaView.RenderPartitioned-np${ranks})
+  add_test(NAME ${name}
+    COMMAND ${xvfb} mpirun --allow-run-as-root --oversubscribe -np ${ranks}
+      "${pvbatch}" "${CMAKE_CURRENT_SOURCE_DIR}/RenderPartitioned.py" "${partitions_dir}")
+  set_tests_properties(${name} PROPERTIES
+    ENVIRONMENT "VTKDEFERRED_PARAVIEW_BUILD=${CMAKE_BINARY_DIR}"
+    FIXTURES_SETUP "vtkDeferredParaViewPartitions-np${ranks}"
+    # 20-60 s here (4 ranks on 2 cores the longest).
+    TIMEOUT 240)
+endforeach ()
+
+add_test(NAME vtkDeferredParaView.ComparePartitions
+  COMMAND ${compare_partitions} "${partitions_dir}"
+    --check lighting ssao antialiasing motionblur all --markdown "${partitions_dir}/partitions.md")
+set_tests_properties(vtkDeferredParaView.ComparePartitions PROPERTIES
+  FIXTURES_REQUIRED "vtkDeferredParaViewPartitions-np1;vtkDeferredParaViewPartitions-np2;vtkDeferredParaViewPartitions-np4"
+  TIMEOUT 60)
+
+add_test(NAME vtkDeferredParaView.CompareBaselines
+  COMMAND ${compare_partitions} "${partitions_dir}"
+    --against "${CMAKE_CURRENT_SOURCE_DIR}/Baseline" --check lighting ssao antialiasing motionblur)
+set_tests_properties(vtkDeferredParaView.CompareBaselines PROPERTIES
+  FIXTURES_REQUIRED "vtkDeferredParaViewPartitions-np1"
+  TIMEOUT 60)

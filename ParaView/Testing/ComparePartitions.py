@@ -2,12 +2,18 @@
 ranks against the same picture at 1 rank.
 
     /usr/bin/python3 ParaView/Testing/ComparePartitions.py OUT_DIR [--check CONFIG ...] [--markdown FILE]
+    /usr/bin/python3 ParaView/Testing/ComparePartitions.py OUT_DIR --against BASELINE_DIR [--check CONFIG ...]
 
 Prints, per scene, configuration and rank count: the largest difference (of
 255), the share of pixels more than 1/255 and more than 3/255 off. The goal
 (issue 15): within 3/255 at all but 0.05 % of pixels, and at most 0.1 % of
 pixels above 1/255. With --check, exits 1 if a listed configuration misses
 it (the others are reported only). Runs with Debian's VTK (no ParaView).
+
+With --against BASELINE_DIR: each BASELINE_DIR/<scene>-<config>.png against
+the fresh OUT_DIR/<scene>-<config>-np1.png instead (the regression test of
+the 1-rank pictures; ParaView/Testing/Baseline). The tolerance there: within
+3/255 at all but 0.05 % of pixels.
 """
 import argparse
 import glob
@@ -40,12 +46,56 @@ def compare(a, b):
     return int(d.max()), 100.0 * (d > 1).sum() / n, 100.0 * (d > 3).sum() / n
 
 
+def against_baselines(out_dir, baseline_dir, check):
+    """Fresh 1-rank pictures against the committed baselines."""
+    rows = []
+    for baseline in sorted(glob.glob(os.path.join(baseline_dir, "*.png"))):
+        name = os.path.basename(baseline)[:-len(".png")]
+        match = re.match(r"(.+?)-(.+)$", name)
+        if not match:
+            continue
+        fresh = os.path.join(out_dir, name + "-np1.png")
+        if os.path.exists(fresh):
+            worst, above1, above3 = compare(load(baseline), load(fresh))
+        else:
+            worst, above1, above3 = None, 100.0, 100.0
+        rows.append((match.group(1), match.group(2), worst, above1, above3,
+                     worst is not None and above3 <= GOAL_ABOVE3))
+    if not rows:
+        print("ComparePartitions: no baselines in " + baseline_dir)
+        return 1
+    lines = ["| scene | configuration | max diff /255 | pixels > 1/255 | pixels > 3/255 | baseline |",
+             "| --- | --- | --- | --- | --- | --- |"]
+    for scene, config, worst, above1, above3, met in rows:
+        lines.append("| %s | %s | %s | %.3f %% | %.3f %% | %s |" %
+                     (scene, config, "no picture" if worst is None else worst, above1, above3,
+                      "met" if met else "missed"))
+    print("\n".join(lines))
+    status = 0
+    for scene, config, worst, above1, above3, met in rows:
+        if config in check and not met:
+            print("MISSED: %s %s against %s: %s" % (
+                scene, config, os.path.join(baseline_dir, "%s-%s.png" % (scene, config)),
+                "no picture %s-%s-np1.png in %s" % (scene, config, out_dir) if worst is None
+                else "%.3f %% of pixels > 3/255 (max %d/255)" % (above3, worst)))
+            status = 1
+    absent = [c for c in check if c not in {r[1] for r in rows}]
+    if absent:
+        print("MISSED: no baselines of " + ", ".join(absent))
+        status = 1
+    return status
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("out_dir")
     parser.add_argument("--check", nargs="*", default=[])
     parser.add_argument("--markdown")
+    parser.add_argument("--against", metavar="BASELINE_DIR",
+                        help="compare OUT_DIR's 1-rank pictures with BASELINE_DIR/<scene>-<config>.png")
     args = parser.parse_args()
+    if args.against:
+        return against_baselines(args.out_dir, args.against, args.check)
     rows = []
     for one in sorted(glob.glob(os.path.join(args.out_dir, "*-np1.png"))):
         match = re.match(r"(.+?)-(.+)-np1\.png$", os.path.basename(one))

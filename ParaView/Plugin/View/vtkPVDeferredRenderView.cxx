@@ -159,6 +159,15 @@ void vtkPVDeferredRenderView::Render(bool interactive, bool skip_rendering)
     this->GeometryBounds.GetBounds(bounds);
     this->Effects->GetSSAOPass()->SetReferenceBounds(bounds);
   }
+  // With volumes or translucent geometry on several ranks ParaView
+  // composites in order, and IceT then hands over no depth: the effects
+  // after compositing cannot run (the volume was not drawn at all with them).
+  const bool ordered = this->GetUseOrderedCompositing();
+  if (ordered != this->OrderedCompositing)
+  {
+    this->OrderedCompositing = ordered;
+    this->UpdateEffects();
+  }
   this->Superclass::Render(interactive, skip_rendering);
 }
 
@@ -170,8 +179,17 @@ void vtkPVDeferredRenderView::UpdateEffects()
   // only when asked); anti-aliasing too (its jitter moves every rank's
   // camera alike, its resolve reads neighbours). With neither on, no image-processing pass: the
   // view composites as a plain render view does.
-  const bool effects =
+  const bool wanted =
     this->Effects->GetSSAO() || this->Effects->GetMotionBlur() || this->Effects->GetAntiAliasing();
+  if (wanted && this->OrderedCompositing && !this->WarnedOrderedCompositing)
+  {
+    vtkWarningMacro("SSAO, anti-aliasing and motion blur are left out while ParaView composites "
+                    "in order (volumes or translucent geometry on several ranks): IceT gives no "
+                    "depth then.");
+    this->WarnedOrderedCompositing = true;
+  }
+  this->WarnedOrderedCompositing = this->WarnedOrderedCompositing && this->OrderedCompositing;
+  const bool effects = wanted && !this->OrderedCompositing;
   if (!effects && this->SynchronizedRenderers->GetImageProcessingPass() && this->GetRenderWindow())
   {
     this->Effects->ReleaseGraphicsResources(this->GetRenderWindow()); // holds nothing when off
@@ -301,9 +319,13 @@ const char* vtkPVDeferredRenderView::GetFrameReportText()
   if (!this->SynchronizedRenderers->GetImageProcessingPass())
   {
     // The pass is not in the view then: its last report is of another frame.
-    text << "Composited SSAO: left out: switched off\n"
-         << "Composited Anti-aliasing: left out: switched off\n"
-         << "Composited Motion blur: left out: switched off\n";
+    const char* why = this->OrderedCompositing ? "ordered compositing (no depth)" : "switched off";
+    text << "Composited SSAO: left out: " << (this->Effects->GetSSAO() ? why : "switched off")
+         << "\n"
+         << "Composited Anti-aliasing: left out: "
+         << (this->Effects->GetAntiAliasing() ? why : "switched off") << "\n"
+         << "Composited Motion blur: left out: "
+         << (this->Effects->GetMotionBlur() ? why : "switched off") << "\n";
   }
   for (int i = 0;
        this->SynchronizedRenderers->GetImageProcessingPass() && i < after->GetNumberOfStages(); ++i)

@@ -17,7 +17,9 @@
  * motion a depth image holds). So their pictures do not depend on how the
  * data is split. Temporal anti-aliasing runs there too: the jitter moves
  * the camera's window centre on every rank alike, and the resolve follows
- * the camera's motion.
+ * the camera's motion. When ParaView composites in order (volumes or
+ * translucent geometry on several ranks) IceT hands over no depth, and the
+ * effects after compositing are left out with a warning.
  *
  * The settings forward to the pipeline's stages, whose setters refuse NaN
  * and infinities with a warning and clamp out-of-range values.
@@ -119,6 +121,8 @@ private:
   void operator=(const vtkPVDeferredRenderView&) = delete;
 
   void UpdateEffects();
+  bool OrderedCompositing = false; // volumes or translucency on several ranks: no depth
+  bool WarnedOrderedCompositing = false;
 
   vtkDeferredPipeline* Pipeline;                       // per rank, before compositing
   vtkDeferredCompositedEffects* Effects;               // once, on the composited image
