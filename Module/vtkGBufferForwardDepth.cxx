@@ -107,21 +107,14 @@ int vtkGBufferForwardDepth::Render(const vtkRenderState* s, vtkPropCollection* p
 
   // What the forward props' pixels hold, attachment by attachment.
   using Targets = vtkGBufferTargets;
-  std::string outputs;
-  auto write = [&](int target, const char* value)
-  {
-    if (targets->GetAttachment(target) >= 0)
-    {
-      outputs +=
-        "  gl_FragData[" + std::to_string(targets->GetAttachment(target)) + "] = " + value + ";\n";
-    }
-  };
-  write(Targets::DIFFUSE, "vec4(0.0, 0.0, 0.0, 1.0)");
-  write(Targets::AMBIENT, "vec4(0.0, 0.0, 0.0, 1.0)");
-  write(Targets::NORMAL, "vec4(0.5, 0.5, 0.0, 1.0)"); // encodes (0,0,1)
-  write(Targets::VIEW_DEPTH, "vec4(viewDepth, 0.0, 0.0, 1.0)");
-  write(Targets::MATERIAL, "vec4(0.0, 0.0, 0.0, -3.0)");
-  write(Targets::VELOCITY, "vec4(0.0, 0.0, 0.0, 1.0)");
+  const std::string outputs = targets->GetOutputAssignments({
+    { Targets::DIFFUSE, "vec4(0.0, 0.0, 0.0, 1.0)" },
+    { Targets::AMBIENT, "vec4(0.0, 0.0, 0.0, 1.0)" },
+    { Targets::NORMAL, "vec4(0.5, 0.5, 0.0, 1.0)" }, // encodes (0,0,1)
+    { Targets::VIEW_DEPTH, "vec4(viewDepth, 0.0, 0.0, 1.0)" },
+    { Targets::MATERIAL, "vec4(0.0, 0.0, 0.0, -3.0)" },
+    { Targets::VELOCITY, "vec4(0.0, 0.0, 0.0, 1.0)" },
+  });
   if (internals.Quad && internals.QuadOutputs != outputs)
   {
     internals.Quad.reset(); // the shader cache keeps the other layout's program

@@ -43,19 +43,12 @@ bool vtkGBufferFromDepth::Render(vtkOpenGLRenderWindow* renWin, vtkTextureObject
   vtkInternals& internals = *this->Internals;
   // What each target gets, attachment by attachment; albedo stays cleared.
   using Targets = vtkGBufferTargets;
-  std::string outputs;
-  auto write = [&](int target, const char* value)
-  {
-    if (targets->GetAttachment(target) >= 0)
-    {
-      outputs +=
-        "  gl_FragData[" + std::to_string(targets->GetAttachment(target)) + "] = " + value + ";\n";
-    }
-  };
-  write(Targets::NORMAL, "vec4(gbEncodeNormal(normal), 0.0, 1.0)");
-  write(Targets::VIEW_DEPTH, "vec4(viewDepth, 0.0, 0.0, 1.0)");
-  write(Targets::MATERIAL, "vec4(0.0, 0.0, 0.0, 0.0)"); // lit, no specular
-  write(Targets::VELOCITY, "vec4(velocity, 0.0, 1.0)");
+  const std::string outputs = targets->GetOutputAssignments({
+    { Targets::NORMAL, "vec4(gbEncodeNormal(normal), 0.0, 1.0)" },
+    { Targets::VIEW_DEPTH, "vec4(viewDepth, 0.0, 0.0, 1.0)" },
+    { Targets::MATERIAL, "vec4(0.0, 0.0, 0.0, 0.0)" }, // lit, no specular
+    { Targets::VELOCITY, "vec4(velocity, 0.0, 1.0)" },
+  });
   if (internals.Quad && internals.QuadOutputs != outputs)
   {
     internals.Quad.reset(); // the shader cache keeps the other layout's program

@@ -383,45 +383,23 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
   const int width = viewport[2];
   const int height = viewport[3];
 
-  // The targets first: a frame they cannot hold changes nothing else (the
-  // tracker does not advance), and readers see an empty G-buffer rather
-  // than last frame's.
   int wanted = this->Channels;
   if (this->DisplayEnabled)
   {
     wanted |= 1 << this->DisplayChannel;
   }
-  ostate->PushFramebufferBindings();
   bool layoutChanged = false;
-  if (!internals.Targets->Update(renWin, wanted, width, height, layoutChanged))
+  if (!this->BeginTargets(renWin, wanted, width, height, layoutChanged))
   {
-    ostate->PopFramebufferBindings();
-    this->Size[0] = this->Size[1] = 0;
-    if (!internals.WarnedTargets)
-    {
-      vtkWarningMacro("The G-buffer cannot be made at " << width << "x" << height << ": "
-                                                        << internals.Targets->GetLastError()
-                                                        << "; frames draw nothing until it can.");
-      internals.WarnedTargets = true;
-    }
     return;
   }
-  internals.WarnedTargets = false;
   if (layoutChanged)
   {
     // The mapper shaders write one output per attachment: rebuild them.
     this->ShaderStageTime.Modified();
   }
-  this->Size[0] = width;
-  this->Size[1] = height;
-
-  ++this->FrameCount;
   vtkNew<vtkMatrix4x4> view;
-  CameraMatrices(ren, view, internals.Projection);
-  ren->GetActiveCamera()->GetClippingRange(internals.ClippingRange);
-  // The jitter moves normalized device x and y by 2 jitter / size: rows 0
-  // and 1 of the projection gain that times row 3 (w).
-  JitteredProjection(internals.Projection, this->Jitter, width, height, internals.DrawnProjection);
+  this->BeginCamera(ren, view);
   vtkDeferredMotionTracker* tracker = internals.Tracker;
   const bool repeat = this->RepeatMotion && tracker->GetFrameCount() > 0;
   this->RepeatMotion = false;
@@ -481,6 +459,49 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
 }
 
 //------------------------------------------------------------------------------
+bool vtkGBufferPass::BeginTargets(
+  vtkOpenGLRenderWindow* renWin, int channels, int width, int height, bool& layoutChanged)
+{
+  // The targets first: a frame they cannot hold changes nothing else (the
+  // tracker does not advance), and readers see an empty G-buffer rather
+  // than last frame's. On success the targets' framebuffer is bound, over
+  // the bindings pushed here.
+  vtkInternals& internals = *this->Internals;
+  vtkOpenGLState* ostate = renWin->GetState();
+  ostate->PushFramebufferBindings();
+  if (!internals.Targets->Update(renWin, channels, width, height, layoutChanged))
+  {
+    ostate->PopFramebufferBindings();
+    this->Size[0] = this->Size[1] = 0;
+    if (!internals.WarnedTargets)
+    {
+      vtkWarningMacro("The G-buffer cannot be made at " << width << "x" << height << ": "
+                                                        << internals.Targets->GetLastError()
+                                                        << "; frames draw nothing until it can.");
+      internals.WarnedTargets = true;
+    }
+    return false;
+  }
+  internals.WarnedTargets = false;
+  this->Size[0] = width;
+  this->Size[1] = height;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkGBufferPass::BeginCamera(vtkRenderer* ren, vtkMatrix4x4* view)
+{
+  // This frame's matrices, and the projection drawn with the jitter: it
+  // moves normalized device x and y by 2 jitter / size.
+  vtkInternals& internals = *this->Internals;
+  ++this->FrameCount;
+  CameraMatrices(ren, view, internals.Projection);
+  ren->GetActiveCamera()->GetClippingRange(internals.ClippingRange);
+  JitteredProjection(
+    internals.Projection, this->Jitter, this->Size[0], this->Size[1], internals.DrawnProjection);
+}
+
+//------------------------------------------------------------------------------
 bool vtkGBufferPass::FillFromDepth(const vtkRenderState* s, vtkTextureObject* windowDepth)
 {
   vtkOpenGLClearErrorMacro();
@@ -509,32 +530,15 @@ bool vtkGBufferPass::FillFromDepth(const vtkRenderState* s, vtkTextureObject* wi
   }
   internals.LastWindow = renWin;
   vtkOpenGLState* ostate = renWin->GetState();
-  ostate->PushFramebufferBindings();
   bool layoutChanged = false;
-  if (!internals.Targets->Update(renWin, this->Channels, width, height, layoutChanged))
+  if (!this->BeginTargets(renWin, this->Channels, width, height, layoutChanged))
   {
-    ostate->PopFramebufferBindings();
-    this->Size[0] = this->Size[1] = 0;
-    if (!internals.WarnedTargets)
-    {
-      vtkWarningMacro("The G-buffer cannot be made at "
-        << width << "x" << height << ": " << internals.Targets->GetLastError() << ".");
-      internals.WarnedTargets = true;
-    }
     return false;
   }
-  internals.WarnedTargets = false;
-  this->Size[0] = width;
-  this->Size[1] = height;
-  ++this->FrameCount;
-
-  // The camera alone moves what a depth image shows.
+  // The camera alone moves what a depth image shows. The depth was drawn
+  // with the jitter, if any (SetJitter()); velocity leaves it out.
   vtkNew<vtkMatrix4x4> view;
-  CameraMatrices(ren, view, internals.Projection);
-  ren->GetActiveCamera()->GetClippingRange(internals.ClippingRange);
-  // The depth was drawn with the jitter, if any (SetJitter()); velocity
-  // leaves it out, as in Render().
-  JitteredProjection(internals.Projection, this->Jitter, width, height, internals.DrawnProjection);
+  this->BeginCamera(ren, view);
   vtkDeferredMotionTracker* tracker = internals.Tracker;
   tracker->BeginFrame(view, internals.Projection);
   tracker->EndFrame();

@@ -467,6 +467,12 @@ protected:
   // Copy the points of deforming data (vtkGBufferDeformation) for this frame.
   void TrackDeformation(const vtkRenderState* s);
 
+  // Make the targets exist at the size and bind them (false, size 0 and one
+  // warning when they cannot be made); then this frame's camera matrices.
+  bool BeginTargets(
+    vtkOpenGLRenderWindow* renWin, int channels, int width, int height, bool& layoutChanged);
+  void BeginCamera(vtkRenderer* ren, vtkMatrix4x4* view);
+
   // Count and warn (once per tag list) about VTK tags a shader lacks.
   void ReportMissingTags(vtkAbstractMapper* mapper, const std::string& missing);
 

@@ -240,6 +240,21 @@ int vtkGBufferTargets::GetAttachment(int target) const
   return target >= 0 && target < NUMBER_OF_TARGETS ? this->Internals->Attachment[target] : -1;
 }
 
+std::string vtkGBufferTargets::GetOutputAssignments(
+  const std::vector<std::pair<int, const char*>>& values) const
+{
+  std::string lines;
+  for (const auto& value : values)
+  {
+    const int attachment = this->GetAttachment(value.first);
+    if (attachment >= 0)
+    {
+      lines += "  gl_FragData[" + std::to_string(attachment) + "] = " + value.second + ";\n";
+    }
+  }
+  return lines;
+}
+
 const char* vtkGBufferTargets::GetLastError() const
 {
   return this->Internals->LastError.c_str();

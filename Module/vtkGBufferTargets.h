@@ -17,8 +17,10 @@
 #include "vtkRenderingDeferredModule.h" // for export macro
 #include "vtkWrappingHints.h"           // for VTK_WRAPEXCLUDE
 
-#include <memory> // for std::unique_ptr
-#include <vector> // for std::vector
+#include <memory>  // for std::unique_ptr
+#include <string>  // for GetOutputAssignments()
+#include <utility> // for std::pair
+#include <vector>  // for std::vector
 
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
@@ -69,6 +71,14 @@ public:
    * Why the last Update() failed ("" if it did not).
    */
   const char* GetLastError() const;
+
+  /**
+   * Fragment-shader lines that write each (target, GLSL value) pair to the
+   * target's attachment, for the targets attached now
+   * ("gl_FragData[attachment] = value;"); for full-screen passes that fill
+   * the targets themselves.
+   */
+  std::string GetOutputAssignments(const std::vector<std::pair<int, const char*>>& values) const;
 
   /**
    * Clear every attached target to its neutral value and the depth to 1
