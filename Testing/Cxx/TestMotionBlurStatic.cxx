@@ -12,6 +12,7 @@
 #include "vtkDeferredPipeline.h"
 #include "vtkLODActor.h"
 #include "vtkPointGaussianMapper.h"
+#include "vtkProperty.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkSphereSource.h"
 
@@ -224,6 +225,40 @@ int TestMotionBlurStatic(int, char*[])
         std::abs(int(cleared[k + 1]) - 102) <= 1 && std::abs(int(cleared[k + 2]) - 153) <= 1;
     }
     check(background, "a blur pass without a delegate leaves the background, no stale frame");
+  }
+
+  // Translucent props appear on still frames as on moving ones with motion
+  // blur on (an earlier blur pass switched its lighting delegate's
+  // DrawNonOpaqueProps off and on, so they showed on moving frames only).
+  {
+    vtkNew<vtkRenderer> renderer;
+    auto window = vtkGBufferTest::MakeWindow(renderer, 240, 160);
+    vtkDeferredDemo::Scene scene = vtkDeferredDemo::AddScene(renderer);
+    vtkNew<vtkDeferredPipeline> pipeline;
+    pipeline->MotionBlurOn();
+    renderer->SetPass(pipeline);
+    scene.Cube->GetProperty()->SetOpacity(1.0);
+    window->Render();
+    window->Render();
+    const std::vector<unsigned char> opaque = vtkDeferredLightingTest::Capture(window);
+    scene.Cube->GetProperty()->SetOpacity(0.4);
+    int changed[2] = { 0, 0 };
+    for (int frame = 0; frame < 2; ++frame) // a still frame, then a moving one
+    {
+      if (frame == 1)
+      {
+        scene.Isosurface->RotateZ(3.0);
+      }
+      window->Render();
+      vtkMotionBlurTest::MaxDifference(
+        opaque, vtkDeferredLightingTest::Capture(window), &changed[frame]);
+    }
+    std::printf("a translucent cube with motion blur on: %d values change on a still frame, %d on "
+                "a moving one\n",
+      changed[0], changed[1]);
+    check(changed[0] > 300, "the translucent cube shows on a still frame");
+    check(changed[1] > 300, "and on a moving one");
+    pipeline->ReleaseGraphicsResources(window);
   }
   return check.ExitCode();
 }
