@@ -72,3 +72,11 @@ add_test(NAME vtkDeferredParaView.CompareBaselines
 set_tests_properties(vtkDeferredParaView.CompareBaselines PROPERTIES
   FIXTURES_REQUIRED "vtkDeferredParaViewPartitions-np1"
   TIMEOUT 60)
+
+# Through pvserver: the plugin on the client only (CreateView fails cleanly)
+# and on both sides (the view renders on the server, SSAO after compositing).
+foreach (mode IN ITEMS missing both)
+  add_test(NAME vtkDeferredParaView.TestClientServer-${mode}
+    COMMAND ${xvfb} bash "${CMAKE_CURRENT_SOURCE_DIR}/TestClientServer.sh" ${mode})
+  set_tests_properties(vtkDeferredParaView.TestClientServer-${mode} PROPERTIES TIMEOUT 180)
+endforeach ()
