@@ -14,7 +14,8 @@ or was left out as asked (SSAO, anti-aliasing and motion blur run after composit
 their stages are "Composited ..."), sets each setting and reads it back, checks that
 NaN is refused (the value stays, a warning is printed), and saves
 screenshots (VTKDEFERRED_TEST_OUTPUT, default build/paraview/Testing/Temporary)
-that must not be blank.
+that must not be blank. Bad input: every effect on a view with no data, and
+on a 1x1 view (then a full-size frame again).
 """
 import math
 import os
@@ -175,6 +176,36 @@ for prop, value in [("SSAORadius", 0.05), ("SSAOIntensity", 1.0), ("MotionBlurSh
     view.SetPropertyWithName(prop, value)
 render()
 screenshot("DeferredRenderView-final")
+
+# --- bad input: every effect on a view with no data, and on a 1x1 view ---------
+empty = CreateView("DeferredRenderView")
+empty.ViewSize = [120, 90]
+empty.SSAO = 1
+empty.MotionBlur = 1
+empty.AntiAliasing = 1
+for turn in (0.0, 3.0):
+    empty.GetActiveCamera().Azimuth(turn)
+    Render(empty)
+empty.UpdatePropertyInformation()
+empty_report = empty.GetProperty("FrameReport").GetElement(0) or ""
+check("Composited SSAO: " in empty_report,
+      "every effect on a view with no data renders and reports (SSAO: %s)" %
+      [l for l in empty_report.splitlines() if l.startswith("Composited SSAO")])
+Delete(empty)
+del empty
+view.SSAO = 1
+view.MotionBlur = 1
+view.AntiAliasing = 1
+view.ViewSize = [1, 1]
+for turn in (0.0, 3.0):
+    render(turn)
+view.ViewSize = [400, 300]
+stages = render()
+check(stages.get("Composited SSAO") == "ran", "after a 1x1 view, a full-size frame has SSAO again (%s)" %
+      stages.get("Composited SSAO"))
+view.SSAO = 0
+view.MotionBlur = 0
+view.AntiAliasing = 0
 
 if failures:
     print("TestDeferredViewProperties: %d FAILED (np %d)" % (len(failures), ranks))
