@@ -43,9 +43,10 @@ else:
     print(report)
     if "Deferred lighting: ran" not in report or "Composited SSAO: ran" not in report:
         failures.append("the server's frame report lacks deferred lighting or SSAO")
-    # (A client that exits with this view alive, SSAO on, gets an X error,
-    # GLXBadContext, after its work is done: deleting the view first avoids
-    # it. Not found in plain VTK; noted in the closing note.)
+    # (A pvpython client that leaves by sys.exit() with a view alive gets an
+    # X error, GLXBadContext, after its work is done; ParaView's own
+    # RenderView does the same. Deleting the view and disconnecting first
+    # avoids it.)
     Delete(view)
     del view
 Disconnect()
