@@ -105,10 +105,10 @@ private:
 };
 
 // The vtkTextureObject depth format of the draw framebuffer's depth.
-int TargetDepthFormat()
+int TargetDepthFormat(vtkOpenGLState* ostate)
 {
   GLint framebuffer = 0;
-  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
+  ostate->vtkglGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
   const GLenum attachment = framebuffer == 0 ? GL_DEPTH : GL_DEPTH_ATTACHMENT;
   GLint type = GL_NONE;
   GLint bits = 0;
@@ -251,7 +251,7 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
   // depth of the framebuffer it draws into to a texture of that format, and
   // a blit between depth formats is an error (the volume then ignores the
   // opaque geometry).
-  const int depthFormat = TargetDepthFormat();
+  const int depthFormat = TargetDepthFormat(ostate);
   if (internals.Depth && internals.DepthFormat != depthFormat)
   {
     internals.Depth->ReleaseGraphicsResources(renWin);
@@ -394,19 +394,7 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
   internals.Depth->Activate();
   program->SetUniformi("colorTexture", internals.Color->GetTextureUnit());
   program->SetUniformi("depthTexture", internals.Depth->GetTextureUnit());
-  {
-    vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(ostate);
-    vtkOpenGLState::ScopedglDepthMask savedDepthMask(ostate);
-    vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
-    vtkOpenGLState::ScopedglBlendFuncSeparate savedBlendFunc(ostate);
-    ostate->vtkglEnable(GL_DEPTH_TEST);
-    ostate->vtkglDepthFunc(GL_ALWAYS);
-    ostate->vtkglDepthMask(GL_TRUE);
-    ostate->vtkglEnable(GL_BLEND);
-    ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    internals.CopyQuad->Render();
-  }
+  vtkDeferredPassUtilities::RenderWithDepth(renWin, internals.CopyQuad.get(), true);
   internals.Depth->Deactivate();
   internals.Color->Deactivate();
   vtkOpenGLCheckErrorMacro("failed after vtkDeferredCompositedEffects::Render");

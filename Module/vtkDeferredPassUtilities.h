@@ -196,19 +196,30 @@ private:
 };
 
 /// Draw a full-screen quad whose fragment shader writes gl_FragDepth: every
-/// fragment lands (depth test "always", depth writes on, no blending); the
-/// previous state is restored.
-inline void RenderWithDepth(vtkOpenGLRenderWindow* renWin, vtkOpenGLQuadHelper* quad)
+/// fragment lands (depth test "always", depth writes on); no blending, or
+/// with `over` its premultiplied colour over what is there (ONE,
+/// ONE_MINUS_SRC_ALPHA). The previous state is restored.
+inline void RenderWithDepth(
+  vtkOpenGLRenderWindow* renWin, vtkOpenGLQuadHelper* quad, bool over = false)
 {
   vtkOpenGLState* ostate = renWin->GetState();
   vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(ostate);
   vtkOpenGLState::ScopedglDepthMask savedDepthMask(ostate);
   vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
   vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglBlendFuncSeparate savedBlendFunc(ostate);
   ostate->vtkglEnable(GL_DEPTH_TEST);
   ostate->vtkglDepthFunc(GL_ALWAYS);
   ostate->vtkglDepthMask(GL_TRUE);
-  ostate->vtkglDisable(GL_BLEND);
+  if (over)
+  {
+    ostate->vtkglEnable(GL_BLEND);
+    ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  }
+  else
+  {
+    ostate->vtkglDisable(GL_BLEND);
+  }
   quad->Render();
 }
 

@@ -16,6 +16,7 @@
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
+#include "vtkWeakPointer.h"
 #include "vtk_glew.h"
 
 #include "vtkMotionBlurSubFramesFS.h"
@@ -51,6 +52,7 @@ class vtkDeferredTemporalAntiAliasing::vtkInternals
 {
 public:
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
+  vtkWeakPointer<vtkWindow> LastWindow;        // the window it last drew in
   vtkSmartPointer<vtkTextureObject> Current;   // this frame, jittered
   vtkSmartPointer<vtkTextureObject> Color[2];  // history colours: last resolve, this one
   vtkSmartPointer<vtkTextureObject> Motion[2]; // velocity, view depth, frames of each
@@ -80,7 +82,15 @@ vtkDeferredTemporalAntiAliasing::vtkDeferredTemporalAntiAliasing()
 }
 
 //------------------------------------------------------------------------------
-vtkDeferredTemporalAntiAliasing::~vtkDeferredTemporalAntiAliasing() = default;
+vtkDeferredTemporalAntiAliasing::~vtkDeferredTemporalAntiAliasing()
+{
+  // Destroyed while its window lives (as the other passes): give back what
+  // it holds, quietly.
+  if (this->Internals->LastWindow)
+  {
+    this->ReleaseGraphicsResources(this->Internals->LastWindow);
+  }
+}
 
 //------------------------------------------------------------------------------
 void vtkDeferredTemporalAntiAliasing::GetJitterOf(int k, double jitter[2])
@@ -173,6 +183,7 @@ bool vtkDeferredTemporalAntiAliasing::Resolve(
     return false;
   }
 
+  internals.LastWindow = renWin;
   using vtkDeferredPassUtilities::ReserveTarget;
   const bool resized = internals.Current &&
     (static_cast<int>(internals.Current->GetWidth()) != w ||

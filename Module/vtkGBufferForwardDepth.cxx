@@ -19,6 +19,7 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include "vtkGBufferCommon.h"
 #include "vtkGBufferForwardDepthFS.h"
 
 #include <string>
@@ -123,6 +124,7 @@ int vtkGBufferForwardDepth::Render(const vtkRenderState* s, vtkPropCollection* p
   if (!internals.Quad)
   {
     fs = vtkGBufferForwardDepthFS;
+    vtkShaderProgram::Substitute(fs, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
     vtkShaderProgram::Substitute(fs, "//VTK::GBufferForward::Impl", outputs);
     internals.QuadOutputs = outputs;
   }

@@ -7,6 +7,7 @@
 #include "vtkOpenGLState.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
+#include "vtkWeakPointer.h"
 #include "vtk_glew.h"
 
 #include <algorithm>
@@ -65,6 +66,8 @@ public:
   bool AttachmentsValid = false;
   int AllocatedChannels = 0;
   int Size[2] = { 0, 0 };
+  int MaxSize[2] = { 0, 0 };                           // GL's limits for the targets
+  vtkWeakPointer<vtkOpenGLRenderWindow> MaxSizeWindow; // whose context they are of
 
   vtkInternals() { std::fill(this->Attachment, this->Attachment + NUMBER_OF_TARGETS, -1); }
 };
@@ -114,15 +117,23 @@ bool vtkGBufferTargets::Update(
   layoutChanged = channelMask != internals.AllocatedChannels;
   // Beyond the GL's limits no texture can be allocated (and the driver's
   // error would leave the framebuffer incomplete).
-  GLint maxTexture = 0;
-  GLint maxFramebuffer[2] = { 0, 0 };
-  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
-  glGetIntegerv(GL_MAX_FRAMEBUFFER_WIDTH, maxFramebuffer);
-  glGetIntegerv(GL_MAX_FRAMEBUFFER_HEIGHT, maxFramebuffer + 1);
-  const int maxWidth =
-    std::min<int>(maxTexture, maxFramebuffer[0] > 0 ? maxFramebuffer[0] : maxTexture);
-  const int maxHeight =
-    std::min<int>(maxTexture, maxFramebuffer[1] > 0 ? maxFramebuffer[1] : maxTexture);
+  // (Asked once per context: they do not change.)
+  if (internals.MaxSize[0] == 0 || internals.MaxSizeWindow != renWin)
+  {
+    GLint maxTexture = 0;
+    GLint maxFramebuffer[2] = { 0, 0 };
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
+    glGetIntegerv(GL_MAX_FRAMEBUFFER_WIDTH, maxFramebuffer);
+    glGetIntegerv(GL_MAX_FRAMEBUFFER_HEIGHT, maxFramebuffer + 1);
+    for (int k = 0; k < 2; ++k)
+    {
+      internals.MaxSize[k] =
+        std::min<int>(maxTexture, maxFramebuffer[k] > 0 ? maxFramebuffer[k] : maxTexture);
+    }
+    internals.MaxSizeWindow = renWin;
+  }
+  const int maxWidth = internals.MaxSize[0];
+  const int maxHeight = internals.MaxSize[1];
   if (width < 1 || height < 1 || width > maxWidth || height > maxHeight)
   {
     internals.LastError = "the size is outside this GL's limits (1x1 to " +
@@ -352,6 +363,7 @@ vtkTypeInt64 vtkGBufferTargets::GetAllocatedBytes() const
 void vtkGBufferTargets::ReleaseGraphicsResources(vtkWindow* w)
 {
   vtkInternals& internals = *this->Internals;
+  internals.MaxSize[0] = internals.MaxSize[1] = 0;
   if (internals.Framebuffer)
   {
     internals.Framebuffer->ReleaseGraphicsResources(w);

@@ -59,3 +59,11 @@ vec3 gbReconstructPositionVC(vec2 ndc, float viewDepth, vec4 projRow0, vec4 proj
   float x = (ndc.x * w - projRow0.y * y - projRow0.z * z - projRow0.w) / projRow0.x;
   return vec3(x, y, z);
 }
+
+// View-space z (negative in front) of a window depth in [0,1], from rows 2
+// and 3 of VTK's projection: exact for perspective and parallel ones.
+float gbViewZFromWindowDepth(float windowDepth, vec4 projRow2, vec4 projRow3)
+{
+  float ndc = windowDepth * 2.0 - 1.0;
+  return (projRow2.w - ndc * projRow3.w) / (ndc * projRow3.z - projRow2.z);
+}

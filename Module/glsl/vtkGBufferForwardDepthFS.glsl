@@ -14,6 +14,8 @@ uniform sampler2D depthAfter;  // and after
 uniform vec4 gbProjRow2;
 uniform vec4 gbProjRow3;
 
+//VTK::GBufferCommon::Dec
+
 void main()
 {
   ivec2 pixel = ivec2(texCoord * vec2(textureSize(depthAfter, 0)));
@@ -23,8 +25,7 @@ void main()
     discard;
   }
   // The view z whose projection has this window depth.
-  float ndc = after * 2.0 - 1.0;
-  float viewZ = (gbProjRow2.w - ndc * gbProjRow3.w) / (ndc * gbProjRow3.z - gbProjRow2.z);
+  float viewZ = gbViewZFromWindowDepth(after, gbProjRow2, gbProjRow3);
   float viewDepth = -viewZ;
   //VTK::GBufferForward::Impl
 }

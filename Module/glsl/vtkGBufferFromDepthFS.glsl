@@ -30,8 +30,7 @@ float WindowDepthAt(ivec2 pixel)
 // View-space position of a pixel's centre from its window depth.
 vec3 PositionAt(ivec2 pixel, float depth)
 {
-  float ndc = depth * 2.0 - 1.0;
-  float viewZ = (gbProjRow2.w - ndc * gbProjRow3.w) / (ndc * gbProjRow3.z - gbProjRow2.z);
+  float viewZ = gbViewZFromWindowDepth(depth, gbProjRow2, gbProjRow3);
   vec2 ndcXY = (vec2(pixel) + 0.5) / vec2(gbSize) * 2.0 - 1.0;
   return gbReconstructPositionVC(ndcXY, -viewZ, gbProjRow0, gbProjRow1, gbProjRow3);
 }

@@ -48,6 +48,9 @@ import statistics
 import sys
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import pvtesting  # noqa: E402
+
 CONFIGS = [
     # (name, view type, properties)
     ("plain", "RenderView", {}),
@@ -207,22 +210,6 @@ def timed_frame(view):
     return wall, blocks
 
 
-def save_picture(view, path):
-    """The root window as the last frame left it (no re-render)."""
-    from vtkmodules.vtkIOImage import vtkPNGWriter
-    from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
-    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-    w2i = vtkWindowToImageFilter()
-    w2i.SetInput(view.GetRenderWindow())
-    w2i.ShouldRerenderOff()
-    w2i.ReadFrontBufferOff()
-    w2i.Update()
-    writer = vtkPNGWriter()
-    writer.SetFileName(path)
-    writer.SetInputConnection(w2i.GetOutputPort())
-    writer.Write()
-
-
 def load_average():
     try:
         with open("/proc/loadavg") as f:
@@ -235,7 +222,7 @@ def measure(scene, name, view, display, frames, cells):
     """The row of one configuration from its timed frames [(wall, {rank:
     Still Render block})]; deletes the view."""
     if args.pictures:
-        save_picture(view, os.path.join(args.pictures, "%s-%s-np%d.png" % (scene, name, ranks)))
+        pvtesting.capture_window(view, os.path.join(args.pictures, "%s-%s-np%d.png" % (scene, name, ranks)))
     walls = [wall for wall, _ in frames]
     root = [blocks.get(0, {}) for _, blocks in frames]
     ranks_seen = sorted({rank for _, blocks in frames for rank in blocks})

@@ -22,20 +22,14 @@ import re
 import sys
 
 import numpy as np
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOImage import vtkPNGReader
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import pvtesting  # noqa: E402
 
 GOAL_ABOVE3 = 0.05  # % of pixels
 GOAL_ABOVE1 = 0.1
 
 
-def load(path):
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    w, h, _ = image.GetDimensions()
-    return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3].astype(int)
+load = pvtesting.load_png
 
 
 def compare(a, b):

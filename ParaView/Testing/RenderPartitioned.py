@@ -18,8 +18,8 @@ import sys
 
 from paraview.simple import *
 from paraview import servermanager
-from vtkmodules.vtkIOImage import vtkPNGWriter
-from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import pvtesting  # noqa: E402
 
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
 out_dir = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else ".")
@@ -51,17 +51,7 @@ def place_camera(view, scene):
     ResetCamera(view)
 
 
-def capture(view, path):
-    """The root window as it is after the last render."""
-    w2i = vtkWindowToImageFilter()
-    w2i.SetInput(view.GetRenderWindow())
-    w2i.ShouldRerenderOff()
-    w2i.ReadFrontBufferOff()
-    w2i.Update()
-    writer = vtkPNGWriter()
-    writer.SetFileName(path)
-    writer.SetInputConnection(w2i.GetOutputPort())
-    writer.Write()
+capture = pvtesting.capture_window
 
 
 # (name, view type, settings, frames, degrees the camera turns each frame)

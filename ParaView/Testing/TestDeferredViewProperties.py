@@ -21,6 +21,9 @@ import math
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import pvtesting  # noqa: E402
+
 from paraview.simple import *
 from paraview import servermanager
 
@@ -86,16 +89,10 @@ def render(turn=0.0):
 
 def blank(path):
     """True when the image has (almost) a single colour."""
-    from vtkmodules.vtkIOImage import vtkPNGReader
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    w, h, _ = image.GetDimensions()
-    pixels = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3]
-    background = pixels[0, 0].astype(int)
-    differing = (abs(pixels.astype(int) - background).max(axis=2) > 8).sum()
+    pixels = pvtesting.load_png(path)
+    h, w, _ = pixels.shape
+    background = pixels[0, 0]
+    differing = (abs(pixels - background).max(axis=2) > 8).sum()
     print("%s: %dx%d, %d pixels (%.1f %%) differ from the background" %
           (os.path.basename(path), w, h, differing, 100.0 * differing / (w * h)))
     return differing < 0.01 * w * h

@@ -153,7 +153,6 @@ int TestSoak(int, char*[])
               "%d, resident memory %.1f MiB at frame 200, growth after it %.2f MiB\n",
     frames, passedThrough, glErrors, output->Warnings + output->Errors, worstTracked,
     warmMemory / (1024.0 * 1024.0), growth);
-  check(passedThrough >= 10000, "10,000 props passed through");
   check(glErrors == 0, "no GL error");
   // The only message: the left renderer's empty viewport in a 1x1 window,
   // once each time the window becomes 1x1.

@@ -6,11 +6,12 @@
         processes="client|renderserver|dataserver"
         base_proxygroup="views"
         base_proxyname="RenderView">
-      <Documentation short_help="A render view drawn by vtkDeferredPipeline.">
-        A render view whose geometry is drawn by vtkDeferred's pipeline:
-        deferred lighting, screen-space ambient occlusion, motion blur and
-        temporal anti-aliasing. In this version every effect runs on each
-        rank before compositing.
+      <Documentation short_help="A render view with deferred lighting, SSAO, anti-aliasing and motion blur.">
+        A render view with vtkDeferred's effects: deferred lighting on each
+        rank before compositing; screen-space ambient occlusion, temporal
+        anti-aliasing and motion blur once on the composited image (left
+        out, with a warning, when volumes or translucent geometry make
+        ParaView composite in order on several ranks).
       </Documentation>
 
       <IntVectorProperty name="DeferredLighting"
@@ -114,8 +115,9 @@
           default_values="0">
         <BooleanDomain name="bool" />
         <Documentation>
-          Temporal anti-aliasing: a sub-pixel jitter each frame, blended into
-          a reprojected history (needs deferred lighting).
+          Temporal anti-aliasing of the composited image: a sub-pixel jitter
+          of the camera each frame, blended into a history reprojected with
+          the camera's motion.
         </Documentation>
       </IntVectorProperty>
 

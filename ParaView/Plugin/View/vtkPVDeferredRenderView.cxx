@@ -159,6 +159,10 @@ void vtkPVDeferredRenderView::Render(bool interactive, bool skip_rendering)
     this->GeometryBounds.GetBounds(bounds);
     this->Effects->GetSSAOPass()->SetReferenceBounds(bounds);
   }
+  else
+  {
+    this->Effects->GetSSAOPass()->UnsetReferenceBounds(); // no data: nothing to measure by
+  }
   // With volumes or translucent geometry on several ranks ParaView
   // composites in order, and IceT then hands over no depth: the effects
   // after compositing cannot run (the volume was not drawn at all with them).

@@ -1,8 +1,7 @@
 /**
  * @class   vtkPVDeferredRenderView
- * @brief   A ParaView render view that draws each rank's geometry with
- * vtkDeferredPipeline (deferred lighting, SSAO, motion blur, temporal
- * anti-aliasing).
+ * @brief   A ParaView render view with deferred lighting per rank and SSAO,
+ * temporal anti-aliasing and motion blur after compositing.
  *
  * The server-manager proxy is `views, DeferredRenderView` (vtkDeferred
  * plugin): in Python, `CreateView('DeferredRenderView')`. It is a render
@@ -15,14 +14,14 @@
  * depth: SSAO, anti-aliasing and motion blur (vtkDeferredCompositedEffects as the
  * image-processing pass; its blur follows the camera's motion, the only
  * motion a depth image holds). So their pictures do not depend on how the
- * data is split. Temporal anti-aliasing runs there too: the jitter moves
- * the camera's window centre on every rank alike, and the resolve follows
- * the camera's motion. When ParaView composites in order (volumes or
+ * data is split. For anti-aliasing the jitter moves the camera's window
+ * centre on every rank alike. When ParaView composites in order (volumes or
  * translucent geometry on several ranks) IceT hands over no depth, and the
  * effects after compositing are left out with a warning.
  *
- * The settings forward to the pipeline's stages, whose setters refuse NaN
- * and infinities with a warning and clamp out-of-range values.
+ * The settings forward to the stages (the pipeline's lighting, the
+ * effects' SSAO and blur), whose setters refuse NaN and infinities with a
+ * warning and clamp out-of-range values.
  */
 #ifndef vtkPVDeferredRenderView_h
 #define vtkPVDeferredRenderView_h
@@ -48,9 +47,9 @@ public:
 
   ///@{
   /**
-   * The pipeline's switches (0/1): deferred lighting (default 1; 0 keeps
-   * VTK's forward lighting with the effects over it), SSAO, motion blur and
-   * temporal anti-aliasing (default 0).
+   * The switches (0/1): deferred lighting, per rank (default 1; 0 keeps
+   * VTK's forward lighting with the effects over it); SSAO, motion blur and
+   * temporal anti-aliasing, after compositing (default 0).
    */
   void SetDeferredLighting(int on);
   int GetDeferredLighting();
@@ -64,9 +63,9 @@ public:
 
   ///@{
   /**
-   * SSAO radius as a fraction of the diagonal of the opaque props' bounds
-   * (default 0.05; negative or not finite: refused with a warning) and
-   * intensity (exponent on the visibility, default 1, clamped to 0.01..16).
+   * SSAO radius as a fraction of the diagonal of all ranks' geometry
+   * bounds (ParaView's synchronized bounds; default 0.05; negative or not finite: refused with a
+   * warning) and intensity (exponent on the visibility, default 1, clamped to 0.01..16).
    */
   void SetSSAORadius(double radius);
   double GetSSAORadius();
@@ -87,9 +86,10 @@ public:
   ///@}
 
   /**
-   * What this rank's pipeline ran and left out in its last frame, one stage
-   * a line ("SSAO: ran" / "Motion blur: left out: disabled"), then the
-   * channels' memory. Empty before the first frame.
+   * What the last frame ran and left out, one stage a line: first the
+   * effects after compositing ("Composited SSAO: ran", "Composited Motion
+   * blur: left out: switched off"), then this rank's pipeline ("Deferred
+   * lighting: ran"), then its memory. Empty before the first frame.
    */
   const char* GetFrameReportText();
 
