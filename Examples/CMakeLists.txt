@@ -1,38 +1,50 @@
-# Small programs users copy from.
-add_executable(vtkDeferredDemo DeferredDemo.cxx)
-target_link_libraries(vtkDeferredDemo PRIVATE
-  vtkDeferred::RenderingDeferred
-  VTK::FiltersCore VTK::FiltersModeling VTK::FiltersSources VTK::FiltersGeneral
-  VTK::ImagingCore VTK::IOImage VTK::RenderingCore VTK::RenderingOpenGL2
-  VTK::RenderingFreeType VTK::InteractionStyle)
-vtk_module_autoinit(TARGETS vtkDeferredDemo
-  MODULES vtkDeferred::RenderingDeferred VTK::RenderingOpenGL2 VTK::RenderingFreeType
-          VTK::InteractionStyle)
-install(TARGETS vtkDeferredDemo RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+# Switched on from the top level, each when the VTK found has its components
+# (vtkdeferred_build_examples, vtkdeferred_build_cli).
+if (vtkdeferred_build_examples)
+  # Small programs users copy from.
+  add_executable(vtkDeferredDemo DeferredDemo.cxx)
+  target_link_libraries(vtkDeferredDemo PRIVATE
+    vtkDeferred::RenderingDeferred
+    VTK::FiltersCore VTK::FiltersModeling VTK::FiltersSources VTK::FiltersGeneral
+    VTK::ImagingCore VTK::IOImage VTK::RenderingCore VTK::RenderingOpenGL2
+    VTK::RenderingFreeType VTK::InteractionStyle)
+  vtk_module_autoinit(TARGETS vtkDeferredDemo
+    MODULES vtkDeferred::RenderingDeferred VTK::RenderingOpenGL2 VTK::RenderingFreeType
+            VTK::InteractionStyle)
+  install(TARGETS vtkDeferredDemo RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
-# The command line for real data: vtkdeferred-render INPUT... -o OUT.png.
-add_executable(vtkdeferred-render vtkdeferred-render.cxx)
-target_link_libraries(vtkdeferred-render PRIVATE
-  vtkDeferred::RenderingDeferred
-  VTK::CommonDataModel VTK::DomainsChemistry VTK::DomainsChemistryOpenGL2 VTK::FiltersCore
-  VTK::FiltersGeneral VTK::FiltersGeometry VTK::IOChemistry VTK::IOGeometry VTK::IOImage
-  VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::RenderingAnnotation VTK::RenderingCore
-  VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
-vtk_module_autoinit(TARGETS vtkdeferred-render
-  MODULES vtkDeferred::RenderingDeferred VTK::DomainsChemistryOpenGL2 VTK::RenderingFreeType
-          VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
-install(TARGETS vtkdeferred-render RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+  # Programs users copy from (each run by a test: Testing/Tools/TestExamples.py).
+  set(example_modules
+    vtkDeferred::RenderingDeferred VTK::CommonCore VTK::CommonDataModel VTK::CommonMath
+    VTK::DomainsChemistry VTK::DomainsChemistryOpenGL2 VTK::FiltersCore VTK::FiltersSources
+    VTK::IOChemistry VTK::IOGeometry VTK::IOImage VTK::IOLegacy VTK::IOPLY VTK::RenderingCore
+    VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::TestingRendering VTK::InteractionStyle)
+  foreach (example IN ITEMS QuickStart Turntable ManyLights DepthCues SceneRegressionTest)
+    add_executable(vtkDeferred${example} ${example}.cxx)
+    target_link_libraries(vtkDeferred${example} PRIVATE ${example_modules})
+    vtk_module_autoinit(TARGETS vtkDeferred${example}
+      MODULES vtkDeferred::RenderingDeferred VTK::DomainsChemistryOpenGL2 VTK::RenderingFreeType
+              VTK::RenderingOpenGL2 VTK::InteractionStyle)
+  endforeach ()
+endif ()
 
-# Programs users copy from (each run by a test: Testing/Tools/TestExamples.py).
-set(example_modules
-  vtkDeferred::RenderingDeferred VTK::CommonCore VTK::CommonDataModel VTK::CommonMath
-  VTK::DomainsChemistry VTK::DomainsChemistryOpenGL2 VTK::FiltersCore VTK::FiltersSources
-  VTK::IOChemistry VTK::IOGeometry VTK::IOImage VTK::IOLegacy VTK::IOPLY VTK::RenderingCore
-  VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::TestingRendering VTK::InteractionStyle)
-foreach (example IN ITEMS QuickStart Turntable ManyLights DepthCues SceneRegressionTest)
-  add_executable(vtkDeferred${example} ${example}.cxx)
-  target_link_libraries(vtkDeferred${example} PRIVATE ${example_modules})
-  vtk_module_autoinit(TARGETS vtkDeferred${example}
+if (vtkdeferred_build_cli)
+  # The command line for real data: vtkdeferred-render INPUT... -o OUT.png.
+  add_executable(vtkdeferred-render vtkdeferred-render.cxx)
+  target_link_libraries(vtkdeferred-render PRIVATE
+    vtkDeferred::RenderingDeferred
+    VTK::CommonDataModel VTK::DomainsChemistry VTK::DomainsChemistryOpenGL2 VTK::FiltersCore
+    VTK::FiltersGeneral VTK::FiltersGeometry VTK::IOChemistry VTK::IOGeometry VTK::IOImage
+    VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::RenderingAnnotation VTK::RenderingCore
+    VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
+  # MNI object files (.obj) where VTK has their reader (Debian's 9.1 does;
+  # the 9.7 prefix not: there the program says so).
+  if (TARGET VTK::IOMINC)
+    target_link_libraries(vtkdeferred-render PRIVATE VTK::IOMINC)
+    target_compile_definitions(vtkdeferred-render PRIVATE VTKDEFERRED_RENDER_HAVE_MNI=1)
+  endif ()
+  vtk_module_autoinit(TARGETS vtkdeferred-render
     MODULES vtkDeferred::RenderingDeferred VTK::DomainsChemistryOpenGL2 VTK::RenderingFreeType
-            VTK::RenderingOpenGL2 VTK::InteractionStyle)
-endforeach ()
+            VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
+  install(TARGETS vtkdeferred-render RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+endif ()

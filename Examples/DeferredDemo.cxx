@@ -16,10 +16,10 @@
 #include "vtkDeferredLightingPass.h"
 #include "vtkDeferredPipeline.h"
 #include "vtkDeferredSSAOPass.h"
-#include "vtkRadiusMotionBlurPass.h"
 #include "vtkGBufferPass.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
+#include "vtkRadiusMotionBlurPass.h"
 #include "vtkRenderWindow.h"
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
@@ -44,8 +44,8 @@ int main(int argc, char* argv[])
 
   const int panels = 8;
   const char* titles[panels] = { "VTK forward, 64 lights", "deferred lighting, 64 lights",
-    "deferred lighting + SSAO", "ambient occlusion", "albedo", "normal",
-    "motion blur (turntable)", "velocity" };
+    "deferred lighting + SSAO", "ambient occlusion", "albedo", "normal", "motion blur (turntable)",
+    "velocity" };
   const int channels[panels] = { -1, -1, -1, -1, vtkGBufferPass::ALBEDO, vtkGBufferPass::NORMAL,
     vtkGBufferPass::DEPTH, vtkGBufferPass::VELOCITY };
   std::vector<vtkSmartPointer<vtkRenderer>> renderers;
@@ -104,7 +104,7 @@ int main(int argc, char* argv[])
     label->SetInput(titles[k]);
     label->GetTextProperty()->SetFontSize(16);
     label->SetPosition(8, 8);
-    renderer->AddActor2D(label);
+    renderer->AddViewProp(label);
     window->AddRenderer(renderer);
     renderers.push_back(renderer);
   }
@@ -113,12 +113,14 @@ int main(int argc, char* argv[])
   // every frame, so velocity is the same whichever frame is captured.
   vtkNew<vtkCallbackCommand> turn;
   turn->SetClientData(&scenes);
-  turn->SetCallback([](vtkObject*, unsigned long, void* data, void*) {
-    for (auto& scene : *static_cast<std::vector<vtkDeferredDemo::Scene>*>(data))
+  turn->SetCallback(
+    [](vtkObject*, unsigned long, void* data, void*)
     {
-      scene.Isosurface->RotateZ(8.0);
-    }
-  });
+      for (auto& scene : *static_cast<std::vector<vtkDeferredDemo::Scene>*>(data))
+      {
+        scene.Isosurface->RotateZ(8.0);
+      }
+    });
   window->AddObserver(vtkCommand::StartEvent, turn);
   for (int frame = 0; frame < 3; ++frame)
   {

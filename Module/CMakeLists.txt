@@ -58,4 +58,7 @@ endforeach ()
 vtk_module_add_module(vtkDeferred::RenderingDeferred
   CLASSES         ${classes}
   SOURCES         ${shader_sources}
-  PRIVATE_HEADERS ${shader_headers} vtkDeferredPassUtilities.h)
+  PRIVATE_HEADERS ${shader_headers} vtkDeferredPassUtilities.h Private/vtkDeferredCompatibility.h)
+# The VTK version differences: one private header (the tests include it too).
+vtk_module_include(vtkDeferred::RenderingDeferred
+  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Private")

@@ -1,6 +1,7 @@
 #include "vtkDeferredCompositedEffects.h"
 
 #include "vtkCamera.h"
+#include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkDeferredFrameReport.h"
 #include "vtkDeferredPassUtilities.h"
 #include "vtkDeferredSSAOPass.h"
@@ -18,7 +19,6 @@
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtkWeakPointer.h"
-#include "vtk_glew.h"
 
 #include "vtkDeferredCopyFS.h"
 

@@ -15,6 +15,7 @@ struct Stage
   std::string Name;
   bool Ran = false;
   std::string Reason;
+  std::string Note;
   double Milliseconds = -1.0;
 };
 }
@@ -24,6 +25,7 @@ class vtkDeferredFrameReport::vtkInternals
 public:
   std::vector<Stage> Stages;
   std::vector<std::string> ForwardProps;
+  std::vector<std::string> UnblurredProps;
   const Stage* Get(int i) const
   {
     return i >= 0 && i < static_cast<int>(this->Stages.size()) ? &this->Stages[i] : nullptr;
@@ -62,6 +64,34 @@ bool vtkDeferredFrameReport::GetStageRan(int i) const
   return stage && stage->Ran;
 }
 
+const char* vtkDeferredFrameReport::GetStageNote(int i) const
+{
+  const Stage* stage = this->Internals->Get(i);
+  return stage ? stage->Note.c_str() : "";
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredFrameReport::SetStageNote(int i, const char* note)
+{
+  if (i >= 0 && i < static_cast<int>(this->Internals->Stages.size()))
+  {
+    this->Internals->Stages[i].Note = note ? note : "";
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredFrameReport::SetStageLeftOut(int i, const char* reason)
+{
+  if (i >= 0 && i < static_cast<int>(this->Internals->Stages.size()))
+  {
+    Stage& stage = this->Internals->Stages[i];
+    stage.Ran = false;
+    stage.Reason = reason ? reason : "";
+    stage.Note.clear();
+  }
+}
+
+//------------------------------------------------------------------------------
 const char* vtkDeferredFrameReport::GetStageReason(int i) const
 {
   const Stage* stage = this->Internals->Get(i);
@@ -110,6 +140,23 @@ const char* vtkDeferredFrameReport::GetForwardProp(int i) const
                                                        : "";
 }
 
+int vtkDeferredFrameReport::GetNumberOfUnblurredProps() const
+{
+  return static_cast<int>(this->Internals->UnblurredProps.size());
+}
+
+const char* vtkDeferredFrameReport::GetUnblurredProp(int i) const
+{
+  return i >= 0 && i < this->GetNumberOfUnblurredProps()
+    ? this->Internals->UnblurredProps[i].c_str()
+    : "";
+}
+
+void vtkDeferredFrameReport::AddUnblurredProp(const char* description)
+{
+  this->Internals->UnblurredProps.emplace_back(description ? description : "");
+}
+
 void vtkDeferredFrameReport::AddForwardProp(const char* description)
 {
   this->Internals->ForwardProps.emplace_back(description ? description : "");
@@ -128,6 +175,7 @@ void vtkDeferredFrameReport::Clear()
 {
   this->Internals->Stages.clear();
   this->Internals->ForwardProps.clear();
+  this->Internals->UnblurredProps.clear();
   this->AllocatedBytes = 0;
   this->Channels = 0;
   this->TimingAvailable = false;
@@ -174,6 +222,10 @@ void vtkDeferredFrameReport::PrintSelf(ostream& os, vtkIndent indent)
         os << ", " << std::fixed << std::setprecision(2) << stage.Milliseconds << " ms";
         os.flags(flags);
       }
+      if (!stage.Note.empty())
+      {
+        os << " (" << stage.Note << ")";
+      }
     }
     else
     {
@@ -182,6 +234,10 @@ void vtkDeferredFrameReport::PrintSelf(ostream& os, vtkIndent indent)
     os << "\n";
   }
   os.flags(flags);
+  for (const std::string& prop : this->Internals->UnblurredProps)
+  {
+    os << indent << "Unblurred: " << prop << "\n";
+  }
   for (const std::string& prop : this->Internals->ForwardProps)
   {
     os << indent << "Drawn forward, no SSAO or blur: " << prop << "\n";

@@ -39,13 +39,16 @@ public:
 
   ///@{
   /**
-   * The stages of the frame, in the order they run. Out-of-range indices
-   * give "", false, "" and -1.
+   * The stages of the frame, in the order they run: the reason of a stage
+   * left out, and a note on one that ran for a reason of the pipeline's own
+   * (anti-aliasing in a multisampled window), "" otherwise. Out-of-range
+   * indices give "", false, "", "" and -1.
    */
   int GetNumberOfStages() const;
   const char* GetStageName(int i) const;
   bool GetStageRan(int i) const;
   const char* GetStageReason(int i) const;
+  const char* GetStageNote(int i) const;
   double GetStageMilliseconds(int i) const;
   ///@}
 
@@ -84,6 +87,17 @@ public:
   const char* GetForwardProp(int i) const;
   ///@}
 
+  ///@{
+  /**
+   * The props that moved on screen in the frame (their own motion or the
+   * camera's) with motion blur on, and that the blur could not reach: each
+   * as "DESCRIPTION: moving, not blurred (REASON)". The pipeline warns once
+   * for each kind.
+   */
+  int GetNumberOfUnblurredProps() const;
+  const char* GetUnblurredProp(int i) const;
+  ///@}
+
   /**
    * Whether GL timer queries gave the stage times (stage timing on and
    * supported).
@@ -96,8 +110,11 @@ public:
    */
   void Clear();
   int AddStage(const char* name, bool ran, const char* reason);
+  void SetStageNote(int i, const char* note);
+  void SetStageLeftOut(int i, const char* reason); // it ran, and found nothing to do
   void SetStageMilliseconds(int i, double ms);
   void AddForwardProp(const char* description);
+  void AddUnblurredProp(const char* description);
   vtkSetMacro(AllocatedBytes, vtkTypeInt64);
   vtkSetMacro(Channels, int);
   vtkSetMacro(TimingAvailable, bool);

@@ -3,6 +3,7 @@
 #include "vtkDeferredPassUtilities.h"
 
 #include "vtkCamera.h"
+#include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkDeferredLightBinning.h"
 #include "vtkDeferredSSAOPass.h"
 #include "vtkGBufferPass.h"
@@ -24,7 +25,6 @@
 #include "vtkTextureObject.h"
 #include "vtkTransform.h"
 #include "vtkWeakPointer.h"
-#include "vtk_glew.h"
 
 #include "vtkDeferredLightingFS.h"
 #include "vtkGBufferCommon.h"

@@ -3,6 +3,7 @@
 #ifndef vtkDeferredPassUtilities_h
 #define vtkDeferredPassUtilities_h
 
+#include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkGBufferPass.h"
 #include "vtkLightsPass.h"
 #include "vtkMatrix4x4.h"
@@ -20,7 +21,6 @@
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 #include "vtkTextureUnitManager.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
 #include <cmath>
@@ -170,6 +170,18 @@ inline vtkSmartPointer<vtkTextureObject> NewNearestTexture(vtkOpenGLRenderWindow
   texture->SetWrapS(vtkTextureObject::ClampToEdge);
   texture->SetWrapT(vtkTextureObject::ClampToEdge);
   return texture;
+}
+
+/// Copy the depth of the bound read framebuffer, one of this module's own
+/// (single-sampled, the texture's format), from (0, 0) into `depth`.
+/// vtkTextureObject::CopyFromFrameBuffer cannot: in a multisampled window
+/// it takes the read framebuffer for the window's own and resolves it
+/// through a 24-bit depth, a blit between depth formats (GL_INVALID_OPERATION).
+inline void CopyReadDepth(vtkTextureObject* depth, int width, int height)
+{
+  depth->Activate();
+  glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, width, height);
+  depth->Deactivate();
 }
 
 /// For full-screen passes into a pass's own targets: saves the viewport,

@@ -2,6 +2,9 @@
 
 #include "vtkAbstractVolumeMapper.h"
 #include "vtkActor.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkDeferredFrameReport.h"
 #include "vtkDeferredLightingPass.h"
 #include "vtkDeferredMotionTracker.h"
@@ -31,9 +34,9 @@
 #include "vtkSmartPointer.h"
 #include "vtkVolume.h"
 #include "vtkWeakPointer.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
+#include <array>
 #include <functional>
 #include <list>
 #include <set>
@@ -62,7 +65,34 @@ struct RendererState
   vtkSmartPointer<vtkDeferredTemporalAntiAliasing> AntiAliasing;
   int StillFrames = 0;
   bool TrackedLastFrame = false;
-  bool LastFrameBlurred = false;    // for the blur's HoldMotion
+  bool LastFrameBlurred = false; // for the blur's HoldMotion
+  bool LastFrameAntiAliased = false;
+  // The matrices of the props the blur cannot reach at the last frame: what
+  // moved is said in the report.
+  std::vector<std::pair<vtkWeakPointer<vtkProp>, std::array<double, 16>>> UnblurredMatrices;
+  // The renderer's renders (its StartEvent) and how many there were at this
+  // pipeline's last frame: a renderer that rendered without the pipeline
+  // (another pass set meanwhile) starts its motion history afresh.
+  unsigned long RenderStarts = 0;
+  unsigned long RenderStartsAtLastFrame = 0;
+  unsigned long StartObserver = 0;
+
+  void Observe(vtkRenderer* ren)
+  {
+    vtkNew<vtkCallbackCommand> count;
+    count->SetClientData(this);
+    count->SetCallback([](vtkObject*, unsigned long, void* state, void*)
+      { ++static_cast<RendererState*>(state)->RenderStarts; });
+    this->StartObserver = ren->AddObserver(vtkCommand::StartEvent, count);
+  }
+  void StopObserving()
+  {
+    if (this->Renderer && this->StartObserver)
+    {
+      this->Renderer->RemoveObserver(this->StartObserver);
+    }
+    this->StartObserver = 0;
+  }
   bool WarnedEmptyViewport = false; // per renderer: another's frames do not re-arm it
 };
 
@@ -90,7 +120,8 @@ public:
   std::vector<StageTimer> Timers;
   vtkWeakPointer<vtkOpenGLRenderWindow> TimerWindow;
   bool TimersPending = false;
-  std::set<std::string> WarnedForward; // props described once
+  std::set<std::string> WarnedForward;   // props described once
+  std::set<std::string> WarnedUnblurred; // moving props not blurred, once each
 
   vtkInternals()
   {
@@ -104,6 +135,18 @@ public:
   // The state of a renderer; the first renderer takes the entry made at
   // construction, so that GetGBufferPass() before any Render() is the one
   // used.
+  const RendererState* Find(vtkRenderer* ren) const
+  {
+    for (const RendererState& state : this->Renderers)
+    {
+      if (ren && state.Renderer == ren)
+      {
+        return &state;
+      }
+    }
+    return nullptr;
+  }
+
   RendererState& StateOf(vtkRenderer* ren)
   {
     for (RendererState& state : this->Renderers)
@@ -120,11 +163,13 @@ public:
         state = RendererState{ ren, state.GBuffer, state.AntiAliasing, 0, false };
         state.GBuffer->GetMotionTracker()->Reset();
         state.AntiAliasing->ResetHistory();
+        state.Observe(ren);
         return state;
       }
     }
     this->Renderers.push_back(RendererState{ ren, vtkSmartPointer<vtkGBufferPass>::New(),
       vtkSmartPointer<vtkDeferredTemporalAntiAliasing>::New(), 0, false });
+    this->Renderers.back().Observe(ren);
     return this->Renderers.back();
   }
 
@@ -253,6 +298,7 @@ vtkDeferredPipeline::vtkDeferredPipeline()
   , SSAO(false)
   , MotionBlur(false)
   , AntiAliasing(false)
+  , AutomaticAntiAliasing(true)
   , MaximumForwardLights(1)
   , StageTiming(false)
   , Internals(new vtkInternals)
@@ -260,7 +306,13 @@ vtkDeferredPipeline::vtkDeferredPipeline()
 }
 
 //------------------------------------------------------------------------------
-vtkDeferredPipeline::~vtkDeferredPipeline() = default;
+vtkDeferredPipeline::~vtkDeferredPipeline()
+{
+  for (RendererState& state : this->Internals->Renderers)
+  {
+    state.StopObserving();
+  }
+}
 
 //------------------------------------------------------------------------------
 vtkGBufferPass* vtkDeferredPipeline::GetGBufferPass()
@@ -307,6 +359,26 @@ bool vtkDeferredPipeline::GetMotionBlurApplied() const
 }
 
 //------------------------------------------------------------------------------
+bool vtkDeferredPipeline::GetAntiAliasingApplied() const
+{
+  return this->Internals->Current && this->Internals->Current->LastFrameAntiAliased;
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredPipeline::GetMotionBlurApplied(vtkRenderer* renderer) const
+{
+  const RendererState* state = this->Internals->Find(renderer);
+  return state && state->LastFrameBlurred;
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredPipeline::GetAntiAliasingApplied(vtkRenderer* renderer) const
+{
+  const RendererState* state = this->Internals->Find(renderer);
+  return state && state->LastFrameAntiAliased;
+}
+
+//------------------------------------------------------------------------------
 void vtkDeferredPipeline::Render(const vtkRenderState* s)
 {
   vtkOpenGLClearErrorMacro();
@@ -329,6 +401,14 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   }
 
   internals.Current = &state;
+  // Frames the renderer drew without this pipeline (another pass meanwhile):
+  // what moved then is no motion of this frame. (A caller that renders the
+  // pipeline itself, or several times a frame, starts no renderer frame.)
+  if (state.RenderStarts > state.RenderStartsAtLastFrame + 1)
+  {
+    state.TrackedLastFrame = false;
+  }
+  state.RenderStartsAtLastFrame = state.RenderStarts;
   vtkGBufferPass* gbuffer = state.GBuffer;
   vtkDeferredMotionTracker* tracker = gbuffer->GetMotionTracker();
 
@@ -336,9 +416,22 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   bool motion = false;       // velocity is written: what moved, or the blur's held motion
   bool moved = false;        // something really moved (anti-aliasing reprojects by it)
   bool keepVelocity = false; // velocity stays over a few still frames
+  const int lights = NumberOfLightsOn(ren);
+  // Forward only when no effect needs a G-buffer either: drawing the held
+  // props into it and again forward would make VTK rebuild their shaders
+  // twice a frame (a change in the number of render passes on a prop).
+  const bool forwardCheaper = this->Lighting && !this->SSAO && !this->MotionBlur &&
+    !this->AntiAliasing && this->MaximumForwardLights > 0 && lights <= this->MaximumForwardLights;
+  const bool deferred = this->Lighting && !forwardCheaper;
+  // A multisampled window's samples do not reach a deferred frame: its
+  // edges are smoothed over frames instead (AutomaticAntiAliasing).
+  const int samples = renWin->GetMultiSamples();
+  const bool automaticAntiAliasing =
+    !this->AntiAliasing && this->AutomaticAntiAliasing && deferred && samples > 0;
+  bool antiAliasingOn = this->AntiAliasing || automaticAntiAliasing;
   // Motion blur and anti-aliasing's reprojection read velocity (the latter
   // runs with deferred lighting only).
-  const bool tracking = this->MotionBlur || (this->AntiAliasing && this->Lighting);
+  const bool tracking = this->MotionBlur || (antiAliasingOn && this->Lighting);
   gbuffer->SetFollowDeformation(tracking); // moving points are motion too
   vtkDeferredTemporalAntiAliasing* antiAliasing = state.AntiAliasing;
   if (tracking)
@@ -361,13 +454,15 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
       ((gbuffer->GetAllocatedChannels() & Bit(vtkGBufferPass::VELOCITY)) &&
         state.StillFrames < StillFramesKeepingVelocity);
   }
-  const int lights = NumberOfLightsOn(ren);
-  // Forward only when no effect needs a G-buffer either: drawing the held
-  // props into it and again forward would make VTK rebuild their shaders
-  // twice a frame (a change in the number of render passes on a prop).
-  const bool forwardCheaper = this->Lighting && !this->SSAO && !this->MotionBlur &&
-    !this->AntiAliasing && this->MaximumForwardLights > 0 && lights <= this->MaximumForwardLights;
-  const bool deferred = this->Lighting && !forwardCheaper;
+  // Automatic anti-aliasing yields to the motion blur on the frames it
+  // blurs: the blur integrates the motion, and the history of a fast-moving
+  // frame only adds its ghosts (TestMotionBlurReference in a default window:
+  // farther from the accumulated subframes than the sharp frame, with both).
+  const bool automaticYields = automaticAntiAliasing && this->MotionBlur && motion;
+  if (automaticYields)
+  {
+    antiAliasingOn = false;
+  }
   vtkRadiusMotionBlurPass* blur = internals.BlurPass;
   vtkDeferredSSAOPass* ssao = internals.SSAOPass;
   bool ssaoComputed = false;
@@ -428,20 +523,6 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
       } });
     stages.push_back(
       { "Forward lighting", 0, "deferred lighting draws the opaque props", nullptr });
-    stages.push_back({ "Forward props", 0, "",
-      [&]()
-      {
-        if (haveGBuffer)
-        {
-          this->NumberOfRenderedProps += gbuffer->RenderForwardProps(s);
-        }
-      },
-      [&]()
-      {
-        return std::string(gbuffer->GetForwardProps()->GetNumberOfItems() > 0
-            ? ""
-            : "every opaque prop is in the G-buffer");
-      } });
   }
   else
   {
@@ -453,16 +534,42 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
         internals.ForwardOpaquePass->Render(s);
         this->NumberOfRenderedProps += internals.ForwardOpaquePass->GetNumberOfRenderedProps();
       } });
-    stages.push_back({ "Forward props", 0, "forward lighting draws every prop", nullptr });
     stages.push_back(ssaoStage); // after the opaque frame: it darkens the colour
   }
+  // The opaque props the G-buffer does not hold (3D annotation such as cube
+  // axes, reslice slices): drawn by VTK after the anti-aliasing and the blur
+  // of the opaque frame, depth tested against it, so that they stay sharp
+  // (labels readable) when the camera moves; in the forward-lit frame VTK
+  // draws them with the rest. (When the blur runs after the translucent
+  // props and volumes, they are drawn before it, to stay behind those.)
+  const Stage forwardPropsStage = { "Forward props", 0,
+    deferred ? "" : "forward lighting draws every prop",
+    [&]()
+    {
+      if (haveGBuffer)
+      {
+        this->NumberOfRenderedProps += gbuffer->RenderForwardProps(s);
+      }
+    },
+    [&]()
+    {
+      return std::string(gbuffer->GetForwardProps()->GetNumberOfItems() > 0
+          ? ""
+          : "every opaque prop is in the G-buffer");
+    } };
   // Anti-aliasing: after the opaque frame, before the blur smears it and
   // before what has no jitter (translucent props, volumes, overlays).
-  const bool antiAliasingRuns = this->AntiAliasing && deferred;
+  const bool antiAliasingRuns = antiAliasingOn && deferred;
+  const std::string antiAliasingOff = automaticYields
+    ? std::string("automatic anti-aliasing yields to the motion blur on moving frames")
+    : (!this->AutomaticAntiAliasing
+          ? std::string("disabled")
+          : std::string(samples > 0 ? "disabled (the frame is lit forward: the window's samples)"
+                                    : "disabled (the window is single-sampled)"));
   stages.push_back(
     { "Anti-aliasing", Bit(vtkGBufferPass::DEPTH) | (moved ? Bit(vtkGBufferPass::VELOCITY) : 0),
-      !this->AntiAliasing
-        ? std::string("disabled")
+      !antiAliasingOn
+        ? antiAliasingOff
         : (deferred ? std::string() : std::string("needs deferred lighting (the jitter)")),
       [&]()
       {
@@ -486,6 +593,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   {
     stages.push_back(blurStage); // after the opaque frame
   }
+  stages.push_back(forwardPropsStage);
   vtkDeferredPropCompositor* compositor = internals.Compositor;
   const bool translucent = vtkDeferredPropCompositor::HasTranslucent(s);
   stages.push_back({ "Translucent", 0, translucent ? "" : "no translucent props",
@@ -532,7 +640,9 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   {
     ssao->ReleaseGraphicsResources(renWin);
   }
-  if (!keepVelocity && blur->GetAllocatedBytes() > 0)
+  // (With subframes, the blur's accumulator sums the still frames too.)
+  const bool subFrames = this->MotionBlur && blur->GetSubFrames() >= 2;
+  if (!keepVelocity && !subFrames && blur->GetAllocatedBytes() > 0)
   {
     blur->ReleaseGraphicsResources(renWin);
   }
@@ -588,28 +698,79 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   }
   internals.TimersPending = timing;
   state.LastFrameBlurred = blurred;
+  state.LastFrameAntiAliased = antiAliasingRuns && haveGBuffer;
+  if (automaticAntiAliasing && !automaticYields)
+  {
+    report->SetStageNote(report->FindStage("Anti-aliasing"),
+      ("automatic: the window asks for " + std::to_string(samples) +
+        " samples, which a deferred frame does not have")
+        .c_str());
+  }
 
   // What the effects cannot reach: said in the report, and warned about
-  // once for each kind of prop.
+  // once for each kind of prop; with the blur on, those that moved on screen
+  // (their own motion or the camera's) are named as not blurred.
+  std::vector<std::pair<vtkWeakPointer<vtkProp>, std::array<double, 16>>> unblurred;
+  const bool cameraMoved = tracking && tracker->GetCameraMoved();
   if (this->SSAO || this->MotionBlur)
   {
     for (int i = 0; i < s->GetPropArrayCount(); ++i)
     {
       vtkProp* prop = s->GetPropArray()[i];
-      if (!vtkProp3D::SafeDownCast(prop) || vtkGBufferPass::CanHold(prop) ||
-        (front && vtkGBufferVolumeFront::HasFront(prop)))
+      vtkProp3D* prop3D = vtkProp3D::SafeDownCast(prop);
+      const bool volume = vtkGBufferVolumeFront::HasFront(prop);
+      if (!prop3D || vtkGBufferPass::CanHold(prop) || (front && volume))
       {
         continue; // 2D props are overlays, drawn after the effects anyway
       }
       const std::string description = Describe(prop);
-      report->AddForwardProp(description.c_str());
-      if (internals.WarnedForward.insert(description).second)
+      if (!volume)
       {
-        vtkWarningMacro("A " << description
-                             << " is drawn forward: the G-buffer cannot hold it, so it gets no "
-                                "SSAO or motion blur.");
+        report->AddForwardProp(description.c_str());
+        if (internals.WarnedForward.insert(description).second)
+        {
+          vtkWarningMacro("A " << description
+                               << " is drawn forward: the G-buffer cannot hold it, so it gets no "
+                                  "SSAO or motion blur.");
+        }
+      }
+      if (!this->MotionBlur || !prop->GetVisibility())
+      {
+        continue;
+      }
+      std::array<double, 16> matrix;
+      std::copy(
+        prop3D->GetMatrix()->GetData(), prop3D->GetMatrix()->GetData() + 16, matrix.begin());
+      bool moved = cameraMoved;
+      for (const auto& last : state.UnblurredMatrices)
+      {
+        moved = moved || (last.first == prop && last.second != matrix);
+      }
+      unblurred.emplace_back(prop, matrix);
+      if (moved)
+      {
+        const std::string reason = volume
+          ? "its front cannot be cast: " + frontWhyNot
+          : std::string("drawn forward: the G-buffer cannot hold it");
+        const std::string line = description + ": moving, not blurred (" + reason + ")";
+        report->AddUnblurredProp(line.c_str());
+        if (internals.WarnedUnblurred.insert(line).second)
+        {
+          vtkWarningMacro("A " << line << ".");
+        }
       }
     }
+  }
+  state.UnblurredMatrices.swap(unblurred);
+  // The blur ran on a frame with motion, but nothing it holds moved on
+  // screen (only props drawn forward did): the frame is as it was.
+  const int blurIndex = report->FindStage("Motion blur");
+  if (!blurred && report->GetStageRan(blurIndex))
+  {
+    report->SetStageLeftOut(blurIndex,
+      report->GetNumberOfUnblurredProps() > 0
+        ? "what moved is drawn forward, beyond its reach (see the unblurred props)"
+        : "nothing it holds moved on screen");
   }
 
   vtkTypeInt64 bytes = internals.LightingPass->GetAllocatedBytes() +
@@ -645,6 +806,7 @@ void vtkDeferredPipeline::ReleaseGraphicsResources(vtkWindow* w)
   internals.LightingPass->ReleaseGraphicsResources(w);
   internals.SSAOPass->ReleaseGraphicsResources(w);
   internals.BlurPass->ReleaseGraphicsResources(w);
+  internals.VolumeFront->ReleaseGraphicsResources(w);
   internals.Compositor->ReleaseGraphicsResources(w);
   internals.ForwardOpaquePass->ReleaseGraphicsResources(w);
 }
@@ -657,6 +819,7 @@ void vtkDeferredPipeline::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SSAO: " << this->SSAO << "\n";
   os << indent << "MotionBlur: " << this->MotionBlur << "\n";
   os << indent << "AntiAliasing: " << this->AntiAliasing << "\n";
+  os << indent << "AutomaticAntiAliasing: " << this->AutomaticAntiAliasing << "\n";
   os << indent << "MaximumForwardLights: " << this->MaximumForwardLights << "\n";
   os << indent << "StageTiming: " << this->StageTiming << "\n";
   os << indent << "Renderers: " << this->Internals->Renderers.size() << "\n";

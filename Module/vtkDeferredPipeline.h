@@ -123,6 +123,31 @@ public:
 
   ///@{
   /**
+   * Honour a multisampled window (default on): the window's samples do not
+   * reach a deferred frame (the G-buffer has one sample a pixel), so when
+   * the window asks for samples (VTK's default window does) and the frame
+   * is lit deferred, temporal anti-aliasing runs as if SetAntiAliasing(true)
+   * had been called; the report says so. What VTK draws itself (forward
+   * lighting, translucent props, volumes, overlays) keeps the window's
+   * multisampling. Off: anti-aliasing only when asked for.
+   */
+  vtkSetMacro(AutomaticAntiAliasing, bool);
+  vtkGetMacro(AutomaticAntiAliasing, bool);
+  vtkBooleanMacro(AutomaticAntiAliasing, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Whether temporal anti-aliasing ran in the last frame (of `renderer`, or
+   * of the renderer drawn last): asked for, or automatic in a multisampled
+   * window.
+   */
+  bool GetAntiAliasingApplied() const;
+  bool GetAntiAliasingApplied(vtkRenderer* renderer) const;
+  ///@}
+
+  ///@{
+  /**
    * With lighting on and SSAO, blur and anti-aliasing off, light forward (VTK's shaders) when the
    * renderer has at most this many lights switched on: the picture is the
    * same and a G-buffer costs more than it saves. 0: always deferred.
@@ -170,12 +195,17 @@ public:
    */
   vtkDeferredFrameReport* GetFrameReport();
 
+  ///@{
   /**
-   * Whether the last Render() blurred its picture (the motion blur stage
-   * ran and something it holds moved on screen). False on still frames,
-   * unless the blur's HoldMotion repeats the last motion.
+   * Whether the last Render() (of `renderer`, or of the renderer drawn
+   * last) blurred its picture: the motion blur stage ran because a prop it
+   * holds, or the camera, moved on screen. False on still frames, unless the
+   * blur's HoldMotion repeats the last motion, and when only props the blur
+   * cannot reach moved (the report lists them: GetUnblurredProp()).
    */
   bool GetMotionBlurApplied() const;
+  bool GetMotionBlurApplied(vtkRenderer* renderer) const;
+  ///@}
 
   /**
    * Draw the frame; see the class description.
@@ -195,6 +225,7 @@ protected:
   bool SSAO;
   bool MotionBlur;
   bool AntiAliasing;
+  bool AutomaticAntiAliasing;
   int MaximumForwardLights;
   bool StageTiming;
 

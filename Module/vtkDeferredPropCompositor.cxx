@@ -15,14 +15,18 @@
 #include "vtkSmartPointer.h"
 #include "vtkTranslucentPass.h"
 #include "vtkVolumetricPass.h"
+#include "vtkWeakPointer.h"
 
 #include <vector>
 
 class vtkDeferredPropCompositor::vtkInternals
 {
 public:
-  std::vector<vtkProp*> Held;
+  std::vector<vtkProp*> Held; // this frame's, for its render states
   std::vector<vtkProp*> Forward;
+  // The held props again, weakly: read after the frame (GetHeldProp), a prop
+  // deleted since is gone, not dangling.
+  std::vector<vtkWeakPointer<vtkProp>> HeldSince;
   vtkNew<vtkPropCollection> ForwardOpaque;
   vtkSmartPointer<vtkOpaquePass> OpaquePass;
   vtkSmartPointer<vtkTranslucentPass> TranslucentPass;
@@ -59,6 +63,7 @@ void vtkDeferredPropCompositor::Split(const vtkRenderState* s, bool holdAll)
 {
   vtkInternals& internals = *this->Internals;
   internals.Held.clear();
+  internals.HeldSince.clear();
   internals.Forward.clear();
   internals.ForwardOpaque->RemoveAllItems();
   for (int i = 0; i < s->GetPropArrayCount(); ++i)
@@ -67,6 +72,7 @@ void vtkDeferredPropCompositor::Split(const vtkRenderState* s, bool holdAll)
     if (holdAll || vtkGBufferPass::CanHold(prop))
     {
       internals.Held.push_back(prop);
+      internals.HeldSince.emplace_back(prop);
     }
     else
     {
@@ -83,6 +89,13 @@ void vtkDeferredPropCompositor::Split(const vtkRenderState* s, bool holdAll)
 vtkProp** vtkDeferredPropCompositor::GetHeldProps()
 {
   return this->Internals->Held.data();
+}
+
+vtkProp* vtkDeferredPropCompositor::GetHeldProp(int i) const
+{
+  return i >= 0 && i < static_cast<int>(this->Internals->HeldSince.size())
+    ? this->Internals->HeldSince[i].GetPointer()
+    : nullptr;
 }
 
 int vtkDeferredPropCompositor::GetNumberOfHeldProps() const

@@ -52,6 +52,11 @@ public:
    */
   vtkProp** GetHeldProps();
   int GetNumberOfHeldProps() const;
+  /**
+   * The i-th held prop of the last Split(), or nullptr if it was deleted
+   * since (what is read after the frame: GetHeldProps() is the frame's own).
+   */
+  vtkProp* GetHeldProp(int i) const;
   int GetNumberOfForwardProps() const;
   vtkPropCollection* GetForwardOpaqueProps();
   ///@}

@@ -2,6 +2,7 @@
 
 #include "vtkDeferredPassUtilities.h"
 
+#include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkFloatArray.h"
 #include "vtkGBufferPass.h"
 #include "vtkImageData.h"
@@ -22,7 +23,6 @@
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 #include "vtkWeakPointer.h"
-#include "vtk_glew.h"
 
 #include "vtkDeferredMotionTracker.h"
 #include "vtkGBufferVolumeFront.h"
@@ -422,6 +422,16 @@ void vtkDeferredSSAOPass::SetSampleShaderParameters(vtkShaderProgram* program)
 {
   vtkInternals& internals = *this->Internals;
   vtkTextureObject* ao = internals.Result;
+  if (!ao || !program)
+  {
+    // No occlusion computed yet: none to sample (the lighting's uniform
+    // makes it no darkening).
+    if (program)
+    {
+      program->SetUniformf("aoIntensity", 0.f);
+    }
+    return;
+  }
   ao->Activate();
   program->SetUniformi("aoTexture", ao->GetTextureUnit());
   const float scale[2] = { static_cast<float>(internals.Size[0]) /

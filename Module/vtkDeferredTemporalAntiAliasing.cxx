@@ -1,6 +1,7 @@
 #include "vtkDeferredTemporalAntiAliasing.h"
 
 #include "vtkCamera.h"
+#include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkDeferredPassUtilities.h"
 #include "vtkGBufferPass.h"
 #include "vtkMatrix4x4.h"
@@ -17,7 +18,6 @@
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 #include "vtkWeakPointer.h"
-#include "vtk_glew.h"
 
 #include "vtkMotionBlurSubFramesFS.h"
 #include "vtkTemporalAntiAliasingFS.h"

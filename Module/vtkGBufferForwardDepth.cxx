@@ -1,5 +1,6 @@
 #include "vtkGBufferForwardDepth.h"
 
+#include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkDeferredPassUtilities.h"
 #include "vtkGBufferTargets.h"
 #include "vtkMatrix4x4.h"
@@ -17,7 +18,6 @@
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
-#include "vtk_glew.h"
 
 #include "vtkGBufferCommon.h"
 #include "vtkGBufferForwardDepthFS.h"
@@ -93,7 +93,7 @@ int vtkGBufferForwardDepth::Render(const vtkRenderState* s, vtkPropCollection* p
   internals.ReserveDepth(1, renWin, width, height);
   vtkOpenGLState* ostate = renWin->GetState();
   fbo->Bind(GL_FRAMEBUFFER);
-  internals.Depth[0]->CopyFromFrameBuffer(0, 0, 0, 0, width, height);
+  vtkDeferredPassUtilities::CopyReadDepth(internals.Depth[0], width, height);
 
   // Depth only, with VTK's own shaders.
   vtkRenderState state(s->GetRenderer());
@@ -104,7 +104,8 @@ int vtkGBufferForwardDepth::Render(const vtkRenderState* s, vtkPropCollection* p
     ostate->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     internals.OpaquePass->Render(&state);
   }
-  internals.Depth[1]->CopyFromFrameBuffer(0, 0, 0, 0, width, height);
+  fbo->Bind(GL_READ_FRAMEBUFFER); // (VTK's passes may have bound another)
+  vtkDeferredPassUtilities::CopyReadDepth(internals.Depth[1], width, height);
 
   // What the forward props' pixels hold, attachment by attachment.
   using Targets = vtkGBufferTargets;

@@ -1,5 +1,6 @@
 #include "vtkGBufferFromDepth.h"
 
+#include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkDeferredPassUtilities.h"
 #include "vtkGBufferTargets.h"
 #include "vtkMatrix4x4.h"
@@ -11,7 +12,6 @@
 #include "vtkOpenGLState.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
-#include "vtk_glew.h"
 
 #include "vtkGBufferCommon.h"
 #include "vtkGBufferFromDepthFS.h"

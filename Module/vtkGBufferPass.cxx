@@ -15,10 +15,12 @@
 #include "vtkAssemblyPath.h"
 #include "vtkCamera.h"
 #include "vtkDataSetMapper.h"
+#include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkImageSlice.h"
 #include "vtkImageSliceMapper.h"
+#include "vtkInformation.h"
 #include "vtkLightsPass.h"
 #include "vtkMath.h"
 #include "vtkMatrix3x3.h"
@@ -45,7 +47,6 @@
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 #include "vtkWeakPointer.h"
-#include "vtk_glew.h"
 
 #include "vtkGBufferCommon.h"
 #include "vtkGBufferDisplayFS.h"
@@ -55,6 +56,7 @@
 #include <cstring>
 #include <set>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace
@@ -82,6 +84,33 @@ public:
   bool WarnedTargets = false;
   std::set<std::string> WarnedMissingTags;
   vtkWeakPointer<vtkWindow> LastWindow; // the window it last drew in
+  // The held props by their property keys, while they draw (TrackedProp).
+  std::unordered_map<vtkInformation*, vtkProp*> PropsByKeys;
+
+  // What a draw is tracked as. VTK draws some props through an actor of its
+  // own that carries the prop's keys and matrix (a vtkLODActor's device
+  // actor, an image slice's textured polygon): that actor is tracked as the
+  // prop, whose matrices were recorded from its first frame on (the actor
+  // itself is looked at only on frames with velocity, so its first moving
+  // frame would have no previous matrix). An assembly's parts have entries
+  // of their own, with their paths' matrices.
+  vtkProp* TrackedProp(vtkProp* drawn) const
+  {
+    auto it = drawn ? this->PropsByKeys.find(drawn->GetPropertyKeys()) : this->PropsByKeys.end();
+    if (it == this->PropsByKeys.end() || it->second == drawn || this->Tracker->IsPropTracked(drawn))
+    {
+      return drawn;
+    }
+    vtkProp3D* drawn3D = vtkProp3D::SafeDownCast(drawn);
+    vtkProp3D* held3D = vtkProp3D::SafeDownCast(it->second);
+    if (!drawn3D || !held3D)
+    {
+      return drawn;
+    }
+    const double* a = drawn3D->GetMatrix()->GetData();
+    const double* b = held3D->GetMatrix()->GetData();
+    return std::equal(a, a + 16, b) ? it->second : drawn;
+  }
 
   vtkInternals() { this->DefaultGeometryPass = vtkDeferredPassUtilities::NewLightsAndOpaquePass(); }
 };
@@ -95,12 +124,28 @@ bool IsDeformable(vtkAbstractMapper* mapper)
   return mapper && !strcmp(mapper->GetClassName(), "vtkOpenGLPolyDataMapper");
 }
 
-// The mapper of an actor IsDeformable() takes, or nullptr.
+// The mapper of an actor IsDeformable() takes, or nullptr: its own, or the
+// poly-data mapper a vtkDataSetMapper draws through (made at its first
+// render). Its input brought up to date, as the render would.
 vtkPolyDataMapper* DeformableMapper(vtkProp* prop)
 {
   vtkActor* actor = vtkActor::SafeDownCast(prop);
   vtkMapper* mapper = actor ? actor->GetMapper() : nullptr;
-  return IsDeformable(mapper) ? static_cast<vtkPolyDataMapper*>(mapper) : nullptr;
+  vtkDataSetMapper* dataSet = vtkDataSetMapper::SafeDownCast(mapper);
+  if (dataSet)
+  {
+    mapper = dataSet->GetPolyDataMapper();
+  }
+  if (!IsDeformable(mapper))
+  {
+    return nullptr;
+  }
+  if (dataSet)
+  {
+    dataSet->Update(); // the data set (its surface is taken from it at the render)
+  }
+  mapper->Update();
+  return static_cast<vtkPolyDataMapper*>(mapper);
 }
 
 // The very view and projection matrices VTK's mappers use (row-major; VTK
@@ -285,10 +330,10 @@ bool vtkGBufferPass::PredictMotion(const vtkRenderState* s)
   // render would).
   for (int i = 0; this->FollowDeformation && i < s->GetPropArrayCount(); ++i)
   {
-    vtkPolyDataMapper* mapper = DeformableMapper(s->GetPropArray()[i]);
-    if (mapper && s->GetPropArray()[i]->GetVisibility())
+    vtkPolyDataMapper* mapper =
+      s->GetPropArray()[i]->GetVisibility() ? DeformableMapper(s->GetPropArray()[i]) : nullptr;
+    if (mapper)
     {
-      mapper->Update();
       if (this->Internals->Deformation->Changed(mapper, mapper->GetInput()))
       {
         return true;
@@ -319,10 +364,10 @@ void vtkGBufferPass::TrackDeformation(const vtkRenderState* s)
   const vtkTypeUInt64 frame = internals.Tracker->GetFrameCount();
   for (int i = 0; i < s->GetPropArrayCount(); ++i)
   {
-    vtkPolyDataMapper* mapper = DeformableMapper(s->GetPropArray()[i]);
-    if (mapper && s->GetPropArray()[i]->GetVisibility())
+    vtkPolyDataMapper* mapper =
+      s->GetPropArray()[i]->GetVisibility() ? DeformableMapper(s->GetPropArray()[i]) : nullptr;
+    if (mapper)
     {
-      mapper->Update();
       internals.Deformation->Update(mapper, mapper->GetInput(), frame);
     }
   }
@@ -633,7 +678,10 @@ bool vtkGBufferPass::CanHold(vtkProp* prop)
     return !splats->GetEmissive() && (points || (code && *code)) &&
       !actor->HasTranslucentPolygonalGeometry();
   }
-  return vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr;
+  // The composite mapper draws its blocks through VTK's OpenGL poly-data
+  // mappers, with the actor's keys (see vtkDeferredCompatibility.h).
+  return vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr ||
+    vtkDeferredCompatibility::DrawsBlocksThroughOpenGLMappers(mapper);
 }
 
 //------------------------------------------------------------------------------
@@ -645,8 +693,9 @@ bool vtkGBufferPass::GetHeldPropBounds(double bounds[6])
   bool found = false;
   for (int i = 0; i < compositor->GetNumberOfHeldProps(); ++i)
   {
-    vtkProp* prop = compositor->GetHeldProps()[i];
-    const double* b = prop->GetVisibility() && prop->GetUseBounds() ? prop->GetBounds() : nullptr;
+    vtkProp* prop = compositor->GetHeldProp(i); // (nullptr: deleted since the frame)
+    const double* b =
+      prop && prop->GetVisibility() && prop->GetUseBounds() ? prop->GetBounds() : nullptr;
     if (b && vtkMath::AreBoundsInitialized(b) && std::isfinite(b[0]) && std::isfinite(b[1]))
     {
       for (int k = 0; k < 3; ++k)
@@ -691,7 +740,17 @@ void vtkGBufferPass::RenderGeometry(const vtkRenderState* s)
   vtkRenderPass* geometryPass =
     this->DelegatePass ? this->DelegatePass : internals.DefaultGeometryPass.Get();
   this->PreRender(&state);
+  internals.PropsByKeys.clear();
+  for (int i = 0; i < state.GetPropArrayCount(); ++i)
+  {
+    vtkProp* prop = state.GetPropArray()[i];
+    if (prop->GetPropertyKeys())
+    {
+      internals.PropsByKeys[prop->GetPropertyKeys()] = prop;
+    }
+  }
   geometryPass->Render(&state);
+  internals.PropsByKeys.clear();
   this->PostRender(&state);
   this->NumberOfRenderedProps += geometryPass->GetNumberOfRenderedProps();
   // The forward props' depth, so that the effects see them as solid.
@@ -833,6 +892,7 @@ bool vtkGBufferPass::SetShaderParameters(vtkShaderProgram* program, vtkAbstractM
   }
   if (program->IsUniformUsed("gbPrevVCToClip"))
   {
+    prop = internals.TrackedProp(prop);
     bool moving = internals.Tracker->Track(prop, false);
     if (program->IsUniformUsed("gbDeforming"))
     {

@@ -1,5 +1,6 @@
 #include "vtkGBufferTargets.h"
 
+#include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkGBufferPass.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
@@ -8,7 +9,6 @@
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 #include "vtkWeakPointer.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
 #include <array>

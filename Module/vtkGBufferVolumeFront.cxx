@@ -1,5 +1,6 @@
 #include "vtkGBufferVolumeFront.h"
 
+#include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkDeferredMotionTracker.h"
 #include "vtkDeferredPassUtilities.h"
 #include "vtkGBufferPass.h"
@@ -18,7 +19,7 @@
 #include "vtkVolume.h"
 #include "vtkVolumeMapper.h"
 #include "vtkVolumetricPass.h"
-#include "vtk_glew.h"
+#include "vtkWeakPointer.h"
 
 #include "vtkGBufferVelocityFS.h"
 #include "vtkGBufferVolumeFrontFS.h"
@@ -124,7 +125,8 @@ public:
     program->SetUniform2f("gbViewportSize", size);
     const bool moving = this->Tracker && this->Tracker->Track(prop, true);
     this->NumberOfMovingVolumes += moving ? 1 : 0;
-    float matrix[16];
+    // Without a tracker (no velocity asked for) nothing moves: identity.
+    float matrix[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
     if (this->Tracker)
     {
       this->Tracker->GetPreviousViewToClip(prop, matrix);
@@ -153,8 +155,10 @@ public:
   vtkSmartPointer<vtkTextureObject> ViewDepth;
   vtkSmartPointer<vtkTextureObject> Velocity;
   vtkSmartPointer<vtkTextureObject> Depth; // a copy of the G-buffer's, for the ray caster
+  bool DepthStencil = false;               // Depth has a stencil (as VTK's mapper then wants)
   std::unique_ptr<vtkOpenGLQuadHelper> CopyQuad;
   bool WithVelocity = false;
+  vtkWeakPointer<vtkWindow> LastWindow; // the window it last drew in
 };
 
 vtkStandardNewMacro(vtkGBufferVolumeFront);
@@ -167,7 +171,15 @@ vtkGBufferVolumeFront::vtkGBufferVolumeFront()
 }
 
 //------------------------------------------------------------------------------
-vtkGBufferVolumeFront::~vtkGBufferVolumeFront() = default;
+vtkGBufferVolumeFront::~vtkGBufferVolumeFront()
+{
+  // Destroyed without ReleaseGraphicsResources(): what it holds goes back
+  // through the window it last drew in (gone: that window took it).
+  if (this->Internals->LastWindow)
+  {
+    this->ReleaseGraphicsResources(this->Internals->LastWindow);
+  }
+}
 
 //------------------------------------------------------------------------------
 std::string vtkGBufferVolumeFront::WhyNot(const vtkRenderState* s)
@@ -199,6 +211,7 @@ bool vtkGBufferVolumeFront::RenderFront(const vtkRenderState* s, vtkGBufferPass*
   {
     return false;
   }
+  internals.LastWindow = renWin;
   vtkTextureObject* velocity = gbuffer->GetChannelTexture(vtkGBufferPass::VELOCITY);
   int width = 0, height = 0;
   gfbo->GetLastSize(width, height);
@@ -215,21 +228,35 @@ bool vtkGBufferVolumeFront::RenderFront(const vtkRenderState* s, vtkGBufferPass*
     internals.Velocity->ReleaseGraphicsResources(renWin);
     internals.Velocity = nullptr;
   }
+  // The ray caster blits the depth of the framebuffer it draws into to a
+  // texture of its own, which must have the very same format: VTK's mapper
+  // makes it depth-stencil for a stencil-capable window and 32-bit fixed
+  // point otherwise (a float depth there was GL_INVALID_OPERATION every
+  // frame, and the volume ignored the geometry).
+  const bool stencil = renWin->GetStencilCapable() != 0;
+  if (internals.Depth &&
+    (internals.DepthStencil != stencil || static_cast<int>(internals.Depth->GetWidth()) != width ||
+      static_cast<int>(internals.Depth->GetHeight()) != height))
+  {
+    internals.Depth->ReleaseGraphicsResources(renWin);
+    internals.Depth = nullptr;
+  }
   if (!internals.Depth)
   {
     internals.Depth = vtkDeferredPassUtilities::NewNearestTexture(renWin);
-    internals.Depth->AllocateDepth(width, height, vtkTextureObject::Float32);
-  }
-  else if (static_cast<int>(internals.Depth->GetWidth()) != width ||
-    static_cast<int>(internals.Depth->GetHeight()) != height)
-  {
-    internals.Depth->Resize(width, height);
+    if (stencil)
+    {
+      internals.Depth->AllocateDepthStencil(width, height);
+    }
+    else
+    {
+      internals.Depth->AllocateDepth(width, height, vtkTextureObject::Fixed32);
+    }
+    internals.DepthStencil = stencil;
   }
 
   vtkOpenGLState* ostate = renWin->GetState();
   ostate->PushFramebufferBindings();
-  gfbo->Bind(GL_FRAMEBUFFER);
-  internals.Depth->CopyFromFrameBuffer(0, 0, 0, 0, width, height);
   if (!internals.Framebuffer)
   {
     internals.Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
@@ -248,7 +275,7 @@ bool vtkGBufferVolumeFront::RenderFront(const vtkRenderState* s, vtkGBufferPass*
   fbo->ActivateDrawBuffers(attachments);
 
   {
-    // Start from the G-buffer's surfaces.
+    // Start from the G-buffer's surfaces: view depth, velocity and depth.
     vtkDeferredPassUtilities::ScopedOwnTargetState saved(ostate);
     ostate->vtkglViewport(0, 0, width, height);
     std::string fs; // the source is needed only to build the program
@@ -257,9 +284,11 @@ bool vtkGBufferVolumeFront::RenderFront(const vtkRenderState* s, vtkGBufferPass*
       internals.CopyQuad.reset();
       fs = "//VTK::System::Dec\n//VTK::Output::Dec\nin vec2 texCoord;\n"
            "uniform sampler2D viewDepthTexture;\nuniform sampler2D velocityTexture;\n"
+           "uniform sampler2D depthTexture;\n"
            "void main()\n{\n  ivec2 pixel = ivec2(texCoord * vec2(textureSize(viewDepthTexture, "
            "0)));\n"
-           "  gl_FragData[0] = vec4(texelFetch(viewDepthTexture, pixel, 0).r, 0.0, 0.0, 1.0);\n";
+           "  gl_FragData[0] = vec4(texelFetch(viewDepthTexture, pixel, 0).r, 0.0, 0.0, 1.0);\n"
+           "  gl_FragDepth = texelFetch(depthTexture, pixel, 0).r;\n";
       fs += velocity ? "  gl_FragData[1] = texelFetch(velocityTexture, pixel, 0);\n}\n" : "}\n";
       internals.WithVelocity = velocity != nullptr;
     }
@@ -270,18 +299,22 @@ bool vtkGBufferVolumeFront::RenderFront(const vtkRenderState* s, vtkGBufferPass*
       ostate->PopFramebufferBindings();
       return false;
     }
+    vtkTextureObject* depth = gbuffer->GetDepthTexture();
     viewDepth->Activate();
+    depth->Activate();
     program->SetUniformi("viewDepthTexture", viewDepth->GetTextureUnit());
+    program->SetUniformi("depthTexture", depth->GetTextureUnit());
     if (velocity)
     {
       velocity->Activate();
       program->SetUniformi("velocityTexture", velocity->GetTextureUnit());
     }
-    internals.CopyQuad->Render();
+    vtkDeferredPassUtilities::RenderWithDepth(renWin, internals.CopyQuad.get());
     if (velocity)
     {
       velocity->Deactivate();
     }
+    depth->Deactivate();
     viewDepth->Deactivate();
   }
 

@@ -1,5 +1,6 @@
 #include "vtkMotionBlurSubFrames.h"
 
+#include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkDeferredPassUtilities.h"
 #include "vtkGBufferPass.h"
 #include "vtkObjectFactory.h"
@@ -13,7 +14,6 @@
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
-#include "vtk_glew.h"
 
 #include "vtkMotionBlurSubFramesFS.h"
 

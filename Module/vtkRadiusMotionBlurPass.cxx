@@ -3,6 +3,7 @@
 #include "vtkDeferredPassUtilities.h"
 
 #include "vtkCamera.h"
+#include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkGBufferPass.h"
 #include "vtkGBufferVolumeFront.h"
 #include "vtkMatrix4x4.h"
@@ -22,7 +23,6 @@
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 #include "vtkWeakPointer.h"
-#include "vtk_glew.h"
 
 #include "vtkGBufferCommon.h"
 #include "vtkMotionBlurCommon.h"

@@ -10,19 +10,7 @@ packages=(
   libglm-dev libosmesa6-dev libembree-dev libgtest-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri libglx-mesa0
 )
-missing=()
-for package in "${packages[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
-    missing+=("$package")
-  fi
-done
-if [ "${#missing[@]}" -gt 0 ]; then
-  echo "setup: installing ${missing[*]}"
-  sudo=""
-  if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
-  $sudo apt-get update -q
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
-fi
+bash scripts/install-packages.sh "${packages[@]}"
 
 # /usr/bin/python3 is the Python that Debian's vtkmodules belong to (another
 # python3 may come first on PATH).

@@ -15,7 +15,9 @@ bash scripts/setup.sh
 # connection" (12 of 60 runs of TestMotionBlurStatic; 0 of 60 with it).
 xvfb=(xvfb-run -a -s "-screen 0 1920x1080x24 -noreset")
 status=0
-(cd build && "${xvfb[@]}" ctest -j2 --output-on-failure "$@") || status=$?
+# Debian's VTK draws in GLX windows only (TestRenderWindowSystem checks it).
+(cd build && VTKDEFERRED_EXPECTED_WINDOW=vtkXOpenGLRenderWindow \
+  "${xvfb[@]}" ctest -j2 --output-on-failure "$@") || status=$?
 
 bash scripts/paraview-build.sh
 paraview_status=0

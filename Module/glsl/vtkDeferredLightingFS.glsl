@@ -82,9 +82,18 @@ void main()
   {
     discard; // background: keep what the renderer cleared
   }
+  vec4 material = texelFetch(gbMaterialTexture, pixel, 0);
+  if (material.a < -2.5)
+  {
+    // A prop VTK draws forward is nearest here (vtkGBufferForwardDepth): it
+    // draws its own colour and depth. Writing its depth here first would
+    // make its own fragments fail the depth test where the window's depth
+    // rounds or is sampled differently (a multisampled window's samples:
+    // cube axes' labels half drawn), and its edge samples would show black.
+    discard;
+  }
   vec4 diffuseColor = texelFetch(gbDiffuseTexture, pixel, 0);
   vec3 ambientColor = texelFetch(gbAmbientTexture, pixel, 0).rgb;
-  vec4 material = texelFetch(gbMaterialTexture, pixel, 0);
   float ambientFactor = 1.0;
   float diffuseFactor = 1.0;
   float colorFactor = 1.0;

@@ -6,14 +6,28 @@ add_executable(vtkDeferredParaViewCxxTests
   TestGBufferShaderInjectionMain.cxx
   "${test_dir}/TestGBufferShaderInjection.cxx")
 target_include_directories(vtkDeferredParaViewCxxTests PRIVATE
-  "${test_dir}" "${vtkdeferred_source_dir}/Examples")
+  "${test_dir}" "${vtkdeferred_source_dir}/Examples" "${vtkdeferred_source_dir}/Module/Private")
 target_link_libraries(vtkDeferredParaViewCxxTests PRIVATE
   vtkDeferred::RenderingDeferred
-  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral
-  VTK::FiltersModeling VTK::FiltersSources VTK::ImagingCore VTK::RenderingCore
-  VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::TestingCore VTK::TestingRendering)
+  VTK::CommonCore VTK::CommonDataModel VTK::DomainsChemistry VTK::DomainsChemistryOpenGL2
+  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling VTK::FiltersSources VTK::ImagingCore
+  VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingVolume
+  VTK::RenderingVolumeOpenGL2 VTK::TestingCore VTK::TestingRendering)
 vtk_module_autoinit(TARGETS vtkDeferredParaViewCxxTests
-  MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)
+  MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingVolumeOpenGL2
+          VTK::DomainsChemistryOpenGL2)
+if (TARGET VTK::opengl) # GL itself (glGetError): VTK up to 9.3 links it through VTK::opengl
+  target_link_libraries(vtkDeferredParaViewCxxTests PRIVATE VTK::opengl)
+endif ()
+# The rows of modules ParaView's VTK may lack (5.11's has neither).
+if (TARGET VTK::RenderingLOD)
+  target_link_libraries(vtkDeferredParaViewCxxTests PRIVATE VTK::RenderingLOD)
+  target_compile_definitions(vtkDeferredParaViewCxxTests PRIVATE VTKDEFERRED_TEST_HAVE_RENDERING_LOD=1)
+endif ()
+if (TARGET VTK::RenderingImage)
+  target_link_libraries(vtkDeferredParaViewCxxTests PRIVATE VTK::RenderingImage)
+  target_compile_definitions(vtkDeferredParaViewCxxTests PRIVATE VTKDEFERRED_TEST_HAVE_RENDERING_IMAGE=1)
+endif ()
 set_target_properties(vtkDeferredParaViewCxxTests PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 

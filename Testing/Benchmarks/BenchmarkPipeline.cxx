@@ -46,6 +46,7 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -239,18 +240,20 @@ int main(int argc, char* argv[])
           std::to_string(c) + " --frames " + std::to_string(frames) + " --size " +
           std::to_string(width) + " " + std::to_string(height) +
           (picturePath.empty() ? "" : " --picture \"" + picturePath + "\"") + " 2>/dev/null";
-        const bool ran = vtkBenchmark::RunProcess(command, [&](FILE* child) {
-          double ms = 0.0;
-          double sum = 0.0;
-          while (std::fscanf(child, "%lf %lf", &ms, &sum) == 2)
+        const bool ran = vtkBenchmark::RunProcess(command,
+          [&](FILE* child)
           {
-            times[c].push_back(ms);
-            if (study == "stages")
+            double ms = 0.0;
+            double sum = 0.0;
+            while (std::fscanf(child, "%lf %lf", &ms, &sum) == 2)
             {
-              stageSums.push_back(sum);
+              times[c].push_back(ms);
+              if (study == "stages")
+              {
+                stageSums.push_back(sum);
+              }
             }
-          }
-        });
+          });
         if (!ran)
         {
           std::fprintf(stderr, "%s: configuration '%s' failed\n", study.c_str(), names[c].c_str());

@@ -55,6 +55,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -391,8 +392,9 @@ int main(int argc, char* argv[])
   view->GetRenderWindow()->SetSize(1000, 500);
   view->GetRenderer()->SetBackground(1, 1, 1);
   vtkNew<vtkChartXY> chart;
-  chart->SetTitle("Real scenes, 1280x720: median ms per frame (1 bunny, 2 can, 3 carotid, "
-                  "4 St. Helens, 5 multiblock, 6 caffeine)");
+  chart->SetTitle(("Real scenes, " + std::to_string(width) + "x" + std::to_string(height) +
+    ": median ms per frame (1 bunny, 2 can, 3 carotid, 4 St. Helens, 5 multiblock, 6 caffeine)")
+                    .c_str());
   chart->SetShowLegend(true);
   chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("scene");
   chart->GetAxis(vtkAxis::LEFT)->SetTitle("median ms per frame");

@@ -1,4 +1,10 @@
 # Benchmarks measure speed; they are programs, not tests (no timing in ctest).
+# What every report names as its machine: VTK, the window system, the GL.
+add_executable(BenchmarkWindowInfo BenchmarkWindowInfo.cxx)
+target_link_libraries(BenchmarkWindowInfo PRIVATE
+  VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS BenchmarkWindowInfo MODULES VTK::RenderingOpenGL2)
+
 add_executable(BenchmarkGBuffer BenchmarkGBuffer.cxx)
 target_include_directories(BenchmarkGBuffer PRIVATE "${CMAKE_SOURCE_DIR}/Examples")
 target_link_libraries(BenchmarkGBuffer PRIVATE
@@ -41,7 +47,7 @@ vtk_module_autoinit(TARGETS ReportMotionBlur
 
 add_executable(BenchmarkPipeline BenchmarkPipeline.cxx)
 target_include_directories(BenchmarkPipeline PRIVATE "${CMAKE_SOURCE_DIR}/Examples"
-  "${CMAKE_SOURCE_DIR}/Testing/Reference")
+  "${CMAKE_SOURCE_DIR}/Testing/Reference" "${CMAKE_SOURCE_DIR}/Module/Private")
 target_compile_definitions(BenchmarkPipeline PRIVATE
   VTKDEFERRED_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data")
 target_link_libraries(BenchmarkPipeline PRIVATE

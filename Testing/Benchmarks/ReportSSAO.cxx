@@ -319,7 +319,10 @@ int main(int argc, char* argv[])
     const float x0 = 10.f + 595.f * (s % columns);
     const float y0 = 10.f + 450.f * (chartRows - 1 - static_cast<int>(s / columns));
     chart->SetSize(vtkRectf(x0, y0, 580, 430));
-    chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("median ms per frame (1280x720)");
+    chart->GetAxis(vtkAxis::BOTTOM)
+      ->SetTitle(("median ms per frame (" + std::to_string(width) + "x" + std::to_string(height) +
+        ")")
+                   .c_str());
     chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
     chart->GetAxis(vtkAxis::LEFT)->SetTitle("RMSE against ray-traced AO");
     const char* methods[3] = { "vtkDeferredSSAOPass", "vtkSSAOPass",

@@ -3,6 +3,8 @@
 
   vtkdeferred-bench all --out DIR [--quick]   run the reports, then write DIR/report.md
   vtkdeferred-bench collect --out DIR         write DIR/report.md from results already in DIR
+  vtkdeferred-bench windows --out DIR [--quick] [--rounds R] [--systems GLX,OSMesa,EGL]
+                                              the real scenes through each window system
 
 `all` runs, each into its part of DIR (the layout of Testing/Benchmarks/Results):
 BenchmarkLighting (DIR/), ReportSSAO (DIR/ssao), ReportMotionBlur
@@ -12,13 +14,27 @@ display. `--quick` runs small versions (small sizes, few frames, few
 scenes) for trying a change: minutes, not the hour of the full report.
 report.md gives, for each effect, its error against run time next to VTK's
 own passes (the tables of the CSVs, the plots), and the machine it ran on
-(CPU, GL renderer). Exit 2 on bad arguments, 1 when a report fails.
+(CPU, VTK, window, GL renderer). Exit 2 on bad arguments, 1 when a report fails.
+
+`windows` runs BenchmarkRealScenes once per window system VTK can draw in
+here: GLX (under xvfb-run when there is no display), OSMesa and EGL
+(VTK_DEFAULT_OPENGL_WINDOW, VTK 9.4 and later), one process each, the
+systems in a shuffled order each round (R rounds, 3 by default); a system
+VTK does not give when asked (VTK 9.1 knows only GLX) is left out with a
+line. DIR/window_systems.csv holds every round's medians, and
+DIR/window_systems.md the median frame time of each scene and configuration
+per system, with its spread over the rounds and the ratio to GLX.
+
+With VTK_DEFAULT_OPENGL_WINDOW naming an offscreen window (OSMesa, EGL) the
+reports run without Xvfb.
 """
 import csv
 import datetime
 import os
 import platform
+import random
 import shutil
+import statistics
 import subprocess
 import sys
 import time
@@ -31,10 +47,27 @@ def fail(message):
     sys.exit(2)
 
 
-def display_prefix():
-    if os.environ.get("DISPLAY") or not shutil.which("xvfb-run"):
+HEADLESS_WINDOWS = ("vtkOSOpenGLRenderWindow", "vtkEGLRenderWindow")
+
+
+def display_prefix(env=None):
+    env = os.environ if env is None else env
+    if (env.get("DISPLAY") or env.get("VTK_DEFAULT_OPENGL_WINDOW") in HEADLESS_WINDOWS or
+            not shutil.which("xvfb-run")):
         return []
     return ["xvfb-run", "-a", "-s", "-screen 0 1920x1080x24 -noreset"]
+
+
+def window_info(env=None):
+    """BenchmarkWindowInfo's line: VTK, window class, OpenGL, renderer (or None)."""
+    program = os.path.join(BIN, "BenchmarkWindowInfo")
+    try:
+        result = subprocess.run(display_prefix(env) + [program], capture_output=True, text=True,
+                                timeout=120, env=env)
+    except (OSError, subprocess.SubprocessError):
+        return None
+    lines = [l for l in result.stdout.splitlines() if l.startswith("VTK ")]
+    return lines[-1] if result.returncode == 0 and lines else None
 
 
 def reports(out, quick):
@@ -88,21 +121,101 @@ def machine():
                 break
     except OSError:
         pass
-    renderer = "unknown"
-    probe = ("import vtkmodules.vtkRenderingOpenGL2\n"
-             "from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkRenderer\n"
-             "w = vtkRenderWindow(); w.SetOffScreenRendering(1); w.AddRenderer(vtkRenderer())\n"
-             "w.Render(); print(w.ReportCapabilities())\n")
-    try:
-        result = subprocess.run(display_prefix() + ["/usr/bin/python3", "-c", probe],
-                                capture_output=True, text=True, timeout=120)
-        for line in result.stdout.splitlines():
-            if line.strip().startswith(("OpenGL renderer string", "OpenGL version string")):
-                renderer = (renderer + "; " if renderer != "unknown" else "") + \
-                    line.split(":", 1)[1].strip()
-    except (OSError, subprocess.SubprocessError):
-        pass
+    renderer = window_info() or "unknown"
     return "%s, %d cores; OpenGL: %s" % (cpu, os.cpu_count() or 0, renderer)
+
+
+WINDOW_SYSTEMS = (("GLX", "vtkXOpenGLRenderWindow"), ("OSMesa", "vtkOSOpenGLRenderWindow"),
+                  ("EGL", "vtkEGLRenderWindow"))
+
+
+def run_windows(out, quick, rounds, wanted):
+    """BenchmarkRealScenes through each window system; see the module's doc."""
+    program = os.path.join(BIN, "BenchmarkRealScenes")
+    if not os.path.exists(program):
+        fail("BenchmarkRealScenes not found next to this script (%s)" % BIN)
+    os.makedirs(out, exist_ok=True)
+    systems, notes = [], []
+    for name, window in WINDOW_SYSTEMS:
+        if name not in wanted:
+            continue
+        env = dict(os.environ, VTK_DEFAULT_OPENGL_WINDOW=window)
+        if window in HEADLESS_WINDOWS:
+            env.pop("DISPLAY", None)
+        info = window_info(env)
+        if not info or window not in info:
+            notes.append("%s left out: asked for %s, VTK gave %s" % (name, window, info or "nothing"))
+            print(notes[-1])
+            continue
+        systems.append((name, env, info))
+    if not systems:
+        fail("no window system to run")
+    size = ["--size", "320", "180", "--frames", "2"] if quick else ["--size", "640", "360",
+                                                                    "--frames", "5"]
+    rows = []
+    order = random.Random(7)
+    for r in range(rounds):
+        turn = list(systems)
+        order.shuffle(turn)
+        for name, env, _ in turn:
+            part = os.path.join(out, "runs", "%s-%d" % (name, r))
+            os.makedirs(part, exist_ok=True)
+            started = time.time()
+            with open(os.path.join(part, "log.txt"), "w") as f:
+                result = subprocess.run(display_prefix(env) + [program, "--rounds", "1", "--out", part]
+                                        + size, stdout=f, stderr=subprocess.STDOUT, env=env)
+            print("round %d, %s: %.0f s" % (r + 1, name, time.time() - started))
+            if result.returncode != 0:
+                fail("BenchmarkRealScenes through %s failed (exit %d), see %s" %
+                     (name, result.returncode, part))
+            for row in csv.DictReader(open(os.path.join(part, "benchmark_real_scenes.csv"))):
+                rows.append((r, name, row["scene"], row["configuration"], float(row["median_ms"])))
+    with open(os.path.join(out, "window_systems.csv"), "w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(["round", "window_system", "scene", "configuration", "median_ms"])
+        writer.writerows(rows)
+    write_windows_table(out, rows, [s[0] for s in systems], [s[2] for s in systems], notes,
+                        " ".join(size), rounds)
+
+
+def write_windows_table(out, rows, names, infos, notes, size, rounds):
+    keys = []
+    for _, _, scene, configuration, _ in rows:
+        if (scene, configuration) not in keys:
+            keys.append((scene, configuration))
+    times = {}
+    for r, name, scene, configuration, ms in rows:
+        times.setdefault((scene, configuration, name), {})[r] = ms
+    header = ["scene", "configuration"]
+    for name in names:
+        header.append("%s ms (min–max)" % name)
+        if name != names[0]:
+            header.append("%s / %s (min–max)" % (name, names[0]))
+    body = []
+    for scene, configuration in keys:
+        line = [scene, configuration]
+        base = times.get((scene, configuration, names[0]), {})
+        for name in names:
+            t = times.get((scene, configuration, name), {})
+            values = list(t.values())
+            line.append("%.1f (%.1f–%.1f)" % (statistics.median(values), min(values), max(values))
+                        if values else "-")
+            if name != names[0]:
+                ratios = [t[r] / base[r] for r in t if r in base and base[r] > 0]
+                line.append("%.2f (%.2f–%.2f)" % (statistics.median(ratios), min(ratios),
+                                                   max(ratios)) if ratios else "-")
+        body.append(line)
+    text = ["# Window systems: the real scenes through each\n",
+            "Written %s by `vtkdeferred-bench windows` (BenchmarkRealScenes %s, %d rounds, the "
+            "systems in a shuffled order each round, one process each; medians of each round's "
+            "median frame, min–max over the rounds; ratios per round against %s)." %
+            (datetime.date.today().isoformat(), size, rounds, names[0]), ""]
+    text += ["- %s: %s" % (n, i) for n, i in zip(names, infos)]
+    text += ["- %s" % n for n in notes]
+    text += ["", table(header, body), ""]
+    with open(os.path.join(out, "window_systems.md"), "w") as f:
+        f.write("\n".join(text))
+    print(os.path.join(out, "window_systems.md"))
 
 
 def rows(path):
@@ -239,17 +352,26 @@ def main(argv):
         print(__doc__)
         return 0 if len(argv) >= 2 else 2
     command, rest = argv[1], argv[2:]
-    if command not in ("all", "collect"):
-        fail("unknown command %s (all or collect)" % command)
-    out, quick = None, False
+    if command not in ("all", "collect", "windows"):
+        fail("unknown command %s (all, collect or windows)" % command)
+    out, quick, rounds = None, False, 3
+    systems = [name for name, _ in WINDOW_SYSTEMS]
     i = 0
     while i < len(rest):
         if rest[i] == "--out" and i + 1 < len(rest):
             out = rest[i + 1]
             i += 2
-        elif rest[i] == "--quick" and command == "all":
+        elif rest[i] == "--quick" and command in ("all", "windows"):
             quick = True
             i += 1
+        elif rest[i] == "--rounds" and command == "windows" and i + 1 < len(rest) and \
+                rest[i + 1].isdigit() and int(rest[i + 1]) > 0:
+            rounds = int(rest[i + 1])
+            i += 2
+        elif rest[i] == "--systems" and command == "windows" and i + 1 < len(rest) and \
+                rest[i + 1] and all(n in systems for n in rest[i + 1].split(",")):
+            systems = rest[i + 1].split(",")
+            i += 2
         else:
             fail("unknown argument %s" % rest[i])
     if not out:
@@ -257,6 +379,8 @@ def main(argv):
     if command == "all":
         seconds = run_all(out, quick)
         collect(out, seconds, quick)
+    elif command == "windows":
+        run_windows(out, quick, rounds, systems)
     else:
         collect(out)
     return 0

@@ -62,9 +62,32 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestSoak.cxx,NO_VALID
   TestCompositedEffects.cxx,NO_VALID
   TestGLFreeUnits.cxx,NO_VALID
+  TestRenderWindowSystem.cxx,NO_VALID
+  TestMultisampledWindow.cxx,NO_VALID
+  TestMotionBlurEveryProp.cxx,NO_VALID
+  TestMotionBlurStillProps.cxx,NO_VALID
+  TestPipelineLifecycle.cxx,NO_VALID
   )
 vtk_test_cxx_executable(vtkDeferredCxxTests tests RENDERING_FACTORY)
 target_link_libraries(vtkDeferredCxxTests PRIVATE vtkDeferredReference)
+# Both are TEST_DEPENDS here (the ParaView plugin's build of
+# TestGBufferShaderInjection goes without them).
+target_compile_definitions(vtkDeferredCxxTests PRIVATE
+  VTKDEFERRED_TEST_HAVE_RENDERING_LOD=1 VTKDEFERRED_TEST_HAVE_RENDERING_IMAGE=1)
 # Real datasets, copied from ../shared/data into Testing/Data.
 target_compile_definitions(vtkDeferredCxxTests PRIVATE
   VTKDEFERRED_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data")
+
+# The parity, SSAO, blur and anti-aliasing tests once more in VTK's default
+# window, which is multisampled (vtkGBufferTest::MakeWindow leaves the
+# window's samples alone when VTKDEFERRED_TEST_WINDOW=default).
+foreach (test_name IN ITEMS TestDeferredLightingParity TestSSAOReference TestMotionBlurReference
+    TestTemporalAntiAliasing)
+  add_test(NAME "vtkDeferred::RenderingDeferredCxx-${test_name}-DefaultWindow"
+    COMMAND vtkDeferredCxxTests ${test_name})
+  set_tests_properties("vtkDeferred::RenderingDeferredCxx-${test_name}-DefaultWindow" PROPERTIES
+    ENVIRONMENT "VTKDEFERRED_TEST_WINDOW=default"
+    FAIL_REGULAR_EXPRESSION "FAILED"
+    LABELS "vtkDeferred::RenderingDeferred")
+endforeach ()
+

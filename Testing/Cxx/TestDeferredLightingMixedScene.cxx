@@ -1,7 +1,8 @@
 // Regression image: a mixed scene lit by coloured lights through the
 // deferred lighting pass, with a PBR sphere (held pre-lit: VTK's own
 // shader lights it) and what the G-buffer does not hold drawn by VTK: a
-// translucent sphere, a scalar bar and text overlays, and a second renderer in another layer (axes, VTK's own passes).
+// translucent sphere, a scalar bar and text overlays, and a second renderer in another layer (axes,
+// VTK's own passes).
 #include "vtkDeferredLightingTestUtilities.h"
 
 #include "vtkAxesActor.h"
@@ -69,12 +70,12 @@ int TestDeferredLightingMixedScene(int argc, char* argv[])
   bar->SetPosition(0.86, 0.1);
   bar->SetWidth(0.12);
   bar->SetHeight(0.8);
-  renderer->AddActor2D(bar);
+  renderer->AddViewProp(bar);
   vtkNew<vtkTextActor> text;
   text->SetInput("deferred lighting");
   text->GetTextProperty()->SetFontSize(16);
   text->SetPosition(8, 8);
-  renderer->AddActor2D(text);
+  renderer->AddViewProp(text);
 
   // A second layer drawn by VTK's own passes over the deferred one.
   vtkNew<vtkRenderer> overlay;

@@ -19,6 +19,7 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include <iostream>
 #include <string>
 
 namespace
@@ -64,9 +65,10 @@ int TestDeferredPipelineReport(int, char*[])
     renderer->SetPass(pipeline);
     window->Render();
     vtkDeferredFrameReport* report = pipeline->GetFrameReport();
-    report->Print(cout);
+    report->Print(std::cout);
     check(report->GetNumberOfStages() == 12, "twelve stages reported");
-    check(Reason(pipeline, "Anti-aliasing") == "disabled", "anti-aliasing off: left out, and why");
+    check(Reason(pipeline, "Anti-aliasing") == "disabled (the window is single-sampled)",
+      "anti-aliasing off: left out, and why");
     check(Reason(pipeline, "Subframes") == "one subframe a frame", "one subframe: no accumulation");
     check(Reason(pipeline, "Volume front") == "no volume with VTK's GPU ray-cast mapper",
       "no volume: no volume front");
@@ -139,7 +141,7 @@ int TestDeferredPipelineReport(int, char*[])
     renderer->SetPass(pipeline);
     window->Render();
     vtkDeferredFrameReport* report = pipeline->GetFrameReport();
-    report->Print(cout);
+    report->Print(std::cout);
     check(Reason(pipeline, "Deferred lighting") == "1 light: forward shading is cheaper",
       "one light: lit forward, and why");
     check(Reason(pipeline, "G-buffer") == "no running stage reads it", "no G-buffer, and why");
@@ -211,12 +213,12 @@ int TestDeferredPipelineReport(int, char*[])
     renderer->AddVolume(volume);
     vtkNew<vtkTextActor> text;
     text->SetInput("overlay");
-    renderer->AddActor2D(text);
+    renderer->AddViewProp(text);
     vtkNew<vtkDeferredPipeline> pipeline;
     pipeline->SSAOOn();
     renderer->SetPass(pipeline);
     window->Render();
-    pipeline->GetFrameReport()->Print(cout);
+    pipeline->GetFrameReport()->Print(std::cout);
     check(Ran(pipeline, "Translucent"), "translucent props: translucent stage");
     check(Ran(pipeline, "Volumes"), "a volume: volume stage");
     check(Ran(pipeline, "Volume front"), "and its front for SSAO");

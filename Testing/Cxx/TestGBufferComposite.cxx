@@ -46,7 +46,7 @@ int TestGBufferComposite(int argc, char* argv[])
     text->GetTextProperty()->SetFontSize(18);
     text->GetTextProperty()->SetColor(1, 1, 1);
     text->SetPosition(8, 8);
-    renderers[r]->AddActor2D(text);
+    renderers[r]->AddViewProp(text);
   }
   left->ResetCameraClippingRange();
   window->Render();

@@ -6,16 +6,25 @@
 #include "vtkMotionBlurTestUtilities.h"
 
 #include "vtkCompositeDataDisplayAttributes.h"
-#include "vtkCompositePolyDataMapper2.h"
+#include "vtkDeferredCompatibility.h" // VTK's OpenGL composite mapper
 #include "vtkDeferredPipeline.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkPropCollection.h"
 #include "vtkProperty.h"
 
-int TestGBufferCompositeBlocks(int, char*[])
+namespace
 {
-  vtkGBufferTest::Checker check;
-  vtkNew<vtkMultiBlockDataSet> blocks;
+// The mapper the scene is drawn with, and whether it takes block colours,
+// visibility and opacity.
+struct Variant
+{
+  vtkSmartPointer<vtkMapper> Mapper;
+  bool Attributes;
+};
+
+vtkSmartPointer<vtkMultiBlockDataSet> Blocks()
+{
+  auto blocks = vtkSmartPointer<vtkMultiBlockDataSet>::New();
   for (int b = 0; b < 3; ++b)
   {
     vtkNew<vtkSphereSource> sphere;
@@ -32,8 +41,13 @@ int TestGBufferCompositeBlocks(int, char*[])
   floor->SetPoint2(-4, -1.05, 2);
   floor->Update();
   blocks->SetBlock(3, floor->GetOutput());
-  vtkNew<vtkCompositePolyDataMapper2> mapper;
-  mapper->SetInputDataObject(blocks);
+  return blocks;
+}
+
+Variant OpenGLComposite()
+{
+  auto mapper = vtkSmartPointer<vtkDeferredCompatibility::OpenGLCompositePolyDataMapper>::New();
+  mapper->SetInputDataObject(Blocks());
   vtkNew<vtkCompositeDataDisplayAttributes> attributes;
   mapper->SetCompositeDataDisplayAttributes(attributes);
   // Flat indices: 0 is the multiblock, blocks 1 to 4.
@@ -41,6 +55,13 @@ int TestGBufferCompositeBlocks(int, char*[])
   mapper->SetBlockColor(1, red);
   mapper->SetBlockOpacity(2, 0.5);
   mapper->SetBlockVisibility(3, false);
+  return { mapper, true };
+}
+
+void CheckComposite(vtkGBufferTest::Checker& check, const Variant& variant)
+{
+  std::printf("%s\n", variant.Mapper->GetClassName());
+  vtkMapper* mapper = variant.Mapper;
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   actor->GetProperty()->SetSpecular(0.4);
@@ -61,7 +82,8 @@ int TestGBufferCompositeBlocks(int, char*[])
   window->Render();
   const std::vector<unsigned char> deferred = vtkDeferredLightingTest::Capture(window);
   vtkDeferredFrameReport* report = pipeline->GetFrameReport();
-  check(report->GetStageRan(report->FindStage("Translucent")), "the translucent block is drawn");
+  check(report->GetStageRan(report->FindStage("Translucent")) == variant.Attributes,
+    "the translucent block is drawn (where the mapper has block opacity)");
   check(pipeline->GetGBufferPass()->GetForwardProps()->GetNumberOfItems() == 0,
     "the composite actor is in the G-buffer");
   int differing = 0;
@@ -85,5 +107,18 @@ int TestGBufferCompositeBlocks(int, char*[])
   std::printf("SSAO darkens %d values by more than 4/255\n", darkened);
   check(darkened > 200, "SSAO reaches the blocks");
   pipeline->ReleaseGraphicsResources(window);
+}
+}
+
+int TestGBufferCompositeBlocks(int, char*[])
+{
+  vtkGBufferTest::Checker check;
+  CheckComposite(check, OpenGLComposite());
+#if !VTKDEFERRED_VTK_HAS_BATCHED_COMPOSITE
+  // The older composite mapper of 9.1 and 9.2: one poly-data mapper a block.
+  auto older = vtkSmartPointer<vtkCompositePolyDataMapper>::New();
+  older->SetInputDataObject(Blocks());
+  CheckComposite(check, { older, false });
+#endif
   return check.ExitCode();
 }

@@ -23,7 +23,6 @@
 #include "vtkReferenceMotionBlur.h"
 #include "vtkSphereSource.h"
 #include "vtkTransform.h"
-#include "vtkTransformPolyDataFilter.h"
 #include "vtkWarpVector.h"
 
 #include <cmath>

@@ -9,11 +9,11 @@
 #include "vtkMotionBlurTestUtilities.h"
 
 #include "vtkCullerCollection.h"
+#include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkObjectFactory.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkTestErrorObserver.h"
 #include "vtkTextureObject.h"
-#include "vtk_glew.h"
 
 #include <limits>
 

@@ -7,12 +7,12 @@
 // sharp frame's tone-mapped value.
 #include "vtkMotionBlurTestUtilities.h"
 
+#include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkDeferredPipeline.h"
 #include "vtkLight.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkToneMappingPass.h"
-#include "vtk_glew.h"
 
 int TestMotionBlurTargets(int, char*[])
 {

@@ -11,10 +11,19 @@
 
 namespace
 {
-// One window for every case (X servers do not like many windows a process).
-vtkRenderWindow* SharedWindow()
+// One window for every case (X servers do not like many windows a process),
+// let go before the test returns: a window destroyed among the static
+// destructors at exit may outlive the GL library's own (OSMesa crashed
+// there, by link order).
+vtkSmartPointer<vtkRenderWindow>& SharedWindowPointer()
 {
   static vtkSmartPointer<vtkRenderWindow> window;
+  return window;
+}
+
+vtkRenderWindow* SharedWindow()
+{
+  vtkSmartPointer<vtkRenderWindow>& window = SharedWindowPointer();
   if (!window)
   {
     window = vtkSmartPointer<vtkRenderWindow>::New();
@@ -101,14 +110,14 @@ int TestSSAOStability(int, char*[])
   Occlusion(1.0, 0.0, 1000.0, false, 200, 150, &finite);
   check(finite, "a radius 1000 times the scene: finite values in [0, 1]");
 
-  for (const auto& variant : { std::make_pair(1e-6, 0.0), std::make_pair(1e6, 0.0),
-         std::make_pair(1.0, 1e7) })
+  for (const auto& variant :
+    { std::make_pair(1e-6, 0.0), std::make_pair(1e6, 0.0), std::make_pair(1.0, 1e7) })
   {
     const std::vector<float> other =
       Occlusion(variant.first, variant.second, 0.05, false, 200, 150, &finite);
     const double difference = MaxDifference(base, other);
-    std::printf("scale %g, offset %g: max difference %g\n", variant.first, variant.second,
-      difference);
+    std::printf(
+      "scale %g, offset %g: max difference %g\n", variant.first, variant.second, difference);
     check(finite, "scaled or offset scene: finite values");
     check(difference <= 1.0 / 255.0, "scaled or offset scene: same occlusion within 1/255");
   }
@@ -130,5 +139,6 @@ int TestSSAOStability(int, char*[])
   ssao->AddObserver(vtkCommand::WarningEvent, warnings);
   ssao->SetRadius(-1.0);
   check(warnings->GetWarning() != 0 && ssao->GetRadius() == 0.05, "negative radius refused");
+  SharedWindowPointer() = nullptr;
   return check.ExitCode();
 }

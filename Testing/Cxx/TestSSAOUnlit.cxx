@@ -5,7 +5,13 @@
 #include "vtkMotionBlurTestUtilities.h"
 
 #include "vtkDeferredPipeline.h"
+#include "vtkImageData.h"
+#include "vtkImageProperty.h"
+#include "vtkImageResliceMapper.h"
+#include "vtkImageSlice.h"
+#include "vtkPlane.h"
 #include "vtkProperty.h"
+#include "vtkRTAnalyticSource.h"
 
 namespace
 {
@@ -94,11 +100,35 @@ int TestSSAOUnlit(int, char*[])
     check(occluded.UnlitWorst > 8, "with OccludeUnlitProps the unlit pixels darken");
   }
 
-  // Over forward lighting, a prop the G-buffer cannot hold (PBR) in front of
-  // held ones keeps its colour: SSAO darkens only where the target shows
-  // what the G-buffer holds.
-  auto metal = vtkMotionBlurTest::AddFocalSphere(renderer);
-  metal->GetProperty()->SetInterpolationToPBR();
+  // Over forward lighting, a prop the G-buffer cannot hold (an image
+  // slice of vtkImageResliceMapper, drawn forward) in front of held ones
+  // keeps its colour: SSAO darkens only where the target shows what the
+  // G-buffer holds. (It was a PBR sphere, which the G-buffer holds now.)
+  auto placement = vtkMotionBlurTest::AddFocalSphere(renderer);
+  double b[6];
+  placement->GetBounds(b);
+  renderer->RemoveActor(placement);
+  const double centre[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  const double size = b[1] - b[0];
+  vtkNew<vtkRTAnalyticSource> wavelet;
+  wavelet->SetWholeExtent(-10, 10, -10, 10, -10, 10);
+  wavelet->Update();
+  vtkNew<vtkImageData> image;
+  image->DeepCopy(wavelet->GetOutput());
+  image->SetSpacing(size / 20, size / 20, size / 20);
+  image->SetOrigin(centre);
+  vtkNew<vtkPlane> plane;
+  plane->SetOrigin(centre);
+  plane->SetNormal(renderer->GetActiveCamera()->GetViewPlaneNormal());
+  vtkNew<vtkImageResliceMapper> resliceMapper;
+  resliceMapper->SetInputData(image);
+  resliceMapper->SetSlicePlane(plane);
+  vtkNew<vtkImageSlice> metal;
+  metal->SetMapper(resliceMapper);
+  metal->GetProperty()->SetColorWindow(200);
+  metal->GetProperty()->SetColorLevel(150);
+  renderer->AddViewProp(metal);
+  check(!vtkGBufferPass::CanHold(metal), "the slice is a prop the G-buffer cannot hold");
   vtkNew<vtkDeferredPipeline> plain;
   plain->LightingOff();
   vtkNew<vtkDeferredPipeline> occluded;
@@ -113,7 +143,7 @@ int TestSSAOUnlit(int, char*[])
   window->Render();
   const std::vector<unsigned char> with = vtkDeferredLightingTest::Capture(window);
   renderer->SetPass(occluded);
-  occluded->GlobalWarningDisplayOff(); // (it warns that the PBR sphere gets no SSAO)
+  occluded->GlobalWarningDisplayOff(); // (it warns that the slice gets no SSAO)
   window->Render();
   occluded->GlobalWarningDisplayOn();
   const std::vector<unsigned char> darkened = vtkDeferredLightingTest::Capture(window);
@@ -136,8 +166,8 @@ int TestSSAOUnlit(int, char*[])
     }
   }
   std::printf(
-    "a PBR sphere in front: %d pixels, SSAO changes them by at most %d/255\n", sphere, worst);
-  check(sphere > 300, "the PBR sphere covers pixels");
+    "a forward slice in front: %d pixels, SSAO changes them by at most %d/255\n", sphere, worst);
+  check(sphere > 300, "the slice covers pixels");
   check(worst <= 1, "SSAO over forward lighting leaves a prop it cannot reach alone");
   plain->ReleaseGraphicsResources(window);
   occluded->ReleaseGraphicsResources(window);

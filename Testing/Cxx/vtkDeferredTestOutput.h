@@ -5,11 +5,11 @@
 #ifndef vtkDeferredTestOutput_h
 #define vtkDeferredTestOutput_h
 
+#include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
 #include "vtkRenderWindow.h"
 #include "vtkSmartPointer.h"
-#include "vtk_glew.h"
 
 #include <cstdio>
 #include <string>

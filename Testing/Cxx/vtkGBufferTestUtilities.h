@@ -14,6 +14,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkRegressionTestImage.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
@@ -21,16 +22,30 @@
 #include "vtkDeferredDemoScene.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <functional>
+#include <string>
 
 namespace vtkGBufferTest
 {
 /// An offscreen window of the test size, no multisampling.
+/// Whether the test runs in VTK's default window (multisampled), as ctest's
+/// "-DefaultWindow" runs of some tests ask (VTKDEFERRED_TEST_WINDOW=default),
+/// instead of a single-sampled one.
+inline bool InDefaultWindow()
+{
+  const char* window = std::getenv("VTKDEFERRED_TEST_WINDOW");
+  return window && std::string(window) == "default";
+}
+
+/// An offscreen window: single-sampled, or VTK's default (InDefaultWindow()).
 inline vtkSmartPointer<vtkRenderWindow> MakeWindow(vtkRenderer* renderer, int w = 400, int h = 300)
 {
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
-  window->SetMultiSamples(0);
+  // VTK's default (VTK 9.7 makes it 0 under VTK_TESTING, which ctest sets).
+  window->SetMultiSamples(
+    InDefaultWindow() ? vtkOpenGLRenderWindow::GetGlobalMaximumNumberOfMultiSamples() : 0);
   window->SetSize(w, h);
   window->OffScreenRenderingOn();
   window->AddRenderer(renderer);

@@ -3,12 +3,12 @@
 #ifndef vtkMotionBlurTestUtilities_h
 #define vtkMotionBlurTestUtilities_h
 
+#include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkDeferredLightingTestUtilities.h"
 #include "vtkGBufferPass.h"
 #include "vtkObjectFactory.h"
 #include "vtkRadiusMotionBlurPass.h"
 #include "vtkTextureObject.h"
-#include "vtk_glew.h"
 
 #include <limits>
 

@@ -5,5 +5,6 @@ add_test(NAME vtkDeferred-Downstream
     "-DBUILD_TREE=${CMAKE_BINARY_DIR}"
     "-DPROJECT_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/project"
     "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/work"
+    "-DVTK_DIR=${VTK_DIR}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunDownstream.cmake")
 set_tests_properties(vtkDeferred-Downstream PROPERTIES TIMEOUT 600)

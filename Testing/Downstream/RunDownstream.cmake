@@ -1,4 +1,7 @@
-# cmake -DBUILD_TREE=... -DPROJECT_SOURCE=... -DWORK=... -P RunDownstream.cmake
+# cmake -DBUILD_TREE=... -DPROJECT_SOURCE=... -DWORK=... [-DVTK_DIR=...] -P RunDownstream.cmake
+# The downstream project is configured with only the installed vtkDeferred on
+# CMAKE_PREFIX_PATH: its package finds the VTK it was built against by itself
+# (VTK_DIR, when given, is only checked against what it found).
 file(REMOVE_RECURSE "${WORK}")
 set(prefix "${WORK}/install")
 
@@ -13,5 +16,14 @@ run("${CMAKE_COMMAND}" --install "${BUILD_TREE}" --prefix "${prefix}")
 run("${CMAKE_COMMAND}" -S "${PROJECT_SOURCE}" -B "${WORK}/build"
   "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_BUILD_TYPE=Release)
 run("${CMAKE_COMMAND}" --build "${WORK}/build")
+if (VTK_DIR)
+  file(READ "${WORK}/build/vtk-dir.txt" found)
+  get_filename_component(found "${found}" REALPATH)
+  get_filename_component(expected "${VTK_DIR}" REALPATH)
+  if (NOT found STREQUAL expected)
+    message(FATAL_ERROR "The downstream project found VTK in ${found}, not ${expected}")
+  endif ()
+  message(STATUS "downstream project: VTK from ${found}")
+endif ()
 run("${WORK}/build/downstream")
 message(STATUS "downstream project built and ran against ${prefix}")

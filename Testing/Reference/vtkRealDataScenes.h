@@ -10,10 +10,10 @@
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCompositeDataDisplayAttributes.h"
-#include "vtkCompositePolyDataMapper2.h"
 #include "vtkContourFilter.h"
 #include "vtkDEMReader.h"
 #include "vtkDataSetMapper.h"
+#include "vtkDeferredCompatibility.h" // VTK's OpenGL composite mapper
 #include "vtkExodusIIReader.h"
 #include "vtkGlyph3DMapper.h"
 #include "vtkImageData.h"
@@ -45,7 +45,7 @@
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
 #include "vtkTransform.h"
-#include "vtkTransformPolyDataFilter.h"
+#include "vtkTransformFilter.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -75,7 +75,7 @@ inline vtkSmartPointer<vtkPolyData> Place(vtkAlgorithm* reader, double size, con
   transform->Translate(centre);
   transform->Scale(size / extent, size / extent, size / extent);
   transform->Translate(-0.5 * (b[0] + b[1]), -0.5 * (b[2] + b[3]), -0.5 * (b[4] + b[5]));
-  vtkNew<vtkTransformPolyDataFilter> place;
+  vtkNew<vtkTransformFilter> place;
   place->SetInputData(data);
   place->SetTransform(transform);
   vtkNew<vtkPolyDataNormals> normals;
@@ -291,12 +291,12 @@ inline Scene AddStHelens(vtkRenderer* renderer, const std::string& data)
   bar->SetPosition(0.86, 0.1);
   bar->SetWidth(0.12);
   bar->SetHeight(0.8);
-  renderer->AddActor2D(bar);
+  renderer->AddViewProp(bar);
   vtkNew<vtkTextActor> text;
   text->SetInput("Mount St. Helens");
   text->GetTextProperty()->SetFontSize(16);
   text->SetPosition(8, 8);
-  renderer->AddActor2D(text);
+  renderer->AddViewProp(text);
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->Elevation(-55);
   renderer->ResetCamera();
@@ -339,7 +339,8 @@ inline Scene AddGears(vtkRenderer* renderer, const std::string& data)
 }
 
 /// The gears, the shark and the bunny as one multiblock through
-/// vtkCompositePolyDataMapper2, each block its own colour.
+/// VTK's OpenGL composite mapper (vtkCompositePolyDataMapper2 up to 9.2,
+/// vtkCompositePolyDataMapper from 9.3), each block its own colour.
 inline Scene AddMultiblock(vtkRenderer* renderer, const std::string& data)
 {
   Scene scene;
@@ -355,7 +356,7 @@ inline Scene AddMultiblock(vtkRenderer* renderer, const std::string& data)
   blocks->SetBlock(1, Place(shark, 2.0, centres[1]));
   blocks->SetBlock(2, Place(bunny, 1.2, centres[2]));
   scene.Read = scene.Read && (blocks->GetNumberOfBlocks() == 3);
-  vtkNew<vtkCompositePolyDataMapper2> mapper;
+  vtkNew<vtkDeferredCompatibility::OpenGLCompositePolyDataMapper> mapper;
   mapper->SetInputDataObject(blocks);
   vtkNew<vtkCompositeDataDisplayAttributes> attributes;
   mapper->SetCompositeDataDisplayAttributes(attributes);

@@ -7,17 +7,29 @@ endif ()
 add_test(NAME vtkDeferredTools-TestRenderCommand
   COMMAND "${tools_python}" "${CMAKE_CURRENT_SOURCE_DIR}/TestRenderCommand.py"
           "$<TARGET_FILE:vtkdeferred-render>" "${CMAKE_SOURCE_DIR}/Testing/Data"
-          "${CMAKE_BINARY_DIR}/Testing/Temporary/RenderCommand")
+          "${CMAKE_BINARY_DIR}/Testing/Temporary/RenderCommand"
+          $<$<NOT:$<TARGET_EXISTS:VTK::IOMINC>>:--without-mni>)
 set_tests_properties(vtkDeferredTools-TestRenderCommand PROPERTIES
   ENVIRONMENT "LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
   FAIL_REGULAR_EXPRESSION "FAILED|Traceback")
+
+# Every file of Testing/Data cut and damaged: exit 0 or 2 with one line,
+# never a signal or a hang (about 25 s).
+add_test(NAME vtkDeferredTools-TestRenderFuzz
+  COMMAND "${tools_python}" "${CMAKE_CURRENT_SOURCE_DIR}/TestRenderFuzz.py"
+          "$<TARGET_FILE:vtkdeferred-render>" "${CMAKE_SOURCE_DIR}/Testing/Data"
+          "${CMAKE_BINARY_DIR}/Testing/Temporary/RenderFuzz")
+set_tests_properties(vtkDeferredTools-TestRenderFuzz PROPERTIES
+  ENVIRONMENT "LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
+  FAIL_REGULAR_EXPRESSION "FAILED|Traceback" TIMEOUT 900)
 
 # The example programs run and write their pictures; the regression-test
 # example compares its picture with its baseline, as an application would.
 add_test(NAME vtkDeferredTools-TestExamples
   COMMAND "${tools_python}" "${CMAKE_CURRENT_SOURCE_DIR}/TestExamples.py"
           "$<TARGET_FILE_DIR:vtkDeferredQuickStart>" "${CMAKE_SOURCE_DIR}/Testing/Data"
-          "${CMAKE_SOURCE_DIR}/Examples" "${CMAKE_BINARY_DIR}/Testing/Temporary/Examples")
+          "${CMAKE_SOURCE_DIR}/Examples" "${CMAKE_BINARY_DIR}/Testing/Temporary/Examples"
+          $<$<NOT:$<BOOL:${vtkdeferred_build_python}>>:--without-python>)
 set_tests_properties(vtkDeferredTools-TestExamples PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${VTKDEFERRED_PYTHON_DESTINATION};LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
   FAIL_REGULAR_EXPRESSION "FAILED|Traceback")

@@ -1,6 +1,8 @@
 """vtkdeferred-bench: `all --quick` runs every report and writes report.md
 with a section and a table for each effect, the machine and the run times;
-`collect` rewrites it from results already there; bad arguments exit 2.
+`collect` rewrites it from results already there; `windows --quick` writes
+the window systems' table for the system this run draws with; bad arguments
+exit 2.
 
   python3 TestBench.py BENCH RESULTS_DIR WORK_DIR
 """
@@ -48,8 +50,25 @@ result = subprocess.run([bench, "collect", "--out", copy], capture_output=True, 
 check(result.returncode == 0, "collect on the committed results")
 report_ok(os.path.join(copy, "report.md"), "collect")
 
+# The window systems' table, for the one system this run draws with (GLX
+# unless VTK_DEFAULT_OPENGL_WINDOW names OSMesa or EGL).
+system = {"vtkOSOpenGLRenderWindow": "OSMesa", "vtkEGLRenderWindow": "EGL"}.get(
+    os.environ.get("VTK_DEFAULT_OPENGL_WINDOW", ""), "GLX")
+windows = os.path.join(work, "windows")
+result = subprocess.run([bench, "windows", "--out", windows, "--quick", "--rounds", "1",
+                         "--systems", system], capture_output=True, text=True)
+check(result.returncode == 0, "windows --quick through %s runs (exit %d: %s)" %
+      (system, result.returncode, result.stderr.strip()[-300:]))
+try:
+    table = open(os.path.join(windows, "window_systems.md")).read()
+except OSError:
+    table = ""
+check(table.count("\n| ") >= 31 and ("- %s: VTK " % system) in table,
+      "windows: a row for each real scene and configuration, and the window named")
+
 for args in (["frobnicate", "--out", work], ["all"], ["collect", "--out", os.path.join(work, "none")],
-             ["all", "--out", work, "--fast"]):
+             ["all", "--out", work, "--fast"], ["windows", "--out", work, "--rounds", "0"],
+             ["windows", "--out", work, "--systems", "Wayland"]):
     result = subprocess.run([bench] + args, capture_output=True, text=True)
     check(result.returncode == 2 and result.stderr.startswith("vtkdeferred-bench:") and
           len(result.stderr.strip().splitlines()) == 1, "bad arguments %s: one line, exit 2" % args)

@@ -9,7 +9,14 @@ a missing file, a directory, a corrupt file of each kind, an empty file, an
 unknown extension, an unknown array (the line lists the arrays there are),
 bad options and values.
 
-  python3 TestRenderCommand.py BINARY DATA_DIR WORK_DIR
+What users' files hold: single-component unsigned char scalars go through
+the lookup table (not shown as grey levels), 3-component colours stay
+colours with --direct-colors, an MNI .obj is read (or, where VTK has no MNI
+reader, named as one), flat data is seen at three quarters of its face, the
+scalar bar's title has one size whatever its length, and --ssao on points
+and lines alone says so in one line (exit 0).
+
+  python3 TestRenderCommand.py BINARY DATA_DIR WORK_DIR [--without-mni]
 """
 import os
 import subprocess
@@ -17,7 +24,10 @@ import sys
 import zlib
 import struct
 
+from png_pixels import pixels
+
 binary, data, work = sys.argv[1], sys.argv[2], sys.argv[3]
+with_mni = "--without-mni" not in sys.argv[4:]
 os.makedirs(work, exist_ok=True)
 failures = []
 
@@ -85,6 +95,91 @@ for args in (["carotid.vtk", "--volume", "--ssao"], ["carotid.vtk", "--contour",
     inputs = [os.path.join(data, a) if "." in a and not a[0].isdigit() else a for a in args]
     code, _, stderr = run(*inputs, "-o", out, "--size", "160x120")
     check(code == 0 and png_size(out) == (160, 120), " ".join(args) + " (%s)" % our_lines(stderr))
+
+# What users' files hold, written here as small legacy and MNI files.
+def write(name, text):
+    path = os.path.join(work, name)
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def render(path, *args, size="160x120"):
+    out = path + ".png"
+    if os.path.exists(out):
+        os.remove(out)
+    code, _, stderr = run(path, "-o", out, "--size", size, *args)
+    return code, pixels(out), stderr
+
+
+def saturated(rgb):
+    return max(rgb) - min(rgb) > 80
+
+
+n = 12
+values = " ".join(str((i * 255) // (n * n * n - 1)) for i in range(n * n * n))
+ct = write("ct_uchar.vtk", "# vtk DataFile Version 3.0\nct\nASCII\nDATASET STRUCTURED_POINTS\n"
+           "DIMENSIONS %d %d %d\nORIGIN 0 0 0\nSPACING 1 1 1\nPOINT_DATA %d\n"
+           "SCALARS density unsigned_char 1\nLOOKUP_TABLE default\n%s\n" % (n, n, n, n ** 3, values))
+code, image, stderr = render(ct)
+coloured = sum(1 for p in image if saturated(p))
+check(code == 0 and coloured > 2000, "unsigned char scalars go through the lookup table "
+      "(%d saturated pixels of %d, exit %d %s)" % (coloured, len(image), code, our_lines(stderr)))
+
+square = ("# vtk DataFile Version 3.0\ncolours\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n"
+          "0 0 0 1 0 0 1 1 0 0 1 0\nPOLYGONS 1 5\n4 0 1 2 3\nPOINT_DATA 4\n"
+          "COLOR_SCALARS rgb 3\n0 1 0 0 1 0 0 1 0 0 1 0\n")
+colours = write("colours.vtk", square)
+code, image, _ = render(colours, "--direct-colors")
+green = sum(1 for r, g, b in image if g > 120 and r < 60 and b < 60)
+check(code == 0 and green > 2000, "--direct-colors shows 3-component colours as they are "
+      "(%d green pixels)" % green)
+code, image, _ = render(colours)
+green_mapped = sum(1 for r, g, b in image if g > 120 and r < 60 and b < 60)
+check(code == 0 and green_mapped < green / 4, "without it they go through the lookup table "
+      "(%d green pixels)" % green_mapped)
+
+mni = write("mni_square.obj", "P 0.3 0.3 0.4 10 1 4\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n\n"
+            "0 0 1\n0 0 1\n0 0 1\n0 0 1\n\n2\n0 1 0.5 0.2 1\n\n3 6\n\n0 1 2 0 2 3\n")
+if with_mni:
+    code, image, stderr = render(mni)
+    lit = sum(1 for p in image if max(p) > 100)
+    check(code == 0 and lit > 2000, "an MNI .obj is read (exit %d, %d lit pixels %s)" %
+          (code, lit, our_lines(stderr)))
+else:
+    bad([mni, "-o", os.path.join(work, "x.png")], "MNI object file",
+        "an MNI .obj where VTK has no MNI reader")
+
+flat = write("flat_xz.vtk", "# vtk DataFile Version 3.0\nflat\nASCII\nDATASET POLYDATA\n"
+             "POINTS 4 float\n0 0 0 4 0 0 4 0 3 0 0 3\nPOLYGONS 1 5\n4 0 1 2 3\n")
+code, image, _ = render(flat)
+covered = sum(1 for p in image if max(p) > 120)
+check(code == 0 and covered > 3000, "flat data is seen at three quarters of its face "
+      "(%d pixels of %d)" % (covered, len(image)))
+
+
+def title_height(name):
+    """Rows of bright pixels in the scalar bar's title, top right."""
+    path = write("title_%d.vtk" % len(name), square.replace("COLOR_SCALARS rgb 3\n0 1 0 0 1 0 0 1 0 0 1 0",
+                                                           "SCALARS %s float 1\nLOOKUP_TABLE default\n0 1 2 3" % name))
+    code, image, _ = render(path, size="400x300")
+    if code != 0 or len(image) != 400 * 300:
+        return -1
+    rows = [y for y in range(0, 40)
+            if any(min(image[y * 400 + x]) > 200 for x in range(250, 400))]
+    return (max(rows) - min(rows) + 1) if rows else 0
+
+
+short, long_ = title_height("ab"), title_height("abababababababab")
+check(short > 5 and short == long_, "the scalar bar's title has one size (%d and %d rows)" %
+      (short, long_))
+
+cloud = write("points.vtk", "# vtk DataFile Version 3.0\npoints\nASCII\nDATASET POLYDATA\n"
+              "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nVERTICES 3 6\n1 0\n1 1\n1 2\n")
+code, image, stderr = render(cloud, "--ssao")
+lines = our_lines(stderr)
+check(code == 0 and len(image) > 0 and len(lines) == 1 and "--ssao" in lines[0],
+      "--ssao on points alone: one line, exit 0 (got %d: %s)" % (code, lines))
 
 # Bad input.
 bunny = os.path.join(data, "bunny.ply")

@@ -3,6 +3,9 @@ project(vtkDeferredDownstream CXX)
 
 find_package(vtkDeferred REQUIRED)
 find_package(VTK REQUIRED COMPONENTS FiltersSources RenderingCore RenderingOpenGL2)
+message(STATUS "VTK ${VTK_VERSION} from ${VTK_DIR}")
+# For the test that runs this project: which VTK vtkDeferred's package found.
+file(WRITE "${CMAKE_BINARY_DIR}/vtk-dir.txt" "${VTK_DIR}")
 
 add_executable(downstream downstream.cxx)
 target_link_libraries(downstream PRIVATE vtkDeferred::RenderingDeferred

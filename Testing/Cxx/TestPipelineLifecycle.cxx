@@ -1,0 +1,114 @@
+// Resource-life bugs a review found in the pipeline, each checked here:
+// 1. Subframes average on still frames too: after the velocity's 8-frame
+//    hysteresis the pipeline released the blur stage every still frame,
+//    which reset the subframe accumulator (and reallocated it): with
+//    SetSubFrames(4) and a colour changing each render, every output frame
+//    showed the raw colour, not the average.
+// 2. The volume front is released with the pipeline
+//    (ReleaseGraphicsResources held 360,000 bytes of it before).
+// 3. vtkDeferredSSAOPass::SetSampleShaderParameters before any occlusion
+//    was computed dereferenced a null texture.
+// 4. The held props' bounds read after a frame skip a prop deleted since
+//    (raw pointers kept across frames; AddressSanitizer sees the old read).
+#include "vtkDeferredTestOutput.h"
+#include "vtkDeferredTestWavelet.h"
+#include "vtkMotionBlurTestUtilities.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkDeferredPipeline.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkProperty.h"
+#include "vtkRTAnalyticSource.h"
+#include "vtkSmartVolumeMapper.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <cstdio>
+
+int TestPipelineLifecycle(int, char*[])
+{
+  vtkGBufferTest::Checker check;
+
+  // 1. Subframes on still frames.
+  {
+    vtkNew<vtkRenderer> renderer;
+    auto window = vtkGBufferTest::MakeWindow(renderer, 120, 90);
+    vtkGBufferTest::SetCamera(renderer, 0, 0, 10, 30, 1, 100);
+    auto square = vtkGBufferTest::MakeSquare(0, 0, 0, 20, renderer);
+    square->GetProperty()->LightingOff();
+    vtkNew<vtkDeferredPipeline> pipeline;
+    pipeline->SetMaximumForwardLights(0);
+    pipeline->MotionBlurOn();
+    pipeline->GetMotionBlurPass()->SetSubFrames(4);
+    renderer->SetPass(pipeline);
+    int lastGrey = -1;
+    int raw = 0, averaged = 0;
+    for (int render = 0; render < 48; ++render)
+    {
+      const double v = (render % 2) ? 1.0 : 0.0; // black, white, black, white: average 0.5
+      square->GetProperty()->SetColor(v, v, v);
+      window->Render();
+      if (render >= 24 && render % 4 == 3) // output frames, well after the hysteresis
+      {
+        const std::vector<unsigned char> picture = vtkDeferredLightingTest::Capture(window);
+        lastGrey = picture[3 * (45 * 120 + 60)];
+        (lastGrey == 0 || lastGrey == 255 ? raw : averaged) += 1;
+      }
+    }
+    std::printf("subframes on still frames: centre %d/255 at the last output frame; %d output "
+                "frames averaged, %d raw\n",
+      lastGrey, averaged, raw);
+    check(raw == 0 && std::abs(lastGrey - 128) <= 2,
+      "still output frames show the average of their subframes");
+    pipeline->ReleaseGraphicsResources(window);
+  }
+
+  // 2. The volume front, released with the pipeline.
+  {
+    vtkNew<vtkRenderer> renderer;
+    auto window = vtkGBufferTest::MakeWindow(renderer, 150, 100);
+    renderer->AddVolume(vtkDeferredTest::WaveletVolume(0.5));
+    renderer->ResetCamera();
+    vtkNew<vtkDeferredPipeline> pipeline;
+    pipeline->SSAOOn();
+    renderer->SetPass(pipeline);
+    window->Render();
+    const vtkTypeInt64 before = pipeline->GetVolumeFront()->GetAllocatedBytes();
+    pipeline->ReleaseGraphicsResources(window);
+    const vtkTypeInt64 after = pipeline->GetVolumeFront()->GetAllocatedBytes();
+    std::printf("volume front: %lld bytes after a frame, %lld after the release\n",
+      static_cast<long long>(before), static_cast<long long>(after));
+    check(before > 0 && after == 0, "the volume front is released with the pipeline");
+
+    // 3. SSAO's sampling before any occlusion: nothing happens.
+    // (It crashed: a crash fails the test.)
+    vtkNew<vtkDeferredSSAOPass> fresh;
+    window->MakeCurrent();
+    fresh->SetSampleShaderParameters(nullptr);
+    fresh->DeactivateSampleTextures();
+    std::printf("SetSampleShaderParameters before any occlusion: returned\n");
+    check(vtkDeferredTest::GLErrors(window) == 0, "no GL error");
+  }
+
+  // 4. Held props' bounds after one of them was deleted.
+  {
+    vtkNew<vtkRenderer> renderer;
+    auto window = vtkGBufferTest::MakeWindow(renderer, 120, 90);
+    vtkGBufferTest::SetCamera(renderer, 0, 0, 10, 30, 1, 100);
+    auto keep = vtkGBufferTest::MakeSquare(-2, 0, 0, 1, renderer);
+    vtkSmartPointer<vtkActor> gone = vtkGBufferTest::MakeSquare(2, 0, 0, 1, renderer);
+    vtkNew<vtkGBufferPass> gbuffer;
+    renderer->SetPass(gbuffer);
+    window->Render();
+    double bounds[6];
+    check(gbuffer->GetHeldPropBounds(bounds) && bounds[1] > 2.0, "both squares in the bounds");
+    renderer->RemoveActor(gone);
+    gone = nullptr; // deleted between frames
+    const bool found = gbuffer->GetHeldPropBounds(bounds);
+    std::printf("held bounds after a deletion: x from %g to %g\n", bounds[0], bounds[1]);
+    check(found && bounds[1] < 0.0, "the deleted square is skipped, the kept one counted");
+    gbuffer->ReleaseGraphicsResources(window);
+  }
+  return check.ExitCode();
+}
