@@ -2,6 +2,7 @@
 
 #include "vtkCamera.h"
 #include "vtkDeferredCompatibility.h" // GL loader
+#include "vtkDeferredFrameGraph.h"
 #include "vtkDeferredFrameReport.h"
 #include "vtkDeferredPassUtilities.h"
 #include "vtkDeferredSSAOPass.h"
@@ -30,6 +31,7 @@ public:
   vtkNew<vtkRadiusMotionBlurPass> Blur;
   vtkNew<vtkDeferredTemporalAntiAliasing> AntiAliasing;
   vtkNew<vtkDeferredFrameReport> Report;
+  vtkDeferredFrameGraph Graph;
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   vtkSmartPointer<vtkTextureObject> Color;
   vtkSmartPointer<vtkTextureObject> Depth;
@@ -215,19 +217,114 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
   internals.WarnedNoDelegate = false;
   vtkRenderer* ren = s->GetRenderer();
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  if (!this->SSAO && !this->MotionBlur && !this->AntiAliasing)
+  // The stages after compositing, in the order they run (the runner culls
+  // the G-buffer when no effect is on).
+  using Stage = vtkDeferredFrameGraph::Stage;
+  vtkDeferredFrameGraph& graph = internals.Graph;
+  graph.Clear();
+  vtkGBufferPass* gbuffer = internals.GBuffer;
+  vtkOpenGLFramebufferObject* fbo = nullptr; // the frame's colour and depth, once made
+  vtkRenderState own(ren);
+  bool haveGBuffer = false;
+  int channels = 0;
+  double jitter[2] = { 0.0, 0.0 };
+  const auto bindFrame = [&]()
+  {
+    fbo->Bind(GL_FRAMEBUFFER);
+    fbo->ActivateDrawBuffers(1);
+  };
+  // What a stage that does not run holds is given back.
+  const auto release = [renWin](auto* holder)
+  {
+    if (renWin && holder->GetAllocatedBytes() > 0)
+    {
+      holder->ReleaseGraphicsResources(renWin);
+    }
+  };
+  const auto noGBuffer = [&]() { return std::string(haveGBuffer ? "" : "no G-buffer"); };
+  const auto depth = vtkGBufferPass::GetChannelBit(vtkGBufferPass::DEPTH);
+  const auto velocity = vtkGBufferPass::GetChannelBit(vtkGBufferPass::VELOCITY);
+  {
+    // A G-buffer from the depth of the delegate's frame.
+    Stage stage;
+    stage.Name = "Composited G-buffer";
+    stage.WritesChannels = true;
+    stage.Execute = [&]()
+    {
+      gbuffer->SetChannels(channels);
+      gbuffer->SetJitter(jitter);
+      gbuffer->DisplayEnabledOff();
+      haveGBuffer = gbuffer->FillFromDepth(&own, internals.Depth);
+      return std::string(haveGBuffer ? "" : "could not be made");
+    };
+    stage.Skip = [&]() { release(gbuffer); };
+    graph.Add(std::move(stage));
+  }
+  {
+    Stage stage;
+    stage.Name = "SSAO";
+    stage.Channels = depth | vtkGBufferPass::GetChannelBit(vtkGBufferPass::NORMAL) |
+      (internals.SSAO->GetOccludeUnlitProps()
+          ? 0
+          : vtkGBufferPass::GetChannelBit(vtkGBufferPass::MATERIAL)); // all lit here
+    stage.LeftOut = this->SSAO ? "" : "switched off";
+    stage.LateLeftOut = noGBuffer;
+    stage.Execute = [&]()
+    {
+      bindFrame();
+      bool occluded = internals.SSAO->ComputeAmbientOcclusion(&own, gbuffer);
+      bindFrame();
+      occluded = occluded && internals.SSAO->ApplyToTarget(&own, gbuffer);
+      return std::string(occluded ? "" : "no shader");
+    };
+    stage.Skip = [&]() { release(internals.SSAO.GetPointer()); };
+    graph.Add(std::move(stage));
+  }
+  {
+    Stage stage;
+    stage.Name = "Anti-aliasing";
+    stage.Channels = depth | velocity;
+    stage.LeftOut = this->AntiAliasing ? "" : "switched off";
+    stage.LateLeftOut = noGBuffer;
+    stage.Execute = [&]()
+    {
+      bindFrame();
+      const bool resolved =
+        internals.AntiAliasing->Resolve(&own, gbuffer, gbuffer->GetNumberOfMovingDraws() > 0);
+      return std::string(resolved ? "" : "no shader");
+    };
+    stage.Skip = [&]()
+    {
+      internals.AntiAliasing->ResetHistory();       // a later frame starts afresh
+      release(internals.AntiAliasing.GetPointer()); // nothing held when off
+    };
+    graph.Add(std::move(stage));
+  }
+  {
+    Stage stage;
+    stage.Name = "Motion blur";
+    stage.Channels = depth | velocity;
+    stage.LeftOut = this->MotionBlur ? "" : "switched off";
+    stage.LateLeftOut = noGBuffer;
+    stage.Execute = [&]()
+    {
+      bindFrame();
+      return std::string(internals.Blur->BlurFrame(&own, gbuffer) ? "" : "the camera did not move");
+    };
+    stage.Skip = [&]() { release(internals.Blur.GetPointer()); };
+    graph.Add(std::move(stage));
+  }
+  channels = graph.Compile();
+  if (channels == 0)
   {
     // Nothing to do after compositing: the delegate draws straight in.
-    report->AddStage("Composited G-buffer", false, "no effect on");
-    report->AddStage("SSAO", false, "switched off");
-    report->AddStage("Anti-aliasing", false, "switched off");
-    report->AddStage("Motion blur", false, "switched off");
     if (renWin)
     {
       internals.ReleaseFrame(renWin);
     }
     this->DelegatePass->Render(s);
     this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
+    graph.Execute(report, renWin, false);
     return;
   }
   int viewport[4];
@@ -273,19 +370,17 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
     internals.Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
     internals.Framebuffer->SetContext(renWin);
   }
-  vtkOpenGLFramebufferObject* fbo = internals.Framebuffer;
+  fbo = internals.Framebuffer;
   ostate->PushFramebufferBindings();
   fbo->Bind(GL_FRAMEBUFFER);
   fbo->AddColorAttachment(0, internals.Color);
   fbo->AddDepthAttachment(internals.Depth);
   fbo->ActivateDrawBuffers(1);
   fbo->Resize(w, h);
-  vtkRenderState own(ren);
   own.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
   own.SetFrameBuffer(fbo);
   // Anti-aliasing: the frame drawn with the camera's window centre moved by
   // the jitter (the content moves by -centre in normalized device units).
-  double jitter[2] = { 0.0, 0.0 };
   vtkCamera* camera = ren->GetActiveCamera();
   double centre[2];
   camera->GetWindowCenter(centre);
@@ -308,65 +403,8 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
     camera->SetWindowCenter(centre[0], centre[1]);
   }
 
-  // A G-buffer from the depth, and the effects on the colour.
-  vtkGBufferPass* gbuffer = internals.GBuffer;
-  int channels = vtkGBufferPass::GetChannelBit(vtkGBufferPass::DEPTH);
-  if (this->SSAO)
-  {
-    channels |= vtkGBufferPass::GetChannelBit(vtkGBufferPass::NORMAL);
-    if (!internals.SSAO->GetOccludeUnlitProps())
-    {
-      channels |= vtkGBufferPass::GetChannelBit(vtkGBufferPass::MATERIAL); // all lit here
-    }
-  }
-  if (this->MotionBlur || this->AntiAliasing)
-  {
-    channels |= vtkGBufferPass::GetChannelBit(vtkGBufferPass::VELOCITY);
-  }
-  gbuffer->SetChannels(channels);
-  gbuffer->SetJitter(jitter);
-  gbuffer->DisplayEnabledOff();
-  const bool haveGBuffer = gbuffer->FillFromDepth(&own, internals.Depth);
-  report->AddStage("Composited G-buffer", haveGBuffer, haveGBuffer ? "" : "could not be made");
-  fbo->Bind(GL_FRAMEBUFFER);
-  fbo->ActivateDrawBuffers(1);
-  bool occluded = false;
-  if (this->SSAO && haveGBuffer)
-  {
-    occluded = internals.SSAO->ComputeAmbientOcclusion(&own, gbuffer);
-    fbo->Bind(GL_FRAMEBUFFER);
-    fbo->ActivateDrawBuffers(1);
-    occluded = occluded && internals.SSAO->ApplyToTarget(&own, gbuffer);
-  }
-  report->AddStage(
-    "SSAO", occluded, occluded ? "" : (this->SSAO ? "no G-buffer or shader" : "switched off"));
-  bool resolved = false;
-  if (this->AntiAliasing && haveGBuffer)
-  {
-    fbo->Bind(GL_FRAMEBUFFER);
-    fbo->ActivateDrawBuffers(1);
-    resolved =
-      internals.AntiAliasing->Resolve(&own, gbuffer, gbuffer->GetNumberOfMovingDraws() > 0);
-  }
-  else
-  {
-    internals.AntiAliasing->ResetHistory(); // a later frame starts afresh
-    if (internals.AntiAliasing->GetAllocatedBytes() > 0)
-    {
-      internals.AntiAliasing->ReleaseGraphicsResources(renWin); // nothing held when off
-    }
-  }
-  report->AddStage("Anti-aliasing", resolved,
-    resolved ? "" : (this->AntiAliasing ? "no G-buffer or shader" : "switched off"));
-  bool blurred = false;
-  if (this->MotionBlur && haveGBuffer)
-  {
-    fbo->Bind(GL_FRAMEBUFFER);
-    fbo->ActivateDrawBuffers(1);
-    blurred = internals.Blur->BlurFrame(&own, gbuffer);
-  }
-  report->AddStage("Motion blur", blurred,
-    blurred ? "" : (this->MotionBlur ? "the camera did not move" : "switched off"));
+  // The effects on the colour.
+  graph.Execute(report, renWin, false);
   fbo->Bind(GL_FRAMEBUFFER);
   fbo->RemoveColorAttachments(1);
   fbo->RemoveDepthAttachment();

@@ -3,6 +3,7 @@
 #include "vtkDeferredPassUtilities.h"
 
 #include "vtkCamera.h"
+#include "vtkDeferredAmbientOcclusion.h"
 #include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkDeferredLightBinning.h"
 #include "vtkDeferredSSAOPass.h"
@@ -305,11 +306,10 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
   gbuffer->Render(s);
   this->NumberOfRenderedProps += gbuffer->GetNumberOfRenderedProps();
   vtkDeferredSSAOPass* ssao = this->AmbientOcclusionPass;
-  if (ssao && !ssao->ComputeAmbientOcclusion(s, gbuffer))
-  {
-    ssao = nullptr;
-  }
-  if (!this->RenderLighting(s, gbuffer, ssao))
+  const vtkDeferredAmbientOcclusion* ao = ssao && ssao->ComputeAmbientOcclusion(s, gbuffer)
+    ? ssao->GetAmbientOcclusion(gbuffer)
+    : nullptr;
+  if (!this->RenderLighting(s, gbuffer, ao))
   {
     return;
   }
@@ -323,7 +323,7 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
 
 //------------------------------------------------------------------------------
 bool vtkDeferredLightingPass::RenderLighting(
-  const vtkRenderState* s, vtkGBufferPass* gbuffer, vtkDeferredSSAOPass* ssao)
+  const vtkRenderState* s, vtkGBufferPass* gbuffer, const vtkDeferredAmbientOcclusion* ao)
 {
   vtkInternals& internals = *this->Internals;
   vtkRenderer* ren = s->GetRenderer();
@@ -345,8 +345,9 @@ bool vtkDeferredLightingPass::RenderLighting(
   vtkDeferredPassUtilities::BeginViewport(renWin, ren, viewport);
 
   const bool tiled = this->NumberOfTiledLights > 0;
-  const int occlusion = ssao ? (ssao->GetDarkenWholeColor() ? 2 : 1) : 0;
-  const bool occludeUnlit = ssao && ssao->GetOccludeUnlitProps();
+  ao = ao && ao->Texture ? ao : nullptr; // none computed: no darkening
+  const int occlusion = ao ? (ao->DarkenWholeColor ? 2 : 1) : 0;
+  const bool occludeUnlit = ao && ao->OccludeUnlitProps;
   const int variant =
     2 * (2 * (3 * internals.Complexity + occlusion) + (occludeUnlit ? 1 : 0)) + (tiled ? 1 : 0);
   if (internals.Quad && internals.QuadVariant != variant)
@@ -362,7 +363,7 @@ bool vtkDeferredLightingPass::RenderLighting(
         "\n#define GB_TILED " + (tiled ? "1" : "0") + "\n");
     vtkShaderProgram::Substitute(fs, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
     vtkShaderProgram::Substitute(fs, "//VTK::AmbientOcclusion::Dec",
-      occlusion ? vtkDeferredSSAOPass::GetSampleShaderCode() : std::string());
+      occlusion ? vtkDeferredAmbientOcclusion::GetShaderCode() : std::string());
     std::string occlude = occlusion == 1
       ? "ambientFactor = diffuseFactor = gbAmbientOcclusion(pixel);"
       : (occlusion == 2 ? "colorFactor = gbAmbientOcclusion(pixel);" : "");
@@ -419,9 +420,9 @@ bool vtkDeferredLightingPass::RenderLighting(
     binding.Texture->Activate();
     program->SetUniformi(binding.Name, binding.Texture->GetTextureUnit());
   }
-  if (ssao)
+  if (ao)
   {
-    ssao->SetSampleShaderParameters(program);
+    ao->Bind(program);
   }
   vtkDeferredPassUtilities::SetProjectionRows(program, gbuffer);
   const float size[2] = { static_cast<float>(viewport[2]), static_cast<float>(viewport[3]) };
@@ -435,9 +436,9 @@ bool vtkDeferredLightingPass::RenderLighting(
   {
     binding.Texture->Deactivate();
   }
-  if (ssao)
+  if (ao)
   {
-    ssao->DeactivateSampleTextures();
+    ao->Unbind();
   }
 
   return true;

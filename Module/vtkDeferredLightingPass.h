@@ -35,6 +35,7 @@
 #include <memory> // for std::unique_ptr
 
 class vtkDeferredSSAOPass;
+struct vtkDeferredAmbientOcclusion;
 class vtkGBufferPass;
 class vtkLight;
 class vtkPropCollection;
@@ -98,14 +99,15 @@ public:
    * Light the frame from a G-buffer its owner filled (with ALBEDO, NORMAL,
    * DEPTH and MATERIAL at the state's viewport size), into the framebuffer
    * bound now: clears the viewport as the renderer would, then writes the
-   * lit colour and the G-buffer's depth. `occlusion` (may be nullptr), computed
-   * from the same G-buffer, darkens the light. Draws no other props (see
+   * lit colour and the G-buffer's depth. `occlusion` (may be nullptr), the
+   * SSAO stage's product for the same G-buffer
+   * (vtkDeferredSSAOPass::GetAmbientOcclusion()), darkens the light. Draws no other props (see
    * vtkGBufferPass::RenderForwardProps()). This is the stage
    * vtkDeferredPipeline runs; Render() is it plus its own G-buffer. Returns
    * false (drawing nothing) if the G-buffer lacks a channel or the size.
    */
   bool RenderLighting(
-    const vtkRenderState* s, vtkGBufferPass* gbuffer, vtkDeferredSSAOPass* occlusion);
+    const vtkRenderState* s, vtkGBufferPass* gbuffer, const vtkDeferredAmbientOcclusion* occlusion);
 
   /**
    * GPU memory held by the light and tile textures, in bytes (the

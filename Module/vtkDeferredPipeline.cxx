@@ -5,6 +5,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDeferredCompatibility.h" // GL loader
+#include "vtkDeferredFrameGraph.h"
 #include "vtkDeferredFrameReport.h"
 #include "vtkDeferredLightingPass.h"
 #include "vtkDeferredMotionTracker.h"
@@ -96,13 +97,6 @@ struct RendererState
   bool WarnedEmptyViewport = false; // per renderer: another's frames do not re-arm it
 };
 
-// One stage of the frame: its report entry and its GPU timer.
-struct StageTimer
-{
-  std::unique_ptr<vtkOpenGLRenderTimer> Timer;
-  int ReportIndex = -1;
-  bool Used = false;
-};
 }
 
 class vtkDeferredPipeline::vtkInternals
@@ -117,9 +111,7 @@ public:
   vtkNew<vtkDeferredPropCompositor> Compositor;
   vtkNew<vtkDeferredFrameReport> Report;
   vtkSmartPointer<vtkSequencePass> ForwardOpaquePass;
-  std::vector<StageTimer> Timers;
-  vtkWeakPointer<vtkOpenGLRenderWindow> TimerWindow;
-  bool TimersPending = false;
+  vtkDeferredFrameGraph Graph;
   std::set<std::string> WarnedForward;   // props described once
   std::set<std::string> WarnedUnblurred; // moving props not blurred, once each
 
@@ -172,89 +164,10 @@ public:
     this->Renderers.back().Observe(ren);
     return this->Renderers.back();
   }
-
-  // Wait for the stage times of the last frame and put them in the report.
-  void ResolveTimers()
-  {
-    if (!this->TimersPending)
-    {
-      return;
-    }
-    this->TimersPending = false;
-    if (!this->TimerWindow)
-    {
-      return;
-    }
-    this->TimerWindow->MakeCurrent();
-    glFinish();
-    for (StageTimer& stage : this->Timers)
-    {
-      if (stage.Used && stage.Timer->Ready())
-      {
-        this->Report->SetStageMilliseconds(
-          stage.ReportIndex, stage.Timer->GetElapsedMilliseconds());
-      }
-      stage.Used = false;
-    }
-  }
-
-  void ReleaseTimers()
-  {
-    for (StageTimer& stage : this->Timers)
-    {
-      if (stage.Timer)
-      {
-        stage.Timer->ReleaseGraphicsResources();
-      }
-    }
-    this->Timers.clear();
-    this->TimersPending = false;
-  }
 };
 
 namespace
 {
-// Runs one stage: adds it to the report, times it on the GPU.
-class StageScope
-{
-public:
-  StageScope(std::vector<StageTimer>& timers, vtkDeferredFrameReport* report, const char* name,
-    bool ran, const std::string& reason, bool timing)
-    : Timer(nullptr)
-  {
-    const int index = report->AddStage(name, ran, reason.c_str());
-    if (ran && timing)
-    {
-      if (timers.size() <= static_cast<size_t>(index))
-      {
-        timers.resize(index + 1);
-      }
-      StageTimer& stage = timers[index];
-      if (!stage.Timer)
-      {
-        stage.Timer.reset(new vtkOpenGLRenderTimer);
-      }
-      stage.Timer->Reset();
-      stage.Timer->Start();
-      stage.ReportIndex = index;
-      stage.Used = true;
-      this->Timer = stage.Timer.get();
-    }
-  }
-  ~StageScope()
-  {
-    if (this->Timer)
-    {
-      this->Timer->Stop();
-    }
-  }
-  StageScope(const StageScope&) = delete;
-  StageScope& operator=(const StageScope&) = delete;
-
-private:
-  vtkOpenGLRenderTimer* Timer;
-};
-
 // The lights the frame is lit with: VTK creates its headlight during the
 // first frame's light update, after this is asked.
 int NumberOfLightsOn(vtkRenderer* ren)
@@ -348,7 +261,7 @@ vtkDeferredTemporalAntiAliasing* vtkDeferredPipeline::GetTemporalAntiAliasing()
 //------------------------------------------------------------------------------
 vtkDeferredFrameReport* vtkDeferredPipeline::GetFrameReport()
 {
-  this->Internals->ResolveTimers();
+  this->Internals->Graph.ResolveTimes(this->Internals->Report);
   return this->Internals->Report;
 }
 
@@ -384,7 +297,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   vtkOpenGLClearErrorMacro();
   this->NumberOfRenderedProps = 0;
   vtkInternals& internals = *this->Internals;
-  internals.ResolveTimers();
+  internals.Graph.ResolveTimes(internals.Report);
   vtkDeferredFrameReport* report = internals.Report;
   report->Clear();
 
@@ -465,203 +378,41 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   }
   vtkRadiusMotionBlurPass* blur = internals.BlurPass;
   vtkDeferredSSAOPass* ssao = internals.SSAOPass;
-  bool ssaoComputed = false;
-  bool haveGBuffer = false;
   vtkGBufferVolumeFront* volumeFront = internals.VolumeFront;
-  vtkGBufferVolumeFront* front = nullptr; // the volumes' front, when made this frame
+  vtkDeferredPropCompositor* compositor = internals.Compositor;
+  bool haveGBuffer = false;
   bool blurred = false;
+  int channels = 0; // what the G-buffer holds: set once the list is compiled
 
-  // ---- The stages after the G-buffer, in the order they run: what each
-  // reads of the G-buffer, why it is left out ("" when it runs), what it
-  // does, and (for a stage that reads nothing) a reason to leave it out
-  // known only once the G-buffer is drawn. The G-buffer then holds the
-  // channels the running ones read.
-  struct Stage
-  {
-    const char* Name;
-    int Reads;
-    std::string LeftOut;
-    std::function<void()> Run;
-    std::function<std::string()> LateLeftOut;
-  };
-  std::vector<Stage> stages;
+  // ---- The stages, in the order they run: what each reads and writes,
+  // why it is left out ("" when it runs), what it does, and what it gives
+  // back when it does not run. The runner culls what no running stage
+  // reads; the G-buffer holds the channels the running ones read.
+  using Graph = vtkDeferredFrameGraph;
+  using Stage = vtkDeferredFrameGraph::Stage;
+  Graph& graph = internals.Graph;
+  graph.Clear();
   const int geometry = Bit(vtkGBufferPass::NORMAL) | Bit(vtkGBufferPass::DEPTH);
-  // Volumes' fronts, for the effects: SSAO's occluders, blur's motion.
+  const int motionChannels = Bit(vtkGBufferPass::DEPTH) | Bit(vtkGBufferPass::VELOCITY);
   const bool blurRuns = this->MotionBlur && motion;
-  const std::string frontWhyNot =
-    !this->SSAO && !blurRuns ? std::string("no effect reads it") : vtkGBufferVolumeFront::WhyNot(s);
-  stages.push_back({ "Volume front",
-    Bit(vtkGBufferPass::DEPTH) | (blurRuns ? Bit(vtkGBufferPass::VELOCITY) : 0), frontWhyNot,
-    [&]()
-    { front = haveGBuffer && volumeFront->RenderFront(s, gbuffer) ? volumeFront : nullptr; } });
-  const int ssaoReads =
-    geometry | (ssao->GetOccludeUnlitProps() ? 0 : Bit(vtkGBufferPass::MATERIAL));
-  const Stage ssaoStage = { "SSAO", ssaoReads, this->SSAO ? "" : "disabled",
-    [&]()
-    {
-      ssaoComputed = haveGBuffer && ssao->ComputeAmbientOcclusion(s, gbuffer, front);
-      if (ssaoComputed && !deferred)
-      {
-        ssao->ApplyToTarget(s, gbuffer); // over forward lighting
-      }
-    } };
-  const std::string forwardReason = !this->Lighting
-    ? std::string("disabled: VTK's forward lighting")
-    : std::to_string(lights) + (lights == 1 ? " light" : " lights") +
-      ": forward shading is cheaper";
-  if (deferred)
-  {
-    stages.push_back(ssaoStage); // while lighting: it darkens ambient and diffuse light
-    stages.push_back({ "Deferred lighting",
-      geometry | Bit(vtkGBufferPass::ALBEDO) | Bit(vtkGBufferPass::MATERIAL), "",
-      [&]()
-      {
-        if (haveGBuffer)
-        {
-          internals.LightingPass->RenderLighting(s, gbuffer, ssaoComputed ? ssao : nullptr);
-        }
-      } });
-    stages.push_back(
-      { "Forward lighting", 0, "deferred lighting draws the opaque props", nullptr });
-  }
-  else
-  {
-    stages.push_back({ "Deferred lighting", 0, forwardReason, nullptr });
-    stages.push_back({ "Forward lighting", 0, "",
-      [&]()
-      {
-        vtkDeferredPassUtilities::BeginViewport(renWin, ren, viewport);
-        internals.ForwardOpaquePass->Render(s);
-        this->NumberOfRenderedProps += internals.ForwardOpaquePass->GetNumberOfRenderedProps();
-      } });
-    stages.push_back(ssaoStage); // after the opaque frame: it darkens the colour
-  }
-  // The opaque props the G-buffer does not hold (3D annotation such as cube
-  // axes, reslice slices): drawn by VTK after the anti-aliasing and the blur
-  // of the opaque frame, depth tested against it, so that they stay sharp
-  // (labels readable) when the camera moves; in the forward-lit frame VTK
-  // draws them with the rest. (When the blur runs after the translucent
-  // props and volumes, they are drawn before it, to stay behind those.)
-  const Stage forwardPropsStage = { "Forward props", 0,
-    deferred ? "" : "forward lighting draws every prop",
-    [&]()
-    {
-      if (haveGBuffer)
-      {
-        this->NumberOfRenderedProps += gbuffer->RenderForwardProps(s);
-      }
-    },
-    [&]()
-    {
-      return std::string(gbuffer->GetForwardProps()->GetNumberOfItems() > 0
-          ? ""
-          : "every opaque prop is in the G-buffer");
-    } };
   // Anti-aliasing: after the opaque frame, before the blur smears it and
   // before what has no jitter (translucent props, volumes, overlays).
   const bool antiAliasingRuns = antiAliasingOn && deferred;
-  const std::string antiAliasingOff = automaticYields
-    ? std::string("automatic anti-aliasing yields to the motion blur on moving frames")
-    : (!this->AutomaticAntiAliasing
-          ? std::string("disabled")
-          : std::string(samples > 0 ? "disabled (the frame is lit forward: the window's samples)"
-                                    : "disabled (the window is single-sampled)"));
-  stages.push_back(
-    { "Anti-aliasing", Bit(vtkGBufferPass::DEPTH) | (moved ? Bit(vtkGBufferPass::VELOCITY) : 0),
-      !antiAliasingOn
-        ? antiAliasingOff
-        : (deferred ? std::string() : std::string("needs deferred lighting (the jitter)")),
-      [&]()
-      {
-        if (haveGBuffer)
-        {
-          antiAliasing->Resolve(s, gbuffer, moved); // (a held blur is a still frame)
-        }
-      } });
-  const std::string blurReason = !this->MotionBlur
-    ? std::string("disabled")
-    : (tracker->GetFrameCount() == 0 ? std::string("first frame: nothing to compare with")
-                                     : std::string("nothing moved since the last frame"));
-  const Stage blurStage = { "Motion blur",
-    Bit(vtkGBufferPass::DEPTH) | Bit(vtkGBufferPass::VELOCITY),
-    this->MotionBlur && motion ? "" : blurReason,
-    [&]() { blurred = haveGBuffer && blur->BlurFrame(s, gbuffer, front); } };
-  // After the composite when asked, and when volumes have a front: the
-  // blur then moves them with their own motion.
-  const bool blurLast = blur->GetBlurNonOpaqueProps() || frontWhyNot.empty();
-  if (!blurLast)
-  {
-    stages.push_back(blurStage); // after the opaque frame
-  }
-  stages.push_back(forwardPropsStage);
-  vtkDeferredPropCompositor* compositor = internals.Compositor;
-  const bool translucent = vtkDeferredPropCompositor::HasTranslucent(s);
-  stages.push_back({ "Translucent", 0, translucent ? "" : "no translucent props",
-    [&]() { this->NumberOfRenderedProps += compositor->RenderTranslucent(s); } });
-  stages.push_back({ "Volumes", 0, vtkDeferredPropCompositor::HasVolumes(s) ? "" : "no volumes",
-    [&]() { this->NumberOfRenderedProps += compositor->RenderVolumes(s); } });
-  if (blurLast)
-  {
-    stages.push_back(blurStage); // after the composite: smears translucent props and volumes
-  }
-  stages.push_back({ "Overlays", 0, vtkDeferredPropCompositor::HasOverlays(s) ? "" : "no 2D props",
-    [&]() { this->NumberOfRenderedProps += compositor->RenderOverlays(s); } });
-  stages.push_back({ "Subframes", 0,
-    !this->MotionBlur ? "motion blur disabled"
-                      : (blur->GetSubFrames() < 2 ? "one subframe a frame" : ""),
-    [&]() { blur->AccumulateSubFrame(s); } });
-
-  // ---- The G-buffer holds what the running stages read. ----
-  int channels = 0;
-  for (const Stage& stage : stages)
-  {
-    channels |= stage.LeftOut.empty() ? stage.Reads : 0;
-  }
-  const bool gbufferRuns = channels != 0;
-  if (keepVelocity && (gbufferRuns || gbuffer->GetAllocatedChannels() != 0))
-  {
-    channels |= Bit(vtkGBufferPass::DEPTH) | Bit(vtkGBufferPass::VELOCITY);
-  }
-
-  // What a left-out stage holds is given back.
-  if (!gbufferRuns && !keepVelocity && gbuffer->GetAllocatedBytes() > 0)
-  {
-    gbuffer->ReleaseGraphicsResources(renWin);
-  }
-  if (!deferred && internals.LightingPass->GetAllocatedBytes() > 0)
-  {
-    internals.LightingPass->ReleaseGraphicsResources(renWin);
-  }
-  if (!frontWhyNot.empty() && volumeFront->GetAllocatedBytes() > 0)
-  {
-    volumeFront->ReleaseGraphicsResources(renWin);
-  }
-  if (!this->SSAO && ssao->GetAllocatedBytes() > 0)
-  {
-    ssao->ReleaseGraphicsResources(renWin);
-  }
   // (With subframes, the blur's accumulator sums the still frames too.)
   const bool subFrames = this->MotionBlur && blur->GetSubFrames() >= 2;
-  if (!keepVelocity && !subFrames && blur->GetAllocatedBytes() > 0)
+  // What a stage that does not run holds is given back.
+  const auto release = [renWin](auto* holder)
   {
-    blur->ReleaseGraphicsResources(renWin);
-  }
-  if (!antiAliasingRuns && antiAliasing->GetAllocatedBytes() > 0)
+    if (holder->GetAllocatedBytes() > 0)
+    {
+      holder->ReleaseGraphicsResources(renWin);
+    }
+  };
   {
-    antiAliasing->ReleaseGraphicsResources(renWin);
-  }
-  if (!translucent)
-  {
-    compositor->ReleaseTranslucentResources(renWin); // (if it holds any)
-  }
-
-  // ---- The frame. ----
-  const bool timing = this->StageTiming && vtkOpenGLRenderTimer::IsSupported();
-  internals.TimerWindow = renWin;
-  std::vector<StageTimer>& timers = internals.Timers;
-  {
-    StageScope scope(timers, report, "G-buffer", gbufferRuns, "no running stage reads it", timing);
-    if (gbufferRuns)
+    Stage stage;
+    stage.Name = "G-buffer";
+    stage.WritesChannels = true;
+    stage.Execute = [&]()
     {
       double jitter[2] = { 0.0, 0.0 };
       if (antiAliasingRuns)
@@ -676,27 +427,248 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
       {
         this->NumberOfRenderedProps += gbuffer->GetNumberOfRenderedProps(); // (else drawn again)
       }
-    }
-    else if (tracking)
+      haveGBuffer = gbuffer->GetWidth() == viewport[2] && gbuffer->GetHeight() == viewport[3];
+      state.TrackedLastFrame = true;
+      return std::string();
+    };
+    stage.Skip = [&]()
     {
-      gbuffer->TrackFrame(s); // no drawing: the matrices for the next moving frame
-    }
-    state.TrackedLastFrame = gbufferRuns || tracking;
+      if (tracking)
+      {
+        gbuffer->TrackFrame(s); // no drawing: the matrices for the next moving frame
+      }
+      state.TrackedLastFrame = tracking;
+      if (!keepVelocity)
+      {
+        release(gbuffer);
+      }
+    };
+    graph.Add(std::move(stage));
   }
-  haveGBuffer =
-    gbufferRuns && gbuffer->GetWidth() == viewport[2] && gbuffer->GetHeight() == viewport[3];
-  for (const Stage& stage : stages)
+  // Volumes' fronts, for the effects: SSAO's occluders, blur's motion.
+  const std::string frontAvailable = vtkGBufferVolumeFront::WhyNot(s);
   {
-    const std::string reason =
-      stage.LeftOut.empty() && stage.LateLeftOut ? stage.LateLeftOut() : stage.LeftOut;
-    const bool runs = reason.empty();
-    StageScope scope(timers, report, stage.Name, runs, reason, timing);
-    if (runs && stage.Run)
+    Stage stage;
+    stage.Name = "Volume front";
+    stage.Channels = Bit(vtkGBufferPass::DEPTH) | (blurRuns ? Bit(vtkGBufferPass::VELOCITY) : 0);
+    stage.Writes = Graph::Bit(Graph::VOLUME_FRONT);
+    stage.LeftOut = frontAvailable;
+    stage.Execute = [&]()
     {
-      stage.Run();
-    }
+      if (haveGBuffer && volumeFront->RenderFront(s, gbuffer))
+      {
+        graph.SetVolumeFront(volumeFront);
+      }
+      return std::string();
+    };
+    stage.Skip = [&]() { release(volumeFront); };
+    graph.Add(std::move(stage));
   }
-  internals.TimersPending = timing;
+  Stage ssaoStage;
+  ssaoStage.Name = "SSAO";
+  ssaoStage.Channels =
+    geometry | (ssao->GetOccludeUnlitProps() ? 0 : Bit(vtkGBufferPass::MATERIAL));
+  ssaoStage.Reads = Graph::Bit(Graph::VOLUME_FRONT);
+  // Deferred, the lighting reads its occlusion; forward, it darkens the frame.
+  ssaoStage.Writes = deferred ? Graph::Bit(Graph::AMBIENT_OCCLUSION) : 0;
+  ssaoStage.LeftOut = this->SSAO ? "" : "disabled";
+  ssaoStage.Execute = [&]()
+  {
+    if (haveGBuffer && ssao->ComputeAmbientOcclusion(s, gbuffer, graph.GetVolumeFront()))
+    {
+      graph.SetAmbientOcclusion(ssao->GetAmbientOcclusion(gbuffer));
+      if (!deferred)
+      {
+        ssao->ApplyToTarget(s, gbuffer); // over forward lighting
+      }
+    }
+    return std::string();
+  };
+  ssaoStage.Skip = [&]() { release(ssao); };
+  vtkDeferredLightingPass* lighting = internals.LightingPass;
+  Stage deferredStage;
+  deferredStage.Name = "Deferred lighting";
+  Stage forwardStage;
+  forwardStage.Name = "Forward lighting";
+  if (deferred)
+  {
+    deferredStage.Channels = geometry | Bit(vtkGBufferPass::ALBEDO) | Bit(vtkGBufferPass::MATERIAL);
+    deferredStage.Reads = Graph::Bit(Graph::AMBIENT_OCCLUSION);
+    deferredStage.Execute = [&]()
+    {
+      if (haveGBuffer)
+      {
+        lighting->RenderLighting(s, gbuffer, graph.GetAmbientOcclusion());
+      }
+      return std::string();
+    };
+    forwardStage.LeftOut = "deferred lighting draws the opaque props";
+    graph.Add(std::move(ssaoStage)); // while lighting: it darkens ambient and diffuse light
+    graph.Add(std::move(deferredStage));
+    graph.Add(std::move(forwardStage));
+  }
+  else
+  {
+    deferredStage.LeftOut = !this->Lighting ? std::string("disabled: VTK's forward lighting")
+                                            : std::to_string(lights) +
+        (lights == 1 ? " light" : " lights") + ": forward shading is cheaper";
+    deferredStage.Skip = [&]() { release(lighting); };
+    forwardStage.Execute = [&]()
+    {
+      vtkDeferredPassUtilities::BeginViewport(renWin, ren, viewport);
+      internals.ForwardOpaquePass->Render(s);
+      this->NumberOfRenderedProps += internals.ForwardOpaquePass->GetNumberOfRenderedProps();
+      return std::string();
+    };
+    graph.Add(std::move(deferredStage));
+    graph.Add(std::move(forwardStage));
+    graph.Add(std::move(ssaoStage)); // after the opaque frame: it darkens the colour
+  }
+  {
+    Stage stage;
+    stage.Name = "Anti-aliasing";
+    stage.Channels = Bit(vtkGBufferPass::DEPTH) | (moved ? Bit(vtkGBufferPass::VELOCITY) : 0);
+    if (automaticYields)
+    {
+      stage.LeftOut = "automatic anti-aliasing yields to the motion blur on moving frames";
+    }
+    else if (!antiAliasingOn)
+    {
+      stage.LeftOut = !this->AutomaticAntiAliasing
+        ? "disabled"
+        : (samples > 0 ? "disabled (the frame is lit forward: the window's samples)"
+                       : "disabled (the window is single-sampled)");
+    }
+    else if (!deferred)
+    {
+      stage.LeftOut = "needs deferred lighting (the jitter)";
+    }
+    stage.Execute = [&]()
+    {
+      if (haveGBuffer)
+      {
+        antiAliasing->Resolve(s, gbuffer, moved); // (a held blur is a still frame)
+      }
+      return std::string();
+    };
+    stage.Skip = [&]() { release(antiAliasing); };
+    graph.Add(std::move(stage));
+  }
+  Stage blurStage;
+  blurStage.Name = "Motion blur";
+  blurStage.Channels = motionChannels;
+  blurStage.Reads = Graph::Bit(Graph::VOLUME_FRONT);
+  blurStage.LeftOut = blurRuns
+    ? std::string()
+    : (!this->MotionBlur
+          ? std::string("disabled")
+          : (tracker->GetFrameCount() == 0 ? std::string("first frame: nothing to compare with")
+                                           : std::string("nothing moved since the last frame")));
+  blurStage.Execute = [&]()
+  {
+    blurred = haveGBuffer && blur->BlurFrame(s, gbuffer, graph.GetVolumeFront());
+    return std::string();
+  };
+  blurStage.Skip = [&]()
+  {
+    if (!keepVelocity && !subFrames)
+    {
+      release(blur);
+    }
+  };
+  // After the composite when asked, and when volumes have a front: the
+  // blur then moves them with their own motion.
+  const bool blurLast = blur->GetBlurNonOpaqueProps() || frontAvailable.empty();
+  if (!blurLast)
+  {
+    graph.Add(std::move(blurStage)); // after the opaque frame
+  }
+  {
+    // The opaque props the G-buffer does not hold (3D annotation such as
+    // cube axes, reslice slices): drawn by VTK after the anti-aliasing and
+    // the blur of the opaque frame, depth tested against it, so that they
+    // stay sharp (labels readable) when the camera moves; in the forward-lit
+    // frame VTK draws them with the rest. (When the blur runs after the
+    // translucent props and volumes, they are drawn before it, to stay
+    // behind those.)
+    Stage stage;
+    stage.Name = "Forward props";
+    stage.LeftOut = deferred ? "" : "forward lighting draws every prop";
+    stage.LateLeftOut = [&]()
+    {
+      return std::string(gbuffer->GetForwardProps()->GetNumberOfItems() > 0
+          ? ""
+          : "every opaque prop is in the G-buffer");
+    };
+    stage.Execute = [&]()
+    {
+      if (haveGBuffer)
+      {
+        this->NumberOfRenderedProps += gbuffer->RenderForwardProps(s);
+      }
+      return std::string();
+    };
+    graph.Add(std::move(stage));
+  }
+  {
+    Stage stage;
+    stage.Name = "Translucent";
+    stage.LeftOut = vtkDeferredPropCompositor::HasTranslucent(s) ? "" : "no translucent props";
+    stage.Execute = [&]()
+    {
+      this->NumberOfRenderedProps += compositor->RenderTranslucent(s);
+      return std::string();
+    };
+    stage.Skip = [&]() { compositor->ReleaseTranslucentResources(renWin); };
+    graph.Add(std::move(stage));
+  }
+  {
+    Stage stage;
+    stage.Name = "Volumes";
+    stage.LeftOut = vtkDeferredPropCompositor::HasVolumes(s) ? "" : "no volumes";
+    stage.Execute = [&]()
+    {
+      this->NumberOfRenderedProps += compositor->RenderVolumes(s);
+      return std::string();
+    };
+    graph.Add(std::move(stage));
+  }
+  if (blurLast)
+  {
+    graph.Add(std::move(blurStage)); // after the composite: smears translucent props and volumes
+  }
+  {
+    Stage stage;
+    stage.Name = "Overlays";
+    stage.LeftOut = vtkDeferredPropCompositor::HasOverlays(s) ? "" : "no 2D props";
+    stage.Execute = [&]()
+    {
+      this->NumberOfRenderedProps += compositor->RenderOverlays(s);
+      return std::string();
+    };
+    graph.Add(std::move(stage));
+  }
+  {
+    Stage stage;
+    stage.Name = "Subframes";
+    stage.LeftOut = !this->MotionBlur ? "motion blur disabled"
+                                      : (blur->GetSubFrames() < 2 ? "one subframe a frame" : "");
+    stage.Execute = [&]()
+    {
+      blur->AccumulateSubFrame(s);
+      return std::string();
+    };
+    graph.Add(std::move(stage));
+  }
+
+  // ---- The frame: the G-buffer holds what the running stages read (and
+  // velocity over a few still frames). ----
+  channels = graph.Compile();
+  if (keepVelocity && (channels != 0 || gbuffer->GetAllocatedChannels() != 0))
+  {
+    channels |= motionChannels;
+  }
+  graph.Execute(report, renWin, this->StageTiming);
   state.LastFrameBlurred = blurred;
   state.LastFrameAntiAliased = antiAliasingRuns && haveGBuffer;
   if (automaticAntiAliasing && !automaticYields)
@@ -719,7 +691,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
       vtkProp* prop = s->GetPropArray()[i];
       vtkProp3D* prop3D = vtkProp3D::SafeDownCast(prop);
       const bool volume = vtkGBufferVolumeFront::HasFront(prop);
-      if (!prop3D || vtkGBufferPass::CanHold(prop) || (front && volume))
+      if (!prop3D || vtkGBufferPass::CanHold(prop) || (graph.GetVolumeFront() && volume))
       {
         continue; // 2D props are overlays, drawn after the effects anyway
       }
@@ -750,7 +722,8 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
       if (moved)
       {
         const std::string reason = volume
-          ? "its front cannot be cast: " + frontWhyNot
+          ? "its front cannot be cast: " +
+            (frontAvailable.empty() ? std::string("it could not be drawn") : frontAvailable)
           : std::string("drawn forward: the G-buffer cannot hold it");
         const std::string line = description + ": moving, not blurred (" + reason + ")";
         report->AddUnblurredProp(line.c_str());
@@ -782,7 +755,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   }
   report->SetAllocatedBytes(bytes);
   report->SetChannels(gbuffer->GetAllocatedChannels());
-  report->SetTimingAvailable(timing);
+  report->SetTimingAvailable(this->StageTiming && vtkOpenGLRenderTimer::IsSupported());
   vtkOpenGLCheckErrorMacro("failed after vtkDeferredPipeline::Render");
 }
 
@@ -790,8 +763,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
 void vtkDeferredPipeline::ReleaseGraphicsResources(vtkWindow* w)
 {
   vtkInternals& internals = *this->Internals;
-  internals.TimersPending = false;
-  internals.ReleaseTimers();
+  internals.Graph.ReleaseGraphicsResources();
   for (RendererState& state : internals.Renderers)
   {
     // Only what lives in this window (or whose renderer is gone).

@@ -1,5 +1,6 @@
 #include "vtkDeferredSSAOPass.h"
 
+#include "vtkDeferredAmbientOcclusion.h"
 #include "vtkDeferredPassUtilities.h"
 
 #include "vtkDeferredCompatibility.h" // GL loader
@@ -32,7 +33,6 @@
 #include "vtkSSAOBlurFS.h"
 #include "vtkSSAODisplayFS.h"
 #include "vtkSSAOFS.h"
-#include "vtkSSAOSampleFS.h"
 
 #include <algorithm>
 #include <cmath>
@@ -68,6 +68,7 @@ public:
   int GBufferSize[2] = { 0, 0 };              // G-buffer of the last computation
   vtkWeakPointer<vtkGBufferPass> LastGBuffer; // of the last computation
   vtkWeakPointer<vtkWindow> LastWindow;       // the window it last drew in
+  vtkDeferredAmbientOcclusion Product;        // handed to readers (GetAmbientOcclusion)
   bool WarnedEmptyViewport = false;
 };
 
@@ -412,42 +413,23 @@ void vtkDeferredSSAOPass::Accumulate(vtkGBufferPass* gbuffer, vtkOpenGLRenderWin
 }
 
 //------------------------------------------------------------------------------
-std::string vtkDeferredSSAOPass::GetSampleShaderCode()
-{
-  return vtkSSAOSampleFS;
-}
-
-//------------------------------------------------------------------------------
-void vtkDeferredSSAOPass::SetSampleShaderParameters(vtkShaderProgram* program)
+const vtkDeferredAmbientOcclusion* vtkDeferredSSAOPass::GetAmbientOcclusion(vtkGBufferPass* gbuffer)
 {
   vtkInternals& internals = *this->Internals;
-  vtkTextureObject* ao = internals.Result;
-  if (!ao || !program)
+  if (!internals.Result || !gbuffer || internals.LastGBuffer != gbuffer ||
+    gbuffer->GetWidth() != internals.GBufferSize[0] ||
+    gbuffer->GetHeight() != internals.GBufferSize[1])
   {
-    // No occlusion computed yet: none to sample (the lighting's uniform
-    // makes it no darkening).
-    if (program)
-    {
-      program->SetUniformf("aoIntensity", 0.f);
-    }
-    return;
+    return nullptr;
   }
-  ao->Activate();
-  program->SetUniformi("aoTexture", ao->GetTextureUnit());
-  const float scale[2] = { static_cast<float>(internals.Size[0]) /
-      std::max(internals.GBufferSize[0], 1),
-    static_cast<float>(internals.Size[1]) / std::max(internals.GBufferSize[1], 1) };
-  program->SetUniform2f("aoScale", scale);
-  program->SetUniformf("aoIntensity", static_cast<float>(this->Intensity));
-}
-
-//------------------------------------------------------------------------------
-void vtkDeferredSSAOPass::DeactivateSampleTextures()
-{
-  if (this->Internals->Result)
-  {
-    this->Internals->Result->Deactivate();
-  }
+  vtkDeferredAmbientOcclusion& ao = internals.Product;
+  ao.Texture = internals.Result;
+  ao.Scale[0] = static_cast<float>(internals.Size[0]) / std::max(internals.GBufferSize[0], 1);
+  ao.Scale[1] = static_cast<float>(internals.Size[1]) / std::max(internals.GBufferSize[1], 1);
+  ao.Intensity = static_cast<float>(this->Intensity);
+  ao.DarkenWholeColor = this->DarkenWholeColor;
+  ao.OccludeUnlitProps = this->OccludeUnlitProps;
+  return &ao;
 }
 
 //------------------------------------------------------------------------------
@@ -500,7 +482,8 @@ bool vtkDeferredSSAOPass::DrawOcclusion(
     vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
   vtkTextureObject* depth = gbuffer->GetDepthTexture();
   vtkTextureObject* viewDepth = gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH);
-  if (!renWin || !depth || !viewDepth || !internals.Result)
+  const vtkDeferredAmbientOcclusion* ao = this->GetAmbientOcclusion(gbuffer);
+  if (!renWin || !depth || !viewDepth || !ao)
   {
     return false;
   }
@@ -510,7 +493,7 @@ bool vtkDeferredSSAOPass::DrawOcclusion(
     fs = vtkSSAODisplayFS;
     vtkShaderProgram::Substitute(fs, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
     vtkShaderProgram::Substitute(fs, "//VTK::AmbientOcclusion::Dec",
-      "uniform sampler2D gbViewDepthTexture;\n" + vtkDeferredSSAOPass::GetSampleShaderCode());
+      "uniform sampler2D gbViewDepthTexture;\n" + vtkDeferredAmbientOcclusion::GetShaderCode());
   }
   vtkShaderProgram* program = ReadyQuad(internals.DisplayQuad, renWin, fs);
   if (!program)
@@ -534,7 +517,7 @@ bool vtkDeferredSSAOPass::DrawOcclusion(
   const float size[2] = { static_cast<float>(gbuffer->GetWidth()),
     static_cast<float>(gbuffer->GetHeight()) };
   program->SetUniform2f("gbSize", size);
-  this->SetSampleShaderParameters(program);
+  ao->Bind(program);
   program->SetUniformf("depthOffset", darkenTarget ? 2e-6f : 0.f);
   if (darkenTarget)
   {
@@ -559,7 +542,7 @@ bool vtkDeferredSSAOPass::DrawOcclusion(
   {
     vtkDeferredPassUtilities::RenderWithDepth(renWin, internals.DisplayQuad.get());
   }
-  this->DeactivateSampleTextures();
+  ao->Unbind();
   if (skipUnlit)
   {
     material->Deactivate();

@@ -39,14 +39,11 @@
 #include "vtkRenderingDeferredModule.h" // for export macro
 
 #include <memory> // for std::unique_ptr
-#include <string> // for std::string
-
 class vtkGBufferPass;
 class vtkGBufferVolumeFront;
 class vtkImageData;
 class vtkOpenGLRenderWindow;
-class vtkShaderProgram;
-class vtkTextureObject;
+struct vtkDeferredAmbientOcclusion;
 
 class VTKRENDERINGDEFERRED_EXPORT vtkDeferredSSAOPass : public vtkRenderPass
 {
@@ -229,13 +226,11 @@ public:
   vtkTypeInt64 GetAllocatedBytes();
 
   /**
-   * GLSL that defines `float gbAmbientOcclusion(ivec2 gbufferPixel)` for a
-   * full-screen pass (needs `uniform sampler2D gbViewDepthTexture`), and
-   * sets its uniforms and textures on a program.
+   * The occlusion of the last ComputeAmbientOcclusion() with `gbuffer`, as
+   * a later stage samples it (the frame graph's "ao" product), or nullptr
+   * when none was computed for that G-buffer at its size.
    */
-  static std::string GetSampleShaderCode();
-  void SetSampleShaderParameters(vtkShaderProgram* program);
-  void DeactivateSampleTextures();
+  const vtkDeferredAmbientOcclusion* GetAmbientOcclusion(vtkGBufferPass* gbuffer);
 
   /**
    * Read the occlusion (visibility, 1 = open) of the last frame at the

@@ -1,5 +1,5 @@
 // vtkSSAOSampleFS.glsl: reading the ambient occlusion from a full-screen
-// pass. Inserted by vtkDeferredSSAOPass::GetSampleShaderCode() into the
+// pass: the "ao" product's GLSL, vtkDeferredAmbientOcclusion::GetShaderCode(), in the
 // lighting and display shaders. Needs gbViewDepthTexture.
 uniform sampler2D aoTexture;   // (visibility, view depth)
 uniform vec2 aoScale;          // AO pixels per G-buffer pixel

@@ -6,8 +6,10 @@
 //    showed the raw colour, not the average.
 // 2. The volume front is released with the pipeline
 //    (ReleaseGraphicsResources held 360,000 bytes of it before).
-// 3. vtkDeferredSSAOPass::SetSampleShaderParameters before any occlusion
-//    was computed dereferenced a null texture.
+// 3. SSAO's sampling before any occlusion was computed dereferenced a null
+//    texture (SetSampleShaderParameters, a backdoor the lighting called).
+//    Its replacement, the "ao" product the frame graph hands on, is null
+//    until an occlusion is computed, and for any other G-buffer.
 // 4. The held props' bounds read after a frame skip a prop deleted since
 //    (raw pointers kept across frames; AddressSanitizer sees the old read).
 #include "vtkDeferredTestOutput.h"
@@ -81,13 +83,20 @@ int TestPipelineLifecycle(int, char*[])
       static_cast<long long>(before), static_cast<long long>(after));
     check(before > 0 && after == 0, "the volume front is released with the pipeline");
 
-    // 3. SSAO's sampling before any occlusion: nothing happens.
-    // (It crashed: a crash fails the test.)
+    // 3. SSAO's product before any occlusion: none.
     vtkNew<vtkDeferredSSAOPass> fresh;
-    window->MakeCurrent();
-    fresh->SetSampleShaderParameters(nullptr);
-    fresh->DeactivateSampleTextures();
-    std::printf("SetSampleShaderParameters before any occlusion: returned\n");
+    check(fresh->GetAmbientOcclusion(pipeline->GetGBufferPass()) == nullptr &&
+        fresh->GetAmbientOcclusion(nullptr) == nullptr,
+      "no occlusion computed: no ao product");
+    window->Render();
+    vtkDeferredSSAOPass* ssao = pipeline->GetSSAOPass();
+    check(ssao->GetAmbientOcclusion(pipeline->GetGBufferPass()) != nullptr,
+      "a frame with SSAO: its G-buffer's ao product");
+    check(ssao->GetAmbientOcclusion(fresh->GetGBufferPass()) == nullptr,
+      "and none for another G-buffer");
+    pipeline->ReleaseGraphicsResources(window);
+    check(
+      ssao->GetAmbientOcclusion(pipeline->GetGBufferPass()) == nullptr, "released: no ao product");
     check(vtkDeferredTest::GLErrors(window) == 0, "no GL error");
   }
 

@@ -1,0 +1,114 @@
+// vtkDeferredFrameGraph: the one runner of a frame's stages (private).
+//
+// An orchestrator (vtkDeferredPipeline, vtkDeferredCompositedEffects) lists
+// the stages of a frame in the order they run. Each stage declares what it
+// reads (G-buffer channels and named products), what it writes (products,
+// or the G-buffer's channels, or the frame's colour when it names none),
+// and whether it runs this frame and why not. The runner then culls the
+// stages whose products no running stage reads, gives the union of the
+// channels the running stages read, executes the stages in order (each
+// timed on the GPU when asked, each entered in the frame report), and calls
+// the Skip of every stage that does not run, which gives back what that
+// stage holds. Products are handed from stage to stage through the runner:
+// a reader sees the product, never the stage that wrote it.
+//
+// The model is Filament's frame graph (filament/src/fg); see
+// Documentation/design.md, "The frame graph".
+#ifndef vtkDeferredFrameGraph_h
+#define vtkDeferredFrameGraph_h
+
+#include "vtkRenderingDeferredModule.h" // for export macro
+#include "vtkWeakPointer.h"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkDeferredFrameReport;
+class vtkGBufferVolumeFront;
+class vtkOpenGLRenderTimer;
+class vtkOpenGLRenderWindow;
+struct vtkDeferredAmbientOcclusion;
+
+class VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph
+{
+public:
+  /// The named products stages hand each other.
+  enum Product
+  {
+    AMBIENT_OCCLUSION, ///< "ao": SSAO's occlusion (vtkDeferredAmbientOcclusion)
+    VOLUME_FRONT,      ///< "volumeFront": the volumes' nearest surface
+    NUMBER_OF_PRODUCTS
+  };
+  static int Bit(Product product) { return 1 << product; }
+  static const char* GetProductName(Product product);
+
+  /// One stage of a frame.
+  struct Stage
+  {
+    std::string Name;
+    int Channels = 0;            ///< G-buffer channels it reads (bits)
+    int Reads = 0;               ///< products it reads (Bit()); it runs without them too
+    int Writes = 0;              ///< products it writes; none: it draws into the frame
+    bool WritesChannels = false; ///< it fills the G-buffer: culled when no one reads a channel
+    std::string LeftOut;         ///< why it does not run this frame; "" when it runs
+    /// A reason to leave it out known only once the stages before it ran.
+    std::function<std::string()> LateLeftOut;
+    /// Its work: "" when done, else why it ran and found nothing to do.
+    std::function<std::string()> Execute;
+    /// When it does not run: give back what it holds (or keep its history).
+    std::function<void()> Skip;
+  };
+
+  vtkDeferredFrameGraph();
+  ~vtkDeferredFrameGraph();
+  vtkDeferredFrameGraph(const vtkDeferredFrameGraph&) = delete;
+  vtkDeferredFrameGraph& operator=(const vtkDeferredFrameGraph&) = delete;
+
+  /// Start a frame's list: no stages, no products.
+  void Clear();
+  void Add(Stage stage);
+
+  /// Cull the stages whose products no running stage after them reads, and
+  /// return the channels the running stages read.
+  int Compile();
+
+  /// After Compile(): whether the named stage runs, and why not ("" if it
+  /// does, or if there is no such stage).
+  bool Runs(const std::string& name) const;
+  std::string WhyNot(const std::string& name) const;
+
+  /// Run the compiled list: first the Skip of the stages left out, then
+  /// each stage in order into the report, timed on the GPU of `window` when
+  /// `timing` (and the Skip of a stage left out late).
+  void Execute(vtkDeferredFrameReport* report, vtkOpenGLRenderWindow* window, bool timing);
+
+  /// The GPU times of the last Execute() with timing into `report` (the
+  /// window's context is made current, and waited for); once a frame.
+  void ResolveTimes(vtkDeferredFrameReport* report);
+
+  /// Release the timers.
+  void ReleaseGraphicsResources();
+
+  ///@{
+  /// The products of the frame being executed; nullptr until written.
+  void SetAmbientOcclusion(const vtkDeferredAmbientOcclusion* ao) { this->AmbientOcclusion = ao; }
+  const vtkDeferredAmbientOcclusion* GetAmbientOcclusion() const { return this->AmbientOcclusion; }
+  void SetVolumeFront(vtkGBufferVolumeFront* front) { this->VolumeFront = front; }
+  vtkGBufferVolumeFront* GetVolumeFront() const { return this->VolumeFront; }
+  ///@}
+
+private:
+  std::vector<Stage> Stages;
+  const vtkDeferredAmbientOcclusion* AmbientOcclusion = nullptr;
+  vtkGBufferVolumeFront* VolumeFront = nullptr;
+
+  struct Timer;
+  std::vector<std::unique_ptr<Timer>> Timers; // by report index
+  vtkWeakPointer<vtkOpenGLRenderWindow> TimerWindow;
+  bool TimesPending = false;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkDeferredFrameGraph.h
