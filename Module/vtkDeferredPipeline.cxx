@@ -114,6 +114,21 @@ public:
   vtkDeferredFrameGraph Graph;
   std::set<std::string> WarnedForward;   // props described once
   std::set<std::string> WarnedUnblurred; // moving props not blurred, once each
+  // The window whose context holds the GL objects of the stages the
+  // renderers share (lighting, SSAO, blur, volume front, compositor, timers).
+  vtkWeakPointer<vtkWindow> StageWindow;
+
+  void ReleaseSharedStages(vtkWindow* w)
+  {
+    this->Graph.ReleaseGraphicsResources();
+    this->LightingPass->ReleaseGraphicsResources(w);
+    this->SSAOPass->ReleaseGraphicsResources(w);
+    this->BlurPass->ReleaseGraphicsResources(w);
+    this->VolumeFront->ReleaseGraphicsResources(w);
+    this->Compositor->ReleaseGraphicsResources(w);
+    this->ForwardOpaquePass->ReleaseGraphicsResources(w);
+    this->StageWindow = nullptr;
+  }
 
   vtkInternals()
   {
@@ -314,6 +329,16 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   }
 
   internals.Current = &state;
+  // Renderers in another window than the last frame's: the shared stages
+  // give back their GL objects in the last one's context, then make new
+  // ones in this one (their histories start again).
+  if (internals.StageWindow && internals.StageWindow != renWin)
+  {
+    internals.StageWindow->MakeCurrent();
+    internals.ReleaseSharedStages(internals.StageWindow);
+    renWin->MakeCurrent();
+  }
+  internals.StageWindow = renWin;
   // Frames the renderer drew without this pipeline (another pass meanwhile):
   // what moved then is no motion of this frame. (A caller that renders the
   // pipeline itself, or several times a frame, starts no renderer frame.)
@@ -763,7 +788,6 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
 void vtkDeferredPipeline::ReleaseGraphicsResources(vtkWindow* w)
 {
   vtkInternals& internals = *this->Internals;
-  internals.Graph.ReleaseGraphicsResources();
   for (RendererState& state : internals.Renderers)
   {
     // Only what lives in this window (or whose renderer is gone).
@@ -775,12 +799,11 @@ void vtkDeferredPipeline::ReleaseGraphicsResources(vtkWindow* w)
       state.StillFrames = 0;
     }
   }
-  internals.LightingPass->ReleaseGraphicsResources(w);
-  internals.SSAOPass->ReleaseGraphicsResources(w);
-  internals.BlurPass->ReleaseGraphicsResources(w);
-  internals.VolumeFront->ReleaseGraphicsResources(w);
-  internals.Compositor->ReleaseGraphicsResources(w);
-  internals.ForwardOpaquePass->ReleaseGraphicsResources(w);
+  // The shared stages, if they live in this window (or have drawn nowhere).
+  if (!internals.StageWindow || internals.StageWindow == w)
+  {
+    internals.ReleaseSharedStages(w);
+  }
 }
 
 //------------------------------------------------------------------------------

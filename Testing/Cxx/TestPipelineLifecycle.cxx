@@ -12,10 +12,14 @@
 //    until an occlusion is computed, and for any other G-buffer.
 // 4. The held props' bounds read after a frame skip a prop deleted since
 //    (raw pointers kept across frames; AddressSanitizer sees the old read).
+// 5. One pipeline on renderers in two windows: the first window went black
+//    from its second frame (FRAMEBUFFER_INCOMPLETE_ATTACHMENT, a GL error):
+//    the stages shared by the renderers kept textures of the other context.
 #include "vtkDeferredTestOutput.h"
 #include "vtkDeferredTestWavelet.h"
 #include "vtkMotionBlurTestUtilities.h"
 
+#include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDeferredPipeline.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -118,6 +122,46 @@ int TestPipelineLifecycle(int, char*[])
     std::printf("held bounds after a deletion: x from %g to %g\n", bounds[0], bounds[1]);
     check(found && bounds[1] < 0.0, "the deleted square is skipped, the kept one counted");
     gbuffer->ReleaseGraphicsResources(window);
+  }
+
+  // 5. One pipeline, renderers in two windows, every effect on.
+  {
+    vtkNew<vtkDeferredPipeline> pipeline;
+    pipeline->SSAOOn();
+    pipeline->MotionBlurOn();
+    pipeline->AntiAliasingOn();
+    vtkNew<vtkRenderer> renderers[2];
+    vtkSmartPointer<vtkRenderWindow> windows[2];
+    for (int i = 0; i < 2; ++i)
+    {
+      windows[i] = vtkGBufferTest::MakeWindow(renderers[i], 120, 90);
+      vtkGBufferTest::SetCamera(renderers[i], 0, 0, 10, 30, 1, 100);
+      vtkGBufferTest::MakeSquare(0, 0, 0, 3, renderers[i]);
+      renderers[i]->SetBackground(0.2, 0.3, 0.4);
+      renderers[i]->SetPass(pipeline);
+    }
+    int dark = 0;
+    int errors = 0;
+    for (int frame = 0; frame < 4; ++frame)
+    {
+      for (int i = 0; i < 2; ++i)
+      {
+        renderers[i]->GetActiveCamera()->Azimuth(2.0); // moving: every stage runs
+        windows[i]->Render();
+        const std::vector<unsigned char> picture = vtkDeferredLightingTest::Capture(windows[i]);
+        const int centre = picture[3 * (45 * 120 + 60)] + picture[3 * (45 * 120 + 60) + 1];
+        const int corner = picture[3 * (2 * 120 + 2) + 2]; // the background's blue
+        dark += (centre < 40 || corner < 80) ? 1 : 0;
+        errors += vtkDeferredTest::GLErrors(windows[i]);
+      }
+    }
+    std::printf("one pipeline in two windows: %d of 8 frames dark, %d GL errors\n", dark, errors);
+    check(dark == 0, "both windows show their square on its background, every frame");
+    check(errors == 0, "no GL error");
+    for (int i = 0; i < 2; ++i)
+    {
+      pipeline->ReleaseGraphicsResources(windows[i]);
+    }
   }
   return check.ExitCode();
 }
