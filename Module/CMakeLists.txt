@@ -58,6 +58,7 @@ endforeach ()
 vtk_module_add_module(vtkDeferred::RenderingDeferred
   CLASSES         ${classes}
   SOURCES         ${shader_sources}
+  HEADERS         vtkGBufferChannels.h
   PRIVATE_CLASSES Private/vtkDeferredAmbientOcclusion Private/vtkDeferredFrameGraph
   PRIVATE_HEADERS ${shader_headers} vtkDeferredPassUtilities.h Private/vtkDeferredCompatibility.h)
 # The VTK version differences: one private header (the tests include it too).

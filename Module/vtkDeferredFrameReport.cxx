@@ -1,6 +1,6 @@
 #include "vtkDeferredFrameReport.h"
 
-#include "vtkGBufferPass.h"
+#include "vtkGBufferChannels.h"
 #include "vtkObjectFactory.h"
 
 #include <cstring>
@@ -166,7 +166,7 @@ void vtkDeferredFrameReport::AddForwardProp(const char* description)
 //------------------------------------------------------------------------------
 bool vtkDeferredFrameReport::HasChannel(int channel) const
 {
-  return channel >= 0 && channel < vtkGBufferPass::NUMBER_OF_CHANNELS &&
+  return channel >= 0 && channel < vtkGBufferChannels::NUMBER_OF_CHANNELS &&
     (this->Channels & (1 << channel)) != 0;
 }
 
@@ -243,11 +243,11 @@ void vtkDeferredFrameReport::PrintSelf(ostream& os, vtkIndent indent)
     os << indent << "Drawn forward, no SSAO or blur: " << prop << "\n";
   }
   os << indent << "Channels:";
-  for (int c = 0; c < vtkGBufferPass::NUMBER_OF_CHANNELS; ++c)
+  for (int c = 0; c < vtkGBufferChannels::NUMBER_OF_CHANNELS; ++c)
   {
     if (this->HasChannel(c))
     {
-      os << " " << vtkGBufferPass::GetChannelName(c);
+      os << " " << vtkGBufferChannels::GetName(c);
     }
   }
   os << (this->Channels ? "\n" : " (none)\n");

@@ -330,7 +330,7 @@ bool vtkDeferredLightingPass::RenderLighting(
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   this->Internals->LastWindow = renWin;
   int viewport[4];
-  vtkGBufferPass::GetRenderViewport(s, viewport);
+  vtkDeferredPassUtilities::GetRenderViewport(s, viewport);
   if (!renWin || !gbuffer || gbuffer->GetWidth() != viewport[2] ||
     gbuffer->GetHeight() != viewport[3] || !gbuffer->GetChannelTexture(vtkGBufferPass::MATERIAL) ||
     !gbuffer->GetChannelTexture(vtkGBufferPass::NORMAL) ||

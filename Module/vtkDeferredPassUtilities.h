@@ -4,11 +4,11 @@
 #define vtkDeferredPassUtilities_h
 
 #include "vtkDeferredCompatibility.h" // GL loader
-#include "vtkGBufferPass.h"
 #include "vtkLightsPass.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkOpaquePass.h"
+#include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
@@ -30,9 +30,10 @@
 
 namespace vtkDeferredPassUtilities
 {
-/// Replace the G-buffer a pass holds a reference to. Returns false for
-/// nullptr (passes always need one; the caller warns).
-inline bool SwapGBuffer(vtkObject* owner, vtkGBufferPass*& member, vtkGBufferPass* gbuffer)
+/// Replace the G-buffer (a vtkGBufferPass) a pass holds a reference to.
+/// Returns false for nullptr (passes always need one; the caller warns).
+template <typename GBuffer>
+inline bool SwapGBuffer(vtkObject* owner, GBuffer*& member, GBuffer* gbuffer)
 {
   if (!gbuffer)
   {
@@ -68,6 +69,21 @@ inline vtkSmartPointer<vtkSequencePass> NewLightsAndOpaquePass()
 /// pass reads seven textures; GL 3.2 guarantees 16).
 constexpr int MinimumTextureUnits = 8;
 
+/// The pixel rectangle a render state draws into: its framebuffer's whole
+/// size, or the renderer's tile in the window (origin, size).
+inline void GetRenderViewport(const vtkRenderState* s, int viewport[4])
+{
+  viewport[0] = viewport[1] = viewport[2] = viewport[3] = 0;
+  if (s->GetFrameBuffer())
+  {
+    s->GetFrameBuffer()->GetLastSize(viewport[2], viewport[3]);
+  }
+  else
+  {
+    s->GetRenderer()->GetTiledSizeAndOrigin(viewport + 2, viewport + 3, viewport, viewport + 1);
+  }
+}
+
 /// The OpenGL window and pixel rectangle (GetRenderViewport()) a state
 /// draws into, or nullptr when there is no OpenGL window, the rectangle is
 /// empty, or the window has too few texture units (VTK 9.1 leaves none after
@@ -78,7 +94,7 @@ inline vtkOpenGLRenderWindow* BeginFrame(
 {
   vtkOpenGLRenderWindow* renWin =
     vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
-  vtkGBufferPass::GetRenderViewport(s, viewport);
+  GetRenderViewport(s, viewport);
   vtkTextureUnitManager* units = renWin ? renWin->GetTextureUnitManager() : nullptr;
   const int unitCount = units ? units->GetNumberOfTextureUnits() : 0;
   if (renWin && viewport[2] > 0 && viewport[3] > 0 && unitCount < MinimumTextureUnits)
@@ -126,8 +142,6 @@ inline vtkShaderProgram* ReadyQuad(
   return (quad->Program && quad->Program->GetCompiled()) ? quad->Program : nullptr;
 }
 
-/// Rows 0, 1 and 3 of the G-buffer's projection, as gbReconstructPositionVC()
-/// in vtkGBufferCommon.glsl takes them (uniforms gbProjRow0/1/3).
 /// Rows of a (row-major) projection as uniforms gbProjRow<row>.
 inline void SetProjectionRows(
   vtkShaderProgram* program, vtkMatrix4x4* projection, std::initializer_list<int> rows)
@@ -153,7 +167,11 @@ inline void SetMatrixUniform(vtkShaderProgram* program, const char* name, vtkMat
   program->SetUniformMatrix4x4(name, values);
 }
 
-inline void SetProjectionRows(vtkShaderProgram* program, vtkGBufferPass* gbuffer)
+/// Rows 0, 1 and 3 of the G-buffer's (a vtkGBufferPass) projection, as
+/// gbReconstructPositionVC() in vtkGBufferCommon.glsl takes them (uniforms
+/// gbProjRow0/1/3).
+template <typename GBuffer>
+inline void SetProjectionRows(vtkShaderProgram* program, GBuffer* gbuffer)
 {
   vtkNew<vtkMatrix4x4> projection;
   gbuffer->GetProjectionMatrix(projection);

@@ -1,12 +1,21 @@
 #include "vtkDeferredPropCompositor.h"
 
+#include "vtkActor.h"
+#include "vtkAssemblyNode.h"
+#include "vtkAssemblyPath.h"
+#include "vtkDataSetMapper.h"
+#include "vtkDeferredCompatibility.h" // the composite mapper
 #include "vtkDualDepthPeelingPass.h"
-#include "vtkGBufferPass.h"
+#include "vtkImageSlice.h"
+#include "vtkImageSliceMapper.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpaquePass.h"
+#include "vtkOpenGLPolyDataMapper.h"
 #include "vtkOrderIndependentTranslucentPass.h"
 #include "vtkOverlayPass.h"
+#include "vtkPointGaussianMapper.h"
 #include "vtkProp.h"
 #include "vtkProp3D.h"
 #include "vtkPropCollection.h"
@@ -17,6 +26,8 @@
 #include "vtkVolumetricPass.h"
 #include "vtkWeakPointer.h"
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 class vtkDeferredPropCompositor::vtkInternals
@@ -69,7 +80,7 @@ void vtkDeferredPropCompositor::Split(const vtkRenderState* s, bool holdAll)
   for (int i = 0; i < s->GetPropArrayCount(); ++i)
   {
     vtkProp* prop = s->GetPropArray()[i];
-    if (holdAll || vtkGBufferPass::CanHold(prop))
+    if (holdAll || vtkDeferredPropCompositor::CanHold(prop))
     {
       internals.Held.push_back(prop);
       internals.HeldSince.emplace_back(prop);
@@ -266,4 +277,90 @@ void vtkDeferredPropCompositor::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "HeldProps: " << this->Internals->Held.size() << "\n";
   os << indent << "ForwardProps: " << this->Internals->Forward.size() << "\n";
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredPropCompositor::CanHold(vtkProp* prop)
+{
+  if (prop && !vtkActor::SafeDownCast(prop) && prop->GetNumberOfPaths() > 0 &&
+    (prop->IsA("vtkAssembly") || prop->IsA("vtkPropAssembly")))
+  {
+    // An assembly is held when every part is (VTK draws the parts with the
+    // assembly's keys, each with the whole matrix of its path).
+    bool all = true;
+    int parts = 0;
+    prop->InitPathTraversal();
+    while (vtkAssemblyPath* path = prop->GetNextPath())
+    {
+      vtkProp* part = path->GetLastNode() ? path->GetLastNode()->GetViewProp() : nullptr;
+      all = all && part && part != prop && vtkDeferredPropCompositor::CanHold(part);
+      ++parts;
+    }
+    return all && parts > 0;
+  }
+  if (vtkImageSlice* slice = vtkImageSlice::SafeDownCast(prop))
+  {
+    // VTK draws an image slice as a textured polygon through poly-data
+    // actors of its own, which it gives the slice's keys.
+    return slice->GetMapper() && slice->GetMapper()->IsA("vtkOpenGLImageSliceMapper") &&
+      !slice->HasTranslucentPolygonalGeometry();
+  }
+  vtkActor* actor = vtkActor::SafeDownCast(prop);
+  if (!actor || !actor->GetMapper())
+  {
+    return false;
+  }
+  // Imposter mappers (spheres, sticks) write their own depth and normals
+  // with shaders of their own. A vtkDataSetMapper draws through a poly-data
+  // mapper of its own, VTK's OpenGL one, with the actor's keys, so its
+  // shaders take the G-buffer outputs too.
+  vtkMapper* mapper = actor->GetMapper();
+  if (vtkDataSetMapper::SafeDownCast(mapper) || mapper->IsA("vtkOpenGLGlyph3DMapper") ||
+    mapper->IsA("vtkOpenGLMoleculeMapper"))
+  {
+    return true;
+  }
+  if (vtkPointGaussianMapper* splats = vtkPointGaussianMapper::SafeDownCast(mapper))
+  {
+    // Its helpers are VTK's poly-data mappers. Held where it draws opaque
+    // points or splats: emissive splats add up, and its default Gaussian
+    // splats blend by their alpha, neither of which a G-buffer can hold.
+    const char* code = splats->GetSplatShaderCode();
+    const bool points = splats->GetScaleFactor() == 0.0;
+    return !splats->GetEmissive() && (points || (code && *code)) &&
+      !actor->HasTranslucentPolygonalGeometry();
+  }
+  // The composite mapper draws its blocks through VTK's OpenGL poly-data
+  // mappers, with the actor's keys (see vtkDeferredCompatibility.h).
+  return vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr ||
+    vtkDeferredCompatibility::DrawsBlocksThroughOpenGLMappers(mapper);
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredPropCompositor::GetHeldPropBounds(double bounds[6])
+{
+  vtkDeferredPropCompositor* compositor = this;
+  double all[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  bool found = false;
+  for (int i = 0; i < compositor->GetNumberOfHeldProps(); ++i)
+  {
+    vtkProp* prop = compositor->GetHeldProp(i); // (nullptr: deleted since the frame)
+    const double* b =
+      prop && prop->GetVisibility() && prop->GetUseBounds() ? prop->GetBounds() : nullptr;
+    if (b && vtkMath::AreBoundsInitialized(b) && std::isfinite(b[0]) && std::isfinite(b[1]))
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        all[2 * k] = std::min(all[2 * k], b[2 * k]);
+        all[2 * k + 1] = std::max(all[2 * k + 1], b[2 * k + 1]);
+      }
+      found = true;
+    }
+  }
+  if (found)
+  {
+    std::copy(all, all + 6, bounds);
+  }
+  return found;
 }

@@ -3,7 +3,7 @@
  * @brief   Draws what a G-buffer does not hold: forward, translucent, volume and overlay props.
  *
  * vtkDeferredPropCompositor splits a render state's props into those a
- * G-buffer holds (vtkGBufferPass::CanHold()) and those left to VTK's
+ * G-buffer holds (CanHold()) and those left to VTK's
  * forward path, and draws the latter, and everything that is not opaque
  * geometry, into the framebuffer bound at the time, depth tested against the
  * depth there (the G-buffer's, written by whoever composed the opaque
@@ -37,6 +37,20 @@ public:
   static vtkDeferredPropCompositor* New();
   vtkTypeMacro(vtkDeferredPropCompositor, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * Whether a G-buffer holds the prop: VTK's OpenGL poly-data mappers (and
+   * those that draw through them: composite, data set, glyph, molecule and
+   * opaque point-Gaussian mappers), image slices, and assemblies of such
+   * parts. vtkGBufferPass::CanHold() is this.
+   */
+  static bool CanHold(vtkProp* prop);
+
+  /**
+   * The bounds of the visible held props of the last Split() (deleted ones
+   * skipped); false if there is none.
+   */
+  bool GetHeldPropBounds(double bounds[6]);
 
   /**
    * Sort the state's props into held (by the G-buffer) and forward ones.

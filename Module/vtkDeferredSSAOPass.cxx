@@ -557,7 +557,7 @@ bool vtkDeferredSSAOPass::ApplyToTarget(const vtkRenderState* s, vtkGBufferPass*
 {
   vtkOpenGLClearErrorMacro();
   int viewport[4];
-  vtkGBufferPass::GetRenderViewport(s, viewport);
+  vtkDeferredPassUtilities::GetRenderViewport(s, viewport);
   vtkOpenGLRenderWindow* renWin =
     vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
   if (!renWin || gbuffer->GetWidth() != viewport[2] || gbuffer->GetHeight() != viewport[3])

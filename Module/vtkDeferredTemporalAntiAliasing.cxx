@@ -170,7 +170,7 @@ bool vtkDeferredTemporalAntiAliasing::Resolve(
   vtkOpenGLRenderWindow* renWin =
     vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
   int viewport[4];
-  vtkGBufferPass::GetRenderViewport(s, viewport);
+  vtkDeferredPassUtilities::GetRenderViewport(s, viewport);
   const int w = viewport[2];
   const int h = viewport[3];
   vtkTextureObject* depth = gbuffer ? gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH) : nullptr;

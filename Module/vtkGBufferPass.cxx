@@ -59,12 +59,6 @@
 #include <unordered_map>
 #include <vector>
 
-namespace
-{
-const char* const ChannelNames[vtkGBufferPass::NUMBER_OF_CHANNELS] = { "Albedo", "Normal", "Depth",
-  "Material", "Velocity" };
-}
-
 class vtkGBufferPass::vtkInternals
 {
 public:
@@ -231,7 +225,7 @@ int vtkGBufferPass::GetChannelBit(int channel)
 //------------------------------------------------------------------------------
 const char* vtkGBufferPass::GetChannelName(int channel)
 {
-  return (channel >= 0 && channel < NUMBER_OF_CHANNELS) ? ChannelNames[channel] : "Unknown";
+  return vtkGBufferChannels::GetName(channel);
 }
 
 //------------------------------------------------------------------------------
@@ -610,15 +604,7 @@ bool vtkGBufferPass::FillFromDepth(const vtkRenderState* s, vtkTextureObject* wi
 //------------------------------------------------------------------------------
 void vtkGBufferPass::GetRenderViewport(const vtkRenderState* s, int viewport[4])
 {
-  viewport[0] = viewport[1] = viewport[2] = viewport[3] = 0;
-  if (s->GetFrameBuffer())
-  {
-    s->GetFrameBuffer()->GetLastSize(viewport[2], viewport[3]);
-  }
-  else
-  {
-    s->GetRenderer()->GetTiledSizeAndOrigin(viewport + 2, viewport + 3, viewport, viewport + 1);
-  }
+  vtkDeferredPassUtilities::GetRenderViewport(s, viewport);
 }
 
 //------------------------------------------------------------------------------
@@ -630,87 +616,13 @@ int vtkGBufferPass::RenderNonOpaqueProps(const vtkRenderState* s)
 //------------------------------------------------------------------------------
 bool vtkGBufferPass::CanHold(vtkProp* prop)
 {
-  if (prop && !vtkActor::SafeDownCast(prop) && prop->GetNumberOfPaths() > 0 &&
-    (prop->IsA("vtkAssembly") || prop->IsA("vtkPropAssembly")))
-  {
-    // An assembly is held when every part is (VTK draws the parts with the
-    // assembly's keys, each with the whole matrix of its path).
-    bool all = true;
-    int parts = 0;
-    prop->InitPathTraversal();
-    while (vtkAssemblyPath* path = prop->GetNextPath())
-    {
-      vtkProp* part = path->GetLastNode() ? path->GetLastNode()->GetViewProp() : nullptr;
-      all = all && part && part != prop && vtkGBufferPass::CanHold(part);
-      ++parts;
-    }
-    return all && parts > 0;
-  }
-  if (vtkImageSlice* slice = vtkImageSlice::SafeDownCast(prop))
-  {
-    // VTK draws an image slice as a textured polygon through poly-data
-    // actors of its own, which it gives the slice's keys.
-    return slice->GetMapper() && slice->GetMapper()->IsA("vtkOpenGLImageSliceMapper") &&
-      !slice->HasTranslucentPolygonalGeometry();
-  }
-  vtkActor* actor = vtkActor::SafeDownCast(prop);
-  if (!actor || !actor->GetMapper())
-  {
-    return false;
-  }
-  // Imposter mappers (spheres, sticks) write their own depth and normals
-  // with shaders of their own. A vtkDataSetMapper draws through a poly-data
-  // mapper of its own, VTK's OpenGL one, with the actor's keys, so its
-  // shaders take the G-buffer outputs too.
-  vtkMapper* mapper = actor->GetMapper();
-  if (vtkDataSetMapper::SafeDownCast(mapper) || mapper->IsA("vtkOpenGLGlyph3DMapper") ||
-    mapper->IsA("vtkOpenGLMoleculeMapper"))
-  {
-    return true;
-  }
-  if (vtkPointGaussianMapper* splats = vtkPointGaussianMapper::SafeDownCast(mapper))
-  {
-    // Its helpers are VTK's poly-data mappers. Held where it draws opaque
-    // points or splats: emissive splats add up, and its default Gaussian
-    // splats blend by their alpha, neither of which a G-buffer can hold.
-    const char* code = splats->GetSplatShaderCode();
-    const bool points = splats->GetScaleFactor() == 0.0;
-    return !splats->GetEmissive() && (points || (code && *code)) &&
-      !actor->HasTranslucentPolygonalGeometry();
-  }
-  // The composite mapper draws its blocks through VTK's OpenGL poly-data
-  // mappers, with the actor's keys (see vtkDeferredCompatibility.h).
-  return vtkOpenGLPolyDataMapper::SafeDownCast(mapper) != nullptr ||
-    vtkDeferredCompatibility::DrawsBlocksThroughOpenGLMappers(mapper);
+  return vtkDeferredPropCompositor::CanHold(prop);
 }
 
 //------------------------------------------------------------------------------
 bool vtkGBufferPass::GetHeldPropBounds(double bounds[6])
 {
-  vtkDeferredPropCompositor* compositor = this->Internals->Compositor;
-  double all[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
-    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-  bool found = false;
-  for (int i = 0; i < compositor->GetNumberOfHeldProps(); ++i)
-  {
-    vtkProp* prop = compositor->GetHeldProp(i); // (nullptr: deleted since the frame)
-    const double* b =
-      prop && prop->GetVisibility() && prop->GetUseBounds() ? prop->GetBounds() : nullptr;
-    if (b && vtkMath::AreBoundsInitialized(b) && std::isfinite(b[0]) && std::isfinite(b[1]))
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        all[2 * k] = std::min(all[2 * k], b[2 * k]);
-        all[2 * k + 1] = std::max(all[2 * k + 1], b[2 * k + 1]);
-      }
-      found = true;
-    }
-  }
-  if (found)
-  {
-    std::copy(all, all + 6, bounds);
-  }
-  return found;
+  return this->Internals->Compositor->GetHeldPropBounds(bounds);
 }
 
 //------------------------------------------------------------------------------

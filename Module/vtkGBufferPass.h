@@ -62,6 +62,7 @@
 #ifndef vtkGBufferPass_h
 #define vtkGBufferPass_h
 
+#include "vtkGBufferChannels.h" // for Channel
 #include "vtkOpenGLRenderPass.h"
 #include "vtkRenderingDeferredModule.h" // for export macro
 
@@ -90,12 +91,12 @@ public:
    */
   enum Channel
   {
-    ALBEDO = 0,
-    NORMAL = 1,
-    DEPTH = 2,
-    MATERIAL = 3,
-    VELOCITY = 4,
-    NUMBER_OF_CHANNELS = 5
+    ALBEDO = vtkGBufferChannels::ALBEDO,
+    NORMAL = vtkGBufferChannels::NORMAL,
+    DEPTH = vtkGBufferChannels::DEPTH,
+    MATERIAL = vtkGBufferChannels::MATERIAL,
+    VELOCITY = vtkGBufferChannels::VELOCITY,
+    NUMBER_OF_CHANNELS = vtkGBufferChannels::NUMBER_OF_CHANNELS
   };
 
   /**

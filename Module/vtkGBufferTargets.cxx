@@ -1,7 +1,7 @@
 #include "vtkGBufferTargets.h"
 
 #include "vtkDeferredCompatibility.h" // GL loader
-#include "vtkGBufferPass.h"
+#include "vtkGBufferChannels.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -37,18 +37,18 @@ struct TargetFormat
 // hence RGBA16F for the material (RGBA: RGB16F is not required to be
 // colour-renderable).
 const TargetFormat TargetFormats[vtkGBufferTargets::NUMBER_OF_TARGETS] = {
-  { vtkGBufferPass::ALBEDO, "diffuse", GL_RGBA16, GL_RGBA, GL_UNSIGNED_SHORT, 4, VTK_UNSIGNED_SHORT,
+  { vtkGBufferChannels::ALBEDO, "diffuse", GL_RGBA16, GL_RGBA, GL_UNSIGNED_SHORT, 4, VTK_UNSIGNED_SHORT,
     8, { { 0.f, 0.f, 0.f, 0.f } } },
-  { vtkGBufferPass::ALBEDO, "ambient", GL_RGBA16, GL_RGBA, GL_UNSIGNED_SHORT, 4, VTK_UNSIGNED_SHORT,
+  { vtkGBufferChannels::ALBEDO, "ambient", GL_RGBA16, GL_RGBA, GL_UNSIGNED_SHORT, 4, VTK_UNSIGNED_SHORT,
     8, { { 0.f, 0.f, 0.f, 0.f } } },
   // (0.5, 0.5) decodes to (0,0,1): background and unlit fragments face the camera.
-  { vtkGBufferPass::NORMAL, "normal", GL_RG16, GL_RG, GL_UNSIGNED_SHORT, 2, VTK_UNSIGNED_SHORT, 4,
+  { vtkGBufferChannels::NORMAL, "normal", GL_RG16, GL_RG, GL_UNSIGNED_SHORT, 2, VTK_UNSIGNED_SHORT, 4,
     { { 0.5f, 0.5f, 0.f, 0.f } } },
-  { vtkGBufferPass::DEPTH, "viewDepth", GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, 4,
+  { vtkGBufferChannels::DEPTH, "viewDepth", GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, 4,
     { { 0.f, 0.f, 0.f, 0.f } } },
-  { vtkGBufferPass::MATERIAL, "material", GL_RGBA16F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, 8,
+  { vtkGBufferChannels::MATERIAL, "material", GL_RGBA16F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, 8,
     { { 0.f, 0.f, 0.f, -1.f } } },
-  { vtkGBufferPass::VELOCITY, "velocity", GL_RG32F, GL_RG, GL_FLOAT, 2, VTK_FLOAT, 8,
+  { vtkGBufferChannels::VELOCITY, "velocity", GL_RG32F, GL_RG, GL_FLOAT, 2, VTK_FLOAT, 8,
     { { 0.f, 0.f, 0.f, 0.f } } },
 };
 constexpr int DepthBytesPerPixel = 4; // 32-bit float depth attachment

@@ -78,7 +78,8 @@ public:
 
   double OpacityThreshold = 0.3;
   int Size[2] = { 1, 1 };
-  vtkDeferredMotionTracker* Tracker = nullptr;
+  // The G-buffer's tracker, read only: the volumes were tracked in its frame.
+  const vtkDeferredMotionTracker* Tracker = nullptr;
   int NumberOfMissingTags = 0;
   int NumberOfMovingVolumes = 0;
 
@@ -123,7 +124,7 @@ public:
     program->SetUniformf("gbFrontOpacity", static_cast<float>(this->OpacityThreshold));
     const float size[2] = { static_cast<float>(this->Size[0]), static_cast<float>(this->Size[1]) };
     program->SetUniform2f("gbViewportSize", size);
-    const bool moving = this->Tracker && this->Tracker->Track(prop, true);
+    const bool moving = this->Tracker && this->Tracker->IsPropMoving(prop);
     this->NumberOfMovingVolumes += moving ? 1 : 0;
     // Without a tracker (no velocity asked for) nothing moves: identity.
     float matrix[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };

@@ -2,7 +2,7 @@
 
 #include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkDeferredPassUtilities.h"
-#include "vtkGBufferPass.h"
+#include "vtkDeferredPassUtilities.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLFramebufferObject.h"
@@ -47,7 +47,7 @@ bool vtkMotionBlurSubFrames::Accumulate(const vtkRenderState* s, int subFrames)
   vtkOpenGLRenderWindow* renWin =
     vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
   int viewport[4];
-  vtkGBufferPass::GetRenderViewport(s, viewport);
+  vtkDeferredPassUtilities::GetRenderViewport(s, viewport);
   const int w = viewport[2];
   const int h = viewport[3];
   if (!renWin || w < 1 || h < 1 || subFrames < 2)

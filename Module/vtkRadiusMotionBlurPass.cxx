@@ -155,7 +155,7 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
     if (window)
     {
       int viewport[4];
-      vtkGBufferPass::GetRenderViewport(s, viewport);
+      vtkDeferredPassUtilities::GetRenderViewport(s, viewport);
       vtkOpenGLState::ScopedglEnableDisable savedScissor(window->GetState(), GL_SCISSOR_TEST);
       vtkDeferredPassUtilities::BeginViewport(window, s->GetRenderer(), viewport);
     }
@@ -164,7 +164,7 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   vtkRenderer* ren = s->GetRenderer();
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   int viewport[4];
-  vtkGBufferPass::GetRenderViewport(s, viewport);
+  vtkDeferredPassUtilities::GetRenderViewport(s, viewport);
   const int w = viewport[2];
   const int h = viewport[3];
   vtkGBufferPass* gbuffer = this->GBufferPass;
@@ -254,7 +254,7 @@ bool vtkRadiusMotionBlurPass::BlurFrame(
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   this->Internals->LastWindow = renWin;
   int viewport[4];
-  vtkGBufferPass::GetRenderViewport(s, viewport);
+  vtkDeferredPassUtilities::GetRenderViewport(s, viewport);
   const int w = viewport[2];
   const int h = viewport[3];
   if (!renWin || !gbuffer || w < 1 || h < 1 || gbuffer->GetWidth() != w ||
