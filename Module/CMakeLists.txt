@@ -60,6 +60,7 @@ vtk_module_add_module(vtkDeferred::RenderingDeferred
   SOURCES         ${shader_sources}
   HEADERS         vtkGBufferChannels.h
   PRIVATE_CLASSES Private/vtkDeferredAmbientOcclusion Private/vtkDeferredFrameGraph
+                  Private/vtkGBufferDisplay Private/vtkGBufferMotion
   PRIVATE_HEADERS ${shader_headers} vtkDeferredPassUtilities.h Private/vtkDeferredCompatibility.h)
 # The VTK version differences: one private header (the tests include it too).
 vtk_module_include(vtkDeferred::RenderingDeferred

@@ -4,177 +4,54 @@
 #include "vtkDeferredPassUtilities.h"
 #include "vtkDeferredPropCompositor.h"
 #include "vtkGBufferCodec.h"
-#include "vtkGBufferDeformation.h"
+#include "vtkGBufferDisplay.h"
 #include "vtkGBufferForwardDepth.h"
 #include "vtkGBufferFromDepth.h"
+#include "vtkGBufferMotion.h"
 #include "vtkGBufferShaderInjection.h"
 #include "vtkGBufferTargets.h"
 
-#include "vtkActor.h"
-#include "vtkAssemblyNode.h"
-#include "vtkAssemblyPath.h"
 #include "vtkCamera.h"
-#include "vtkDataSetMapper.h"
 #include "vtkDeferredCompatibility.h" // GL loader
-#include "vtkFloatArray.h"
 #include "vtkImageData.h"
-#include "vtkImageSlice.h"
-#include "vtkImageSliceMapper.h"
-#include "vtkInformation.h"
-#include "vtkLightsPass.h"
-#include "vtkMath.h"
-#include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
-#include "vtkOpaquePass.h"
-#include "vtkOpenGLCamera.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLPolyDataMapper.h"
-#include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
-#include "vtkOpenGLRenderer.h"
 #include "vtkOpenGLState.h"
-#include "vtkPointData.h"
-#include "vtkPointGaussianMapper.h"
-#include "vtkPolyDataMapper.h"
 #include "vtkPropCollection.h"
 #include "vtkProperty.h"
-#include "vtkRenderPassCollection.h"
 #include "vtkRenderState.h"
-#include "vtkSequencePass.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 #include "vtkWeakPointer.h"
 
-#include "vtkGBufferCommon.h"
-#include "vtkGBufferDisplayFS.h"
-
-#include <algorithm>
-#include <cmath>
-#include <cstring>
 #include <set>
 #include <string>
-#include <unordered_map>
-#include <vector>
 
 class vtkGBufferPass::vtkInternals
 {
 public:
   vtkNew<vtkGBufferTargets> Targets;
-  vtkNew<vtkDeferredMotionTracker> Tracker;
   vtkNew<vtkDeferredPropCompositor> Compositor;
   vtkNew<vtkGBufferForwardDepth> ForwardDepth;
-  vtkNew<vtkGBufferDeformation> Deformation;
+  vtkGBufferMotion Motion;
   vtkNew<vtkGBufferFromDepth> FromDepth;
   vtkNew<vtkMatrix4x4> Projection;      // of the last frame, row-major
   vtkNew<vtkMatrix4x4> DrawnProjection; // the same with the jitter
   vtkNew<vtkPropCollection> NoProps;
-  std::unique_ptr<vtkOpenGLQuadHelper> DisplayQuad;
+  vtkGBufferDisplay Display;
   vtkSmartPointer<vtkSequencePass> DefaultGeometryPass;
   double ClippingRange[2] = { 0.0, 1.0 };
   bool WarnedEmptyViewport = false;
   bool WarnedTargets = false;
   std::set<std::string> WarnedMissingTags;
   vtkWeakPointer<vtkWindow> LastWindow; // the window it last drew in
-  // The held props by their property keys, while they draw (TrackedProp).
-  std::unordered_map<vtkInformation*, vtkProp*> PropsByKeys;
-
-  // What a draw is tracked as. VTK draws some props through an actor of its
-  // own that carries the prop's keys and matrix (a vtkLODActor's device
-  // actor, an image slice's textured polygon): that actor is tracked as the
-  // prop, whose matrices were recorded from its first frame on (the actor
-  // itself is looked at only on frames with velocity, so its first moving
-  // frame would have no previous matrix). An assembly's parts have entries
-  // of their own, with their paths' matrices.
-  vtkProp* TrackedProp(vtkProp* drawn) const
-  {
-    auto it = drawn ? this->PropsByKeys.find(drawn->GetPropertyKeys()) : this->PropsByKeys.end();
-    if (it == this->PropsByKeys.end() || it->second == drawn || this->Tracker->IsPropTracked(drawn))
-    {
-      return drawn;
-    }
-    vtkProp3D* drawn3D = vtkProp3D::SafeDownCast(drawn);
-    vtkProp3D* held3D = vtkProp3D::SafeDownCast(it->second);
-    if (!drawn3D || !held3D)
-    {
-      return drawn;
-    }
-    const double* a = drawn3D->GetMatrix()->GetData();
-    const double* b = held3D->GetMatrix()->GetData();
-    return std::equal(a, a + 16, b) ? it->second : drawn;
-  }
-
   vtkInternals() { this->DefaultGeometryPass = vtkDeferredPassUtilities::NewLightsAndOpaquePass(); }
 };
-
-namespace
-{
-// Whether a mapper is VTK's plain poly-data mapper, whose vertices are its
-// input's points one to one (deforming data is followed through them).
-bool IsDeformable(vtkAbstractMapper* mapper)
-{
-  return mapper && !strcmp(mapper->GetClassName(), "vtkOpenGLPolyDataMapper");
-}
-
-// The mapper of an actor IsDeformable() takes, or nullptr: its own, or the
-// poly-data mapper a vtkDataSetMapper draws through (made at its first
-// render). Its input brought up to date, as the render would.
-vtkPolyDataMapper* DeformableMapper(vtkProp* prop)
-{
-  vtkActor* actor = vtkActor::SafeDownCast(prop);
-  vtkMapper* mapper = actor ? actor->GetMapper() : nullptr;
-  vtkDataSetMapper* dataSet = vtkDataSetMapper::SafeDownCast(mapper);
-  if (dataSet)
-  {
-    mapper = dataSet->GetPolyDataMapper();
-  }
-  if (!IsDeformable(mapper))
-  {
-    return nullptr;
-  }
-  if (dataSet)
-  {
-    dataSet->Update(); // the data set (its surface is taken from it at the render)
-  }
-  mapper->Update();
-  return static_cast<vtkPolyDataMapper*>(mapper);
-}
-
-// The very view and projection matrices VTK's mappers use (row-major; VTK
-// hands them transposed for GL).
-void CameraMatrices(vtkRenderer* ren, vtkMatrix4x4* view, vtkMatrix4x4* projection)
-{
-  vtkOpenGLCamera* camera = vtkOpenGLCamera::SafeDownCast(ren->GetActiveCamera());
-  vtkMatrix4x4* wcvc = nullptr;
-  vtkMatrix3x3* normalMatrix = nullptr;
-  vtkMatrix4x4* vcdc = nullptr;
-  vtkMatrix4x4* wcdc = nullptr;
-  camera->GetKeyMatrices(ren, wcvc, normalMatrix, vcdc, wcdc);
-  vtkMatrix4x4::Transpose(wcvc, view);
-  vtkMatrix4x4::Transpose(vcdc, projection);
-}
-
-// The projection with a sub-pixel jitter (pixels) of a width x height
-// image: normalized device x and y move by 2 jitter / size, so rows 0 and 1
-// gain that times row 3 (w).
-void JitteredProjection(
-  vtkMatrix4x4* projection, const double jitter[2], int width, int height, vtkMatrix4x4* jittered)
-{
-  jittered->DeepCopy(projection);
-  for (int column = 0; column < 4; ++column)
-  {
-    const double w = projection->GetElement(3, column);
-    for (int row = 0; row < 2; ++row)
-    {
-      jittered->SetElement(row, column,
-        projection->GetElement(row, column) +
-          2.0 * jitter[row] / std::max(row == 0 ? width : height, 1) * w);
-    }
-  }
-}
-}
 
 vtkStandardNewMacro(vtkGBufferPass);
 
@@ -287,13 +164,13 @@ void vtkGBufferPass::SetDelegatePass(vtkRenderPass* delegatePass)
 //------------------------------------------------------------------------------
 vtkDeferredMotionTracker* vtkGBufferPass::GetMotionTracker()
 {
-  return this->Internals->Tracker;
+  return this->Internals->Motion.GetTracker();
 }
 
 //------------------------------------------------------------------------------
 bool vtkGBufferPass::GetMotionDetected()
 {
-  return this->Internals->Tracker->GetMotionDetected();
+  return this->Internals->Motion.GetTracker()->GetMotionDetected();
 }
 
 //------------------------------------------------------------------------------
@@ -312,77 +189,25 @@ int vtkGBufferPass::GetAllocatedChannels() const
 //------------------------------------------------------------------------------
 bool vtkGBufferPass::PredictMotion(const vtkRenderState* s)
 {
-  vtkNew<vtkMatrix4x4> view;
-  vtkNew<vtkMatrix4x4> projection;
-  CameraMatrices(s->GetRenderer(), view, projection);
-  if (this->Internals->Tracker->PredictMotion(
-        view, projection, s->GetPropArray(), s->GetPropArrayCount()))
-  {
-    return true;
-  }
-  // Deforming data: points that changed (brought up to date first, as the
-  // render would).
-  for (int i = 0; this->FollowDeformation && i < s->GetPropArrayCount(); ++i)
-  {
-    vtkPolyDataMapper* mapper =
-      s->GetPropArray()[i]->GetVisibility() ? DeformableMapper(s->GetPropArray()[i]) : nullptr;
-    if (mapper)
-    {
-      if (this->Internals->Deformation->Changed(mapper, mapper->GetInput()))
-      {
-        return true;
-      }
-    }
-  }
-  return false;
+  return this->Internals->Motion.PredictMotion(s, this->FollowDeformation);
 }
 
 //------------------------------------------------------------------------------
 int vtkGBufferPass::GetNumberOfFollowedMappers() const
 {
-  return this->Internals->Deformation->GetNumberOfMappers();
-}
-
-//------------------------------------------------------------------------------
-void vtkGBufferPass::TrackDeformation(const vtkRenderState* s)
-{
-  vtkInternals& internals = *this->Internals;
-  if (!this->FollowDeformation && !(this->Channels & (1 << VELOCITY)))
-  {
-    if (internals.Deformation->GetNumberOfMappers() > 0)
-    {
-      internals.Deformation->Clear(s->GetRenderer()->GetRenderWindow());
-    }
-    return;
-  }
-  const vtkTypeUInt64 frame = internals.Tracker->GetFrameCount();
-  for (int i = 0; i < s->GetPropArrayCount(); ++i)
-  {
-    vtkPolyDataMapper* mapper =
-      s->GetPropArray()[i]->GetVisibility() ? DeformableMapper(s->GetPropArray()[i]) : nullptr;
-    if (mapper)
-    {
-      internals.Deformation->Update(mapper, mapper->GetInput(), frame);
-    }
-  }
-  internals.Deformation->EndFrame(frame);
+  return this->Internals->Motion.GetNumberOfFollowedMappers();
 }
 
 //------------------------------------------------------------------------------
 void vtkGBufferPass::TrackFrame(const vtkRenderState* s)
 {
-  vtkNew<vtkMatrix4x4> view;
-  vtkNew<vtkMatrix4x4> projection;
-  CameraMatrices(s->GetRenderer(), view, projection);
-  vtkDeferredMotionTracker* tracker = this->Internals->Tracker;
-  tracker->BeginFrame(view, projection);
-  for (int i = 0; i < s->GetPropArrayCount(); ++i)
-  {
-    tracker->Track(s->GetPropArray()[i], true);
-    tracker->TrackParts(s->GetPropArray()[i]); // an assembly's parts, with their paths
-  }
-  tracker->EndFrame(true); // the parts mappers draw were not looked at
-  this->TrackDeformation(s);
+  this->Internals->Motion.TrackFrame(s, this->FollowsPoints());
+}
+
+//------------------------------------------------------------------------------
+bool vtkGBufferPass::FollowsPoints() const
+{
+  return this->FollowDeformation || (this->Channels & (1 << VELOCITY));
 }
 
 //------------------------------------------------------------------------------
@@ -394,8 +219,7 @@ void vtkGBufferPass::RepeatLastMotion()
 //------------------------------------------------------------------------------
 void vtkGBufferPass::MarkStaticFrame()
 {
-  this->Internals->Tracker->MarkStaticFrame();
-  this->Internals->Deformation->MarkStaticFrame(this->Internals->Tracker->GetFrameCount());
+  this->Internals->Motion.MarkStaticFrame();
 }
 
 //------------------------------------------------------------------------------
@@ -439,28 +263,9 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
   }
   vtkNew<vtkMatrix4x4> view;
   this->BeginCamera(ren, view);
-  vtkDeferredMotionTracker* tracker = internals.Tracker;
-  const bool repeat = this->RepeatMotion && tracker->GetFrameCount() > 0;
+  const bool repeat = this->RepeatMotion && internals.Motion.GetTracker()->GetFrameCount() > 0;
   this->RepeatMotion = false;
-  if (!repeat)
-  {
-    tracker->BeginFrame(view, internals.Projection);
-  }
-  // (Repeating: the tracker stays in last frame, whose entries the draws
-  // find already computed, with last frame's motion.)
-  // Every prop of the frame is tracked, whether or not velocity is written
-  // this frame: velocity is left out on static frames, and the first moving
-  // frame after them still needs last frame's matrices (the draws below
-  // find their entry already computed).
-  for (int i = 0; i < s->GetPropArrayCount(); ++i)
-  {
-    tracker->Track(s->GetPropArray()[i], true);
-    tracker->TrackParts(s->GetPropArray()[i]); // an assembly's parts, with their paths
-  }
-  if (!repeat)
-  {
-    this->TrackDeformation(s);
-  }
+  internals.Motion.BeginFrame(s, view, internals.Projection, repeat, this->FollowsPoints());
   // (The targets' framebuffer is bound, from above.)
 
   {
@@ -481,14 +286,8 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
   }
   ostate->PopFramebufferBindings();
 
-  // Props not drawn this frame (removed, hidden, deleted) leave the tracker.
-  // Without velocity, what the mappers draw is not looked at: the parts of
-  // assemblies and the actors LOD props draw keep last frame's entry, as on
-  // a static frame, so the next frame with velocity still finds them.
-  if (!repeat)
-  {
-    tracker->EndFrame(internals.Targets->GetAttachment(vtkGBufferTargets::VELOCITY) < 0);
-  }
+  internals.Motion.EndFrame(
+    repeat, internals.Targets->GetAttachment(vtkGBufferTargets::VELOCITY) < 0);
 
   if (this->DisplayEnabled)
   {
@@ -534,9 +333,9 @@ void vtkGBufferPass::BeginCamera(vtkRenderer* ren, vtkMatrix4x4* view)
   // moves normalized device x and y by 2 jitter / size.
   vtkInternals& internals = *this->Internals;
   ++this->FrameCount;
-  CameraMatrices(ren, view, internals.Projection);
+  vtkGBufferMotion::CameraMatrices(ren, view, internals.Projection);
   ren->GetActiveCamera()->GetClippingRange(internals.ClippingRange);
-  JitteredProjection(
+  vtkGBufferMotion::JitteredProjection(
     internals.Projection, this->Jitter, this->Size[0], this->Size[1], internals.DrawnProjection);
 }
 
@@ -578,7 +377,7 @@ bool vtkGBufferPass::FillFromDepth(const vtkRenderState* s, vtkTextureObject* wi
   // with the jitter, if any (SetJitter()); velocity leaves it out.
   vtkNew<vtkMatrix4x4> view;
   this->BeginCamera(ren, view);
-  vtkDeferredMotionTracker* tracker = internals.Tracker;
+  vtkDeferredMotionTracker* tracker = internals.Motion.GetTracker();
   tracker->BeginFrame(view, internals.Projection);
   tracker->EndFrame();
   vtkNew<vtkMatrix4x4> viewToLastClip;
@@ -652,17 +451,9 @@ void vtkGBufferPass::RenderGeometry(const vtkRenderState* s)
   vtkRenderPass* geometryPass =
     this->DelegatePass ? this->DelegatePass : internals.DefaultGeometryPass.Get();
   this->PreRender(&state);
-  internals.PropsByKeys.clear();
-  for (int i = 0; i < state.GetPropArrayCount(); ++i)
-  {
-    vtkProp* prop = state.GetPropArray()[i];
-    if (prop->GetPropertyKeys())
-    {
-      internals.PropsByKeys[prop->GetPropertyKeys()] = prop;
-    }
-  }
+  internals.Motion.IndexHeldProps(state.GetPropArray(), state.GetPropArrayCount());
   geometryPass->Render(&state);
-  internals.PropsByKeys.clear();
+  internals.Motion.ClearHeldProps();
   this->PostRender(&state);
   this->NumberOfRenderedProps += geometryPass->GetNumberOfRenderedProps();
   // The forward props' depth, so that the effects see them as solid.
@@ -678,39 +469,12 @@ void vtkGBufferPass::RenderDisplay(const vtkRenderState* s, int x, int y)
   vtkOpenGLRenderWindow* renWin = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow());
 
   const int viewport[4] = { x, y, this->Size[0], this->Size[1] };
-  vtkDeferredPassUtilities::BeginViewport(renWin, ren, viewport);
-
-  std::string fs; // the source is needed only to build the program
-  if (!internals.DisplayQuad)
-  {
-    fs = vtkGBufferDisplayFS;
-    vtkShaderProgram::Substitute(fs, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
-  }
-  vtkShaderProgram* program =
-    vtkDeferredPassUtilities::ReadyQuad(internals.DisplayQuad, renWin, fs);
-  if (!program)
+  if (!internals.Display.Render(renWin, ren, viewport, internals.Targets, this->DisplayChannel,
+        internals.ClippingRange, this->VelocityDisplayScale))
   {
     vtkErrorMacro("Could not build the G-buffer display shader.");
     return;
   }
-
-  // The channel's first target holds what the display shows.
-  vtkTextureObject* channelTexture =
-    internals.Targets->GetTexture(vtkGBufferTargets::GetFirstTarget(this->DisplayChannel));
-  vtkTextureObject* depth = internals.Targets->GetDepthTexture();
-  depth->Activate();
-  channelTexture->Activate();
-  program->SetUniformi("gbDepthTexture", depth->GetTextureUnit());
-  program->SetUniformi("gbChannelTexture", channelTexture->GetTextureUnit());
-  program->SetUniformi("gbDisplayMode", this->DisplayChannel);
-  const float depthRange[2] = { static_cast<float>(internals.ClippingRange[0]),
-    static_cast<float>(internals.ClippingRange[1]) };
-  program->SetUniform2f("gbDepthRange", depthRange);
-  program->SetUniformf("gbVelocityScale", static_cast<float>(this->VelocityDisplayScale));
-
-  vtkDeferredPassUtilities::RenderWithDepth(renWin, internals.DisplayQuad.get());
-  channelTexture->Deactivate();
-  depth->Deactivate();
 
   // What the G-buffer does not hold is drawn by VTK, depth tested against it.
   this->NumberOfRenderedProps += internals.Compositor->RenderForwardOpaque(s);
@@ -754,7 +518,7 @@ bool vtkGBufferPass::PostReplaceShaderValues(std::string& vertexShader, std::str
   }
   vtkActor* actor = vtkActor::SafeDownCast(prop);
   const bool prelit = actor && actor->GetProperty()->GetInterpolation() == VTK_PBR;
-  const bool deformable = IsDeformable(mapper);
+  const bool deformable = vtkGBufferMotion::IsDeformable(mapper);
   int attachments[vtkGBufferTargets::NUMBER_OF_TARGETS];
   for (int t = 0; t < vtkGBufferTargets::NUMBER_OF_TARGETS; ++t)
   {
@@ -798,44 +562,13 @@ bool vtkGBufferPass::SetShaderParameters(vtkShaderProgram* program, vtkAbstractM
   if (program->IsUniformUsed("gbClipToVC"))
   {
     vtkNew<vtkMatrix4x4> clipToVC;
-    internals.Tracker->GetProjectionMatrix(clipToVC);
+    internals.Motion.GetTracker()->GetProjectionMatrix(clipToVC);
     clipToVC->Invert();
     vtkDeferredPassUtilities::SetMatrixUniform(program, "gbClipToVC", clipToVC);
   }
   if (program->IsUniformUsed("gbPrevVCToClip"))
   {
-    prop = internals.TrackedProp(prop);
-    bool moving = internals.Tracker->Track(prop, false);
-    if (program->IsUniformUsed("gbDeforming"))
-    {
-      // Deforming data: velocity from each point's last position; a new
-      // topology gets none this frame.
-      vtkPolyDataMapper* polyMapper = static_cast<vtkPolyDataMapper*>(mapper);
-      const int state = internals.Deformation->Update(
-        polyMapper, polyMapper->GetInput(), internals.Tracker->GetFrameCount());
-      bool deformed = false;
-      if (state == vtkGBufferDeformation::DEFORMED)
-      {
-        // Last frame's model to clip: (its view to clip of this frame's view
-        // coordinates) x view x model.
-        vtkNew<vtkMatrix4x4> previous, view, toClip;
-        internals.Tracker->GetPreviousViewToClip(prop, previous);
-        internals.Tracker->GetViewMatrix(view);
-        vtkMatrix4x4::Multiply4x4(previous, view, toClip);
-        if (vtkProp3D* prop3D = vtkProp3D::SafeDownCast(prop))
-        {
-          vtkMatrix4x4::Multiply4x4(toClip, prop3D->GetMatrix(), toClip);
-        }
-        deformed = internals.Deformation->Bind(polyMapper, program, VAO, toClip);
-      }
-      program->SetUniformi("gbDeforming", deformed ? 1 : 0);
-      moving = deformed || (moving && state != vtkGBufferDeformation::TOPOLOGY_CHANGED);
-    }
-    this->NumberOfMovingDraws += moving ? 1 : 0;
-    float matrix[16];
-    internals.Tracker->GetPreviousViewToClip(prop, matrix);
-    program->SetUniformMatrix4x4("gbPrevVCToClip", matrix);
-    program->SetUniformi("gbMoving", moving ? 1 : 0);
+    this->NumberOfMovingDraws += internals.Motion.SetDrawUniforms(program, mapper, prop, VAO);
   }
   return true;
 }
@@ -858,12 +591,8 @@ void vtkGBufferPass::ReleaseGraphicsResources(vtkWindow* w)
   internals.Compositor->ReleaseGraphicsResources(w);
   internals.ForwardDepth->ReleaseGraphicsResources(w);
   internals.FromDepth->ReleaseGraphicsResources(w);
-  internals.Deformation->ReleaseGraphicsResources(w);
-  if (internals.DisplayQuad)
-  {
-    internals.DisplayQuad->ReleaseGraphicsResources(w);
-    internals.DisplayQuad.reset();
-  }
+  internals.Motion.ReleaseGraphicsResources(w);
+  internals.Display.ReleaseGraphicsResources(w);
   internals.Targets->ReleaseGraphicsResources(w);
 }
 
@@ -901,19 +630,6 @@ void vtkGBufferPass::ReconstructViewPosition(
 }
 
 //------------------------------------------------------------------------------
-namespace
-{
-vtkSmartPointer<vtkFloatArray> NewArray(const char* name, int components, vtkIdType tuples)
-{
-  auto array = vtkSmartPointer<vtkFloatArray>::New();
-  array->SetName(name);
-  array->SetNumberOfComponents(components);
-  array->SetNumberOfTuples(tuples);
-  return array;
-}
-}
-
-//------------------------------------------------------------------------------
 bool vtkGBufferPass::ReadChannel(int channel, vtkImageData* output)
 {
   if (!output)
@@ -946,108 +662,16 @@ bool vtkGBufferPass::ReadChannel(int channel, vtkImageData* output)
     return false;
   }
   renWin->MakeCurrent();
-
-  const int w = this->Size[0];
-  const vtkIdType n = static_cast<vtkIdType>(w) * this->Size[1];
-  output->Initialize();
-  output->SetDimensions(w, this->Size[1], 1);
-  vtkPointData* pd = output->GetPointData();
-  auto read = [&](int target, int components) { return targets->Read(target, components); };
-
-  switch (channel)
-  {
-    case ALBEDO:
-    {
-      const std::vector<float> diffuse = read(vtkGBufferTargets::DIFFUSE, 4);
-      const std::vector<float> ambient = read(vtkGBufferTargets::AMBIENT, 4);
-      auto albedo = NewArray("Albedo", 3, n);
-      auto amb = NewArray("Ambient", 3, n);
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        albedo->SetTypedTuple(i, &diffuse[4 * i]);
-        amb->SetTypedTuple(i, &ambient[4 * i]);
-      }
-      pd->SetScalars(albedo);
-      pd->AddArray(amb);
-      break;
-    }
-    case NORMAL:
-    {
-      const std::vector<float> encoded = read(vtkGBufferTargets::NORMAL, 2);
-      auto normals = NewArray("Normal", 3, n);
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        const double e[2] = { encoded[2 * i], encoded[2 * i + 1] };
-        double v[3];
-        vtkGBufferCodec::DecodeNormal(e, v);
-        normals->SetTuple(i, v);
-      }
-      pd->SetScalars(normals);
-      break;
-    }
-    case DEPTH:
-    {
-      const std::vector<float> viewDepth = read(vtkGBufferTargets::VIEW_DEPTH, 1);
-      const std::vector<float> windowDepth = targets->ReadDepth();
-      auto depthArray = NewArray("Depth", 1, n);
-      auto windowArray = NewArray("WindowDepth", 1, n);
-      auto positions = NewArray("Position", 3, n);
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        const bool covered = windowDepth[i] < 1.f;
-        double p[3] = { 0.0, 0.0, 0.0 };
-        if (covered)
-        {
-          this->ReconstructViewPosition((i % w) + 0.5, (i / w) + 0.5, viewDepth[i], p);
-        }
-        depthArray->SetValue(i, covered ? viewDepth[i] : 0.f);
-        windowArray->SetValue(i, windowDepth[i]);
-        positions->SetTuple(i, p);
-      }
-      pd->SetScalars(depthArray);
-      pd->AddArray(windowArray);
-      pd->AddArray(positions);
-      break;
-    }
-    case MATERIAL:
-    {
-      const std::vector<float> material = read(vtkGBufferTargets::MATERIAL, 4);
-      auto specular = NewArray("SpecularColor", 3, n);
-      auto power = NewArray("SpecularPower", 1, n);
-      auto lighting = NewArray("Lighting", 1, n);
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        // C++ twin of the markers of gbIsOccludable() in vtkGBufferCommon.glsl.
-        const float a = material[4 * i + 3];
-        specular->SetTypedTuple(i, &material[4 * i]);
-        power->SetValue(i, a >= 0.f ? a : 0.f);
-        lighting->SetValue(i, a >= 0.f ? 1.f : (a > -1.5f ? 0.f : (a > -2.5f ? 2.f : 3.f)));
-      }
-      pd->SetScalars(specular);
-      pd->AddArray(power);
-      pd->AddArray(lighting);
-      break;
-    }
-    default:
-    {
-      const std::vector<float> velocity = read(vtkGBufferTargets::VELOCITY, 2);
-      auto array = NewArray("Velocity", 2, n);
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        array->SetTypedTuple(i, &velocity[2 * i]);
-      }
-      pd->SetScalars(array);
-      break;
-    }
-  }
+  const bool read = targets->ReadChannel(
+    channel, this->Size[0], this->Size[1], this->Internals->DrawnProjection->GetData(), output);
   vtkOpenGLCheckErrorMacro("failed after vtkGBufferPass::ReadChannel");
-  return true;
+  return read;
 }
 
 //------------------------------------------------------------------------------
 void vtkGBufferPass::GetViewMatrix(vtkMatrix4x4* m) const
 {
-  this->Internals->Tracker->GetViewMatrix(m);
+  this->Internals->Motion.GetTracker()->GetViewMatrix(m);
 }
 
 void vtkGBufferPass::GetProjectionMatrix(vtkMatrix4x4* m) const
@@ -1057,24 +681,24 @@ void vtkGBufferPass::GetProjectionMatrix(vtkMatrix4x4* m) const
 
 void vtkGBufferPass::GetPreviousViewMatrix(vtkMatrix4x4* m) const
 {
-  this->Internals->Tracker->GetPreviousViewMatrix(m);
+  this->Internals->Motion.GetTracker()->GetPreviousViewMatrix(m);
 }
 
 void vtkGBufferPass::GetPreviousProjectionMatrix(vtkMatrix4x4* m) const
 {
-  this->Internals->Tracker->GetPreviousProjectionMatrix(m);
+  this->Internals->Motion.GetTracker()->GetPreviousProjectionMatrix(m);
 }
 
 //------------------------------------------------------------------------------
 int vtkGBufferPass::GetNumberOfTrackedProps() const
 {
-  return this->Internals->Tracker->GetNumberOfTrackedProps();
+  return this->Internals->Motion.GetTracker()->GetNumberOfTrackedProps();
 }
 
 //------------------------------------------------------------------------------
 bool vtkGBufferPass::IsPropTracked(vtkProp* prop) const
 {
-  return this->Internals->Tracker->IsPropTracked(prop);
+  return this->Internals->Motion.GetTracker()->IsPropTracked(prop);
 }
 
 //------------------------------------------------------------------------------
@@ -1099,7 +723,7 @@ void vtkGBufferPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AllocatedBytes: " << this->GetAllocatedBytes() << "\n";
   os << indent << "NumberOfInjectionFailures: " << this->NumberOfInjectionFailures << "\n";
   os << indent << "MotionTracker:\n";
-  this->Internals->Tracker->PrintSelf(os, indent.GetNextIndent());
+  this->Internals->Motion.GetTracker()->PrintSelf(os, indent.GetNextIndent());
   os << indent << "DelegatePass: ";
   if (this->DelegatePass)
   {

@@ -465,8 +465,8 @@ protected:
   // volumes and overlays.
   void RenderDisplay(const vtkRenderState* s, int x, int y);
 
-  // Copy the points of deforming data (vtkGBufferDeformation) for this frame.
-  void TrackDeformation(const vtkRenderState* s);
+  // Deforming points are followed (asked for, or velocity is written).
+  bool FollowsPoints() const;
 
   // Make the targets exist at the size and bind them (false, size 0 and one
   // warning when they cannot be made); then this frame's camera matrices.

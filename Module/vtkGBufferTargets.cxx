@@ -1,11 +1,15 @@
 #include "vtkGBufferTargets.h"
 
 #include "vtkDeferredCompatibility.h" // GL loader
+#include "vtkFloatArray.h"
 #include "vtkGBufferChannels.h"
+#include "vtkGBufferCodec.h"
+#include "vtkImageData.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
+#include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 #include "vtkWeakPointer.h"
@@ -37,13 +41,13 @@ struct TargetFormat
 // hence RGBA16F for the material (RGBA: RGB16F is not required to be
 // colour-renderable).
 const TargetFormat TargetFormats[vtkGBufferTargets::NUMBER_OF_TARGETS] = {
-  { vtkGBufferChannels::ALBEDO, "diffuse", GL_RGBA16, GL_RGBA, GL_UNSIGNED_SHORT, 4, VTK_UNSIGNED_SHORT,
-    8, { { 0.f, 0.f, 0.f, 0.f } } },
-  { vtkGBufferChannels::ALBEDO, "ambient", GL_RGBA16, GL_RGBA, GL_UNSIGNED_SHORT, 4, VTK_UNSIGNED_SHORT,
-    8, { { 0.f, 0.f, 0.f, 0.f } } },
+  { vtkGBufferChannels::ALBEDO, "diffuse", GL_RGBA16, GL_RGBA, GL_UNSIGNED_SHORT, 4,
+    VTK_UNSIGNED_SHORT, 8, { { 0.f, 0.f, 0.f, 0.f } } },
+  { vtkGBufferChannels::ALBEDO, "ambient", GL_RGBA16, GL_RGBA, GL_UNSIGNED_SHORT, 4,
+    VTK_UNSIGNED_SHORT, 8, { { 0.f, 0.f, 0.f, 0.f } } },
   // (0.5, 0.5) decodes to (0,0,1): background and unlit fragments face the camera.
-  { vtkGBufferChannels::NORMAL, "normal", GL_RG16, GL_RG, GL_UNSIGNED_SHORT, 2, VTK_UNSIGNED_SHORT, 4,
-    { { 0.5f, 0.5f, 0.f, 0.f } } },
+  { vtkGBufferChannels::NORMAL, "normal", GL_RG16, GL_RG, GL_UNSIGNED_SHORT, 2, VTK_UNSIGNED_SHORT,
+    4, { { 0.5f, 0.5f, 0.f, 0.f } } },
   { vtkGBufferChannels::DEPTH, "viewDepth", GL_R32F, GL_RED, GL_FLOAT, 1, VTK_FLOAT, 4,
     { { 0.f, 0.f, 0.f, 0.f } } },
   { vtkGBufferChannels::MATERIAL, "material", GL_RGBA16F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT, 8,
@@ -403,4 +407,119 @@ void vtkGBufferTargets::PrintSelf(ostream& os, vtkIndent indent)
     }
   }
   os << "\n" << indent << "AllocatedBytes: " << this->GetAllocatedBytes() << "\n";
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+vtkSmartPointer<vtkFloatArray> NewArray(const char* name, int components, vtkIdType tuples)
+{
+  auto array = vtkSmartPointer<vtkFloatArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(tuples);
+  return array;
+}
+}
+
+//------------------------------------------------------------------------------
+bool vtkGBufferTargets::ReadChannel(
+  int channel, int width, int height, const double drawnProjection[16], vtkImageData* output)
+{
+
+  const int w = width;
+  const vtkIdType n = static_cast<vtkIdType>(w) * height;
+  output->Initialize();
+  output->SetDimensions(w, height, 1);
+  vtkPointData* pd = output->GetPointData();
+  auto read = [&](int target, int components) { return this->Read(target, components); };
+
+  switch (channel)
+  {
+    case vtkGBufferChannels::ALBEDO:
+    {
+      const std::vector<float> diffuse = read(vtkGBufferTargets::DIFFUSE, 4);
+      const std::vector<float> ambient = read(vtkGBufferTargets::AMBIENT, 4);
+      auto albedo = NewArray("Albedo", 3, n);
+      auto amb = NewArray("Ambient", 3, n);
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        albedo->SetTypedTuple(i, &diffuse[4 * i]);
+        amb->SetTypedTuple(i, &ambient[4 * i]);
+      }
+      pd->SetScalars(albedo);
+      pd->AddArray(amb);
+      break;
+    }
+    case vtkGBufferChannels::NORMAL:
+    {
+      const std::vector<float> encoded = read(vtkGBufferTargets::NORMAL, 2);
+      auto normals = NewArray("Normal", 3, n);
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        const double e[2] = { encoded[2 * i], encoded[2 * i + 1] };
+        double v[3];
+        vtkGBufferCodec::DecodeNormal(e, v);
+        normals->SetTuple(i, v);
+      }
+      pd->SetScalars(normals);
+      break;
+    }
+    case vtkGBufferChannels::DEPTH:
+    {
+      const std::vector<float> viewDepth = read(vtkGBufferTargets::VIEW_DEPTH, 1);
+      const std::vector<float> windowDepth = this->ReadDepth();
+      auto depthArray = NewArray("Depth", 1, n);
+      auto windowArray = NewArray("WindowDepth", 1, n);
+      auto positions = NewArray("Position", 3, n);
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        const bool covered = windowDepth[i] < 1.f;
+        double p[3] = { 0.0, 0.0, 0.0 };
+        if (covered)
+        {
+          vtkGBufferCodec::ReconstructViewPosition(
+            drawnProjection, w, height, (i % w) + 0.5, (i / w) + 0.5, viewDepth[i], p);
+        }
+        depthArray->SetValue(i, covered ? viewDepth[i] : 0.f);
+        windowArray->SetValue(i, windowDepth[i]);
+        positions->SetTuple(i, p);
+      }
+      pd->SetScalars(depthArray);
+      pd->AddArray(windowArray);
+      pd->AddArray(positions);
+      break;
+    }
+    case vtkGBufferChannels::MATERIAL:
+    {
+      const std::vector<float> material = read(vtkGBufferTargets::MATERIAL, 4);
+      auto specular = NewArray("SpecularColor", 3, n);
+      auto power = NewArray("SpecularPower", 1, n);
+      auto lighting = NewArray("Lighting", 1, n);
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        // C++ twin of the markers of gbIsOccludable() in vtkGBufferCommon.glsl.
+        const float a = material[4 * i + 3];
+        specular->SetTypedTuple(i, &material[4 * i]);
+        power->SetValue(i, a >= 0.f ? a : 0.f);
+        lighting->SetValue(i, a >= 0.f ? 1.f : (a > -1.5f ? 0.f : (a > -2.5f ? 2.f : 3.f)));
+      }
+      pd->SetScalars(specular);
+      pd->AddArray(power);
+      pd->AddArray(lighting);
+      break;
+    }
+    default:
+    {
+      const std::vector<float> velocity = read(vtkGBufferTargets::VELOCITY, 2);
+      auto array = NewArray("Velocity", 2, n);
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        array->SetTypedTuple(i, &velocity[2 * i]);
+      }
+      pd->SetScalars(array);
+      break;
+    }
+  }
+  return true;
 }

@@ -22,6 +22,7 @@
 #include <utility> // for std::pair
 #include <vector>  // for std::vector
 
+class vtkImageData;
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
 class vtkTextureObject;
@@ -111,6 +112,15 @@ public:
    */
   std::vector<float> Read(int target, int components);
   std::vector<float> ReadDepth();
+
+  /**
+   * Read a channel (vtkGBufferChannels) of a width x height frame into
+   * `output` as vtkGBufferPass::ReadChannel() gives it: decoded (normals,
+   * material markers), with view positions reconstructed through the
+   * drawn projection (row-major) for DEPTH. The channel must be allocated.
+   */
+  bool ReadChannel(
+    int channel, int width, int height, const double drawnProjection[16], vtkImageData* output);
 
   /**
    * GPU memory held by the textures now, in bytes.

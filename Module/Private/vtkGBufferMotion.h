@@ -1,0 +1,97 @@
+// vtkGBufferMotion: what moves in a G-buffer's frames (private).
+//
+// The motion front end of vtkGBufferPass, one per G-buffer (so per
+// renderer): the motion tracker (the props' and camera's matrices, in
+// double precision), the deforming data (vtkGBufferDeformation), and the
+// velocity uniforms of each draw. The G-buffer pass fills its targets and
+// hooks VTK's shaders; this says what moved and by how much.
+#ifndef vtkGBufferMotion_h
+#define vtkGBufferMotion_h
+
+#include "vtkNew.h"
+#include "vtkRenderingDeferredModule.h" // for export macro
+#include "vtkType.h"
+
+#include <unordered_map>
+
+class vtkAbstractMapper;
+class vtkDeferredMotionTracker;
+class vtkGBufferDeformation;
+class vtkInformation;
+class vtkMatrix4x4;
+class vtkOpenGLVertexArrayObject;
+class vtkProp;
+class vtkRenderState;
+class vtkRenderer;
+class vtkShaderProgram;
+class vtkWindow;
+
+class VTKRENDERINGDEFERRED_NO_EXPORT vtkGBufferMotion
+{
+public:
+  vtkGBufferMotion();
+  ~vtkGBufferMotion();
+  vtkGBufferMotion(const vtkGBufferMotion&) = delete;
+  vtkGBufferMotion& operator=(const vtkGBufferMotion&) = delete;
+
+  vtkDeferredMotionTracker* GetTracker() { return this->Tracker; }
+  int GetNumberOfFollowedMappers() const;
+
+  /// The very view and projection matrices VTK's mappers use (row-major;
+  /// VTK hands them transposed for GL).
+  static void CameraMatrices(vtkRenderer* ren, vtkMatrix4x4* view, vtkMatrix4x4* projection);
+
+  /// The projection with a sub-pixel jitter (pixels) of a width x height
+  /// image: normalized device x and y move by 2 jitter / size.
+  static void JitteredProjection(vtkMatrix4x4* projection, const double jitter[2], int width,
+    int height, vtkMatrix4x4* jittered);
+
+  /// Whether a mapper is VTK's plain poly-data mapper, whose vertices are
+  /// its input's points one to one (deforming data is followed through them).
+  static bool IsDeformable(vtkAbstractMapper* mapper);
+
+  /// Whether the state's props (or, with `followDeformation`, their points)
+  /// moved since the last tracked frame, before drawing anything.
+  bool PredictMotion(const vtkRenderState* s, bool followDeformation);
+
+  /// A frame with nothing drawn: the matrices (and points) for the next one.
+  void TrackFrame(const vtkRenderState* s, bool followDeformation);
+
+  /// The start of a drawn frame: the tracker's frame begins (not when
+  /// `repeat`: the last frame's motion is drawn again), every prop of the
+  /// state is tracked, and deforming points are recorded when followed.
+  void BeginFrame(const vtkRenderState* s, vtkMatrix4x4* view, vtkMatrix4x4* projection,
+    bool repeat, bool followDeformation);
+
+  /// Index the held props by their keys while they draw (ClearHeldProps()
+  /// after), so that a draw through an actor of VTK's own counts as its prop.
+  void IndexHeldProps(vtkProp** props, int count);
+  void ClearHeldProps() { this->PropsByKeys.clear(); }
+
+  /// The end of a drawn frame; `withoutVelocity`: the draws were not looked
+  /// at (the parts of assemblies keep their entries).
+  void EndFrame(bool repeat, bool withoutVelocity);
+
+  /// The frame just drawn repeats the last one's matrices (nothing moved).
+  void MarkStaticFrame();
+
+  /// A draw's velocity uniforms (gbPrevVCToClip, gbMoving, gbDeforming).
+  /// Returns whether the draw moves.
+  bool SetDrawUniforms(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
+    vtkOpenGLVertexArrayObject* VAO);
+
+  void ReleaseGraphicsResources(vtkWindow* w);
+
+private:
+  // Record the deforming points of the state's props (or drop them all).
+  void TrackDeformation(const vtkRenderState* s, bool followDeformation);
+  // What a draw is tracked as (see the .cxx).
+  vtkProp* TrackedProp(vtkProp* drawn) const;
+
+  vtkNew<vtkDeferredMotionTracker> Tracker;
+  vtkNew<vtkGBufferDeformation> Deformation;
+  std::unordered_map<vtkInformation*, vtkProp*> PropsByKeys;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkGBufferMotion.h
