@@ -616,20 +616,19 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     // frame VTK draws them with the rest. (When the blur runs after the
     // translucent props and volumes, they are drawn before it, to stay
     // behind those.)
+    // The pipeline's compositor sorts the props as the G-buffer does.
+    compositor->Split(s, gbuffer->GetDelegatePass() != nullptr);
     Stage stage;
     stage.Name = "Forward props";
-    stage.LeftOut = deferred ? "" : "forward lighting draws every prop";
-    stage.LateLeftOut = [&]()
-    {
-      return std::string(gbuffer->GetForwardProps()->GetNumberOfItems() > 0
-          ? ""
-          : "every opaque prop is in the G-buffer");
-    };
+    stage.LeftOut = !deferred ? "forward lighting draws every prop"
+                              : (compositor->GetForwardOpaqueProps()->GetNumberOfItems() > 0
+                                    ? ""
+                                    : "every opaque prop is in the G-buffer");
     stage.Execute = [&]()
     {
       if (haveGBuffer)
       {
-        this->NumberOfRenderedProps += gbuffer->RenderForwardProps(s);
+        this->NumberOfRenderedProps += compositor->RenderForwardOpaque(s);
       }
       return std::string();
     };
@@ -716,7 +715,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
       vtkProp* prop = s->GetPropArray()[i];
       vtkProp3D* prop3D = vtkProp3D::SafeDownCast(prop);
       const bool volume = vtkGBufferVolumeFront::HasFront(prop);
-      if (!prop3D || vtkGBufferPass::CanHold(prop) || (graph.GetVolumeFront() && volume))
+      if (!prop3D || vtkDeferredPropCompositor::CanHold(prop) || (graph.GetVolumeFront() && volume))
       {
         continue; // 2D props are overlays, drawn after the effects anyway
       }

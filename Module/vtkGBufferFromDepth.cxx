@@ -41,6 +41,11 @@ bool vtkGBufferFromDepth::Render(vtkOpenGLRenderWindow* renWin, vtkTextureObject
   vtkMatrix4x4* viewToLastClip)
 {
   vtkInternals& internals = *this->Internals;
+  vtkOpenGLState* ostate = renWin->GetState();
+  vtkDeferredPassUtilities::ScopedOwnTargetState saved(ostate);
+  vtkOpenGLState::ScopedglDepthMask savedDepthMask(ostate);
+  ostate->vtkglDepthMask(GL_TRUE);
+  targets->Clear();
   // What each target gets, attachment by attachment; albedo stays cleared.
   using Targets = vtkGBufferTargets;
   const std::string outputs = targets->GetOutputAssignments({
@@ -67,8 +72,6 @@ bool vtkGBufferFromDepth::Render(vtkOpenGLRenderWindow* renWin, vtkTextureObject
     vtkErrorMacro("Could not build the G-buffer-from-depth shader.");
     return false;
   }
-  vtkOpenGLState* ostate = renWin->GetState();
-  vtkDeferredPassUtilities::ScopedOwnTargetState saved(ostate);
   ostate->vtkglViewport(
     0, 0, static_cast<int>(windowDepth->GetWidth()), static_cast<int>(windowDepth->GetHeight()));
   targets->GetFramebuffer()->ActivateDrawBuffers(targets->GetNumberOfAttachments());

@@ -35,7 +35,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**
-   * With the targets bound and cleared: write them from `windowDepth` (a
+   * With the targets bound: clear them, then write them from `windowDepth` (a
    * depth texture of the targets' size). `drawnProjection` is the one the
    * depth was drawn with (row-major; jittered, for anti-aliasing),
    * `projection` this frame's without the jitter, `viewToLastClip` takes

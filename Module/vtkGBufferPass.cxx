@@ -367,7 +367,6 @@ bool vtkGBufferPass::FillFromDepth(const vtkRenderState* s, vtkTextureObject* wi
     return false;
   }
   internals.LastWindow = renWin;
-  vtkOpenGLState* ostate = renWin->GetState();
   bool layoutChanged = false;
   if (!this->BeginTargets(renWin, this->Channels, width, height, layoutChanged))
   {
@@ -377,25 +376,13 @@ bool vtkGBufferPass::FillFromDepth(const vtkRenderState* s, vtkTextureObject* wi
   // with the jitter, if any (SetJitter()); velocity leaves it out.
   vtkNew<vtkMatrix4x4> view;
   this->BeginCamera(ren, view);
-  vtkDeferredMotionTracker* tracker = internals.Motion.GetTracker();
-  tracker->BeginFrame(view, internals.Projection);
-  tracker->EndFrame();
   vtkNew<vtkMatrix4x4> viewToLastClip;
-  tracker->GetCameraPreviousViewToClip(viewToLastClip);
-  bool drawn = false;
-  {
-    vtkOpenGLState::ScopedglScissor savedScissor(ostate);
-    vtkOpenGLState::ScopedglEnableDisable savedScissorTest(ostate, GL_SCISSOR_TEST);
-    vtkOpenGLState::ScopedglDepthMask savedDepthMask(ostate);
-    ostate->vtkglDisable(GL_SCISSOR_TEST);
-    ostate->vtkglDepthMask(GL_TRUE);
-    internals.Targets->Clear();
-    drawn = internals.FromDepth->Render(renWin, windowDepth, internals.Targets,
-      internals.DrawnProjection, internals.Projection, viewToLastClip);
-  }
-  ostate->PopFramebufferBindings();
+  const bool cameraMoved = internals.Motion.TrackCamera(view, internals.Projection, viewToLastClip);
+  const bool drawn = internals.FromDepth->Render(renWin, windowDepth, internals.Targets,
+    internals.DrawnProjection, internals.Projection, viewToLastClip);
+  renWin->GetState()->PopFramebufferBindings();
   this->NumberOfGBufferDraws = drawn ? 1 : 0;
-  this->NumberOfMovingDraws = drawn && tracker->GetCameraMoved() ? 1 : 0;
+  this->NumberOfMovingDraws = drawn && cameraMoved ? 1 : 0;
   vtkOpenGLCheckErrorMacro("failed after vtkGBufferPass::FillFromDepth");
   return drawn;
 }
@@ -545,27 +532,7 @@ bool vtkGBufferPass::SetShaderParameters(vtkShaderProgram* program, vtkAbstractM
   ++this->NumberOfGBufferDraws;
   const float size[2] = { static_cast<float>(this->Size[0]), static_cast<float>(this->Size[1]) };
   program->SetUniform2f("gbViewportSize", size);
-  // Only what VTK's vertex shader drew (its position tag) is jittered.
-  const bool jittered = program->IsUniformUsed("gbJitterClip");
-  if (jittered)
-  {
-    const float clip[2] = { static_cast<float>(2.0 * this->Jitter[0] / std::max(size[0], 1.f)),
-      static_cast<float>(2.0 * this->Jitter[1] / std::max(size[1], 1.f)) };
-    program->SetUniform2f("gbJitterClip", clip);
-  }
-  if (program->IsUniformUsed("gbJitterPixels"))
-  {
-    const float pixels[2] = { jittered ? static_cast<float>(this->Jitter[0]) : 0.f,
-      jittered ? static_cast<float>(this->Jitter[1]) : 0.f };
-    program->SetUniform2f("gbJitterPixels", pixels);
-  }
-  if (program->IsUniformUsed("gbClipToVC"))
-  {
-    vtkNew<vtkMatrix4x4> clipToVC;
-    internals.Motion.GetTracker()->GetProjectionMatrix(clipToVC);
-    clipToVC->Invert();
-    vtkDeferredPassUtilities::SetMatrixUniform(program, "gbClipToVC", clipToVC);
-  }
+  internals.Motion.SetFrameUniforms(program, this->Jitter, this->Size);
   if (program->IsUniformUsed("gbPrevVCToClip"))
   {
     this->NumberOfMovingDraws += internals.Motion.SetDrawUniforms(program, mapper, prop, VAO);
@@ -599,14 +566,7 @@ void vtkGBufferPass::ReleaseGraphicsResources(vtkWindow* w)
 //------------------------------------------------------------------------------
 vtkTextureObject* vtkGBufferPass::GetChannelTexture(int channel, int index)
 {
-  for (int t = 0; t < vtkGBufferTargets::NUMBER_OF_TARGETS; ++t)
-  {
-    if (vtkGBufferTargets::GetTargetChannel(t) == channel && index-- == 0)
-    {
-      return this->Internals->Targets->GetTexture(t);
-    }
-  }
-  return nullptr;
+  return this->Internals->Targets->GetChannelTexture(channel, index);
 }
 
 //------------------------------------------------------------------------------

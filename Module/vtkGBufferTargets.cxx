@@ -291,6 +291,19 @@ vtkTextureObject* vtkGBufferTargets::GetTexture(int target)
                                                    : nullptr;
 }
 
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkGBufferTargets::GetChannelTexture(int channel, int index)
+{
+  for (int t = 0; t < NUMBER_OF_TARGETS; ++t)
+  {
+    if (GetTargetChannel(t) == channel && index-- == 0)
+    {
+      return this->GetTexture(t);
+    }
+  }
+  return nullptr;
+}
+
 vtkTextureObject* vtkGBufferTargets::GetDepthTexture()
 {
   return this->Internals->DepthTexture;

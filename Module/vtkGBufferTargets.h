@@ -102,6 +102,7 @@ public:
    * The textures (nullptr if not allocated) and the framebuffer.
    */
   vtkTextureObject* GetTexture(int target);
+  vtkTextureObject* GetChannelTexture(int channel, int index = 0); // a channel's index-th target
   vtkTextureObject* GetDepthTexture();
   vtkOpenGLFramebufferObject* GetFramebuffer();
   ///@}

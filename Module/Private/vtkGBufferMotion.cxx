@@ -3,6 +3,7 @@
 #include "vtkActor.h"
 #include "vtkDataSetMapper.h"
 #include "vtkDeferredMotionTracker.h"
+#include "vtkDeferredPassUtilities.h"
 #include "vtkGBufferDeformation.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
@@ -206,6 +207,42 @@ void vtkGBufferMotion::EndFrame(bool repeat, bool withoutVelocity)
   if (!repeat)
   {
     this->Tracker->EndFrame(withoutVelocity);
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkGBufferMotion::TrackCamera(
+  vtkMatrix4x4* view, vtkMatrix4x4* projection, vtkMatrix4x4* viewToLastClip)
+{
+  this->Tracker->BeginFrame(view, projection);
+  this->Tracker->EndFrame();
+  this->Tracker->GetCameraPreviousViewToClip(viewToLastClip);
+  return this->Tracker->GetCameraMoved();
+}
+
+//------------------------------------------------------------------------------
+void vtkGBufferMotion::SetFrameUniforms(
+  vtkShaderProgram* program, const double jitter[2], const int size[2])
+{
+  const bool jittered = program->IsUniformUsed("gbJitterClip");
+  if (jittered)
+  {
+    const float clip[2] = { static_cast<float>(2.0 * jitter[0] / std::max(size[0], 1)),
+      static_cast<float>(2.0 * jitter[1] / std::max(size[1], 1)) };
+    program->SetUniform2f("gbJitterClip", clip);
+  }
+  if (program->IsUniformUsed("gbJitterPixels"))
+  {
+    const float pixels[2] = { jittered ? static_cast<float>(jitter[0]) : 0.f,
+      jittered ? static_cast<float>(jitter[1]) : 0.f };
+    program->SetUniform2f("gbJitterPixels", pixels);
+  }
+  if (program->IsUniformUsed("gbClipToVC"))
+  {
+    vtkNew<vtkMatrix4x4> clipToVC;
+    this->Tracker->GetProjectionMatrix(clipToVC);
+    clipToVC->Invert();
+    vtkDeferredPassUtilities::SetMatrixUniform(program, "gbClipToVC", clipToVC);
   }
 }
 

@@ -68,6 +68,16 @@ public:
   void IndexHeldProps(vtkProp** props, int count);
   void ClearHeldProps() { this->PropsByKeys.clear(); }
 
+  /// A frame filled from a depth image: only the camera moves what it
+  /// shows. `viewToLastClip`: this frame's view to last frame's clip
+  /// coordinates. Returns whether the camera moved.
+  bool TrackCamera(vtkMatrix4x4* view, vtkMatrix4x4* projection, vtkMatrix4x4* viewToLastClip);
+
+  /// A G-buffer draw's frame uniforms: the jitter (pixels) of a `size`
+  /// frame, for what VTK's vertex shader drew (its position tag), and the
+  /// projection's inverse (gbJitterClip, gbJitterPixels, gbClipToVC).
+  void SetFrameUniforms(vtkShaderProgram* program, const double jitter[2], const int size[2]);
+
   /// The end of a drawn frame; `withoutVelocity`: the draws were not looked
   /// at (the parts of assemblies keep their entries).
   void EndFrame(bool repeat, bool withoutVelocity);
