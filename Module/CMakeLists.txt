@@ -1,23 +1,30 @@
 set(classes
   vtkDeferredCompositedEffects
   vtkDeferredFrameReport
-  vtkDeferredLightBinning
   vtkDeferredLightingPass
   vtkDeferredMotionTracker
   vtkDeferredPipeline
-  vtkDeferredPropCompositor
   vtkDeferredSSAOPass
   vtkDeferredTemporalAntiAliasing
-  vtkGBufferCodec
-  vtkGBufferDeformation
-  vtkGBufferForwardDepth
-  vtkGBufferFromDepth
   vtkGBufferPass
-  vtkGBufferShaderInjection
   vtkGBufferVolumeFront
-  vtkGBufferTargets
-  vtkMotionBlurSubFrames
   vtkRadiusMotionBlurPass)
+
+# The module's own helpers: not installed, not wrapped (Module/Private).
+set(private_classes
+  Private/vtkDeferredAmbientOcclusion
+  Private/vtkDeferredFrameGraph
+  Private/vtkDeferredLightBinning
+  Private/vtkDeferredPropCompositor
+  Private/vtkGBufferCodec
+  Private/vtkGBufferDeformation
+  Private/vtkGBufferDisplay
+  Private/vtkGBufferForwardDepth
+  Private/vtkGBufferFromDepth
+  Private/vtkGBufferMotion
+  Private/vtkGBufferShaderInjection
+  Private/vtkGBufferTargets
+  Private/vtkMotionBlurSubFrames)
 
 # Shaders are kept as .glsl files and turned into C strings at build time.
 set(shader_files
@@ -59,9 +66,9 @@ vtk_module_add_module(vtkDeferred::RenderingDeferred
   CLASSES         ${classes}
   SOURCES         ${shader_sources}
   HEADERS         vtkGBufferChannels.h
-  PRIVATE_CLASSES Private/vtkDeferredAmbientOcclusion Private/vtkDeferredFrameGraph
-                  Private/vtkGBufferDisplay Private/vtkGBufferMotion
-  PRIVATE_HEADERS ${shader_headers} vtkDeferredPassUtilities.h Private/vtkDeferredCompatibility.h)
+  PRIVATE_CLASSES ${private_classes}
+  PRIVATE_HEADERS ${shader_headers} Private/vtkDeferredPassUtilities.h
+                  Private/vtkDeferredCompatibility.h)
 # The VTK version differences: one private header (the tests include it too).
 vtk_module_include(vtkDeferred::RenderingDeferred
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Private")
