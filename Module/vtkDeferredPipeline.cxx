@@ -46,11 +46,6 @@
 
 namespace
 {
-// Still frames over which velocity stays allocated: a change of channels
-// makes every mapper rebuild its shader, which should not happen at each
-// pause of an interaction.
-constexpr int StillFramesKeepingVelocity = 8;
-
 int Bit(int channel)
 {
   return 1 << channel;
@@ -64,7 +59,6 @@ struct RendererState
   vtkWeakPointer<vtkRenderer> Renderer;
   vtkSmartPointer<vtkGBufferPass> GBuffer;
   vtkSmartPointer<vtkDeferredTemporalAntiAliasing> AntiAliasing;
-  int StillFrames = 0;
   bool TrackedLastFrame = false;
   bool LastFrameBlurred = false; // for the blur's HoldMotion
   bool LastFrameAntiAliased = false;
@@ -167,15 +161,15 @@ public:
     {
       if (!state.Renderer && state.GBuffer->GetAllocatedBytes() == 0)
       {
-        state = RendererState{ ren, state.GBuffer, state.AntiAliasing, 0, false };
-        state.GBuffer->GetMotionTracker()->Reset();
+        state = RendererState{ ren, state.GBuffer, state.AntiAliasing, false };
+        state.GBuffer->ResetMotion();
         state.AntiAliasing->ResetHistory();
         state.Observe(ren);
         return state;
       }
     }
     this->Renderers.push_back(RendererState{ ren, vtkSmartPointer<vtkGBufferPass>::New(),
-      vtkSmartPointer<vtkDeferredTemporalAntiAliasing>::New(), 0, false });
+      vtkSmartPointer<vtkDeferredTemporalAntiAliasing>::New(), false });
     this->Renderers.back().Observe(ren);
     return this->Renderers.back();
   }
@@ -376,7 +370,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   {
     if (!state.TrackedLastFrame)
     {
-      tracker->Reset(); // a gap in the tracking: start again with zero velocity
+      gbuffer->ResetMotion(); // a gap in the tracking: start again with zero velocity
       antiAliasing->ResetHistory();
     }
     motion = gbuffer->PredictMotion(s);
@@ -387,10 +381,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
       gbuffer->RepeatLastMotion(); // a still re-render shows the last blur again
       motion = true;
     }
-    state.StillFrames = motion ? 0 : state.StillFrames + 1;
-    keepVelocity = motion ||
-      ((gbuffer->GetAllocatedChannels() & Bit(vtkGBufferPass::VELOCITY)) &&
-        state.StillFrames < StillFramesKeepingVelocity);
+    keepVelocity = gbuffer->KeepVelocity(motion);
   }
   // Automatic anti-aliasing yields to the motion blur on the frames it
   // blurs: the blur integrates the motion, and the history of a fast-moving
@@ -795,7 +786,6 @@ void vtkDeferredPipeline::ReleaseGraphicsResources(vtkWindow* w)
       state.GBuffer->ReleaseGraphicsResources(w);
       state.AntiAliasing->ReleaseGraphicsResources(w);
       state.TrackedLastFrame = false;
-      state.StillFrames = 0;
     }
   }
   // The shared stages, if they live in this window (or have drawn nowhere).

@@ -217,6 +217,19 @@ void vtkGBufferPass::RepeatLastMotion()
 }
 
 //------------------------------------------------------------------------------
+void vtkGBufferPass::ResetMotion()
+{
+  this->Internals->Motion.Reset();
+}
+
+//------------------------------------------------------------------------------
+bool vtkGBufferPass::KeepVelocity(bool moving)
+{
+  return this->Internals->Motion.KeepVelocity(
+    moving, (this->GetAllocatedChannels() & (1 << VELOCITY)) != 0);
+}
+
+//------------------------------------------------------------------------------
 void vtkGBufferPass::MarkStaticFrame()
 {
   this->Internals->Motion.MarkStaticFrame();

@@ -357,6 +357,21 @@ public:
    */
   void RepeatLastMotion();
 
+  /**
+   * Forget the motion so far (a gap in the frames): the next frame is a
+   * first frame, with zero velocity.
+   */
+  void ResetMotion();
+
+  /**
+   * Whether velocity should be written this frame, given whether something
+   * moves (`moving`, once a frame): on moving frames, and on the few still
+   * frames after one while velocity is allocated, so that a pause in an
+   * interaction does not change the channels (every mapper would rebuild
+   * its shader). The hysteresis the pipeline and the blur pass share.
+   */
+  bool KeepVelocity(bool moving);
+
   ///@{
   /**
    * A sub-pixel shift of what the G-buffer draws, in pixels (temporal

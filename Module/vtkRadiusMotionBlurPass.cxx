@@ -48,18 +48,9 @@ public:
   vtkShaderProgram* BlurProgram = nullptr; // owned by the window's shader cache
   int BlurProgramMethod = -1;
   vtkSmartPointer<vtkOpenGLVertexArrayObject> TileArray;
-  int StillFrames = 0;           // consecutive frames without motion
   bool LastFrameBlurred = false; // for HoldMotion
   vtkNew<vtkMotionBlurSubFrames> SubFrames;
 };
-
-namespace
-{
-// Still frames after which velocity is given back: changing the G-buffer's
-// channels makes every mapper rebuild its shader, which should not happen
-// at each pause of an interaction.
-const int StillFramesKeepingVelocity = 8;
-}
 
 vtkStandardNewMacro(vtkRadiusMotionBlurPass);
 
@@ -181,10 +172,7 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
     gbuffer->RepeatLastMotion(); // a still re-render shows the last blur again
     motion = true;
   }
-  internals.StillFrames = motion ? 0 : internals.StillFrames + 1;
-  const bool velocity = motion ||
-    (gbuffer->HasChannel(vtkGBufferPass::VELOCITY) &&
-      internals.StillFrames < StillFramesKeepingVelocity);
+  const bool velocity = gbuffer->KeepVelocity(motion); // (dropped after a few still frames)
   gbuffer->SetChannels(vtkGBufferPass::GetChannelBit(vtkGBufferPass::DEPTH) |
     (velocity ? vtkGBufferPass::GetChannelBit(vtkGBufferPass::VELOCITY) : 0));
   if (motion || gbuffer->GetFrameCount() == 0)

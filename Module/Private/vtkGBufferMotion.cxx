@@ -247,6 +247,24 @@ void vtkGBufferMotion::SetFrameUniforms(
 }
 
 //------------------------------------------------------------------------------
+void vtkGBufferMotion::Reset()
+{
+  this->Tracker->Reset();
+  this->StillFrames = 0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkGBufferMotion::KeepVelocity(bool moving, bool velocityAllocated)
+{
+  // Still frames over which velocity stays allocated: a change of channels
+  // makes every mapper rebuild its shader, which should not happen at each
+  // pause of an interaction.
+  constexpr int StillFramesKeepingVelocity = 8;
+  this->StillFrames = moving ? 0 : this->StillFrames + 1;
+  return moving || (velocityAllocated && this->StillFrames < StillFramesKeepingVelocity);
+}
+
+//------------------------------------------------------------------------------
 void vtkGBufferMotion::MarkStaticFrame()
 {
   this->Tracker->MarkStaticFrame();

@@ -82,6 +82,13 @@ public:
   /// at (the parts of assemblies keep their entries).
   void EndFrame(bool repeat, bool withoutVelocity);
 
+  /// Forget everything: the next frame is a first frame.
+  void Reset();
+
+  /// The velocity hysteresis (vtkGBufferPass::KeepVelocity()): true when
+  /// `moving`, and over a few still frames while velocity is allocated.
+  bool KeepVelocity(bool moving, bool velocityAllocated);
+
   /// The frame just drawn repeats the last one's matrices (nothing moved).
   void MarkStaticFrame();
 
@@ -101,6 +108,7 @@ private:
   vtkNew<vtkDeferredMotionTracker> Tracker;
   vtkNew<vtkGBufferDeformation> Deformation;
   std::unordered_map<vtkInformation*, vtkProp*> PropsByKeys;
+  int StillFrames = 0; // consecutive frames without motion
 };
 
 #endif
