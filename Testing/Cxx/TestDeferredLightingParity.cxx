@@ -1,9 +1,11 @@
 // Deferred lighting against VTK's own forward rendering of the same scene at
-// the same size: mean absolute difference at most 0.5/255 and maximum at
-// most 3/255 per channel over covered pixels, for one light of each kind,
-// mixed lights, lighting off, scalar colours and textures (the demo scene
-// has scalar colouring, a texture, a two-sided surface, lines and an unlit
-// cube).
+// the same size: mean absolute difference at most 0.05/255 and maximum at
+// most 1/255 per channel over covered pixels (the whole frame within 1/255
+// too), for one light of each kind, mixed lights, lighting off, scalar
+// colours and textures (the demo scene has scalar colouring, a texture, a
+// two-sided surface, lines and an unlit cube): the README's bounds. Then
+// the forward shortcut (one light, no effect: VTK's own shaders) against
+// SetPass(nullptr): 0/255 apart.
 //
 // In VTK's default window (ctest's -DefaultWindow run) VTK's frame is
 // multisampled, which the G-buffer is not: the pipeline, lit deferred, then
@@ -17,7 +19,9 @@
 // maximum), and prints the figures.
 #include "vtkDeferredLightingTestUtilities.h"
 
+#include "vtkDeferredFrameReport.h"
 #include "vtkDeferredPipeline.h"
+#include "vtkMotionBlurTestUtilities.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkPropCollection.h"
@@ -78,9 +82,9 @@ int TestDeferredLightingParity(int, char*[])
     const vtkDeferredLightingTest::Difference d =
       vtkDeferredLightingTest::CompareWithForward(window, renderer, lighting, label);
     check(d.Covered > 10000, (std::string(label) + ": scene covers the view").c_str());
-    check(d.Mean <= 0.5, (std::string(label) + ": mean difference <= 0.5/255").c_str());
-    check(d.Max <= 3.0, (std::string(label) + ": max difference <= 3/255").c_str());
-    check(d.FrameMax <= 3.0, (std::string(label) + ": whole frame within 3/255").c_str());
+    check(d.Mean <= 0.05, (std::string(label) + ": mean difference <= 0.05/255").c_str());
+    check(d.Max <= 1.0, (std::string(label) + ": max difference <= 1/255").c_str());
+    check(d.FrameMax <= 1.0, (std::string(label) + ": whole frame within 1/255").c_str());
     // The picture must come from the G-buffer, not from a forward fallback.
     check(lighting->GetGBufferPass()->GetNumberOfGBufferDraws() >= 5,
       (std::string(label) + ": props drawn into the G-buffer").c_str());
@@ -166,5 +170,33 @@ int TestDeferredLightingParity(int, char*[])
   run("lighting off");
 
   lighting->ReleaseGraphicsResources(window);
+
+  // The forward shortcut: lighting on, no effect, one light (the default
+  // MaximumForwardLights): VTK's own frame, to the value.
+  for (vtkActor* actor : { scene.Isosurface.Get(), scene.Ground.Get(), scene.OpenSphere.Get(),
+         scene.Outline.Get(), scene.Cube.Get() })
+  {
+    actor->GetProperty()->LightingOn();
+  }
+  renderer->RemoveAllLights();
+  renderer->SetPass(nullptr);
+  window->Render();
+  const std::vector<unsigned char> own = vtkDeferredLightingTest::Capture(window);
+  vtkNew<vtkDeferredPipeline> shortcut;
+  renderer->SetPass(shortcut);
+  window->Render();
+  const std::vector<unsigned char> viaPipeline = vtkDeferredLightingTest::Capture(window);
+  int differing = 0;
+  const int worst = vtkMotionBlurTest::MaxDifference(own, viaPipeline, &differing);
+  vtkDeferredFrameReport* report = shortcut->GetFrameReport();
+  const int deferredStage = report->FindStage("Deferred lighting");
+  std::printf("forward shortcut against SetPass(nullptr): max %d/255, %d values differ (%s)\n",
+    worst, differing, report->GetStageReason(deferredStage));
+  check(worst == 0, "the forward shortcut is VTK's own frame: 0/255 apart");
+  check(!report->GetStageRan(deferredStage) &&
+      std::string(report->GetStageReason(deferredStage)) == "1 light: forward shading is cheaper",
+    "and the report says it lit forward, and why");
+  renderer->SetPass(nullptr);
+  shortcut->ReleaseGraphicsResources(window);
   return check.ExitCode();
 }

@@ -79,6 +79,8 @@ int TestDeferredPipelineBadInput(int, char*[])
   window->Render();
   window->Render();
   const std::vector<unsigned char> fresh = Fresh(window, renderer);
+  check(vtkMotionBlurTest::MaxDifference(fresh, reference) == 0,
+    "the scene put back: a fresh pipeline draws the picture of the one before the toggling");
   renderer->SetPass(pipeline);
   window->Render();
   window->Render();
@@ -119,7 +121,6 @@ int TestDeferredPipelineBadInput(int, char*[])
   pipeline->ReleaseGraphicsResources(window);
   steps->ReleaseGraphicsResources(window);
   renderer->SetPass(nullptr);
-  (void)reference;
 
   // One pipeline on two renderers with different cameras: each keeps its
   // own G-buffer and motion tracker, so neither sees the other's camera as
