@@ -98,6 +98,9 @@ def main():
         for ranks in (2, 4):
             other = one.replace("-np1.png", "-np%d.png" % ranks)
             if not os.path.exists(other):
+                # No picture at that rank count: a checked configuration
+                # misses its goal (a rank run that died left none).
+                rows.append((scene, config, ranks, None, 100.0, 100.0, False))
                 continue
             worst, above1, above3 = compare(reference, load(other))
             met = above3 <= GOAL_ABOVE3 and above1 <= GOAL_ABOVE1
@@ -108,8 +111,9 @@ def main():
     header = "| scene | configuration | ranks | max diff /255 | pixels > 1/255 | pixels > 3/255 | goal |"
     lines = [header, "| --- | --- | --- | --- | --- | --- | --- |"]
     for scene, config, ranks, worst, above1, above3, met in rows:
-        lines.append("| %s | %s | %d | %d | %.3f %% | %.3f %% | %s |" %
-                     (scene, config, ranks, worst, above1, above3, "met" if met else "missed"))
+        lines.append("| %s | %s | %d | %s | %.3f %% | %.3f %% | %s |" %
+                     (scene, config, ranks, "no picture" if worst is None else worst, above1,
+                      above3, "met" if met else "missed"))
     print("\n".join(lines))
     if args.markdown:
         with open(args.markdown, "w") as f:
@@ -117,8 +121,12 @@ def main():
     missed = [r for r in rows if r[1] in args.check and not r[6]]
     checked = [r for r in rows if r[1] in args.check]
     for scene, config, ranks, worst, above1, above3, met in missed:
-        print("MISSED: %s %s at %d ranks: %.3f %% > 3/255, %.3f %% > 1/255" %
-              (scene, config, ranks, above3, above1))
+        if worst is None:
+            print("MISSED: %s %s at %d ranks: no picture %s-%s-np%d.png in %s" %
+                  (scene, config, ranks, scene, config, ranks, args.out_dir))
+        else:
+            print("MISSED: %s %s at %d ranks: %.3f %% > 3/255, %.3f %% > 1/255" %
+                  (scene, config, ranks, above3, above1))
     absent = [c for c in args.check if c not in {r[1] for r in checked}]
     if absent:
         print("MISSED: no pictures of " + ", ".join(absent))

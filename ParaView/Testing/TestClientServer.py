@@ -22,7 +22,13 @@ if mode == "missing":
         CreateView("DeferredRenderView")
         failures.append("a view the server does not know was created")
     except RuntimeError as error:
-        print("ok: without the server side, CreateView fails: %s" % (error,))
+        # ParaView's own error, naming the view: ('Failed to create
+        # requested view', 'DeferredRenderView'); any other is a failure.
+        text = str(error)
+        if "Failed to create" in text and "DeferredRenderView" in text:
+            print("ok: without the server side, CreateView fails: %s" % (error,))
+        else:
+            failures.append("CreateView failed with another error: %s" % (error,))
 else:
     # By path on each side (the server was started without PV_PLUGIN_PATH,
     # so LoadDistributedPlugin would not find it there).
