@@ -67,6 +67,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestMotionBlurEveryProp.cxx,NO_VALID
   TestMotionBlurStillProps.cxx,NO_VALID
   TestPipelineLifecycle.cxx,NO_VALID
+  TestEffectOptions.cxx,NO_VALID
   )
 vtk_test_cxx_executable(vtkDeferredCxxTests tests RENDERING_FACTORY)
 target_link_libraries(vtkDeferredCxxTests PRIVATE vtkDeferredReference)
