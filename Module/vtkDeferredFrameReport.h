@@ -63,7 +63,11 @@ public:
   double GetTotalMilliseconds() const;
 
   /**
-   * GPU memory the pipeline holds after the frame, in bytes (textures).
+   * GPU memory the pipeline's stages hold after the frame, in bytes: the
+   * textures and vertex buffers this module allocates (G-buffers, effect
+   * targets and histories, deforming points' buffers). Not counted: what
+   * VTK's own passes hold while the pipeline drives them (the translucent
+   * props' depth peeling or blending targets) and shader programs.
    */
   vtkGetMacro(AllocatedBytes, vtkTypeInt64);
 

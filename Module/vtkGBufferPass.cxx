@@ -177,7 +177,8 @@ bool vtkGBufferPass::GetMotionDetected()
 vtkTypeInt64 vtkGBufferPass::GetAllocatedBytes() const
 {
   return this->Internals->Targets->GetAllocatedBytes() +
-    this->Internals->ForwardDepth->GetAllocatedBytes();
+    this->Internals->ForwardDepth->GetAllocatedBytes() +
+    this->Internals->Motion.GetAllocatedBytes();
 }
 
 //------------------------------------------------------------------------------

@@ -422,7 +422,9 @@ public:
   vtkDeferredMotionTracker* GetMotionTracker();
 
   /**
-   * GPU memory the G-buffer's targets hold now, in bytes.
+   * GPU memory the G-buffer holds now, in bytes: its targets, the forward
+   * props' depth target, and the buffers of deforming points' previous
+   * positions.
    */
   vtkTypeInt64 GetAllocatedBytes() const;
 

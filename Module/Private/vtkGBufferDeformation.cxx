@@ -32,7 +32,8 @@ struct Record
   int State = vtkGBufferDeformation::NEW;
   vtkSmartPointer<vtkOpenGLVertexBufferObject> Buffer;
   double Centre[3] = { 0.0, 0.0, 0.0 };
-  bool Uploaded = false; // Previous is in Buffer
+  bool Uploaded = false;  // Previous is in Buffer
+  size_t BufferBytes = 0; // what Buffer holds on the GPU
 };
 }
 
@@ -134,6 +135,7 @@ bool vtkGBufferDeformation::Bind(vtkMapper* mapper, vtkShaderProgram* program,
       record.Buffer = vtkSmartPointer<vtkOpenGLVertexBufferObject>::New();
     }
     record.Buffer->Upload(relative, vtkOpenGLBufferObject::ArrayBuffer);
+    record.BufferBytes = relative.size() * sizeof(float);
     record.Uploaded = true;
   }
   if (!vao->AddAttributeArray(
@@ -189,6 +191,17 @@ void vtkGBufferDeformation::Clear(vtkWindow* w)
 {
   this->ReleaseGraphicsResources(w);
   this->Internals->Records.clear();
+}
+
+//------------------------------------------------------------------------------
+vtkTypeInt64 vtkGBufferDeformation::GetAllocatedBytes() const
+{
+  vtkTypeInt64 bytes = 0;
+  for (const auto& entry : this->Internals->Records)
+  {
+    bytes += entry.second.Buffer ? static_cast<vtkTypeInt64>(entry.second.BufferBytes) : 0;
+  }
+  return bytes;
 }
 
 //------------------------------------------------------------------------------

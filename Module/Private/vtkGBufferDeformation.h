@@ -93,6 +93,11 @@ public:
   int GetNumberOfMappers() const;
 
   /**
+   * GPU memory of the buffers of previous points, in bytes.
+   */
+  vtkTypeInt64 GetAllocatedBytes() const;
+
+  /**
    * Release the buffers of previous points.
    */
   void ReleaseGraphicsResources(vtkWindow* w);

@@ -58,6 +58,12 @@ int vtkGBufferMotion::GetNumberOfFollowedMappers() const
 }
 
 //------------------------------------------------------------------------------
+vtkTypeInt64 vtkGBufferMotion::GetAllocatedBytes() const
+{
+  return this->Deformation->GetAllocatedBytes();
+}
+
+//------------------------------------------------------------------------------
 void vtkGBufferMotion::CameraMatrices(
   vtkRenderer* ren, vtkMatrix4x4* view, vtkMatrix4x4* projection)
 {

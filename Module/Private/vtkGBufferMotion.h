@@ -36,6 +36,7 @@ public:
 
   vtkDeferredMotionTracker* GetTracker() { return this->Tracker; }
   int GetNumberOfFollowedMappers() const;
+  vtkTypeInt64 GetAllocatedBytes() const; // the deforming points' buffers
 
   /// The very view and projection matrices VTK's mappers use (row-major;
   /// VTK hands them transposed for GL).

@@ -89,6 +89,38 @@ int TestMotionBlurDeforming(int, char*[])
     const bool applied = pipeline->GetMotionBlurApplied();
     check(pipeline->GetGBufferPass()->GetNumberOfFollowedMappers() == 1,
       "with motion blur the sheet's points are kept");
+    if (offset == 0.0)
+    {
+      // The GPU memory counted includes the buffer of the sheet's previous
+      // points (3 floats a point): against the same frame without a
+      // deformation (the camera moves in both, so the channels are alike).
+      vtkTypeInt64 bytes[2] = { 0, 0 };
+      for (int deforming = 0; deforming < 2; ++deforming)
+      {
+        vtkNew<vtkDeferredPipeline> counted;
+        counted->LightingOff();
+        counted->MotionBlurOn();
+        renderer->SetPass(counted);
+        setTime(0.0);
+        window->Render();
+        setTime(deforming ? 1.0 : 0.0);
+        renderer->GetActiveCamera()->Azimuth(1.0);
+        window->Render();
+        renderer->GetActiveCamera()->Azimuth(-1.0);
+        bytes[deforming] = counted->GetFrameReport()->GetAllocatedBytes();
+        renderer->SetPass(nullptr);
+        counted->ReleaseGraphicsResources(window);
+      }
+      warp->Update();
+      const vtkTypeInt64 points = warp->GetOutput()->GetNumberOfPoints();
+      std::printf("allocated bytes: %lld with the deforming sheet, %lld without; %lld points\n",
+        static_cast<long long>(bytes[1]), static_cast<long long>(bytes[0]),
+        static_cast<long long>(points));
+      check(bytes[1] - bytes[0] == 12 * points,
+        "the report counts the previous points' buffer (12 bytes a point)");
+      renderer->SetPass(pipeline);
+      setTime(1.0);
+    }
     vtkNew<vtkDeferredPipeline> plain;
     plain->LightingOff();
     renderer->SetPass(plain);
