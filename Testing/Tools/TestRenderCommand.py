@@ -16,6 +16,8 @@ reader, named as one), flat data is seen at three quarters of its face, the
 scalar bar's title has one size whatever its length, and --ssao on points
 and lines alone says so in one line (exit 0).
 
+The README's sample frame report is what the command it names prints.
+
   python3 TestRenderCommand.py BINARY DATA_DIR WORK_DIR [--without-mni]
 """
 import os
@@ -95,6 +97,24 @@ for args in (["carotid.vtk", "--volume", "--ssao"], ["carotid.vtk", "--contour",
     inputs = [os.path.join(data, a) if "." in a and not a[0].isdigit() else a for a in args]
     code, _, stderr = run(*inputs, "-o", out, "--size", "160x120")
     check(code == 0 and png_size(out) == (160, 120), " ".join(args) + " (%s)" % our_lines(stderr))
+
+# The README's sample report: the output of the command written above it.
+readme = open(os.path.join(data, "..", "..", "README.md")).read()
+marker = "vtkdeferred-render Testing/Data/bunny.ply --ssao --motion-blur --anti-aliasing " \
+    "--size 400x300 --report -o bunny.png"
+sample = []
+if marker in readme:
+    block = readme.split(marker, 1)[1].split("```", 2)[1]
+    sample = [line.rstrip() for line in block.strip("\n").splitlines()]
+out = os.path.join(work, "bunny.png")
+code, stdout, _ = run(os.path.join(data, "bunny.ply"), "--ssao", "--motion-blur",
+                      "--anti-aliasing", "--size", "400x300", "--report", "-o", out)
+printed = [line.rstrip() for line in stdout.splitlines()]
+printed = printed[printed.index("  Stages:"):] if "  Stages:" in printed else []
+printed = [line for line in printed if line]
+check(code == 0 and len(sample) > 10 and sample == printed,
+      "the README's sample report is what its command prints%s" %
+      ("" if sample == printed else ":\n" + "\n".join(printed)))
 
 # What users' files hold, written here as small legacy and MNI files.
 def write(name, text):
