@@ -13,16 +13,21 @@
 //            within 25 %).
 //
 //   BenchmarkPipeline [--size W H] [--frames N] [--rounds R] [--out DIR]
-//                     [--studies static,bunny,lights,stages]
+//                     [--studies static,bunny,lights,stages] [--check]
 //
 // Each configuration renders in a process of its own, with one window, as
 // an application does, and the processes of a study take turns in rounds,
-// so machine noise hits all alike. (On llvmpipe here VTK's forward frame of
-// the bunny takes 54 ms in a process's first window and 23 ms in a window
-// opened after a large multisampled one: compare configurations only within
-// one run.) A process renders 2 untimed frames, then the timed ones, each
-// until the GPU is done. Writes DIR/benchmark_pipeline.csv (study,
-// configuration, median ms, ratio to the study's first configuration).
+// in a new order every round, so machine noise hits all alike. Times are
+// medians with their interquartile range; a ratio comes with the range
+// from the optimistic to the pessimistic quartiles. Each goal above is
+// printed as met, missed, or "within the noise" (the goal lies inside that
+// range); --check exits 1 when one is missed beyond the noise (or a
+// picture goal is missed), and any configuration that fails exits 1. (On llvmpipe here VTK's
+// forward frame of the bunny takes 54 ms in a process's first window and 23 ms in a window opened
+// after a large multisampled one: compare configurations only within one run.) A process renders 2
+// untimed frames, then the timed ones, each until the GPU is done. Writes
+// DIR/benchmark_pipeline.csv (study, configuration, median ms, ratio to the study's first
+// configuration).
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkDeferredFrameReport.h"
@@ -184,6 +189,7 @@ int main(int argc, char* argv[])
   std::string childStudy;
   std::string picture;
   int childConfiguration = 0;
+  bool checkGoals = false;
   for (int i = 1; i < argc; ++i)
   {
     if (vtkBenchmark::ParseTimingArgument(argc, argv, i, width, height, frames, rounds))
@@ -207,11 +213,15 @@ int main(int argc, char* argv[])
     {
       picture = argv[++i];
     }
+    else if (!std::strcmp(argv[i], "--check"))
+    {
+      checkGoals = true;
+    }
     else
     {
       std::fprintf(stderr,
         "usage: %s [--size W H] [--frames N] [--rounds R] [--out DIR] "
-        "[--studies static,bunny,lights,stages]\n",
+        "[--studies static,bunny,lights,stages] [--check]\n",
         argv[0]);
       return EXIT_FAILURE;
     }
@@ -222,9 +232,27 @@ int main(int argc, char* argv[])
   }
 
   std::ofstream csv(out + "/benchmark_pipeline.csv");
-  csv << "study,configuration,median_ms,ratio\n";
-  std::printf(
-    "%dx%d, %d rounds of %d frames (a process each), medians\n", width, height, rounds, frames);
+  csv << "study,configuration,median_ms,ratio,q1_ms,q3_ms,ratio_low,ratio_high\n";
+  std::printf("%dx%d, %d rounds of %d frames (a process each, shuffled each round), medians "
+              "(interquartile range)\n",
+    width, height, rounds, frames);
+  bool failed = false;
+  int missed = 0;
+  // A timing goal: the ratio (median over median) against `goal`, with the
+  // range of the quartile ratios; missed beyond the noise when even the
+  // optimistic ratio exceeds it.
+  auto timingGoal = [&](const std::string& what, const vtkBenchmark::Spread& time,
+                      const vtkBenchmark::Spread& base, double goal)
+  {
+    const double ratio = base.Median > 0.0 ? time.Median / base.Median : 0.0;
+    const double low = base.Q3 > 0.0 ? time.Q1 / base.Q3 : 0.0;
+    const double high = base.Q1 > 0.0 ? time.Q3 / base.Q1 : 0.0;
+    const char* verdict = ratio <= goal ? (high <= goal ? "met" : "met, within the noise")
+                                        : (low <= goal ? "missed, within the noise" : "MISSED");
+    std::printf("goal     %-52s %.3fx (%.3f-%.3f) <= %.2fx: %s\n", what.c_str(), ratio, low, high,
+      goal, verdict);
+    missed += low > goal ? 1 : 0;
+  };
   for (const std::string& study : studies)
   {
     const std::vector<std::string> names = ConfigurationNames(study);
@@ -232,7 +260,7 @@ int main(int argc, char* argv[])
     std::vector<double> stageSums;
     for (int round = 0; round < rounds; ++round)
     {
-      for (size_t c = 0; c < names.size(); ++c)
+      for (size_t c : vtkBenchmark::ShuffledOrder(names.size(), round))
       {
         const std::string picturePath =
           round == 0 && study == "bunny" ? out + "/bunny_" + std::to_string(c) + ".rgb" : "";
@@ -257,16 +285,38 @@ int main(int argc, char* argv[])
         if (!ran)
         {
           std::fprintf(stderr, "%s: configuration '%s' failed\n", study.c_str(), names[c].c_str());
+          failed = true;
         }
       }
     }
-    const double base = vtkBenchmark::Median(times[0]);
+    std::vector<vtkBenchmark::Spread> spreads;
+    for (const std::vector<double>& t : times)
+    {
+      spreads.push_back(vtkBenchmark::Quartiles(t));
+    }
+    const vtkBenchmark::Spread& base = spreads[0];
     for (size_t c = 0; c < names.size(); ++c)
     {
-      const double median = vtkBenchmark::Median(times[c]);
-      const double ratio = base > 0.0 ? median / base : 0.0;
-      std::printf("%-8s %-34s %9.2f ms  %6.3fx\n", study.c_str(), names[c].c_str(), median, ratio);
-      csv << study << ",\"" << names[c] << "\"," << median << "," << ratio << "\n";
+      const vtkBenchmark::Spread& s = spreads[c];
+      const double ratio = base.Median > 0.0 ? s.Median / base.Median : 0.0;
+      const double low = base.Q3 > 0.0 ? s.Q1 / base.Q3 : 0.0;
+      const double high = base.Q1 > 0.0 ? s.Q3 / base.Q1 : 0.0;
+      std::printf("%-8s %-34s %9.2f ms (%.2f-%.2f)  %6.3fx (%.3f-%.3f)\n", study.c_str(),
+        names[c].c_str(), s.Median, s.Q1, s.Q3, ratio, low, high);
+      csv << study << ",\"" << names[c] << "\"," << s.Median << "," << ratio << "," << s.Q1 << ","
+          << s.Q3 << "," << low << "," << high << "\n";
+    }
+    if (study == "static" && spreads.size() == 2)
+    {
+      timingGoal("static: every effect on against blur off", spreads[1], base, 1.05);
+    }
+    else if (study == "bunny" && spreads.size() == 3)
+    {
+      timingGoal("bunny: lighting only against VTK's frame", spreads[1], base, 1.10);
+    }
+    else if (study == "lights" && spreads.size() == 2)
+    {
+      timingGoal("lights: pipeline against vtkDeferredLightingPass", spreads[1], base, 1.0);
     }
     if (study == "bunny")
     {
@@ -286,7 +336,15 @@ int main(int argc, char* argv[])
         const double mean = reference.empty() ? 0.0 : sum / reference.size();
         std::printf("%-8s %-34s picture vs VTK: mean %.4f/255, max %d/255\n", study.c_str(),
           names[c].c_str(), mean, worst);
-        csv << "bunny_picture,\"" << names[c] << "\"," << mean << "," << worst << "\n";
+        csv << "bunny_picture,\"" << names[c] << "\"," << mean << "," << worst << ",,,,\n";
+        // The forward shortcut is VTK's frame; deferred lighting is within
+        // the parity test's bounds (README).
+        const bool shortcut = c == 1;
+        const bool met = shortcut ? worst == 0 : (mean <= 0.05 && worst <= 1);
+        std::printf("goal     bunny: %-46s %s: %s\n", names[c].c_str(),
+          shortcut ? "0/255 from VTK's frame" : "mean <= 0.05/255, max <= 1/255",
+          met ? "met" : "MISSED");
+        missed += met ? 0 : 1;
       }
       for (size_t c = 0; c < names.size(); ++c)
       {
@@ -297,11 +355,21 @@ int main(int argc, char* argv[])
     {
       const double frame = vtkBenchmark::Median(times[0]);
       const double sum = vtkBenchmark::Median(stageSums);
+      const double gap = frame > 0.0 ? 100.0 * (sum - frame) / frame : 0.0;
       std::printf("stages   frame (glFinish) %.2f ms, report's stages summed %.2f ms: %+.1f %%\n",
-        frame, sum, frame > 0.0 ? 100.0 * (sum - frame) / frame : 0.0);
+        frame, sum, gap);
       csv << "stages,\"sum of stage times\"," << sum << "," << (frame > 0.0 ? sum / frame : 0.0)
-          << "\n";
+          << ",,,,\n";
+      const bool met = std::abs(gap) <= 25.0;
+      std::printf(
+        "goal     stages: summed within 25 %% of the frame: %s\n", met ? "met" : "MISSED");
+      missed += met ? 0 : 1;
     }
   }
-  return EXIT_SUCCESS;
+  if (failed)
+  {
+    std::fprintf(stderr, "BenchmarkPipeline: a configuration failed\n");
+    return EXIT_FAILURE;
+  }
+  return checkGoals && missed > 0 ? EXIT_FAILURE : EXIT_SUCCESS;
 }

@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -28,6 +29,50 @@ inline double Median(std::vector<double> values)
   std::sort(values.begin(), values.end());
   const size_t n = values.size();
   return n == 0 ? 0.0 : (n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]));
+}
+
+/// The quartiles of a sample (linear between order statistics): the
+/// median and the interquartile range around it.
+struct Spread
+{
+  double Q1 = 0.0;
+  double Median = 0.0;
+  double Q3 = 0.0;
+};
+inline Spread Quartiles(std::vector<double> values)
+{
+  Spread spread;
+  if (values.empty())
+  {
+    return spread;
+  }
+  std::sort(values.begin(), values.end());
+  auto at = [&](double q)
+  {
+    const double position = q * (values.size() - 1);
+    const size_t below = static_cast<size_t>(position);
+    const size_t above = std::min(below + 1, values.size() - 1);
+    return values[below] + (position - below) * (values[above] - values[below]);
+  };
+  spread.Q1 = at(0.25);
+  spread.Median = at(0.5);
+  spread.Q3 = at(0.75);
+  return spread;
+}
+
+/// 0 .. n-1 in an order of its own for each round (the configurations of a
+/// study take turns in a new order every round, so that drift in the
+/// machine does not favour the one that always runs first).
+inline std::vector<size_t> ShuffledOrder(size_t n, unsigned round)
+{
+  std::vector<size_t> order(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    order[i] = i;
+  }
+  std::mt19937 generator(1234u + 7919u * round);
+  std::shuffle(order.begin(), order.end(), generator);
+  return order;
 }
 
 /// Milliseconds of one Render(), until the GPU is done with it.
