@@ -9,9 +9,10 @@
 //                       [--accuracy RAYS] [--stages SCENE CONFIGURATION]
 //
 // Each (scene, configuration) renders in a process of its own, the
-// processes taking turns in rounds; medians of the timed frames, each until
-// the GPU is done. Writes DIR/benchmark_real_scenes.csv and a bar chart,
-// DIR/benchmark_real_scenes.png.
+// processes taking turns in rounds, in a new order every round; medians of
+// the timed frames, each until the GPU is done, with their interquartile
+// range. A process that fails makes the benchmark exit 1. Writes
+// DIR/benchmark_real_scenes.csv and a bar chart, DIR/benchmark_real_scenes.png.
 //
 // With --accuracy (no timing), on the scenes whose opaque props are all
 // poly data (bunny, St. Helens: the ray tracer takes those), the occlusion
@@ -332,11 +333,14 @@ int main(int argc, char* argv[])
 
   std::vector<std::vector<std::vector<double>>> times(
     NumberOfScenes, std::vector<std::vector<double>>(NumberOfConfigurations));
+  bool failed = false;
   for (int round = 0; round < rounds; ++round)
   {
-    for (int s = 0; s < NumberOfScenes; ++s)
+    // Every scene and configuration once a round, in a new order each round.
+    for (size_t k : vtkBenchmark::ShuffledOrder(NumberOfScenes * NumberOfConfigurations, round))
     {
-      for (int c = 0; c < NumberOfConfigurations; ++c)
+      const int s = static_cast<int>(k) / NumberOfConfigurations;
+      const int c = static_cast<int>(k) % NumberOfConfigurations;
       {
         const std::string command = std::string("\"") + argv[0] + "\" --child " +
           std::to_string(s) + " " + std::to_string(c) + " --frames " + std::to_string(frames) +
@@ -353,15 +357,17 @@ int main(int argc, char* argv[])
         if (!ran)
         {
           std::fprintf(stderr, "%s, %s: failed\n", Scenes[s], Configurations[c]);
+          failed = true;
         }
       }
     }
   }
 
   std::ofstream csv(out + "/benchmark_real_scenes.csv");
-  csv << "scene,configuration,median_ms,ratio_to_forward\n";
-  std::printf(
-    "%dx%d, %d rounds of %d frames (a process each), medians\n", width, height, rounds, frames);
+  csv << "scene,configuration,median_ms,ratio_to_forward,q1_ms,q3_ms\n";
+  std::printf("%dx%d, %d rounds of %d frames (a process each, shuffled each round), medians "
+              "(interquartile range)\n",
+    width, height, rounds, frames);
   vtkNew<vtkTable> table;
   vtkNew<vtkFloatArray> index;
   index->SetName("scene");
@@ -379,10 +385,13 @@ int main(int argc, char* argv[])
     table->SetValue(s, 0, s + 1);
     for (int c = 0; c < NumberOfConfigurations; ++c)
     {
-      const double median = vtkBenchmark::Median(times[s][c]);
+      const vtkBenchmark::Spread spread = vtkBenchmark::Quartiles(times[s][c]);
+      const double median = spread.Median;
       const double ratio = forward > 0.0 ? median / forward : 0.0;
-      std::printf("%-11s %-32s %9.2f ms  %6.2fx\n", Scenes[s], Configurations[c], median, ratio);
-      csv << Scenes[s] << ",\"" << Configurations[c] << "\"," << median << "," << ratio << "\n";
+      std::printf("%-11s %-32s %9.2f ms (%.2f-%.2f)  %6.2fx\n", Scenes[s], Configurations[c],
+        median, spread.Q1, spread.Q3, ratio);
+      csv << Scenes[s] << ",\"" << Configurations[c] << "\"," << median << "," << ratio << ","
+          << spread.Q1 << "," << spread.Q3 << "\n";
       table->SetValue(s, c + 1, median);
     }
   }
@@ -408,5 +417,10 @@ int main(int argc, char* argv[])
   }
   view->GetScene()->AddItem(chart);
   vtkBenchmark::WritePNG(view->GetRenderWindow(), (out + "/benchmark_real_scenes.png"));
+  if (failed)
+  {
+    std::fprintf(stderr, "BenchmarkRealScenes: a configuration failed\n");
+    return EXIT_FAILURE;
+  }
   return EXIT_SUCCESS;
 }

@@ -315,10 +315,17 @@ def section_real_scenes(out):
     data = rows(os.path.join(out, "real_scenes", "benchmark_real_scenes.csv"))
     if not data:
         return "No real-scene results in this directory.\n"
-    body = [(r["scene"], r["configuration"], "%.1f" % float(r["median_ms"]),
+    def spread(r):
+        # (results from before the interquartile range was written have none)
+        if r.get("q1_ms") and r.get("q3_ms"):
+            return "%.1f–%.1f" % (float(r["q1_ms"]), float(r["q3_ms"]))
+        return "-"
+    body = [(r["scene"], r["configuration"], "%.1f" % float(r["median_ms"]), spread(r),
              "%.2f" % float(r["ratio_to_forward"])) for r in data]
     return ("The tests' real-data scenes (`BenchmarkRealScenes`), time against VTK's forward "
-            "frame:\n\n" + table(["scene", "configuration", "ms", "× forward"], body) +
+            "frame (median ms and interquartile range over the rounds' frames, the "
+            "configurations in a new order every round):\n\n" +
+            table(["scene", "configuration", "ms", "IQR ms", "× forward"], body) +
             "\n\n![real scenes](real_scenes/benchmark_real_scenes.png)\n")
 
 
