@@ -34,6 +34,10 @@ Columns (milliseconds, medians over the frames):
   the configuration minus that of "lighting" (several ranks), or wall minus
   "lighting"'s wall (1 rank: the per-rank pass is the same in both, since
   SSAO and motion blur run after it).
+A DeferredRenderView row is kept only if the view's frame report says its
+effects ran on the timed frames (SSAO, motion blur: "ran", on the ranks or
+after compositing); a row whose effect was left out (the report's reason
+is printed) would time a frame without it, and is dropped.
 --summary prints the tables again from CSV files and adds, per scene, the
 plain view's compositing by difference (wall at N ranks minus at 1 rank, and
 wall minus the slowest rank's render) beside IceT's own composite time.
@@ -218,9 +222,26 @@ def load_average():
         return "?"
 
 
-def measure(scene, name, view, display, frames, cells):
+def effects_left_out(view, settings):
+    """The frame report's lines of the configured effects that did not run
+    in the last frame ([] when every one ran)."""
+    view.UpdatePropertyInformation()
+    report = view.GetProperty("FrameReport").GetElement(0) or ""
+    left_out = []
+    for key, label in (("SSAO", "SSAO"), ("MotionBlur", "Motion blur")):
+        if not settings.get(key):
+            continue
+        lines = [line.strip() for line in report.splitlines()
+                 if re.match(r"^\s*(Composited )?%s:" % re.escape(label), line)]
+        if not any(line.endswith(": ran") or ": ran " in line for line in lines):
+            left_out.extend(lines or ["%s: not in the frame report" % label])
+    return left_out
+
+
+def measure(scene, name, view, display, frames, cells, left_out=()):
     """The row of one configuration from its timed frames [(wall, {rank:
-    Still Render block})]; deletes the view."""
+    Still Render block})], unless an effect it times was left out; deletes
+    the view."""
     if args.pictures:
         pvtesting.capture_window(view, os.path.join(args.pictures, "%s-%s-np%d.png" % (scene, name, ranks)))
     walls = [wall for wall, _ in frames]
@@ -239,6 +260,12 @@ def measure(scene, name, view, display, frames, cells):
     after = median_ms([b["Still Render"] - b["ICET_RENDER_TIME"] - b["ICET_COMPOSITE_TIME"]
                        for b in root if "ICET_RENDER_TIME" in b and "ICET_COMPOSITE_TIME" in b
                        and "Still Render" in b])
+    if left_out:
+        print("%s %s: dropped, the frame report says %s" % (scene, name, "; ".join(left_out)),
+              flush=True)
+        Delete(display)
+        Delete(view)
+        return
     row = {"ranks": ranks, "scene": scene, "config": name, "width": width, "height": height,
            "cells": cells, "frames": len(walls), "wall": median_ms(walls),
            "wall_min": 1000.0 * min(walls), "still_render": still, "rank_render": rank_render,
@@ -282,7 +309,8 @@ for scene in args.scenes:
         frames = [timed_frame(view) for _ in range(args.frames)]
         print("%s %s: first frame %.2f s, frames (ms): %s" % (
             scene, name, first, " ".join("%.0f" % (1000 * w) for w, _ in frames)), flush=True)
-        measure(scene, name, view, display, frames, cells)
+        left_out = effects_left_out(view, settings) if view_type == "DeferredRenderView" else []
+        measure(scene, name, view, display, frames, cells, left_out)
     Delete(source)
 
 # The effects after compositing, from differences against "lighting".
