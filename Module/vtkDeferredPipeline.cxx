@@ -234,6 +234,14 @@ vtkDeferredPipeline::~vtkDeferredPipeline()
   {
     state.StopObserving();
   }
+  // Destroyed while the window of the shared stages lives: they give back
+  // what they hold there (the renderers' G-buffers and histories do so in
+  // their own destructors; a window already gone took its context along).
+  if (vtkWindow* window = this->Internals->StageWindow)
+  {
+    window->MakeCurrent();
+    this->Internals->ReleaseSharedStages(window);
+  }
 }
 
 //------------------------------------------------------------------------------
