@@ -19,25 +19,6 @@
 
 #include <string>
 
-namespace
-{
-// Visibility (1 = open) of the last frame, and the window depth.
-std::vector<float> ReadVisibility(vtkDeferredSSAOPass* ssao)
-{
-  vtkNew<vtkImageData> image;
-  std::vector<float> values;
-  if (ssao->ReadAmbientOcclusion(image))
-  {
-    vtkDataArray* a = image->GetPointData()->GetScalars();
-    for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
-    {
-      values.push_back(static_cast<float>(a->GetComponent(i, 0)));
-    }
-  }
-  return values;
-}
-}
-
 int TestCompositedEffects(int, char*[])
 {
   vtkGBufferTest::Checker check;
@@ -60,7 +41,8 @@ int TestCompositedEffects(int, char*[])
     full->GetSSAOPass()->SetOccludeUnlitProps(true);
     renderer->SetPass(full);
     window->Render();
-    const std::vector<float> expected = ReadVisibility(full->GetSSAOPass());
+    const std::vector<float> expected =
+      vtkDeferredLightingTest::ReadVisibility(full->GetSSAOPass());
     const std::vector<unsigned char> expectedImage = vtkDeferredLightingTest::Capture(window);
     full->ReleaseGraphicsResources(window);
 
@@ -73,7 +55,8 @@ int TestCompositedEffects(int, char*[])
     effects->GetSSAOPass()->SetRadius(full->GetSSAOPass()->GetRadius());
     renderer->SetPass(effects);
     window->Render();
-    const std::vector<float> visibility = ReadVisibility(effects->GetSSAOPass());
+    const std::vector<float> visibility =
+      vtkDeferredLightingTest::ReadVisibility(effects->GetSSAOPass());
     const std::vector<unsigned char> image = vtkDeferredLightingTest::Capture(window);
     double sum = 0.0;
     double occlusion = 0.0;

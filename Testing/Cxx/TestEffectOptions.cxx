@@ -51,21 +51,6 @@ void Pan(vtkCamera* camera, double distance)
   camera->SetPosition(position);
   camera->SetFocalPoint(focal);
 }
-
-std::vector<float> Visibility(vtkDeferredSSAOPass* ssao)
-{
-  vtkNew<vtkImageData> image;
-  std::vector<float> values;
-  if (ssao->ReadAmbientOcclusion(image))
-  {
-    vtkDataArray* a = image->GetPointData()->GetScalars();
-    for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
-    {
-      values.push_back(static_cast<float>(a->GetComponent(i, 0)));
-    }
-  }
-  return values;
-}
 }
 
 int TestEffectOptions(int, char*[])
@@ -193,7 +178,7 @@ int TestEffectOptions(int, char*[])
       pipeline->GetSSAOPass()->SetNumberOfSteps(steps[k]);
       renderer->SetPass(pipeline);
       window->Render();
-      occlusion[k] = Visibility(pipeline->GetSSAOPass());
+      occlusion[k] = vtkDeferredLightingTest::ReadVisibility(pipeline->GetSSAOPass());
       renderer->SetPass(nullptr);
       pipeline->ReleaseGraphicsResources(window);
     }

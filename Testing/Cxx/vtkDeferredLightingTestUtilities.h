@@ -4,9 +4,13 @@
 #ifndef vtkDeferredLightingTestUtilities_h
 #define vtkDeferredLightingTestUtilities_h
 
+#include "vtkDataArray.h"
 #include "vtkDeferredLightingPass.h"
+#include "vtkDeferredSSAOPass.h"
 #include "vtkGBufferTestUtilities.h"
+#include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
+#include "vtkPointData.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -111,6 +115,23 @@ inline double ViewDepthMismatch(vtkGBufferPass* gbuffer)
     }
   }
   return worst;
+}
+
+/// The occlusion (visibility, 1 = open) of an SSAO pass's last frame, a
+/// value a pixel; empty when none was computed.
+inline std::vector<float> ReadVisibility(vtkDeferredSSAOPass* ssao)
+{
+  vtkNew<vtkImageData> image;
+  std::vector<float> values;
+  if (ssao->ReadAmbientOcclusion(image))
+  {
+    vtkDataArray* a = image->GetPointData()->GetScalars();
+    for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+    {
+      values.push_back(static_cast<float>(a->GetComponent(i, 0)));
+    }
+  }
+  return values;
 }
 }
 
