@@ -7,6 +7,7 @@
 //
 //   BenchmarkRealScenes [--size W H] [--frames N] [--rounds R] [--out DIR]
 //                       [--accuracy RAYS] [--stages SCENE CONFIGURATION]
+//                       [--channels SCENE]
 //
 // Each (scene, configuration) renders in a process of its own, the
 // processes taking turns in rounds, in a new order every round; medians of
@@ -25,12 +26,18 @@
 // With --stages (scene and configuration as indices into the lists below),
 // one process renders that pipeline configuration with StageTiming on and
 // prints its frame report: where the milliseconds go.
+//
+// With --channels SCENE, the G-buffer stage alone (vtkGBufferPass, no
+// display) on that scene with each set of channels, against VTK's forward
+// frame, a process each, in a new order every round: what each channel
+// costs (Documentation/design.md, "Where the G-buffer's time goes").
 #include "vtkAxis.h"
 #include "vtkChartXY.h"
 #include "vtkContextScene.h"
 #include "vtkContextView.h"
 #include "vtkDeferredPipeline.h"
 #include "vtkFloatArray.h"
+#include "vtkGBufferPass.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
@@ -229,6 +236,104 @@ int RunAccuracy(int width, int height, int rays, const std::string& out)
   return EXIT_SUCCESS;
 }
 
+// The channel sets --channels times (G-buffer channel masks; -1: VTK's
+// forward frame).
+struct ChannelSet
+{
+  const char* Name;
+  int Mask;
+};
+const ChannelSet ChannelSets[] = {
+  { "VTK forward", -1 },
+  { "G-buffer: depth", 1 << vtkGBufferPass::DEPTH },
+  { "G-buffer: normal", 1 << vtkGBufferPass::NORMAL },
+  { "G-buffer: albedo (diffuse, ambient)", 1 << vtkGBufferPass::ALBEDO },
+  { "G-buffer: material", 1 << vtkGBufferPass::MATERIAL },
+  { "G-buffer: velocity", 1 << vtkGBufferPass::VELOCITY },
+  { "G-buffer: lighting's four",
+    (1 << vtkGBufferPass::ALBEDO) | (1 << vtkGBufferPass::NORMAL) | (1 << vtkGBufferPass::DEPTH) |
+      (1 << vtkGBufferPass::MATERIAL) },
+  { "G-buffer: all five", (1 << vtkGBufferPass::NUMBER_OF_CHANNELS) - 1 },
+};
+constexpr int NumberOfChannelSets = sizeof(ChannelSets) / sizeof(ChannelSets[0]);
+
+// One process: the G-buffer alone with a channel set (or VTK's frame) on a
+// scene that turns; prints the ms of each frame.
+int RunChannelsChild(int sceneIndex, int set, int width, int height, int frames)
+{
+  vtkNew<vtkRenderer> renderer;
+  auto window = vtkBenchmark::NewOffscreenWindow(width, height);
+  window->AddRenderer(renderer);
+  const vtkRealDataScenes::Scene scene = AddScene(sceneIndex, renderer);
+  if (!scene.Read || set < 0 || set >= NumberOfChannelSets)
+  {
+    return EXIT_FAILURE;
+  }
+  vtkNew<vtkGBufferPass> gbuffer;
+  gbuffer->DisplayEnabledOff();
+  if (ChannelSets[set].Mask >= 0)
+  {
+    gbuffer->SetChannels(ChannelSets[set].Mask);
+    renderer->SetPass(gbuffer);
+  }
+  double centre[3];
+  std::copy(scene.Turning->GetCenter(), scene.Turning->GetCenter() + 3, centre);
+  vtkNew<vtkTransform> turn;
+  turn->PostMultiply();
+  for (int frame = 0; frame < 2 + frames; ++frame)
+  {
+    turn->Translate(-centre[0], -centre[1], -centre[2]);
+    turn->RotateWXYZ(2.0, scene.Axis);
+    turn->Translate(centre);
+    scene.Turning->SetUserTransform(turn);
+    const double ms = vtkBenchmark::TimedRender(window);
+    if (frame >= 2)
+    {
+      std::printf("%.4f\n", ms);
+    }
+  }
+  gbuffer->ReleaseGraphicsResources(window);
+  return EXIT_SUCCESS;
+}
+
+// --channels: every channel set of a scene, a process each, shuffled rounds.
+int RunChannels(const char* program, int sceneIndex, int width, int height, int frames, int rounds)
+{
+  std::vector<std::vector<double>> times(NumberOfChannelSets);
+  bool failed = false;
+  for (int round = 0; round < rounds; ++round)
+  {
+    for (size_t set : vtkBenchmark::ShuffledOrder(NumberOfChannelSets, round))
+    {
+      const std::string command = std::string("\"") + program + "\" --channels-child " +
+        std::to_string(sceneIndex) + " " + std::to_string(set) + " --frames " +
+        std::to_string(frames) + " --size " + std::to_string(width) + " " + std::to_string(height) +
+        " 2>/dev/null";
+      failed = !vtkBenchmark::RunProcess(command,
+                 [&](FILE* child)
+                 {
+                   double ms = 0.0;
+                   while (std::fscanf(child, "%lf", &ms) == 1)
+                   {
+                     times[set].push_back(ms);
+                   }
+                 }) ||
+        failed;
+    }
+  }
+  std::printf("%s, %dx%d, %d rounds of %d frames (a process each, shuffled each round): the "
+              "G-buffer stage alone, medians (interquartile range)\n",
+    Scenes[sceneIndex], width, height, rounds, frames);
+  const double forward = vtkBenchmark::Median(times[0]);
+  for (int set = 0; set < NumberOfChannelSets; ++set)
+  {
+    const vtkBenchmark::Spread spread = vtkBenchmark::Quartiles(times[set]);
+    std::printf("%-38s %9.2f ms (%.2f-%.2f)  %5.2fx VTK's frame\n", ChannelSets[set].Name,
+      spread.Median, spread.Q1, spread.Q3, forward > 0.0 ? spread.Median / forward : 0.0);
+  }
+  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+}
+
 // One process: one scene and configuration; prints the ms of each frame.
 int RunChild(
   int sceneIndex, int configuration, int width, int height, int frames, bool stages = false)
@@ -292,6 +397,8 @@ int main(int argc, char* argv[])
   int childConfiguration = 0;
   int accuracyRays = 0;
   bool stages = false;
+  int channelsScene = -1;
+  int channelsChildSet = -1;
   for (int i = 1; i < argc; ++i)
   {
     if (vtkBenchmark::ParseTimingArgument(argc, argv, i, width, height, frames, rounds))
@@ -306,6 +413,15 @@ int main(int argc, char* argv[])
     {
       accuracyRays = std::atoi(argv[++i]);
     }
+    else if (!std::strcmp(argv[i], "--channels") && i + 1 < argc)
+    {
+      channelsScene = std::atoi(argv[++i]);
+    }
+    else if (!std::strcmp(argv[i], "--channels-child") && i + 2 < argc)
+    {
+      channelsScene = std::atoi(argv[++i]);
+      channelsChildSet = std::atoi(argv[++i]);
+    }
     else if ((!std::strcmp(argv[i], "--child") || !std::strcmp(argv[i], "--stages")) &&
       i + 2 < argc)
     {
@@ -317,7 +433,7 @@ int main(int argc, char* argv[])
     {
       std::fprintf(stderr,
         "usage: %s [--size W H] [--frames N] [--rounds R] [--out DIR] [--accuracy RAYS] "
-        "[--stages SCENE CONFIGURATION]\n",
+        "[--stages SCENE CONFIGURATION] [--channels SCENE]\n",
         argv[0]);
       return EXIT_FAILURE;
     }
@@ -325,6 +441,12 @@ int main(int argc, char* argv[])
   if (childScene >= 0)
   {
     return RunChild(childScene, childConfiguration, width, height, frames, stages);
+  }
+  if (channelsScene >= 0 && channelsScene < NumberOfScenes)
+  {
+    return channelsChildSet >= 0
+      ? RunChannelsChild(channelsScene, channelsChildSet, width, height, frames)
+      : RunChannels(argv[0], channelsScene, width, height, frames, rounds);
   }
   if (accuracyRays > 0)
   {
