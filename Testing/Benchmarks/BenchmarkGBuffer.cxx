@@ -5,13 +5,15 @@
 //
 // The scene is the demo scene, K x K copies of it (default 3x3, 45 actors).
 // Each configuration renders in a process of its own, and the processes take
-// turns in R rounds (default 5) of N/R timed frames, after two untimed ones;
+// turns, in a new order each round, in R rounds (default 5) of N/R timed
+// frames, after two untimed ones;
 // so machine noise hits all configurations alike, and no configuration
 // pays for another's textures and contexts (llvmpipe slows down markedly
 // when several big windows live in one process). Each frame moves the
 // isosurfaces, so velocity is not trivially zero, and is timed until the GPU
-// is done (WaitForCompletion). Prints the median per configuration and its
-// ratio to VTK's forward render, and writes the same table as CSV.
+// is done (WaitForCompletion). Prints the median per configuration, its
+// interquartile range and its ratio to VTK's forward render, and writes the
+// same table as CSV. A process that fails makes it exit 1.
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkGBufferPass.h"
@@ -133,12 +135,11 @@ int main(int argc, char* argv[])
   for (int round = 0; round < rounds; ++round)
   {
     const int n = frames / rounds + (round < frames % rounds ? 1 : 0);
-    for (size_t c = 0; c < count; ++c)
+    for (size_t c : vtkBenchmark::ShuffledOrder(count, round)) // a new order every round
     {
       const std::string command = std::string("\"") + argv[0] + "\" --configuration " +
-        Setups[c].Name + " --frames " + std::to_string(n) + " --copies " +
-        std::to_string(copies) + " --size " + std::to_string(width) + " " +
-        std::to_string(height);
+        Setups[c].Name + " --frames " + std::to_string(n) + " --copies " + std::to_string(copies) +
+        " --size " + std::to_string(width) + " " + std::to_string(height);
       FILE* child = popen(command.c_str(), "r");
       if (!child)
       {
@@ -160,20 +161,22 @@ int main(int argc, char* argv[])
 
   const double reference = vtkBenchmark::Median(milliseconds[0]);
   std::ofstream out(csv);
-  out << "configuration,width,height,frames,actors,median_ms,min_ms,max_ms,ratio_to_vtk_forward\n";
-  std::printf("%dx%d, %d frames each in %d rounds (median), %d actors\n", width, height, frames,
-    rounds, 5 * copies * copies);
-  std::printf("%-36s %10s %10s %10s %8s\n", "configuration", "median ms", "min ms", "max ms",
-    "ratio");
+  out << "configuration,width,height,frames,actors,median_ms,min_ms,max_ms,ratio_to_vtk_forward,"
+         "q1_ms,q3_ms\n";
+  std::printf("%dx%d, %d frames each in %d rounds (shuffled each round; median and "
+              "interquartile range), %d actors\n",
+    width, height, frames, rounds, 5 * copies * copies);
+  std::printf("%-36s %10s %17s %8s\n", "configuration", "median ms", "IQR ms", "ratio");
   for (size_t c = 0; c < count; ++c)
   {
-    const double median = vtkBenchmark::Median(milliseconds[c]);
+    const vtkBenchmark::Spread spread = vtkBenchmark::Quartiles(milliseconds[c]);
+    const double median = spread.Median;
     const auto range = std::minmax_element(milliseconds[c].begin(), milliseconds[c].end());
-    std::printf("%-36s %10.2f %10.2f %10.2f %8.3f\n", Setups[c].Name, median, *range.first,
-      *range.second, median / reference);
+    std::printf("%-36s %10.2f %8.2f-%-8.2f %8.3f\n", Setups[c].Name, median, spread.Q1, spread.Q3,
+      median / reference);
     out << Setups[c].Name << "," << width << "," << height << "," << milliseconds[c].size() << ","
         << 5 * copies * copies << "," << median << "," << *range.first << "," << *range.second
-        << "," << median / reference << "\n";
+        << "," << median / reference << "," << spread.Q1 << "," << spread.Q3 << "\n";
   }
   std::printf("CSV written to %s\n", csv.c_str());
   return EXIT_SUCCESS;

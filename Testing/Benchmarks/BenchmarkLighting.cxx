@@ -10,7 +10,8 @@
 // coloured point lights with inverse-square fall-off spread over the ground
 // (ranged: each reaches about 5 units before its contribution drops below
 // 1/512). Each configuration renders in a process of its own and the
-// processes take turns in rounds, so machine noise hits all alike; frames
+// processes take turns in rounds, in a new order each round, so machine
+// noise hits all alike (medians with their interquartile range); frames
 // are timed until the GPU is done. VTK's forward path compiles one shader
 // with every light unrolled, so it is measured only up to the light counts
 // given for it. Writes DIR/benchmark_lighting.csv and
@@ -66,8 +67,7 @@ std::vector<int> ParseList(const char* text)
 }
 
 // The child process: one configuration, prints one time (ms) per line.
-int RunConfiguration(
-  bool deferred, int lights, int objects, int width, int height, int frames)
+int RunConfiguration(bool deferred, int lights, int objects, int width, int height, int frames)
 {
   auto window = vtkBenchmark::NewOffscreenWindow(width, height);
   vtkNew<vtkRenderer> renderer;
@@ -241,8 +241,9 @@ int main(int argc, char* argv[])
   for (int round = 0; round < rounds; ++round)
   {
     const int n = frames / rounds + (round < frames % rounds ? 1 : 0);
-    for (Run& run : runs)
+    for (size_t k : vtkBenchmark::ShuffledOrder(runs.size(), round)) // a new order every round
     {
+      Run& run = runs[k];
       if (run.Failed)
       {
         continue;
@@ -266,29 +267,36 @@ int main(int argc, char* argv[])
 
   const std::string csvPath = out + "/benchmark_lighting.csv";
   std::ofstream csv(csvPath);
-  csv << "study,method,lights,objects,width,height,frames,median_ms,min_ms,max_ms\n";
-  std::printf("%dx%d, median of %d frames in %d rounds\n", width, height, frames, rounds);
-  std::printf("%-8s %-9s %7s %8s %10s %10s\n", "study", "method", "lights", "objects",
-    "median ms", "min ms");
+  csv << "study,method,lights,objects,width,height,frames,median_ms,min_ms,max_ms,q1_ms,q3_ms\n";
+  std::printf("%dx%d, median (interquartile range) of %d frames in %d rounds, shuffled each "
+              "round\n",
+    width, height, frames, rounds);
+  std::printf(
+    "%-8s %-9s %7s %8s %10s %17s\n", "study", "method", "lights", "objects", "median ms", "IQR ms");
+  bool deferredFailed = false;
   std::map<std::string, Series> series;
   for (const Run& run : runs)
   {
     const char* method = run.Deferred ? "deferred" : "forward";
     if (run.Failed)
     {
-      std::printf("%-8s %-9s %7d %8d %10s\n", run.Study.c_str(), method, run.Lights, run.Objects,
-        "failed");
-      csv << run.Study << "," << method << "," << run.Lights << "," << run.Objects << ","
-          << width << "," << height << ",0,,,\n";
+      std::printf(
+        "%-8s %-9s %7d %8d %10s\n", run.Study.c_str(), method, run.Lights, run.Objects, "failed");
+      csv << run.Study << "," << method << "," << run.Lights << "," << run.Objects << "," << width
+          << "," << height << ",0,,,,,\n";
+      // (VTK's forward shader may not compile with many lights: a result.
+      // The deferred path has no such limit: its failure is the benchmark's.)
+      deferredFailed = deferredFailed || run.Deferred;
       continue;
     }
-    const double median = vtkBenchmark::Median(run.Milliseconds);
+    const vtkBenchmark::Spread spread = vtkBenchmark::Quartiles(run.Milliseconds);
+    const double median = spread.Median;
     const auto range = std::minmax_element(run.Milliseconds.begin(), run.Milliseconds.end());
-    std::printf("%-8s %-9s %7d %8d %10.2f %10.2f\n", run.Study.c_str(), method, run.Lights,
-      run.Objects, median, *range.first);
+    std::printf("%-8s %-9s %7d %8d %10.2f %8.2f-%-8.2f\n", run.Study.c_str(), method, run.Lights,
+      run.Objects, median, spread.Q1, spread.Q3);
     csv << run.Study << "," << method << "," << run.Lights << "," << run.Objects << "," << width
-        << "," << height << "," << run.Milliseconds.size() << "," << median << ","
-        << *range.first << "," << *range.second << "\n";
+        << "," << height << "," << run.Milliseconds.size() << "," << median << "," << *range.first
+        << "," << *range.second << "," << spread.Q1 << "," << spread.Q3 << "\n";
     Series& s = series[run.Study + method];
     s.Name = method;
     s.X.push_back(run.Study == "lights" ? run.Lights : run.Objects);
@@ -303,8 +311,8 @@ int main(int argc, char* argv[])
   AddChart(view, "Frame time against lights (100 objects)", "lights",
     { series["lightsforward"], series["lightsdeferred"] }, 10, 10, 595, 490);
   AddChart(view,
-    ("Frame time against objects (" + std::to_string(fixedLights) + " lights)").c_str(),
-    "objects", { series["objectsforward"], series["objectsdeferred"] }, 605, 10, 1190, 490);
+    ("Frame time against objects (" + std::to_string(fixedLights) + " lights)").c_str(), "objects",
+    { series["objectsforward"], series["objectsdeferred"] }, 605, 10, 1190, 490);
   view->GetRenderWindow()->Render();
   vtkNew<vtkWindowToImageFilter> capture;
   capture->SetInput(view->GetRenderWindow());
@@ -314,5 +322,10 @@ int main(int argc, char* argv[])
   writer->SetFileName(pngPath.c_str());
   writer->Write();
   std::printf("CSV: %s\nplot: %s\n", csvPath.c_str(), pngPath.c_str());
+  if (deferredFailed)
+  {
+    std::fprintf(stderr, "BenchmarkLighting: a deferred configuration failed\n");
+    return EXIT_FAILURE;
+  }
   return EXIT_SUCCESS;
 }
