@@ -236,6 +236,28 @@ int RunAccuracy(int width, int height, int rays, const std::string& out)
   return EXIT_SUCCESS;
 }
 
+// Turn the scene's turning prop 2 degrees a frame: 2 untimed frames, then
+// `frames` timed ones, each printed in ms.
+void TurnAndTime(const vtkRealDataScenes::Scene& scene, vtkRenderWindow* window, int frames)
+{
+  double centre[3];
+  std::copy(scene.Turning->GetCenter(), scene.Turning->GetCenter() + 3, centre);
+  vtkNew<vtkTransform> turn;
+  turn->PostMultiply();
+  for (int frame = 0; frame < 2 + frames; ++frame)
+  {
+    turn->Translate(-centre[0], -centre[1], -centre[2]);
+    turn->RotateWXYZ(2.0, scene.Axis);
+    turn->Translate(centre);
+    scene.Turning->SetUserTransform(turn);
+    const double ms = vtkBenchmark::TimedRender(window);
+    if (frame >= 2)
+    {
+      std::printf("%.4f\n", ms);
+    }
+  }
+}
+
 // The channel sets --channels times (G-buffer channel masks; -1: VTK's
 // forward frame).
 struct ChannelSet
@@ -276,22 +298,7 @@ int RunChannelsChild(int sceneIndex, int set, int width, int height, int frames)
     gbuffer->SetChannels(ChannelSets[set].Mask);
     renderer->SetPass(gbuffer);
   }
-  double centre[3];
-  std::copy(scene.Turning->GetCenter(), scene.Turning->GetCenter() + 3, centre);
-  vtkNew<vtkTransform> turn;
-  turn->PostMultiply();
-  for (int frame = 0; frame < 2 + frames; ++frame)
-  {
-    turn->Translate(-centre[0], -centre[1], -centre[2]);
-    turn->RotateWXYZ(2.0, scene.Axis);
-    turn->Translate(centre);
-    scene.Turning->SetUserTransform(turn);
-    const double ms = vtkBenchmark::TimedRender(window);
-    if (frame >= 2)
-    {
-      std::printf("%.4f\n", ms);
-    }
-  }
+  TurnAndTime(scene, window, frames);
   gbuffer->ReleaseGraphicsResources(window);
   return EXIT_SUCCESS;
 }
@@ -361,22 +368,7 @@ int RunChild(
     pass = NewVTKSSAO(renderer, steps);
   }
   renderer->SetPass(pass);
-  double centre[3];
-  std::copy(scene.Turning->GetCenter(), scene.Turning->GetCenter() + 3, centre);
-  vtkNew<vtkTransform> turn;
-  turn->PostMultiply();
-  for (int frame = 0; frame < 2 + frames; ++frame)
-  {
-    turn->Translate(-centre[0], -centre[1], -centre[2]);
-    turn->RotateWXYZ(2.0, scene.Axis);
-    turn->Translate(centre);
-    scene.Turning->SetUserTransform(turn);
-    const double ms = vtkBenchmark::TimedRender(window);
-    if (frame >= 2)
-    {
-      std::printf("%.4f\n", ms);
-    }
-  }
+  TurnAndTime(scene, window, frames);
   if (stages && vtkDeferredPipeline::SafeDownCast(pass))
   {
     vtkDeferredPipeline::SafeDownCast(pass)->GetFrameReport()->Print(std::cout);
