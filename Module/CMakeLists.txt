@@ -13,6 +13,7 @@ set(classes
 # The module's own helpers: not installed, not wrapped (Module/Private).
 set(private_classes
   Private/vtkDeferredAmbientOcclusion
+  Private/vtkDeferredEffectStages
   Private/vtkDeferredFrameGraph
   Private/vtkDeferredLightBinning
   Private/vtkDeferredPropCompositor

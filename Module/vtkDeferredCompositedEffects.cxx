@@ -2,6 +2,7 @@
 
 #include "vtkCamera.h"
 #include "vtkDeferredCompatibility.h" // GL loader
+#include "vtkDeferredEffectStages.h"
 #include "vtkDeferredFrameGraph.h"
 #include "vtkDeferredFrameReport.h"
 #include "vtkDeferredPassUtilities.h"
@@ -241,7 +242,6 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
       holder->ReleaseGraphicsResources(renWin);
     }
   };
-  const auto noGBuffer = [&]() { return std::string(haveGBuffer ? "" : "no G-buffer"); };
   const auto depth = vtkGBufferPass::GetChannelBit(vtkGBufferPass::DEPTH);
   const auto velocity = vtkGBufferPass::GetChannelBit(vtkGBufferPass::VELOCITY);
   {
@@ -260,60 +260,28 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
     stage.Skip = [&]() { release(gbuffer); };
     graph.Add(std::move(stage));
   }
-  {
-    Stage stage;
-    stage.Name = "SSAO";
-    stage.Channels = depth | vtkGBufferPass::GetChannelBit(vtkGBufferPass::NORMAL) |
-      (internals.SSAO->GetOccludeUnlitProps()
-          ? 0
-          : vtkGBufferPass::GetChannelBit(vtkGBufferPass::MATERIAL)); // all lit here
-    stage.LeftOut = this->SSAO ? "" : "switched off";
-    stage.LateLeftOut = noGBuffer;
-    stage.Execute = [&]()
-    {
-      bindFrame();
-      bool occluded = internals.SSAO->ComputeAmbientOcclusion(&own, gbuffer);
-      bindFrame();
-      occluded = occluded && internals.SSAO->ApplyToTarget(&own, gbuffer);
-      return std::string(occluded ? "" : "no shader");
-    };
-    stage.Skip = [&]() { release(internals.SSAO.GetPointer()); };
-    graph.Add(std::move(stage));
-  }
-  {
-    Stage stage;
-    stage.Name = "Anti-aliasing";
-    stage.Channels = depth | velocity;
-    stage.LeftOut = this->AntiAliasing ? "" : "switched off";
-    stage.LateLeftOut = noGBuffer;
-    stage.Execute = [&]()
-    {
-      bindFrame();
-      const bool resolved =
-        internals.AntiAliasing->Resolve(&own, gbuffer, gbuffer->GetNumberOfMovingDraws() > 0);
-      return std::string(resolved ? "" : "no shader");
-    };
-    stage.Skip = [&]()
+  // The effects' stages (shared with vtkDeferredPipeline), on the frame's
+  // own framebuffer; no volume front here ("volumeFront" stays empty).
+  vtkDeferredStageFrame frame;
+  frame.State = &own;
+  frame.GBuffer = gbuffer;
+  frame.Graph = &graph;
+  frame.HaveGBuffer = &haveGBuffer;
+  frame.BindTarget = bindFrame;
+  graph.Add(vtkDeferredEffectStages::SSAO(internals.SSAO, frame, this->SSAO ? "" : "switched off",
+    true, [&]() { release(internals.SSAO.GetPointer()); }));
+  graph.Add(vtkDeferredEffectStages::AntiAliasing(
+    internals.AntiAliasing, frame, this->AntiAliasing ? "" : "switched off", depth | velocity,
+    [gbuffer]() { return gbuffer->GetNumberOfMovingDraws() > 0; },
+    [&]()
     {
       internals.AntiAliasing->ResetHistory();       // a later frame starts afresh
       release(internals.AntiAliasing.GetPointer()); // nothing held when off
-    };
-    graph.Add(std::move(stage));
-  }
-  {
-    Stage stage;
-    stage.Name = "Motion blur";
-    stage.Channels = depth | velocity;
-    stage.LeftOut = this->MotionBlur ? "" : "switched off";
-    stage.LateLeftOut = noGBuffer;
-    stage.Execute = [&]()
-    {
-      bindFrame();
-      return std::string(internals.Blur->BlurFrame(&own, gbuffer) ? "" : "the camera did not move");
-    };
-    stage.Skip = [&]() { release(internals.Blur.GetPointer()); };
-    graph.Add(std::move(stage));
-  }
+    }));
+  bool blurred = false;
+  graph.Add(vtkDeferredEffectStages::MotionBlur(internals.Blur, frame,
+    this->MotionBlur ? "" : "switched off", &blurred, "the camera did not move",
+    [&]() { release(internals.Blur.GetPointer()); }));
   channels = graph.Compile();
   if (channels == 0)
   {

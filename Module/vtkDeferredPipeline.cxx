@@ -5,6 +5,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDeferredCompatibility.h" // GL loader
+#include "vtkDeferredEffectStages.h"
 #include "vtkDeferredFrameGraph.h"
 #include "vtkDeferredFrameReport.h"
 #include "vtkDeferredLightingPass.h"
@@ -488,27 +489,15 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     stage.Skip = [&]() { release(volumeFront); };
     graph.Add(std::move(stage));
   }
-  Stage ssaoStage;
-  ssaoStage.Name = "SSAO";
-  ssaoStage.Channels =
-    geometry | (ssao->GetOccludeUnlitProps() ? 0 : Bit(vtkGBufferPass::MATERIAL));
-  ssaoStage.Reads = Graph::Bit(Graph::VOLUME_FRONT);
+  // The effects' stages (shared with vtkDeferredCompositedEffects).
+  vtkDeferredStageFrame frame;
+  frame.State = s;
+  frame.GBuffer = gbuffer;
+  frame.Graph = &graph;
+  frame.HaveGBuffer = &haveGBuffer;
   // Deferred, the lighting reads its occlusion; forward, it darkens the frame.
-  ssaoStage.Writes = deferred ? Graph::Bit(Graph::AMBIENT_OCCLUSION) : 0;
-  ssaoStage.LeftOut = this->SSAO ? "" : "disabled";
-  ssaoStage.Execute = [&]()
-  {
-    if (haveGBuffer && ssao->ComputeAmbientOcclusion(s, gbuffer, graph.GetVolumeFront()))
-    {
-      graph.SetAmbientOcclusion(ssao->GetAmbientOcclusion(gbuffer));
-      if (!deferred)
-      {
-        ssao->ApplyToTarget(s, gbuffer); // over forward lighting
-      }
-    }
-    return std::string();
-  };
-  ssaoStage.Skip = [&]() { release(ssao); };
+  Stage ssaoStage = vtkDeferredEffectStages::SSAO(
+    ssao, frame, this->SSAO ? "" : "disabled", !deferred, [&]() { release(ssao); });
   vtkDeferredLightingPass* lighting = internals.LightingPass;
   Stage deferredStage;
   deferredStage.Name = "Deferred lighting";
@@ -549,57 +538,43 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     graph.Add(std::move(ssaoStage)); // after the opaque frame: it darkens the colour
   }
   {
-    Stage stage;
-    stage.Name = "Anti-aliasing";
-    stage.Channels = Bit(vtkGBufferPass::DEPTH) | (moved ? Bit(vtkGBufferPass::VELOCITY) : 0);
+    std::string leftOut;
     if (automaticYields)
     {
-      stage.LeftOut = "automatic anti-aliasing yields to the motion blur on moving frames";
+      leftOut = "automatic anti-aliasing yields to the motion blur on moving frames";
     }
     else if (!antiAliasingOn)
     {
-      stage.LeftOut = !this->AutomaticAntiAliasing
+      leftOut = !this->AutomaticAntiAliasing
         ? "disabled"
         : (samples > 0 ? "disabled (the frame is lit forward: the window's samples)"
                        : "disabled (the window is single-sampled)");
     }
     else if (!deferred)
     {
-      stage.LeftOut = "needs deferred lighting (the jitter)";
+      leftOut = "needs deferred lighting (the jitter)";
     }
-    stage.Execute = [&]()
-    {
-      if (haveGBuffer)
-      {
-        antiAliasing->Resolve(s, gbuffer, moved); // (a held blur is a still frame)
-      }
-      return std::string();
-    };
-    stage.Skip = [&]() { release(antiAliasing); };
-    graph.Add(std::move(stage));
+    // (A held blur is a still frame: the history is not reprojected.)
+    graph.Add(vtkDeferredEffectStages::AntiAliasing(
+      antiAliasing, frame, leftOut,
+      Bit(vtkGBufferPass::DEPTH) | (moved ? Bit(vtkGBufferPass::VELOCITY) : 0),
+      [moved]() { return moved; }, [&]() { release(antiAliasing); }));
   }
-  Stage blurStage;
-  blurStage.Name = "Motion blur";
-  blurStage.Channels = motionChannels;
-  blurStage.Reads = Graph::Bit(Graph::VOLUME_FRONT);
-  blurStage.LeftOut = blurRuns
-    ? std::string()
-    : (!this->MotionBlur
-          ? std::string("disabled")
-          : (tracker->GetFrameCount() == 0 ? std::string("first frame: nothing to compare with")
-                                           : std::string("nothing moved since the last frame")));
-  blurStage.Execute = [&]()
-  {
-    blurred = haveGBuffer && blur->BlurFrame(s, gbuffer, graph.GetVolumeFront());
-    return std::string();
-  };
-  blurStage.Skip = [&]()
-  {
-    if (!keepVelocity && !subFrames)
+  // (Not blurred: the pipeline says why below, from the props that moved.)
+  Stage blurStage = vtkDeferredEffectStages::MotionBlur(blur, frame,
+    blurRuns ? std::string()
+             : (!this->MotionBlur ? std::string("disabled")
+                                  : (tracker->GetFrameCount() == 0
+                                        ? std::string("first frame: nothing to compare with")
+                                        : std::string("nothing moved since the last frame"))),
+    &blurred, std::string(),
+    [&]()
     {
-      release(blur);
-    }
-  };
+      if (!keepVelocity && !subFrames)
+      {
+        release(blur);
+      }
+    });
   // After the composite when asked, and when volumes have a front: the
   // blur then moves them with their own motion.
   const bool blurLast = blur->GetBlurNonOpaqueProps() || frontAvailable.empty();

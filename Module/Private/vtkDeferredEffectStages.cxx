@@ -1,0 +1,105 @@
+#include "vtkDeferredEffectStages.h"
+
+#include "vtkDeferredSSAOPass.h"
+#include "vtkDeferredTemporalAntiAliasing.h"
+#include "vtkGBufferChannels.h"
+#include "vtkGBufferPass.h"
+#include "vtkRadiusMotionBlurPass.h"
+
+namespace
+{
+using Graph = vtkDeferredFrameGraph;
+using Stage = vtkDeferredFrameGraph::Stage;
+
+std::function<std::string()> NeedsGBuffer(const vtkDeferredStageFrame& frame)
+{
+  const bool* have = frame.HaveGBuffer;
+  return [have]() { return std::string(have && *have ? "" : "no G-buffer this frame"); };
+}
+
+void Bind(const vtkDeferredStageFrame& frame)
+{
+  if (frame.BindTarget)
+  {
+    frame.BindTarget();
+  }
+}
+}
+
+//------------------------------------------------------------------------------
+Stage vtkDeferredEffectStages::SSAO(vtkDeferredSSAOPass* ssao, const vtkDeferredStageFrame& frame,
+  const std::string& leftOut, bool overFrame, std::function<void()> skip)
+{
+  Stage stage;
+  stage.Name = "SSAO";
+  stage.Channels = vtkGBufferChannels::GetBit(vtkGBufferChannels::NORMAL) |
+    vtkGBufferChannels::GetBit(vtkGBufferChannels::DEPTH) |
+    (ssao->GetOccludeUnlitProps() ? 0 : vtkGBufferChannels::GetBit(vtkGBufferChannels::MATERIAL));
+  stage.Reads = Graph::Bit(Graph::VOLUME_FRONT);
+  stage.Writes = overFrame ? 0 : Graph::Bit(Graph::AMBIENT_OCCLUSION);
+  stage.LeftOut = leftOut;
+  stage.LateLeftOut = NeedsGBuffer(frame);
+  stage.Execute = [ssao, frame, overFrame]()
+  {
+    Bind(frame);
+    if (!ssao->ComputeAmbientOcclusion(frame.State, frame.GBuffer, frame.Graph->GetVolumeFront()))
+    {
+      return std::string("the occlusion could not be computed");
+    }
+    frame.Graph->SetAmbientOcclusion(ssao->GetAmbientOcclusion(frame.GBuffer));
+    if (overFrame)
+    {
+      Bind(frame);
+      if (!ssao->ApplyToTarget(frame.State, frame.GBuffer))
+      {
+        return std::string("the occlusion could not be applied");
+      }
+    }
+    return std::string();
+  };
+  stage.Skip = std::move(skip);
+  return stage;
+}
+
+//------------------------------------------------------------------------------
+Stage vtkDeferredEffectStages::AntiAliasing(vtkDeferredTemporalAntiAliasing* antiAliasing,
+  const vtkDeferredStageFrame& frame, const std::string& leftOut, int channels,
+  std::function<bool()> moving, std::function<void()> skip)
+{
+  Stage stage;
+  stage.Name = "Anti-aliasing";
+  stage.Channels = channels;
+  stage.LeftOut = leftOut;
+  stage.LateLeftOut = NeedsGBuffer(frame);
+  stage.Execute = [antiAliasing, frame, moving]()
+  {
+    Bind(frame);
+    return std::string(antiAliasing->Resolve(frame.State, frame.GBuffer, moving())
+        ? ""
+        : "the history could not be resolved");
+  };
+  stage.Skip = std::move(skip);
+  return stage;
+}
+
+//------------------------------------------------------------------------------
+Stage vtkDeferredEffectStages::MotionBlur(vtkRadiusMotionBlurPass* blur,
+  const vtkDeferredStageFrame& frame, const std::string& leftOut, bool* blurred,
+  const std::string& nothingMoved, std::function<void()> skip)
+{
+  Stage stage;
+  stage.Name = "Motion blur";
+  stage.Channels = vtkGBufferChannels::GetBit(vtkGBufferChannels::DEPTH) |
+    vtkGBufferChannels::GetBit(vtkGBufferChannels::VELOCITY);
+  stage.Reads = Graph::Bit(Graph::VOLUME_FRONT);
+  stage.LeftOut = leftOut;
+  stage.LateLeftOut = NeedsGBuffer(frame);
+  stage.Execute = [blur, frame, blurred, nothingMoved]()
+  {
+    Bind(frame);
+    *blurred = blur->BlurFrame(frame.State, frame.GBuffer, frame.Graph->GetVolumeFront());
+    return *blurred ? std::string() : nothingMoved;
+  };
+  stage.Skip = std::move(skip);
+  return stage;
+}

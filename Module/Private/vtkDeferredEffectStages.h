@@ -1,0 +1,62 @@
+// vtkDeferredEffectStages: the effects' stage records, written once (private).
+//
+// SSAO, anti-aliasing and motion blur run in both orchestrators: in
+// vtkDeferredPipeline on the G-buffer it filled, and in
+// vtkDeferredCompositedEffects on a G-buffer filled from a composited
+// depth. Each function here gives an effect's stage for the frame graph
+// (vtkDeferredFrameGraph): what it reads and writes, its work and its
+// release, so that an effect's record is one line in each orchestrator's
+// list. What differs between the two (why an effect is left out, what the
+// anti-aliasing calls moving, what a release keeps) is a parameter.
+#ifndef vtkDeferredEffectStages_h
+#define vtkDeferredEffectStages_h
+
+#include "vtkDeferredFrameGraph.h"
+
+#include <functional>
+#include <string>
+
+class vtkDeferredSSAOPass;
+class vtkDeferredTemporalAntiAliasing;
+class vtkGBufferPass;
+class vtkRadiusMotionBlurPass;
+class vtkRenderState;
+
+/// What a frame's effect stages share.
+struct VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredStageFrame
+{
+  const vtkRenderState* State = nullptr; ///< what the effects draw into
+  vtkGBufferPass* GBuffer = nullptr;
+  vtkDeferredFrameGraph* Graph = nullptr; ///< the products ("ao", "volumeFront")
+  const bool* HaveGBuffer = nullptr;      ///< set once the G-buffer stage ran
+  std::function<void()> BindTarget;       ///< before an effect draws (none: the bound one)
+};
+
+namespace vtkDeferredEffectStages
+{
+/// SSAO: the occlusion of the G-buffer (occluders: the volume front, when
+/// there is one), published as "ao"; with `overFrame` it also darkens the
+/// frame's colour (over forward lighting, or a composited frame) and writes
+/// no product.
+VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage SSAO(vtkDeferredSSAOPass* ssao,
+  const vtkDeferredStageFrame& frame, const std::string& leftOut, bool overFrame,
+  std::function<void()> skip);
+
+/// Temporal anti-aliasing of the frame; `moving()` says whether velocity
+/// reprojects the history this frame.
+VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage AntiAliasing(
+  vtkDeferredTemporalAntiAliasing* antiAliasing, const vtkDeferredStageFrame& frame,
+  const std::string& leftOut, int channels, std::function<bool()> moving,
+  std::function<void()> skip);
+
+/// Motion blur of the frame (volumes moved by their front's velocity);
+/// `blurred` is set to whether it changed the frame. When it did not, the
+/// stage is reported as left out with `nothingMoved` (unless empty: the
+/// orchestrator says why itself).
+VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage MotionBlur(
+  vtkRadiusMotionBlurPass* blur, const vtkDeferredStageFrame& frame, const std::string& leftOut,
+  bool* blurred, const std::string& nothingMoved, std::function<void()> skip);
+}
+
+#endif
+// VTK-HeaderTest-Exclude: vtkDeferredEffectStages.h
