@@ -124,8 +124,14 @@ int TestPipelineLifecycle(int, char*[])
     gbuffer->ReleaseGraphicsResources(window);
   }
 
-  // 5. One pipeline, renderers in two windows, every effect on.
+  // 5. One pipeline, renderers in two windows, every effect on. The dark
+  // frames are what fails on the bug (4 of 8 with the fix taken out); its
+  // GL errors (FRAMEBUFFER_INCOMPLETE_ATTACHMENT) show only with MESA_DEBUG=1,
+  // since the pipeline clears GL errors before its frame: the error counts
+  // below guard what glGetError and VTK's output window still see.
   {
+    vtkNew<vtkDeferredTest::CountingOutputWindow> output;
+    vtkDeferredTest::ScopedOutputWindow scopedOutput(output);
     vtkNew<vtkDeferredPipeline> pipeline;
     pipeline->SSAOOn();
     pipeline->MotionBlurOn();
@@ -155,9 +161,11 @@ int TestPipelineLifecycle(int, char*[])
         errors += vtkDeferredTest::GLErrors(windows[i]);
       }
     }
-    std::printf("one pipeline in two windows: %d of 8 frames dark, %d GL errors\n", dark, errors);
+    std::printf("one pipeline in two windows: %d of 8 frames dark, %d GL errors, %d VTK errors "
+                "printed\n",
+      dark, errors, output->Errors);
     check(dark == 0, "both windows show their square on its background, every frame");
-    check(errors == 0, "no GL error");
+    check(errors == 0 && output->Errors == 0, "no GL error, no error printed");
     for (int i = 0; i < 2; ++i)
     {
       pipeline->ReleaseGraphicsResources(windows[i]);
