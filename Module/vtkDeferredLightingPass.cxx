@@ -1,4 +1,5 @@
 #include "vtkDeferredLightingPass.h"
+#include "vtkDeferredPropCompositor.h"
 
 #include "vtkDeferredPassUtilities.h"
 
@@ -313,10 +314,10 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
   {
     return;
   }
-  this->NumberOfRenderedProps += gbuffer->RenderForwardProps(s);
+  this->NumberOfRenderedProps += gbuffer->GetCompositor()->RenderForwardOpaque(s);
   if (this->DrawNonOpaqueProps)
   {
-    this->NumberOfRenderedProps += gbuffer->RenderNonOpaqueProps(s);
+    this->NumberOfRenderedProps += gbuffer->GetCompositor()->RenderNonOpaque(s);
   }
   vtkOpenGLCheckErrorMacro("failed after vtkDeferredLightingPass::Render");
 }

@@ -102,7 +102,7 @@ public:
    * lit colour and the G-buffer's depth. `occlusion` (may be nullptr), the
    * SSAO stage's product for the same G-buffer
    * (vtkDeferredSSAOPass::GetAmbientOcclusion()), darkens the light. Draws no other props (see
-   * vtkGBufferPass::RenderForwardProps()). This is the stage
+   * vtkDeferredPropCompositor::RenderForwardOpaque()). This is the stage
    * vtkDeferredPipeline runs; Render() is it plus its own G-buffer. Returns
    * false (drawing nothing) if the G-buffer lacks a channel or the size.
    */

@@ -1,4 +1,5 @@
 #include "vtkDeferredPipeline.h"
+#include "vtkGBufferMotion.h"
 
 #include "vtkAbstractVolumeMapper.h"
 #include "vtkActor.h"
@@ -163,7 +164,7 @@ public:
       if (!state.Renderer && state.GBuffer->GetAllocatedBytes() == 0)
       {
         state = RendererState{ ren, state.GBuffer, state.AntiAliasing, false };
-        state.GBuffer->ResetMotion();
+        state.GBuffer->GetMotion()->Reset();
         state.AntiAliasing->ResetHistory();
         state.Observe(ren);
         return state;
@@ -379,18 +380,18 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   {
     if (!state.TrackedLastFrame)
     {
-      gbuffer->ResetMotion(); // a gap in the tracking: start again with zero velocity
+      gbuffer->GetMotion()->Reset(); // a gap in the tracking: start again with zero velocity
       antiAliasing->ResetHistory();
     }
-    motion = gbuffer->PredictMotion(s);
+    motion = gbuffer->GetMotion()->PredictMotion(s);
     moved = motion;
     if (!motion && this->MotionBlur && internals.BlurPass->GetHoldMotion() &&
       state.LastFrameBlurred)
     {
-      gbuffer->RepeatLastMotion(); // a still re-render shows the last blur again
+      gbuffer->GetMotion()->RepeatLastMotion(); // a still re-render shows the last blur again
       motion = true;
     }
-    keepVelocity = gbuffer->KeepVelocity(motion);
+    keepVelocity = gbuffer->GetMotion()->KeepVelocity(motion);
   }
   // Automatic anti-aliasing yields to the motion blur on the frames it
   // blurs: the blur integrates the motion, and the history of a fast-moving
@@ -460,7 +461,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     {
       if (tracking)
       {
-        gbuffer->TrackFrame(s); // no drawing: the matrices for the next moving frame
+        gbuffer->GetMotion()->TrackFrame(s); // no drawing: the matrices for the next moving frame
       }
       state.TrackedLastFrame = tracking;
       if (!keepVelocity)

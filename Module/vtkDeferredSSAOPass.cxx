@@ -1,4 +1,5 @@
 #include "vtkDeferredSSAOPass.h"
+#include "vtkDeferredPropCompositor.h"
 
 #include "vtkDeferredAmbientOcclusion.h"
 #include "vtkDeferredPassUtilities.h"
@@ -209,7 +210,7 @@ bool vtkDeferredSSAOPass::ComputeAmbientOcclusion(
     // The opaque props the G-buffer holds: an unrelated volume or overlay
     // does not change the occlusion of a surface.
     double bounds[6];
-    if (!this->GetReferenceBounds(bounds) && !gbuffer->GetHeldPropBounds(bounds))
+    if (!this->GetReferenceBounds(bounds) && !gbuffer->GetCompositor()->GetHeldPropBounds(bounds))
     {
       ren->ComputeVisiblePropBounds(bounds);
     }
@@ -468,8 +469,8 @@ void vtkDeferredSSAOPass::Render(const vtkRenderState* s)
     return;
   }
   // Like the G-buffer's own display: what it does not hold still appears.
-  this->NumberOfRenderedProps += gbuffer->RenderForwardProps(s);
-  this->NumberOfRenderedProps += gbuffer->RenderNonOpaqueProps(s);
+  this->NumberOfRenderedProps += gbuffer->GetCompositor()->RenderForwardOpaque(s);
+  this->NumberOfRenderedProps += gbuffer->GetCompositor()->RenderNonOpaque(s);
   vtkOpenGLCheckErrorMacro("failed after vtkDeferredSSAOPass::Render");
 }
 

@@ -1,4 +1,5 @@
 #include "vtkDeferredTemporalAntiAliasing.h"
+#include "vtkDeferredMotionTracker.h"
 
 #include "vtkCamera.h"
 #include "vtkDeferredCompatibility.h" // GL loader
@@ -139,9 +140,9 @@ bool vtkDeferredTemporalAntiAliasing::IsCameraCut(
   // the camera looks at (at its distance on the view axis) off last
   // frame's screen: the history shows another view.
   vtkNew<vtkMatrix4x4> view, previousView, previousProjection;
-  gbuffer->GetViewMatrix(view);
-  gbuffer->GetPreviousViewMatrix(previousView);
-  gbuffer->GetPreviousProjectionMatrix(previousProjection);
+  gbuffer->GetMotionTracker()->GetViewMatrix(view);
+  gbuffer->GetMotionTracker()->GetPreviousViewMatrix(previousView);
+  gbuffer->GetMotionTracker()->GetPreviousProjectionMatrix(previousProjection);
   // Row 2 of a view matrix is the world direction of view +z.
   const glm::dvec3 axis(view->GetElement(2, 0), view->GetElement(2, 1), view->GetElement(2, 2));
   const glm::dvec3 previousAxis(

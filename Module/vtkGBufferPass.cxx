@@ -47,7 +47,6 @@ public:
   vtkSmartPointer<vtkSequencePass> DefaultGeometryPass;
   double ClippingRange[2] = { 0.0, 1.0 };
   bool WarnedEmptyViewport = false;
-  bool WarnedTargets = false;
   std::set<std::string> WarnedMissingTags;
   vtkWeakPointer<vtkWindow> LastWindow; // the window it last drew in
   vtkInternals() { this->DefaultGeometryPass = vtkDeferredPassUtilities::NewLightsAndOpaquePass(); }
@@ -65,8 +64,6 @@ vtkGBufferPass::vtkGBufferPass()
   , FrameCount(0)
   , NumberOfGBufferDraws(0)
   , NumberOfMovingDraws(0)
-  , RepeatMotion(false)
-  , FollowDeformation(false)
   , NumberOfInjectionFailures(0)
   , Size{ 0, 0 }
   , Jitter{ 0.0, 0.0 }
@@ -118,6 +115,7 @@ void vtkGBufferPass::SetChannels(int mask)
   if (mask != this->Channels)
   {
     this->Channels = mask;
+    this->Internals->Motion.SetWritesVelocity((mask & (1 << VELOCITY)) != 0);
     this->Modified();
   }
 }
@@ -168,6 +166,34 @@ vtkDeferredMotionTracker* vtkGBufferPass::GetMotionTracker()
 }
 
 //------------------------------------------------------------------------------
+vtkGBufferMotion* vtkGBufferPass::GetMotion()
+{
+  return &this->Internals->Motion;
+}
+
+//------------------------------------------------------------------------------
+void vtkGBufferPass::SetFollowDeformation(bool follow)
+{
+  if (follow != this->Internals->Motion.GetFollowDeformation())
+  {
+    this->Internals->Motion.SetFollowDeformation(follow);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkGBufferPass::GetFollowDeformation()
+{
+  return this->Internals->Motion.GetFollowDeformation();
+}
+
+//------------------------------------------------------------------------------
+int vtkGBufferPass::GetNumberOfFollowedMappers()
+{
+  return this->Internals->Motion.GetNumberOfFollowedMappers();
+}
+
+//------------------------------------------------------------------------------
 bool vtkGBufferPass::GetMotionDetected()
 {
   return this->Internals->Motion.GetTracker()->GetMotionDetected();
@@ -185,55 +211,6 @@ vtkTypeInt64 vtkGBufferPass::GetAllocatedBytes() const
 int vtkGBufferPass::GetAllocatedChannels() const
 {
   return this->Internals->Targets->GetAllocatedChannels();
-}
-
-//------------------------------------------------------------------------------
-bool vtkGBufferPass::PredictMotion(const vtkRenderState* s)
-{
-  return this->Internals->Motion.PredictMotion(s, this->FollowDeformation);
-}
-
-//------------------------------------------------------------------------------
-int vtkGBufferPass::GetNumberOfFollowedMappers() const
-{
-  return this->Internals->Motion.GetNumberOfFollowedMappers();
-}
-
-//------------------------------------------------------------------------------
-void vtkGBufferPass::TrackFrame(const vtkRenderState* s)
-{
-  this->Internals->Motion.TrackFrame(s, this->FollowsPoints());
-}
-
-//------------------------------------------------------------------------------
-bool vtkGBufferPass::FollowsPoints() const
-{
-  return this->FollowDeformation || (this->Channels & (1 << VELOCITY));
-}
-
-//------------------------------------------------------------------------------
-void vtkGBufferPass::RepeatLastMotion()
-{
-  this->RepeatMotion = true;
-}
-
-//------------------------------------------------------------------------------
-void vtkGBufferPass::ResetMotion()
-{
-  this->Internals->Motion.Reset();
-}
-
-//------------------------------------------------------------------------------
-bool vtkGBufferPass::KeepVelocity(bool moving)
-{
-  return this->Internals->Motion.KeepVelocity(
-    moving, (this->GetAllocatedChannels() & (1 << VELOCITY)) != 0);
-}
-
-//------------------------------------------------------------------------------
-void vtkGBufferPass::MarkStaticFrame()
-{
-  this->Internals->Motion.MarkStaticFrame();
 }
 
 //------------------------------------------------------------------------------
@@ -277,27 +254,10 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
   }
   vtkNew<vtkMatrix4x4> view;
   this->BeginCamera(ren, view);
-  const bool repeat = this->RepeatMotion && internals.Motion.GetTracker()->GetFrameCount() > 0;
-  this->RepeatMotion = false;
-  internals.Motion.BeginFrame(s, view, internals.Projection, repeat, this->FollowsPoints());
+  const bool repeat = internals.Motion.BeginFrame(s, view, internals.Projection);
   // (The targets' framebuffer is bound, from above.)
 
-  {
-    vtkOpenGLState::ScopedglViewport savedViewport(ostate);
-    vtkOpenGLState::ScopedglScissor savedScissor(ostate);
-    vtkOpenGLState::ScopedglEnableDisable savedScissorTest(ostate, GL_SCISSOR_TEST);
-    vtkOpenGLState::ScopedglDepthMask savedDepthMask(ostate);
-    // Blending would mix packed data (powers, encoded normals) with what
-    // lies behind; the G-buffer holds the nearest opaque surface only.
-    vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
-    ostate->vtkglDisable(GL_BLEND);
-    ostate->vtkglViewport(0, 0, width, height);
-    ostate->vtkglScissor(0, 0, width, height);
-    ostate->vtkglEnable(GL_SCISSOR_TEST);
-    ostate->vtkglDepthMask(GL_TRUE);
-    internals.Targets->Clear();
-    this->RenderGeometry(s);
-  }
+  internals.Targets->ClearAndDraw(ostate, width, height, [&]() { this->RenderGeometry(s); });
   ostate->PopFramebufferBindings();
 
   internals.Motion.EndFrame(
@@ -321,20 +281,16 @@ bool vtkGBufferPass::BeginTargets(
   vtkInternals& internals = *this->Internals;
   vtkOpenGLState* ostate = renWin->GetState();
   ostate->PushFramebufferBindings();
-  if (!internals.Targets->Update(renWin, channels, width, height, layoutChanged))
+  const bool made =
+    internals.Targets->UpdateOrWarn(this, renWin, channels, width, height, layoutChanged);
+  internals.Motion.SetVelocityAllocated(
+    (internals.Targets->GetAllocatedChannels() & (1 << VELOCITY)) != 0);
+  if (!made)
   {
     ostate->PopFramebufferBindings();
     this->Size[0] = this->Size[1] = 0;
-    if (!internals.WarnedTargets)
-    {
-      vtkWarningMacro("The G-buffer cannot be made at " << width << "x" << height << ": "
-                                                        << internals.Targets->GetLastError()
-                                                        << "; frames draw nothing until it can.");
-      internals.WarnedTargets = true;
-    }
     return false;
   }
-  internals.WarnedTargets = false;
   this->Size[0] = width;
   this->Size[1] = height;
   return true;
@@ -402,39 +358,21 @@ bool vtkGBufferPass::FillFromDepth(const vtkRenderState* s, vtkTextureObject* wi
 }
 
 //------------------------------------------------------------------------------
-void vtkGBufferPass::GetRenderViewport(const vtkRenderState* s, int viewport[4])
-{
-  vtkDeferredPassUtilities::GetRenderViewport(s, viewport);
-}
-
-//------------------------------------------------------------------------------
-int vtkGBufferPass::RenderNonOpaqueProps(const vtkRenderState* s)
-{
-  return this->Internals->Compositor->RenderNonOpaque(s);
-}
-
-//------------------------------------------------------------------------------
 bool vtkGBufferPass::CanHold(vtkProp* prop)
 {
   return vtkDeferredPropCompositor::CanHold(prop);
 }
 
 //------------------------------------------------------------------------------
-bool vtkGBufferPass::GetHeldPropBounds(double bounds[6])
+vtkDeferredPropCompositor* vtkGBufferPass::GetCompositor()
 {
-  return this->Internals->Compositor->GetHeldPropBounds(bounds);
+  return this->Internals->Compositor;
 }
 
 //------------------------------------------------------------------------------
 vtkPropCollection* vtkGBufferPass::GetForwardProps()
 {
   return this->Internals->Compositor->GetForwardOpaqueProps();
-}
-
-//------------------------------------------------------------------------------
-int vtkGBufferPass::RenderForwardProps(const vtkRenderState* s)
-{
-  return this->Internals->Compositor->RenderForwardOpaque(s);
 }
 
 //------------------------------------------------------------------------------
@@ -490,23 +428,14 @@ bool vtkGBufferPass::PreReplaceShaderValues(std::string& vertexShader, std::stri
   {
     return true;
   }
-  this->ReportMissingTags(
-    mapper, vtkGBufferShaderInjection::AddTags(vertexShader, geometryShader, fragmentShader));
-  return true;
-}
-
-//------------------------------------------------------------------------------
-void vtkGBufferPass::ReportMissingTags(vtkAbstractMapper* mapper, const std::string& missing)
-{
-  if (!missing.empty())
+  const std::string missing =
+    vtkGBufferShaderInjection::AddTags(vertexShader, geometryShader, fragmentShader);
+  if (vtkGBufferShaderInjection::WarnMissingTags(
+        this, mapper->GetClassName(), missing, this->Internals->WarnedMissingTags))
   {
     ++this->NumberOfInjectionFailures;
-    if (this->Internals->WarnedMissingTags.insert(missing).second)
-    {
-      vtkWarningMacro("VTK's " << mapper->GetClassName() << " shader lacks " << missing
-                               << ": its G-buffer outputs are incomplete.");
-    }
   }
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -521,10 +450,7 @@ bool vtkGBufferPass::PostReplaceShaderValues(std::string& vertexShader, std::str
   const bool prelit = actor && actor->GetProperty()->GetInterpolation() == VTK_PBR;
   const bool deformable = vtkGBufferMotion::IsDeformable(mapper);
   int attachments[vtkGBufferTargets::NUMBER_OF_TARGETS];
-  for (int t = 0; t < vtkGBufferTargets::NUMBER_OF_TARGETS; ++t)
-  {
-    attachments[t] = this->Internals->Targets->GetAttachment(t);
-  }
+  this->Internals->Targets->GetAttachments(attachments);
   vtkGBufferShaderInjection::Fill(
     vertexShader, geometryShader, fragmentShader, attachments, prelit, deformable);
   return true;
@@ -575,6 +501,7 @@ void vtkGBufferPass::ReleaseGraphicsResources(vtkWindow* w)
   internals.Motion.ReleaseGraphicsResources(w);
   internals.Display.ReleaseGraphicsResources(w);
   internals.Targets->ReleaseGraphicsResources(w);
+  internals.Motion.SetVelocityAllocated(false);
 }
 
 //------------------------------------------------------------------------------
@@ -606,73 +533,19 @@ void vtkGBufferPass::ReconstructViewPosition(
 //------------------------------------------------------------------------------
 bool vtkGBufferPass::ReadChannel(int channel, vtkImageData* output)
 {
-  if (!output)
+  std::string why;
+  if (!this->Internals->Targets->ReadChannel(channel, this->Size[0], this->Size[1],
+        this->Internals->DrawnProjection->GetData(), output, why))
   {
-    vtkWarningMacro("ReadChannel: no output image given.");
+    vtkWarningMacro("ReadChannel: " << why << ".");
     return false;
   }
-  if (channel < 0 || channel >= NUMBER_OF_CHANNELS)
-  {
-    vtkWarningMacro("ReadChannel: unknown channel " << channel << ".");
-    return false;
-  }
-  vtkGBufferTargets* targets = this->Internals->Targets;
-  if (!targets->GetFramebuffer() ||
-    targets->GetAttachment(vtkGBufferTargets::GetFirstTarget(channel)) < 0)
-  {
-    vtkWarningMacro("ReadChannel: channel " << GetChannelName(channel)
-                                            << " was not rendered (request it before Render()).");
-    return false;
-  }
-  if (this->Size[0] < 1 || this->Size[1] < 1)
-  {
-    vtkWarningMacro("ReadChannel: the last frame's G-buffer could not be made.");
-    return false;
-  }
-  vtkOpenGLRenderWindow* renWin =
-    vtkOpenGLRenderWindow::SafeDownCast(targets->GetFramebuffer()->GetContext());
-  if (!renWin)
-  {
-    return false;
-  }
-  renWin->MakeCurrent();
-  const bool read = targets->ReadChannel(
-    channel, this->Size[0], this->Size[1], this->Internals->DrawnProjection->GetData(), output);
-  vtkOpenGLCheckErrorMacro("failed after vtkGBufferPass::ReadChannel");
-  return read;
-}
-
-//------------------------------------------------------------------------------
-void vtkGBufferPass::GetViewMatrix(vtkMatrix4x4* m) const
-{
-  this->Internals->Motion.GetTracker()->GetViewMatrix(m);
+  return true;
 }
 
 void vtkGBufferPass::GetProjectionMatrix(vtkMatrix4x4* m) const
 {
   m->DeepCopy(this->Internals->DrawnProjection);
-}
-
-void vtkGBufferPass::GetPreviousViewMatrix(vtkMatrix4x4* m) const
-{
-  this->Internals->Motion.GetTracker()->GetPreviousViewMatrix(m);
-}
-
-void vtkGBufferPass::GetPreviousProjectionMatrix(vtkMatrix4x4* m) const
-{
-  this->Internals->Motion.GetTracker()->GetPreviousProjectionMatrix(m);
-}
-
-//------------------------------------------------------------------------------
-int vtkGBufferPass::GetNumberOfTrackedProps() const
-{
-  return this->Internals->Motion.GetTracker()->GetNumberOfTrackedProps();
-}
-
-//------------------------------------------------------------------------------
-bool vtkGBufferPass::IsPropTracked(vtkProp* prop) const
-{
-  return this->Internals->Motion.GetTracker()->IsPropTracked(prop);
 }
 
 //------------------------------------------------------------------------------
@@ -690,6 +563,7 @@ void vtkGBufferPass::PrintSelf(ostream& os, vtkIndent indent)
   os << "\n";
   os << indent << "DisplayChannel: " << GetChannelName(this->DisplayChannel) << "\n";
   os << indent << "DisplayEnabled: " << this->DisplayEnabled << "\n";
+  os << indent << "FollowDeformation: " << this->Internals->Motion.GetFollowDeformation() << "\n";
   os << indent << "Jitter: " << this->Jitter[0] << " " << this->Jitter[1] << "\n";
   os << indent << "VelocityDisplayScale: " << this->VelocityDisplayScale << "\n";
   os << indent << "Size: " << this->Size[0] << " x " << this->Size[1] << "\n";

@@ -65,10 +65,13 @@
 #include "vtkGBufferChannels.h" // for Channel
 #include "vtkOpenGLRenderPass.h"
 #include "vtkRenderingDeferredModule.h" // for export macro
+#include "vtkWrappingHints.h"           // for VTK_WRAPEXCLUDE
 
 #include <memory> // for std::unique_ptr
 
 class vtkDeferredMotionTracker;
+class vtkDeferredPropCompositor;
+class vtkGBufferMotion;
 class vtkImageData;
 class vtkMatrix4x4;
 class vtkOpenGLFramebufferObject;
@@ -192,16 +195,9 @@ public:
    * splats; an opaque vtkImageSlice with VTK's image slice mapper; or a
    * vtkAssembly or vtkPropAssembly all of whose parts are held. Other props
    * keep VTK's forward path: they are left out of the G-buffer and drawn by
-   * RenderForwardProps().
+   * its compositor (GetForwardProps()).
    */
   static bool CanHold(vtkProp* prop);
-
-  /**
-   * Bounds (world coordinates) of the visible props the last frame drew
-   * into the G-buffer. Returns false (bounds untouched) when there were
-   * none with valid bounds.
-   */
-  bool GetHeldPropBounds(double bounds[6]);
 
   /**
    * The props of the last frame left to VTK's forward path (see CanHold())
@@ -210,27 +206,11 @@ public:
   vtkPropCollection* GetForwardProps();
 
   /**
-   * Draw the opaque geometry of the props left to VTK's forward path into
-   * the framebuffer bound now, depth tested against the depth there.
-   * Returns the number of props drawn.
+   * The module's stages: the compositor that split the last frame's props
+   * into held and forward ones, and draws the latter (forward opaque,
+   * translucent, volumes, overlays) over a frame made from the G-buffer.
    */
-  int RenderForwardProps(const vtkRenderState* s);
-
-  /**
-   * Draw what the G-buffer does not hold, into the framebuffer bound now and
-   * depth tested against the depth there: translucent props (depth peeling
-   * when the renderer asks for it, VTK's order-independent blending
-   * otherwise, as vtkRenderer does), volumes and overlays. Passes that
-   * compose a frame from the G-buffer call this after writing its depth.
-   * Returns the number of props drawn.
-   */
-  int RenderNonOpaqueProps(const vtkRenderState* s);
-
-  /**
-   * The pixel rectangle (x, y, width, height) a render state draws into:
-   * the renderer's tiled viewport, or the whole framebuffer of the state.
-   */
-  static void GetRenderViewport(const vtkRenderState* s, int viewport[4]);
+  VTK_WRAPEXCLUDE vtkDeferredPropCompositor* GetCompositor();
 
   /**
    * Read a channel of the last frame back into `output` as float point data,
@@ -298,79 +278,13 @@ public:
    */
   vtkOpenGLFramebufferObject* GetFramebuffer();
 
-  ///@{
   /**
-   * The camera matrices of the last frame and of the one before it
-   * (row-major, VTK convention: view = world to view coordinates, projection
-   * = view to clip coordinates). Before the second
-   * frame the previous matrices equal the current ones. GetProjectionMatrix()
-   * is the one the G-buffer was drawn with, Jitter included (what a reader
-   * reconstructs positions with); the previous one, as velocity, has none.
+   * The projection (row-major, view to clip coordinates) the last frame's
+   * G-buffer was drawn with, Jitter included: what a reader reconstructs
+   * positions with. The camera matrices without the jitter, this frame's and
+   * the last one's, are the tracker's (GetMotionTracker()).
    */
-  void GetViewMatrix(vtkMatrix4x4* m) const;
   void GetProjectionMatrix(vtkMatrix4x4* m) const;
-  void GetPreviousViewMatrix(vtkMatrix4x4* m) const;
-  void GetPreviousProjectionMatrix(vtkMatrix4x4* m) const;
-  ///@}
-
-  ///@{
-  /**
-   * The per-prop tracker that keeps each prop's previous model matrix.
-   * A prop enters when it is drawn and leaves after a frame in which it was
-   * not drawn (removed, hidden, or deleted), so the tracker never grows
-   * beyond the props of one frame and never holds a dangling pointer.
-   */
-  int GetNumberOfTrackedProps() const;
-  bool IsPropTracked(vtkProp* prop) const;
-  ///@}
-
-  /**
-   * Whether the next Render() of this state would show motion: the camera's
-   * matrices differ from the last frame's, or a prop drawn in the last frame
-   * has another model matrix now. Costs no rendering, so a motion blur pass
-   * can skip a static frame entirely. False before the second frame.
-   */
-  bool PredictMotion(const vtkRenderState* s);
-
-  /**
-   * Track this state's camera and props for velocity as Render() would,
-   * without drawing anything (a frame on which nothing reads the
-   * G-buffer), so that the next drawn frame's velocities are right.
-   */
-  void TrackFrame(const vtkRenderState* s);
-
-  /**
-   * Count a frame in which nothing moved (PredictMotion() said so) without
-   * drawing it: the camera and the tracked props keep their matrices, so
-   * the next frame's velocities are as if this one had been drawn. Lets a
-   * pass skip the G-buffer on static frames.
-   */
-  void MarkStaticFrame();
-
-  /**
-   * Make the next Render() a repeat of the last frame's motion: the tracker
-   * does not start a new frame, so every prop still there gets last
-   * frame's velocity (a prop new since then gets none). For a frame in
-   * which nothing moved (PredictMotion() false) that should still show
-   * the last blur: a screenshot's re-render (see
-   * vtkRadiusMotionBlurPass::SetHoldMotion()).
-   */
-  void RepeatLastMotion();
-
-  /**
-   * Forget the motion so far (a gap in the frames): the next frame is a
-   * first frame, with zero velocity.
-   */
-  void ResetMotion();
-
-  /**
-   * Whether velocity should be written this frame, given whether something
-   * moves (`moving`, once a frame): on moving frames, and on the few still
-   * frames after one while velocity is allocated, so that a pause in an
-   * interaction does not change the channels (every mapper would rebuild
-   * its shader). The hysteresis the pipeline and the blur pass share.
-   */
-  bool KeepVelocity(bool moving);
 
   ///@{
   /**
@@ -397,8 +311,8 @@ public:
    * vtkDeferredPipeline turns it on with motion blur, and
    * vtkRadiusMotionBlurPass for the G-buffer it reads.
    */
-  vtkSetMacro(FollowDeformation, bool);
-  vtkGetMacro(FollowDeformation, bool);
+  virtual void SetFollowDeformation(bool follow);
+  virtual bool GetFollowDeformation();
   vtkBooleanMacro(FollowDeformation, bool);
   ///@}
 
@@ -406,7 +320,7 @@ public:
    * Number of mappers whose points the G-buffer keeps (see
    * SetFollowDeformation()).
    */
-  int GetNumberOfFollowedMappers() const;
+  int GetNumberOfFollowedMappers();
 
   /**
    * Whether anything moved on screen in the last frame: the camera, or a
@@ -416,10 +330,19 @@ public:
   bool GetMotionDetected();
 
   /**
-   * The tracker of camera and prop matrices behind the VELOCITY channel
-   * (and PredictMotion()); see vtkDeferredMotionTracker.
+   * The tracker of camera and prop matrices behind the VELOCITY channel;
+   * see vtkDeferredMotionTracker. It keeps each drawn prop's previous model
+   * matrix; a prop leaves it after a frame in which it was not drawn
+   * (removed, hidden or deleted), so it never holds a dangling pointer.
    */
   vtkDeferredMotionTracker* GetMotionTracker();
+
+  /**
+   * The module's stages: the motion front end of this G-buffer (one a
+   * renderer): what moved before a frame is drawn, the frames drawn without
+   * the G-buffer, the velocity hysteresis, deforming points.
+   */
+  VTK_WRAPEXCLUDE vtkGBufferMotion* GetMotion();
 
   /**
    * GPU memory the G-buffer holds now, in bytes: its targets, the forward
@@ -482,17 +405,11 @@ protected:
   // volumes and overlays.
   void RenderDisplay(const vtkRenderState* s, int x, int y);
 
-  // Deforming points are followed (asked for, or velocity is written).
-  bool FollowsPoints() const;
-
   // Make the targets exist at the size and bind them (false, size 0 and one
   // warning when they cannot be made); then this frame's camera matrices.
   bool BeginTargets(
     vtkOpenGLRenderWindow* renWin, int channels, int width, int height, bool& layoutChanged);
   void BeginCamera(vtkRenderer* ren, vtkMatrix4x4* view);
-
-  // Count and warn (once per tag list) about VTK tags a shader lacks.
-  void ReportMissingTags(vtkAbstractMapper* mapper, const std::string& missing);
 
   vtkRenderPass* DelegatePass;
   int Channels;
@@ -502,8 +419,6 @@ protected:
   vtkTypeUInt64 FrameCount;
   int NumberOfGBufferDraws;
   int NumberOfMovingDraws;
-  bool RepeatMotion; // the next Render() repeats the last frame's motion
-  bool FollowDeformation;
   int NumberOfInjectionFailures;
   int Size[2];
   double Jitter[2];

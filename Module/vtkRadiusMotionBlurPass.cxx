@@ -1,4 +1,6 @@
 #include "vtkRadiusMotionBlurPass.h"
+#include "vtkDeferredMotionTracker.h"
+#include "vtkGBufferMotion.h"
 
 #include "vtkDeferredPassUtilities.h"
 
@@ -166,13 +168,14 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   // still scene allocates and writes no velocity (the G-buffer tracks props
   // without it).
   gbuffer->FollowDeformationOn(); // points that move are motion too
-  bool motion = renWin && w > 0 && h > 0 && gbuffer->PredictMotion(s);
+  bool motion = renWin && w > 0 && h > 0 && gbuffer->GetMotion()->PredictMotion(s);
   if (!motion && renWin && w > 0 && h > 0 && this->HoldMotion && internals.LastFrameBlurred)
   {
-    gbuffer->RepeatLastMotion(); // a still re-render shows the last blur again
+    gbuffer->GetMotion()->RepeatLastMotion(); // a still re-render shows the last blur again
     motion = true;
   }
-  const bool velocity = gbuffer->KeepVelocity(motion); // (dropped after a few still frames)
+  const bool velocity =
+    gbuffer->GetMotion()->KeepVelocity(motion); // (dropped after a few still frames)
   gbuffer->SetChannels(vtkGBufferPass::GetChannelBit(vtkGBufferPass::DEPTH) |
     (velocity ? vtkGBufferPass::GetChannelBit(vtkGBufferPass::VELOCITY) : 0));
   if (motion || gbuffer->GetFrameCount() == 0)
@@ -182,7 +185,7 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   }
   else
   {
-    gbuffer->MarkStaticFrame();
+    gbuffer->GetMotion()->MarkStaticFrame();
     if (renWin && !velocity && gbuffer->GetChannelTexture(vtkGBufferPass::VELOCITY))
     {
       // Still for long enough: the velocity target and the blur's own go
@@ -413,9 +416,9 @@ bool vtkRadiusMotionBlurPass::BlurFrame(
   vtkNew<vtkMatrix4x4> view;
   vtkNew<vtkMatrix4x4> previousProjection;
   vtkNew<vtkMatrix4x4> previousView;
-  gbuffer->GetViewMatrix(view);
-  gbuffer->GetPreviousProjectionMatrix(previousProjection);
-  gbuffer->GetPreviousViewMatrix(previousView);
+  gbuffer->GetMotionTracker()->GetViewMatrix(view);
+  gbuffer->GetMotionTracker()->GetPreviousProjectionMatrix(previousProjection);
+  gbuffer->GetMotionTracker()->GetPreviousViewMatrix(previousView);
   vtkNew<vtkMatrix4x4> inverseView;
   vtkMatrix4x4::Invert(view, inverseView);
   vtkNew<vtkMatrix4x4> cameraMotion;

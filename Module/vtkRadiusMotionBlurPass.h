@@ -33,7 +33,7 @@
  * The shutter is a fraction of the frame interval (default 0.5); blur
  * vectors are clamped to the maximum radius; NaN and infinite velocities
  * count as no motion. A frame in which nothing moved
- * (camera and prop matrices unchanged, see vtkGBufferPass::PredictMotion)
+ * (camera and prop matrices unchanged, see vtkDeferredMotionTracker::PredictMotion)
  * is drawn by the delegate straight into the target, bit-identical to an
  * unblurred frame and at no extra cost (an own G-buffer is not drawn
  * either); GetBlurApplied() tells. Velocity is written on moving frames

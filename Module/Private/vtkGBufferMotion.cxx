@@ -102,7 +102,7 @@ bool vtkGBufferMotion::IsDeformable(vtkAbstractMapper* mapper)
 }
 
 //------------------------------------------------------------------------------
-bool vtkGBufferMotion::PredictMotion(const vtkRenderState* s, bool followDeformation)
+bool vtkGBufferMotion::PredictMotion(const vtkRenderState* s)
 {
   vtkNew<vtkMatrix4x4> view;
   vtkNew<vtkMatrix4x4> projection;
@@ -113,7 +113,7 @@ bool vtkGBufferMotion::PredictMotion(const vtkRenderState* s, bool followDeforma
   }
   // Deforming data: points that changed (brought up to date first, as the
   // render would).
-  for (int i = 0; followDeformation && i < s->GetPropArrayCount(); ++i)
+  for (int i = 0; this->FollowsPoints() && i < s->GetPropArrayCount(); ++i)
   {
     vtkPolyDataMapper* mapper =
       s->GetPropArray()[i]->GetVisibility() ? DeformableMapper(s->GetPropArray()[i]) : nullptr;
@@ -126,9 +126,9 @@ bool vtkGBufferMotion::PredictMotion(const vtkRenderState* s, bool followDeforma
 }
 
 //------------------------------------------------------------------------------
-void vtkGBufferMotion::TrackDeformation(const vtkRenderState* s, bool followDeformation)
+void vtkGBufferMotion::TrackDeformation(const vtkRenderState* s)
 {
-  if (!followDeformation)
+  if (!this->FollowsPoints())
   {
     if (this->Deformation->GetNumberOfMappers() > 0)
     {
@@ -150,7 +150,7 @@ void vtkGBufferMotion::TrackDeformation(const vtkRenderState* s, bool followDefo
 }
 
 //------------------------------------------------------------------------------
-void vtkGBufferMotion::TrackFrame(const vtkRenderState* s, bool followDeformation)
+void vtkGBufferMotion::TrackFrame(const vtkRenderState* s)
 {
   vtkNew<vtkMatrix4x4> view;
   vtkNew<vtkMatrix4x4> projection;
@@ -162,13 +162,15 @@ void vtkGBufferMotion::TrackFrame(const vtkRenderState* s, bool followDeformatio
     this->Tracker->TrackParts(s->GetPropArray()[i]); // an assembly's parts, with their paths
   }
   this->Tracker->EndFrame(true); // the parts mappers draw were not looked at
-  this->TrackDeformation(s, followDeformation);
+  this->TrackDeformation(s);
 }
 
 //------------------------------------------------------------------------------
-void vtkGBufferMotion::BeginFrame(const vtkRenderState* s, vtkMatrix4x4* view,
-  vtkMatrix4x4* projection, bool repeat, bool followDeformation)
+bool vtkGBufferMotion::BeginFrame(
+  const vtkRenderState* s, vtkMatrix4x4* view, vtkMatrix4x4* projection)
 {
+  const bool repeat = this->RepeatNext && this->Tracker->GetFrameCount() > 0;
+  this->RepeatNext = false;
   if (!repeat)
   {
     this->Tracker->BeginFrame(view, projection);
@@ -186,8 +188,9 @@ void vtkGBufferMotion::BeginFrame(const vtkRenderState* s, vtkMatrix4x4* view,
   }
   if (!repeat)
   {
-    this->TrackDeformation(s, followDeformation);
+    this->TrackDeformation(s);
   }
+  return repeat;
 }
 
 //------------------------------------------------------------------------------
@@ -260,14 +263,14 @@ void vtkGBufferMotion::Reset()
 }
 
 //------------------------------------------------------------------------------
-bool vtkGBufferMotion::KeepVelocity(bool moving, bool velocityAllocated)
+bool vtkGBufferMotion::KeepVelocity(bool moving)
 {
   // Still frames over which velocity stays allocated: a change of channels
   // makes every mapper rebuild its shader, which should not happen at each
   // pause of an interaction.
   constexpr int StillFramesKeepingVelocity = 8;
   this->StillFrames = moving ? 0 : this->StillFrames + 1;
-  return moving || (velocityAllocated && this->StillFrames < StillFramesKeepingVelocity);
+  return moving || (this->VelocityAllocated && this->StillFrames < StillFramesKeepingVelocity);
 }
 
 //------------------------------------------------------------------------------

@@ -36,6 +36,15 @@ public:
 
   vtkDeferredMotionTracker* GetTracker() { return this->Tracker; }
   int GetNumberOfFollowedMappers() const;
+
+  /// What it follows, set by the G-buffer pass: deforming points when asked
+  /// (vtkGBufferPass::SetFollowDeformation()) or when velocity is written;
+  /// and whether velocity is allocated now (for KeepVelocity()).
+  void SetFollowDeformation(bool follow) { this->FollowDeformation = follow; }
+  bool GetFollowDeformation() const { return this->FollowDeformation; }
+  void SetWritesVelocity(bool writes) { this->WritesVelocity = writes; }
+  void SetVelocityAllocated(bool allocated) { this->VelocityAllocated = allocated; }
+  bool FollowsPoints() const { return this->FollowDeformation || this->WritesVelocity; }
   vtkTypeInt64 GetAllocatedBytes() const; // the deforming points' buffers
 
   /// The very view and projection matrices VTK's mappers use (row-major;
@@ -51,18 +60,27 @@ public:
   /// its input's points one to one (deforming data is followed through them).
   static bool IsDeformable(vtkAbstractMapper* mapper);
 
-  /// Whether the state's props (or, with `followDeformation`, their points)
-  /// moved since the last tracked frame, before drawing anything.
-  bool PredictMotion(const vtkRenderState* s, bool followDeformation);
+  /// Whether the next drawn frame of this state would show motion: the
+  /// camera's matrices differ from the last frame's, a prop drawn then has
+  /// another model matrix, or (when followed) its points moved. Draws
+  /// nothing; false before the second frame.
+  bool PredictMotion(const vtkRenderState* s);
 
-  /// A frame with nothing drawn: the matrices (and points) for the next one.
-  void TrackFrame(const vtkRenderState* s, bool followDeformation);
+  /// A frame with nothing drawn: the matrices (and points) for the next
+  /// one, so that the next drawn frame's velocities are right.
+  void TrackFrame(const vtkRenderState* s);
 
-  /// The start of a drawn frame: the tracker's frame begins (not when
-  /// `repeat`: the last frame's motion is drawn again), every prop of the
-  /// state is tracked, and deforming points are recorded when followed.
-  void BeginFrame(const vtkRenderState* s, vtkMatrix4x4* view, vtkMatrix4x4* projection,
-    bool repeat, bool followDeformation);
+  /// Make the next drawn frame a repeat of the last one's motion: the
+  /// tracker does not start a new frame, so every prop still there gets the
+  /// last frame's velocity (a new one none). For a still re-render that
+  /// shows the last blur (vtkRadiusMotionBlurPass::SetHoldMotion()).
+  void RepeatLastMotion() { this->RepeatNext = true; }
+
+  /// The start of a drawn frame: the tracker's frame begins (unless it
+  /// repeats the last one's motion, RepeatLastMotion(): then it returns
+  /// true), every prop of the state is tracked, and deforming points are
+  /// recorded when followed.
+  bool BeginFrame(const vtkRenderState* s, vtkMatrix4x4* view, vtkMatrix4x4* projection);
 
   /// Index the held props by their keys while they draw (ClearHeldProps()
   /// after), so that a draw through an actor of VTK's own counts as its prop.
@@ -86,11 +104,16 @@ public:
   /// Forget everything: the next frame is a first frame.
   void Reset();
 
-  /// The velocity hysteresis (vtkGBufferPass::KeepVelocity()): true when
-  /// `moving`, and over a few still frames while velocity is allocated.
-  bool KeepVelocity(bool moving, bool velocityAllocated);
+  /// Whether velocity should be written this frame, given whether something
+  /// moves (`moving`, once a frame): on moving frames, and over a few still
+  /// frames after one while velocity is allocated, so that a pause in an
+  /// interaction does not change the channels (every mapper would rebuild
+  /// its shader). The one hysteresis the pipeline and the blur pass share.
+  bool KeepVelocity(bool moving);
 
-  /// The frame just drawn repeats the last one's matrices (nothing moved).
+  /// Count a frame in which nothing moved (PredictMotion() false) without
+  /// drawing it: the camera and the props keep their matrices, so the next
+  /// frame's velocities are as if this one had been drawn.
   void MarkStaticFrame();
 
   /// A draw's velocity uniforms (gbPrevVCToClip, gbMoving, gbDeforming).
@@ -102,7 +125,7 @@ public:
 
 private:
   // Record the deforming points of the state's props (or drop them all).
-  void TrackDeformation(const vtkRenderState* s, bool followDeformation);
+  void TrackDeformation(const vtkRenderState* s);
   // What a draw is tracked as (see the .cxx).
   vtkProp* TrackedProp(vtkProp* drawn) const;
 
@@ -110,6 +133,10 @@ private:
   vtkNew<vtkGBufferDeformation> Deformation;
   std::unordered_map<vtkInformation*, vtkProp*> PropsByKeys;
   int StillFrames = 0; // consecutive frames without motion
+  bool FollowDeformation = false;
+  bool WritesVelocity = false;
+  bool VelocityAllocated = false;
+  bool RepeatNext = false; // the next drawn frame repeats the last one's motion
 };
 
 #endif

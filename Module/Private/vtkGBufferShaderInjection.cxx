@@ -1,6 +1,7 @@
 #include "vtkGBufferShaderInjection.h"
 
 #include "vtkGBufferTargets.h"
+#include "vtkObject.h"
 #include "vtkShaderProgram.h"
 
 #include "vtkGBufferCommon.h"
@@ -215,4 +216,21 @@ void vtkGBufferShaderInjection::Fill(std::string& vertexShader, std::string& geo
       ", 0.0, 1.0);\n";
   }
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::GBuffer::Impl", impl, false);
+}
+
+//------------------------------------------------------------------------------
+bool vtkGBufferShaderInjection::WarnMissingTags(vtkObject* reporter, const char* mapperClass,
+  const std::string& missing, std::set<std::string>& warned)
+{
+  if (missing.empty())
+  {
+    return false;
+  }
+  if (warned.insert(missing).second)
+  {
+    vtkWarningWithObjectMacro(reporter,
+      "VTK's " << mapperClass << " shader lacks " << missing
+               << ": its G-buffer outputs are incomplete.");
+  }
+  return true;
 }

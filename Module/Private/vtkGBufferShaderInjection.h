@@ -22,7 +22,10 @@
 #include "vtkRenderingDeferredModule.h" // for export macro
 #include "vtkWrappingHints.h"           // for VTK_WRAPEXCLUDE
 
+#include <set>    // for WarnMissingTags()
 #include <string> // for std::string
+
+class vtkObject;
 
 class VTK_WRAPEXCLUDE VTKRENDERINGDEFERRED_EXPORT vtkGBufferShaderInjection
 {
@@ -42,6 +45,14 @@ public:
    */
   static std::string AddTags(
     std::string& vertexShader, std::string& geometryShader, std::string& fragmentShader);
+
+  /**
+   * Warn through `reporter` that a mapper's shader lacks the `missing`
+   * tags, once per tag list (`warned` keeps the lists said). Returns
+   * whether tags are missing.
+   */
+  static bool WarnMissingTags(vtkObject* reporter, const char* mapperClass,
+    const std::string& missing, std::set<std::string>& warned);
 
   /**
    * After VTK's substitutions: write the outputs. `attachments` gives the

@@ -6,6 +6,7 @@
 #include "vtkGBufferCodec.h"
 #include "vtkImageData.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLError.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
@@ -63,6 +64,7 @@ class vtkGBufferTargets::vtkInternals
 public:
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   std::string LastError;
+  bool WarnedUpdate = false; // UpdateOrWarn() said why, since the last success
   vtkSmartPointer<vtkTextureObject> DepthTexture;
   vtkSmartPointer<vtkTextureObject> Textures[NUMBER_OF_TARGETS];
   int Attachment[NUMBER_OF_TARGETS];
@@ -233,6 +235,26 @@ bool vtkGBufferTargets::Update(
 }
 
 //------------------------------------------------------------------------------
+bool vtkGBufferTargets::UpdateOrWarn(vtkObject* reporter, vtkOpenGLRenderWindow* renWin,
+  int channelMask, int width, int height, bool& layoutChanged)
+{
+  vtkInternals& internals = *this->Internals;
+  if (this->Update(renWin, channelMask, width, height, layoutChanged))
+  {
+    internals.WarnedUpdate = false;
+    return true;
+  }
+  if (!internals.WarnedUpdate)
+  {
+    vtkWarningWithObjectMacro(reporter,
+      "The G-buffer cannot be made at " << width << "x" << height << ": " << internals.LastError
+                                        << "; frames draw nothing until it can.");
+    internals.WarnedUpdate = true;
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
 void vtkGBufferTargets::Clear()
 {
   // Each target has its own neutral value (a plain glClear would put the
@@ -250,9 +272,33 @@ void vtkGBufferTargets::Clear()
 }
 
 //------------------------------------------------------------------------------
+void vtkGBufferTargets::ClearAndDraw(
+  vtkOpenGLState* ostate, int width, int height, const std::function<void()>& draw)
+{
+  vtkOpenGLState::ScopedglViewport savedViewport(ostate);
+  vtkOpenGLState::ScopedglScissor savedScissor(ostate);
+  vtkOpenGLState::ScopedglEnableDisable savedScissorTest(ostate, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglDepthMask savedDepthMask(ostate);
+  vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
+  ostate->vtkglDisable(GL_BLEND);
+  ostate->vtkglViewport(0, 0, width, height);
+  ostate->vtkglScissor(0, 0, width, height);
+  ostate->vtkglEnable(GL_SCISSOR_TEST);
+  ostate->vtkglDepthMask(GL_TRUE);
+  this->Clear();
+  draw();
+}
+
+//------------------------------------------------------------------------------
 int vtkGBufferTargets::GetAttachment(int target) const
 {
   return target >= 0 && target < NUMBER_OF_TARGETS ? this->Internals->Attachment[target] : -1;
+}
+
+void vtkGBufferTargets::GetAttachments(int attachments[]) const
+{
+  std::copy(
+    this->Internals->Attachment, this->Internals->Attachment + NUMBER_OF_TARGETS, attachments);
 }
 
 std::string vtkGBufferTargets::GetOutputAssignments(
@@ -436,10 +482,30 @@ vtkSmartPointer<vtkFloatArray> NewArray(const char* name, int components, vtkIdT
 }
 
 //------------------------------------------------------------------------------
-bool vtkGBufferTargets::ReadChannel(
-  int channel, int width, int height, const double drawnProjection[16], vtkImageData* output)
+bool vtkGBufferTargets::ReadChannel(int channel, int width, int height,
+  const double drawnProjection[16], vtkImageData* output, std::string& why)
 {
-
+  if (!output || channel < 0 || channel >= vtkGBufferChannels::NUMBER_OF_CHANNELS)
+  {
+    why = !output ? "no output image given" : "unknown channel " + std::to_string(channel);
+    return false;
+  }
+  vtkOpenGLRenderWindow* renWin = this->GetFramebuffer()
+    ? vtkOpenGLRenderWindow::SafeDownCast(this->GetFramebuffer()->GetContext())
+    : nullptr;
+  if (!renWin || this->GetAttachment(GetFirstTarget(channel)) < 0)
+  {
+    why = std::string("channel ") + vtkGBufferChannels::GetName(channel) +
+      " was not rendered (request it before Render())";
+    return false;
+  }
+  if (width < 1 || height < 1)
+  {
+    why = "the last frame's G-buffer could not be made";
+    return false;
+  }
+  renWin->MakeCurrent();
+  vtkOpenGLClearErrorMacro();
   const int w = width;
   const vtkIdType n = static_cast<vtkIdType>(w) * height;
   output->Initialize();
@@ -534,5 +600,6 @@ bool vtkGBufferTargets::ReadChannel(
       break;
     }
   }
+  vtkOpenGLCheckErrorMacro("failed after vtkGBufferTargets::ReadChannel");
   return true;
 }

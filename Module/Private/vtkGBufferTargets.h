@@ -17,14 +17,17 @@
 #include "vtkRenderingDeferredModule.h" // for export macro
 #include "vtkWrappingHints.h"           // for VTK_WRAPEXCLUDE
 
-#include <memory>  // for std::unique_ptr
-#include <string>  // for GetOutputAssignments()
-#include <utility> // for std::pair
-#include <vector>  // for std::vector
+#include <functional> // for ClearAndDraw()
+#include <memory>     // for std::unique_ptr
+#include <string>     // for GetOutputAssignments()
+#include <utility>    // for std::pair
+#include <vector>     // for std::vector
 
 class vtkImageData;
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
+class vtkOpenGLState;
+class vtkObject;
 class vtkTextureObject;
 class vtkWindow;
 
@@ -69,6 +72,13 @@ public:
     vtkOpenGLRenderWindow* renWin, int channelMask, int width, int height, bool& layoutChanged);
 
   /**
+   * Update(), warning through `reporter` (once, until a frame succeeds
+   * again) when the targets cannot be made.
+   */
+  bool UpdateOrWarn(vtkObject* reporter, vtkOpenGLRenderWindow* renWin, int channelMask, int width,
+    int height, bool& layoutChanged);
+
+  /**
    * Why the last Update() failed ("" if it did not).
    */
   const char* GetLastError() const;
@@ -87,12 +97,22 @@ public:
    */
   void Clear();
 
+  /**
+   * Fill the bound targets: with blending off (it would mix packed data
+   * with what lies behind), the viewport and scissor on the whole
+   * width x height, depth writes on, Clear() them, then call `draw`; the
+   * GL state is restored after.
+   */
+  void ClearAndDraw(
+    vtkOpenGLState* ostate, int width, int height, const std::function<void()>& draw);
+
   ///@{
   /**
    * Colour attachment of a target (-1 if not allocated), number of them,
    * the channels allocated now (a mask).
    */
   int GetAttachment(int target) const;
+  void GetAttachments(int attachments[]) const; // NUMBER_OF_TARGETS of them
   int GetNumberOfAttachments() const;
   int GetAllocatedChannels() const;
   ///@}
@@ -118,10 +138,12 @@ public:
    * Read a channel (vtkGBufferChannels) of a width x height frame into
    * `output` as vtkGBufferPass::ReadChannel() gives it: decoded (normals,
    * material markers), with view positions reconstructed through the
-   * drawn projection (row-major) for DEPTH. The channel must be allocated.
+   * drawn projection (row-major) for DEPTH. Makes the targets' context
+   * current. Returns false, with `why` said, when there is no output, the
+   * channel is unknown or was not allocated, or the frame had no size.
    */
-  bool ReadChannel(
-    int channel, int width, int height, const double drawnProjection[16], vtkImageData* output);
+  bool ReadChannel(int channel, int width, int height, const double drawnProjection[16],
+    vtkImageData* output, std::string& why);
 
   /**
    * GPU memory held by the textures now, in bytes.

@@ -1,6 +1,7 @@
 // The per-prop velocity tracker: removed, hidden and deleted props leave it,
 // it never grows past the props of one frame, and a prop that comes back
 // starts again with zero velocity.
+#include "vtkDeferredMotionTracker.h"
 #include "vtkGBufferTestUtilities.h"
 
 int TestGBufferTracker(int, char*[])
@@ -16,18 +17,22 @@ int TestGBufferTracker(int, char*[])
   renderer->SetPass(gbuffer);
 
   window->Render();
-  check(gbuffer->GetNumberOfTrackedProps() == 2, "two drawn props are tracked");
-  check(gbuffer->IsPropTracked(a) && gbuffer->IsPropTracked(b), "both props tracked");
+  check(gbuffer->GetMotionTracker()->GetNumberOfTrackedProps() == 2, "two drawn props are tracked");
+  check(
+    gbuffer->GetMotionTracker()->IsPropTracked(a) && gbuffer->GetMotionTracker()->IsPropTracked(b),
+    "both props tracked");
 
   renderer->RemoveActor(b);
   window->Render();
-  check(gbuffer->GetNumberOfTrackedProps() == 1, "a removed prop leaves the tracker");
-  check(!gbuffer->IsPropTracked(b), "the removed prop is not tracked");
+  check(gbuffer->GetMotionTracker()->GetNumberOfTrackedProps() == 1,
+    "a removed prop leaves the tracker");
+  check(!gbuffer->GetMotionTracker()->IsPropTracked(b), "the removed prop is not tracked");
 
   // A hidden prop that moved while hidden comes back with zero velocity.
   a->VisibilityOff();
   window->Render();
-  check(gbuffer->GetNumberOfTrackedProps() == 0, "a hidden prop leaves the tracker");
+  check(gbuffer->GetMotionTracker()->GetNumberOfTrackedProps() == 0,
+    "a hidden prop leaves the tracker");
   a->SetPosition(0.5, 0, 0);
   a->VisibilityOn();
   window->Render();
@@ -45,7 +50,8 @@ int TestGBufferTracker(int, char*[])
   renderer->RemoveActor(a);
   a = nullptr;
   window->Render();
-  check(gbuffer->GetNumberOfTrackedProps() == 0, "a deleted prop leaves the tracker");
+  check(gbuffer->GetMotionTracker()->GetNumberOfTrackedProps() == 0,
+    "a deleted prop leaves the tracker");
 
   // Thousands of frames, each with a new prop replacing the last.
   int most = 0;
@@ -59,7 +65,7 @@ int TestGBufferTracker(int, char*[])
     }
     previous = current;
     window->Render();
-    most = std::max(most, gbuffer->GetNumberOfTrackedProps());
+    most = std::max(most, gbuffer->GetMotionTracker()->GetNumberOfTrackedProps());
   }
   std::printf("largest tracker size over 2000 frames: %d\n", most);
   check(most == 1, "the tracker holds only the props of the current frame");

@@ -15,6 +15,7 @@
 // 5. One pipeline on renderers in two windows: the first window went black
 //    from its second frame (FRAMEBUFFER_INCOMPLETE_ATTACHMENT, a GL error):
 //    the stages shared by the renderers kept textures of the other context.
+#include "vtkDeferredPropCompositor.h"
 #include "vtkDeferredTestOutput.h"
 #include "vtkDeferredTestWavelet.h"
 #include "vtkMotionBlurTestUtilities.h"
@@ -115,10 +116,11 @@ int TestPipelineLifecycle(int, char*[])
     renderer->SetPass(gbuffer);
     window->Render();
     double bounds[6];
-    check(gbuffer->GetHeldPropBounds(bounds) && bounds[1] > 2.0, "both squares in the bounds");
+    check(gbuffer->GetCompositor()->GetHeldPropBounds(bounds) && bounds[1] > 2.0,
+      "both squares in the bounds");
     renderer->RemoveActor(gone);
     gone = nullptr; // deleted between frames
-    const bool found = gbuffer->GetHeldPropBounds(bounds);
+    const bool found = gbuffer->GetCompositor()->GetHeldPropBounds(bounds);
     std::printf("held bounds after a deletion: x from %g to %g\n", bounds[0], bounds[1]);
     check(found && bounds[1] < 0.0, "the deleted square is skipped, the kept one counted");
     gbuffer->ReleaseGraphicsResources(window);

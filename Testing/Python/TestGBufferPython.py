@@ -82,7 +82,7 @@ expected = -0.2 * 60.0 / (10.0 * math.tan(math.radians(15.0)))
 print("pan velocity %.5f px, expected %.5f px" % (velocity[5, 5, 0], expected))
 check(abs(velocity[5, 5, 0] - expected) < 0.05, "pan velocity matches")
 check(gbuffer.GetMotionDetected(), "motion detected")
-check(gbuffer.GetNumberOfTrackedProps() == 2, "two tracked props")
+check(gbuffer.GetMotionTracker().GetNumberOfTrackedProps() == 2, "two tracked props")
 
 gbuffer.ReleaseGraphicsResources(window)
 finish()

@@ -1,4 +1,5 @@
 #include "vtkReferenceAmbientOcclusion.h"
+#include "vtkDeferredMotionTracker.h"
 
 #include "vtkActor.h"
 #include "vtkActorCollection.h"
@@ -58,7 +59,8 @@ void CollectTriangles(vtkRenderer* renderer, const double origin[3], std::vector
     {
       for (vtkIdType k = 1; k + 1 < polygon->GetNumberOfIds(); ++k)
       {
-        const vtkIdType triangle[3] = { polygon->GetId(0), polygon->GetId(k), polygon->GetId(k + 1) };
+        const vtkIdType triangle[3] = { polygon->GetId(0), polygon->GetId(k),
+          polygon->GetId(k + 1) };
         fans->InsertNextCell(3, triangle);
       }
     }
@@ -153,7 +155,7 @@ bool Compute(vtkRenderer* renderer, vtkGBufferPass* gbuffer, double radius, int 
 
   // View-to-world rotation (rows of the view matrix) and the camera origin.
   vtkNew<vtkMatrix4x4> view;
-  gbuffer->GetViewMatrix(view);
+  gbuffer->GetMotionTracker()->GetViewMatrix(view);
   double origin[3];
   renderer->GetActiveCamera()->GetPosition(origin);
 
@@ -183,7 +185,8 @@ bool Compute(vtkRenderer* renderer, vtkGBufferPass* gbuffer, double radius, int 
   rtcReleaseGeometry(geometry);
   rtcCommitScene(scene);
 
-  auto work = [&](int first, int step) {
+  auto work = [&](int first, int step)
+  {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     for (size_t k = first; k < count; k += step)
