@@ -6,15 +6,18 @@
 // same frame (vtkReferenceAntiAliasing: 8 x 8 sub-pixel shifts of the
 // projection, box filtered).
 //
-//   ReportAntiAliasing [--size W H] [--frames N] [--out DIR] [--scenes a,b,...]
+//   ReportAntiAliasing [--size W H] [--frames N] [--rounds R] [--out DIR] [--scenes a,b,...]
 //
 // Scenes: the demo scene still, the gears (real data, Testing/Data) still,
 // the demo scene with the camera orbiting 0.5 degree a frame, and a red
 // ball moving 10 pixels a frame over a floor of green and blue tiles (no
 // red anywhere else: "ghost" is the largest red, /255, outside the ball
-// and 2 pixels around it, after 16 moving frames). Milliseconds are
-// medians of N frames (temporal anti-aliasing: frames after the first 16);
-// the moving scenes are measured at their last frame. Writes
+// and 2 pixels around it, after 16 moving frames). The pictures come
+// first, each method in turn; then R rounds (default 3), in each every
+// method in a new order draws two frames (that build its shaders) and N
+// timed ones (default 10; temporal anti-aliasing on a moving scene keeps
+// moving): milliseconds are the median of the R x N frames with their
+// interquartile range. The moving scenes are measured at their last frame. Writes
 // DIR/report_anti_aliasing.csv, .png (VTK charts) and, per scene, the
 // pictures of the reference and each method.
 #include "vtkActor.h"
@@ -101,7 +104,7 @@ struct Row
   std::string Scene;
   std::string Method;
   int Frames;
-  double Milliseconds;
+  vtkBenchmark::Spread Milliseconds;
   double RMSE;
   int Ghost;
 };
@@ -109,7 +112,7 @@ struct Row
 
 int main(int argc, char* argv[])
 {
-  int width = 1280, height = 720, frames = 10;
+  int width = 1280, height = 720, frames = 10, rounds = 3;
   std::string out = "out/anti_aliasing";
   const std::vector<std::string> allScenes = { "still_demo", "still_gears", "camera_orbit",
     "moving_object" };
@@ -117,7 +120,6 @@ int main(int argc, char* argv[])
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
-    int rounds = 1; // (--rounds: not used, one window)
     if (vtkBenchmark::ParseTimingArgument(argc, argv, i, width, height, frames, rounds))
     {
       continue;
@@ -132,8 +134,9 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::fprintf(
-        stderr, "usage: %s [--size W H] [--frames N] [--out DIR] [--scenes a,b,...]\n", argv[0]);
+      std::fprintf(stderr,
+        "usage: %s [--size W H] [--frames N] [--rounds R] [--out DIR] [--scenes a,b,...]\n",
+        argv[0]);
       return EXIT_FAILURE;
     }
   }
@@ -170,105 +173,151 @@ int main(int argc, char* argv[])
         ? -1
         : vtkReferenceAntiAliasing::GhostRed(picture, footprint, width, height, 2);
     };
-    // A picture of the measured frame, timed over `frames` renders.
-    auto measure = [&](vtkRenderWindow* win, const std::string& method, const std::string& file)
+    // The configurations: each makes its window draw the measured frame
+    // its way. The pictures come first, each in turn; the times after, in
+    // rounds that take the configurations in a new order.
+    struct Configuration
     {
-      std::vector<double> times;
-      for (int frame = 0; frame < frames + 1; ++frame)
-      {
-        const double ms = vtkBenchmark::TimedRender(win);
-        if (frame > 0)
-        {
-          times.push_back(ms);
-        }
-      }
-      const std::vector<float> picture = vtkReferenceMotionBlur::Capture(win);
-      rows.push_back({ name, method, 1, vtkBenchmark::Median(times),
-        vtkReferenceMotionBlur::RMSE(reference, picture), ghost(picture) });
-      vtkBenchmark::WritePicture(prefix + "_" + file + ".png", picture, width, height);
+      vtkRenderWindow* Window;
+      std::function<void()> Set;
+      bool Moves; // the timed frames keep the scene moving (temporal AA)
     };
-    measure(window, "forward", "forward");
-    renderer->UseFXAAOn();
-    measure(window, "forward FXAA", "fxaa");
-    renderer->UseFXAAOff();
+    std::vector<Configuration> configurations;
+    std::vector<size_t> rowConfiguration; // the configuration whose time each row gets
+    auto capture = [&](size_t c, const std::string& method, int frame, const std::string& file)
     {
-      vtkNew<vtkRenderWindow> msaa;
-      msaa->SetOffScreenRendering(1);
-      msaa->SetMultiSamples(8);
-      msaa->SetSize(width, height);
-      vtkNew<vtkRenderer> msaaRenderer;
-      msaa->AddRenderer(msaaRenderer);
-      Scene copy = BuildScene(name, msaaRenderer, height);
-      copy.SetTime(0.0);
-      msaa->Render();
-      samplesGiven = msaa->GetMultiSamples();
-      measure(msaa, "forward MSAA " + std::to_string(samplesGiven) + "x", "msaa");
-    }
-    {
-      vtkNew<vtkDeferredPipeline> pipeline;
-      pipeline->SetMaximumForwardLights(0); // deferred, as with anti-aliasing
-      renderer->SetPass(pipeline);
-      measure(window, "deferred", "deferred");
-      renderer->SetPass(nullptr);
-      pipeline->ReleaseGraphicsResources(window);
-    }
-    {
-      // Temporal anti-aliasing: 16 frames up to the measured one (moving
-      // scenes move through them), then N more of the same frame, timed.
-      vtkNew<vtkDeferredPipeline> pipeline;
-      pipeline->AntiAliasingOn();
-      renderer->SetPass(pipeline);
-      const bool moving = name == "camera_orbit" || name == "moving_object";
-      for (int frame = 1; frame <= 16; ++frame)
+      vtkRenderWindow* win = configurations[c].Window;
+      const std::vector<float> picture = vtkReferenceMotionBlur::Capture(win);
+      rows.push_back({ name, method, frame, {}, vtkReferenceMotionBlur::RMSE(reference, picture),
+        ghost(picture) });
+      rowConfiguration.push_back(c);
+      if (!file.empty())
       {
-        scene.SetTime(frame - 16.0);
-        window->Render();
-        // (Moving scenes are measured at their last frame only.)
-        if (frame == 16 || (!moving && (frame == 1 || frame == 4)))
+        vtkBenchmark::WritePicture(prefix + "_" + file + ".png", picture, width, height);
+      }
+    };
+    auto still = [&](size_t c, const std::string& method, const std::string& file)
+    {
+      configurations[c].Set();
+      configurations[c].Window->Render();
+      configurations[c].Window->Render();
+      capture(c, method, 1, file);
+    };
+
+    configurations.push_back({ window,
+      [&]()
+      {
+        renderer->SetPass(nullptr);
+        renderer->UseFXAAOff();
+      },
+      false });
+    still(0, "forward", "forward");
+    configurations.push_back({ window,
+      [&]()
+      {
+        renderer->SetPass(nullptr);
+        renderer->UseFXAAOn();
+      },
+      false });
+    still(1, "forward FXAA", "fxaa");
+
+    vtkNew<vtkRenderWindow> msaa;
+    msaa->SetOffScreenRendering(1);
+    msaa->SetMultiSamples(8);
+    msaa->SetSize(width, height);
+    vtkNew<vtkRenderer> msaaRenderer;
+    msaa->AddRenderer(msaaRenderer);
+    Scene copy = BuildScene(name, msaaRenderer, height);
+    copy.SetTime(0.0);
+    msaa->Render();
+    samplesGiven = msaa->GetMultiSamples();
+    configurations.push_back({ msaa, []() {}, false });
+    still(2, "forward MSAA " + std::to_string(samplesGiven) + "x", "msaa");
+
+    vtkNew<vtkDeferredPipeline> deferred;
+    deferred->SetMaximumForwardLights(0); // deferred, as with anti-aliasing
+    configurations.push_back({ window,
+      [&]()
+      {
+        renderer->UseFXAAOff();
+        renderer->SetPass(deferred);
+      },
+      false });
+    still(3, "deferred", "deferred");
+
+    // Temporal anti-aliasing: 16 frames up to the measured one (moving
+    // scenes move through them); moving scenes are measured at their last
+    // frame only.
+    vtkNew<vtkDeferredPipeline> temporal;
+    temporal->AntiAliasingOn();
+    const bool moving = name == "camera_orbit" || name == "moving_object";
+    configurations.push_back({ window,
+      [&]()
+      {
+        renderer->UseFXAAOff();
+        renderer->SetPass(temporal);
+      },
+      moving });
+    configurations[4].Set();
+    for (int frame = 1; frame <= 16; ++frame)
+    {
+      scene.SetTime(frame - 16.0);
+      window->Render();
+      if (frame == 16 || (!moving && (frame == 1 || frame == 4)))
+      {
+        capture(4, "temporal AA", frame, frame == 16 ? "temporal_16" : "");
+      }
+    }
+    scene.SetTime(0.0);
+
+    // The times: two frames that build the shaders, then N timed ones of
+    // the measured frame; temporal anti-aliasing on a moving scene keeps
+    // moving (at the frame rate of the frames before), still ones stay.
+    std::vector<std::vector<double>> times(configurations.size());
+    for (int round = 0; round < rounds; ++round)
+    {
+      for (size_t c : vtkBenchmark::ShuffledOrder(configurations.size(), round))
+      {
+        configurations[c].Set();
+        for (int frame = -2; frame < frames; ++frame)
         {
-          const std::vector<float> picture = vtkReferenceMotionBlur::Capture(window);
-          rows.push_back({ name, "temporal AA", frame, -1.0,
-            vtkReferenceMotionBlur::RMSE(reference, picture), ghost(picture) });
-          if (frame == 16)
+          scene.SetTime(configurations[c].Moves ? frame + 3.0 : 0.0);
+          const double ms = vtkBenchmark::TimedRender(configurations[c].Window);
+          if (frame >= 0)
           {
-            vtkBenchmark::WritePicture(prefix + "_temporal_16.png", picture, width, height);
+            times[c].push_back(ms);
           }
         }
+        scene.SetTime(0.0);
       }
-      // Time: moving scenes keep moving (at the frame rate of the ones
-      // before), still ones stay.
-      std::vector<double> times;
-      for (int frame = 1; frame <= frames; ++frame)
-      {
-        scene.SetTime(moving ? frame : 0.0);
-        times.push_back(vtkBenchmark::TimedRender(window));
-      }
-      for (Row& row : rows)
-      {
-        if (row.Scene == name && row.Method == "temporal AA")
-        {
-          row.Milliseconds = vtkBenchmark::Median(times);
-        }
-      }
-      scene.SetTime(0.0);
-      renderer->SetPass(nullptr);
-      pipeline->ReleaseGraphicsResources(window);
     }
+    for (size_t r = 0; r < rowConfiguration.size(); ++r)
+    {
+      rows[rows.size() - rowConfiguration.size() + r].Milliseconds =
+        vtkBenchmark::Quartiles(times[rowConfiguration[r]]);
+    }
+    renderer->SetPass(nullptr);
+    renderer->UseFXAAOff();
+    deferred->ReleaseGraphicsResources(window);
+    temporal->ReleaseGraphicsResources(window);
     window->RemoveRenderer(renderer);
   }
 
   std::ofstream csv(out + "/report_anti_aliasing.csv");
-  csv << "scene,method,frames,width,height,median_ms,rmse,ghost\n";
-  std::printf("%dx%d, reference 64x supersampling, MSAA: %d samples given for 8 asked\n", width,
-    height, samplesGiven);
-  std::printf(
-    "%-14s %-20s %6s %10s %8s %6s\n", "scene", "method", "frames", "median ms", "RMSE", "ghost");
+  csv << "scene,method,frames,width,height,median_ms,q1_ms,q3_ms,rmse,ghost\n";
+  std::printf("%dx%d, reference 64x supersampling, MSAA: %d samples given for 8 asked; "
+              "median and quartiles of %d rounds x %d frames\n",
+    width, height, samplesGiven, rounds, frames);
+  std::printf("%-14s %-20s %6s %10s %15s %8s %6s\n", "scene", "method", "frames", "median ms",
+    "IQR ms", "RMSE", "ghost");
   for (const Row& row : rows)
   {
-    std::printf("%-14s %-20s %6d %10.2f %8.4f %6d\n", row.Scene.c_str(), row.Method.c_str(),
-      row.Frames, row.Milliseconds, row.RMSE, row.Ghost);
+    const vtkBenchmark::Spread& ms = row.Milliseconds;
+    std::printf("%-14s %-20s %6d %10.2f %7.2f-%-7.2f %8.4f %6d\n", row.Scene.c_str(),
+      row.Method.c_str(), row.Frames, ms.Median, ms.Q1, ms.Q3, row.RMSE, row.Ghost);
     csv << row.Scene << "," << row.Method << "," << row.Frames << "," << width << "," << height
-        << "," << row.Milliseconds << "," << row.RMSE << "," << row.Ghost << "\n";
+        << "," << ms.Median << "," << ms.Q1 << "," << ms.Q3 << "," << row.RMSE << "," << row.Ghost
+        << "\n";
   }
 
   vtkNew<vtkContextView> view;
@@ -308,7 +357,7 @@ int main(int argc, char* argv[])
       {
         if (row.Scene == scenes[s] && row.Method == methods[m])
         {
-          x->InsertNextValue(static_cast<float>(row.Milliseconds));
+          x->InsertNextValue(static_cast<float>(row.Milliseconds.Median));
           y->InsertNextValue(static_cast<float>(row.RMSE));
         }
       }

@@ -3,8 +3,8 @@
 // (1 to 32 subframes), against the temporal integral over the shutter
 // (256 stratified subframes, transforms interpolated).
 //
-//   ReportMotionBlur [--size W H] [--frames N] [--subframes S] [--out DIR]
-//                    [--scenes a,b,...] [--quick] [--plot CSV]
+//   ReportMotionBlur [--size W H] [--frames N] [--rounds R] [--subframes S]
+//                    [--out DIR] [--scenes a,b,...] [--quick] [--plot CSV]
 //
 // --quick measures only radius 32 with 16 samples, 1, 2 and 8 subframes of
 // vtkSimpleMotionBlurPass and 1 and 2 of ours (for trying a change; the
@@ -25,9 +25,13 @@
 // which is what vtkSimpleMotionBlurPass accumulates; the two differ by at
 // most 1/255. "METHOD subframes" rows are SetSubFrames(K), K = 1, 2, 4, 8,
 // at the default radius and samples: K blurred renders an output frame.
-// CAMERA_ONLY (forward) is in the CSV, not the plot. Milliseconds are
-// medians over N output frames of all the renders one output frame needs;
-// RMSE over all pixels in [0, 1]. Writes DIR/report_motion_blur.csv, .png
+// CAMERA_ONLY (forward) is in the CSV, not the plot. The pictures come
+// first, each configuration in turn; then R rounds (default 3), in each
+// every configuration of the scene in a new order makes its pass, draws two
+// output frames that build its programs, then N timed ones (default 5).
+// Milliseconds (all the renders one output frame needs) are the median of
+// the R x N output frames, with their interquartile range; RMSE over all
+// pixels in [0, 1]. Writes DIR/report_motion_blur.csv, .png
 // (VTK charts) and, per scene, the reference and the pictures of each
 // method.
 #include "vtkActor.h"
@@ -291,7 +295,9 @@ struct Row
   std::string Scene;
   std::string Method;
   std::string Setting;
-  double Milliseconds;
+  double Milliseconds; // the median
+  double Q1;           // and the quartiles, ms
+  double Q3;
   double RMSE;
 };
 
@@ -369,7 +375,7 @@ std::vector<Row> ReadRows(const std::string& path, std::vector<std::string>& sce
   std::getline(csv, line); // header
   while (std::getline(csv, line))
   {
-    // scene,method,"setting",width,height,median_ms,rmse
+    // scene,method,"setting",width,height,median_ms,rmse,q1_ms,q3_ms
     const size_t q0 = line.find('"');
     const size_t q1 = line.find('"', q0 + 1);
     if (q0 == std::string::npos || q1 == std::string::npos)
@@ -382,8 +388,11 @@ std::vector<Row> ReadRows(const std::string& path, std::vector<std::string>& sce
     {
       continue;
     }
-    rows.push_back({ head[0], head[1], line.substr(q0 + 1, q1 - q0 - 1), std::atof(tail[2].c_str()),
-      std::atof(tail[3].c_str()) });
+    // (q1_ms and q3_ms, last, are missing in CSVs written before them)
+    const double median = std::atof(tail[2].c_str());
+    rows.push_back({ head[0], head[1], line.substr(q0 + 1, q1 - q0 - 1), median,
+      tail.size() > 5 ? std::atof(tail[4].c_str()) : median,
+      tail.size() > 5 ? std::atof(tail[5].c_str()) : median, std::atof(tail[3].c_str()) });
     if (std::find(scenes.begin(), scenes.end(), head[0]) == scenes.end())
     {
       scenes.push_back(head[0]);
@@ -395,7 +404,7 @@ std::vector<Row> ReadRows(const std::string& path, std::vector<std::string>& sce
 
 int main(int argc, char* argv[])
 {
-  int width = 1280, height = 720, frames = 5, subframes = 256;
+  int width = 1280, height = 720, frames = 5, rounds = 3, subframes = 256;
   std::string out = "out/motion_blur";
   const std::vector<std::string> allScenes = { "turning_model", "camera_orbit", "fast_object",
     "thin_object", "opposing", "heavy_scene", "spinning_ball", "dolly", "warping_sheet",
@@ -406,14 +415,8 @@ int main(int argc, char* argv[])
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
-    if (arg == "--size" && i + 2 < argc)
+    if (vtkBenchmark::ParseTimingArgument(argc, argv, i, width, height, frames, rounds))
     {
-      width = std::atoi(argv[++i]);
-      height = std::atoi(argv[++i]);
-    }
-    else if (arg == "--frames" && i + 1 < argc)
-    {
-      frames = std::max(1, std::atoi(argv[++i]));
     }
     else if (arg == "--subframes" && i + 1 < argc)
     {
@@ -438,8 +441,8 @@ int main(int argc, char* argv[])
     else
     {
       std::fprintf(stderr,
-        "usage: %s [--size W H] [--frames N] [--subframes S] [--out DIR] [--scenes a,b,...] "
-        "[--quick] [--plot CSV]\n",
+        "usage: %s [--size W H] [--frames N] [--rounds R] [--subframes S] [--out DIR] "
+        "[--scenes a,b,...] [--quick] [--plot CSV]\n",
         argv[0]);
       return EXIT_FAILURE;
     }
@@ -494,100 +497,81 @@ int main(int argc, char* argv[])
     const std::vector<float> reference =
       vtkReferenceMotionBlur::Accumulate(window, setTime, shutter, subframes);
     vtkBenchmark::WritePicture(out + "/" + name + "_reference.png", reference, width, height);
+    // The configurations. Each makes its pass and draws output frame
+    // `frame` (0 is the measured one, those before lead up to it),
+    // returning the milliseconds of what an output frame costs.
+    struct Configuration
+    {
+      std::string Method;
+      std::string Setting;
+      std::function<vtkSmartPointer<vtkRenderPass>()> Make;
+      std::function<double(int)> OutputFrame;
+      std::string Picture; // written as DIR/<scene>_<Picture>.png, if not empty
+    };
+    std::vector<Configuration> configurations;
+    // One render at the measured time (the sharp frame, a still frame).
+    auto sharpFrame = [&](int)
+    {
+      setTime(1.0);
+      return vtkBenchmark::TimedRender(window);
+    };
     // The sharp frame, drawn by the lighting pass and by VTK's own
     // rendering (the delegate vtkSimpleMotionBlurPass is given).
-    vtkNew<vtkRenderStepsPass> forwardSteps;
-    for (int forward = 0; forward < 2; ++forward)
-    {
-      renderer->SetPass(forward ? static_cast<vtkRenderPass*>(forwardSteps) : lighting);
-      setTime(1.0);
-      std::vector<double> times;
-      for (int frame = 0; frame < frames + 1; ++frame)
+    configurations.push_back({ "sharp frame", "-",
+      [&]() { return vtkSmartPointer<vtkRenderPass>(lighting.Get()); }, sharpFrame, "" });
+    configurations.push_back({ "sharp frame (forward)", "-",
+      []() { return vtkSmartPointer<vtkRenderPass>(vtkSmartPointer<vtkRenderStepsPass>::New()); },
+      sharpFrame, "" });
+    // A still frame through the pipeline with blur: no blur, no velocity
+    // written; it should cost what the lighting pass alone does.
+    configurations.push_back({ "static frame (blur pass)", "-",
+      []()
       {
-        const double ms = vtkBenchmark::TimedRender(window);
-        if (frame > 0)
-        {
-          times.push_back(ms);
-        }
-      }
-      const std::vector<float> sharp = vtkReferenceMotionBlur::Capture(window);
-      rows.push_back({ name, forward ? "sharp frame (forward)" : "sharp frame", "-",
-        vtkBenchmark::Median(times), vtkReferenceMotionBlur::RMSE(reference, sharp) });
-    }
-    {
-      // A still frame through the pipeline with blur: no blur, no velocity
-      // written; it should cost what the lighting pass alone does.
-      vtkNew<vtkDeferredPipeline> blur;
-      blur->SetMaximumForwardLights(0); // deferred, as the lighting pass
-      blur->MotionBlurOn();
-      renderer->SetPass(blur);
-      setTime(1.0);
-      std::vector<double> times;
-      for (int frame = 0; frame < frames + 2; ++frame)
-      {
-        const double ms = vtkBenchmark::TimedRender(window);
-        if (frame > 1) // the first two set up the tracking
-        {
-          times.push_back(ms);
-        }
-      }
-      rows.push_back({ name, "static frame (blur pass)", "-", vtkBenchmark::Median(times),
-        vtkReferenceMotionBlur::RMSE(reference, vtkReferenceMotionBlur::Capture(window)) });
-      renderer->SetPass(lighting);
-      blur->ReleaseGraphicsResources(window);
-    }
-    renderer->SetPass(lighting);
+        auto blur = vtkSmartPointer<vtkDeferredPipeline>::New();
+        blur->SetMaximumForwardLights(0); // deferred, as the lighting pass
+        blur->MotionBlurOn();
+        return vtkSmartPointer<vtkRenderPass>(blur);
+      },
+      sharpFrame, "" });
 
     // Each method in the pipeline over deferred lighting (sharing its
     // G-buffer) and over VTK's forward lighting (a G-buffer of depth and
-    // velocity only).
+    // velocity only): a render before the measured time, then the timed one.
     for (int variant = 0; variant < 8; ++variant)
     {
       const int method = variant % 4;
       const bool forward = variant >= 4;
-      const std::string methodName =
-        std::string(methodNames[method]) + (forward ? " (forward)" : "");
       for (int radius : radii)
       {
         for (int samples : sampleCounts)
         {
-          vtkNew<vtkDeferredPipeline> pipeline;
-          pipeline->SetLighting(!forward);
-          pipeline->SetMaximumForwardLights(0);
-          pipeline->MotionBlurOn();
-          vtkRadiusMotionBlurPass* blur = pipeline->GetMotionBlurPass();
-          blur->SetMethod(method);
-          blur->SetShutter(shutter);
-          blur->SetMaximumRadius(radius);
-          blur->SetNumberOfSamples(samples);
-          renderer->SetPass(pipeline);
-          std::vector<double> times;
-          for (int frame = 0; frame < frames + 1; ++frame)
-          {
-            setTime(0.0);
-            window->Render();
-            setTime(1.0);
-            const double ms = vtkBenchmark::TimedRender(window);
-            if (frame > 0)
-            {
-              times.push_back(ms);
-            }
-          }
-          const std::vector<float> picture = vtkReferenceMotionBlur::Capture(window);
-          rows.push_back({ name, methodName,
-            "radius " + std::to_string(radius) + ", " + std::to_string(samples) + " samples",
-            vtkBenchmark::Median(times), vtkReferenceMotionBlur::RMSE(reference, picture) });
-          if (radius == 32 && samples == 16 && !forward)
-          {
-            vtkBenchmark::WritePicture(
-              out + "/" + name + "_" + methodNames[method] + ".png", picture, width, height);
-          }
-          renderer->SetPass(lighting);
-          pipeline->ReleaseGraphicsResources(window);
+          configurations.push_back(
+            { std::string(methodNames[method]) + (forward ? " (forward)" : ""),
+              "radius " + std::to_string(radius) + ", " + std::to_string(samples) + " samples",
+              [=]()
+              {
+                auto pipeline = vtkSmartPointer<vtkDeferredPipeline>::New();
+                pipeline->SetLighting(!forward);
+                pipeline->SetMaximumForwardLights(0);
+                pipeline->MotionBlurOn();
+                vtkRadiusMotionBlurPass* blur = pipeline->GetMotionBlurPass();
+                blur->SetMethod(method);
+                blur->SetShutter(shutter);
+                blur->SetMaximumRadius(radius);
+                blur->SetNumberOfSamples(samples);
+                return vtkSmartPointer<vtkRenderPass>(pipeline);
+              },
+              [&](int)
+              {
+                setTime(0.0);
+                window->Render();
+                setTime(1.0);
+                return vtkBenchmark::TimedRender(window);
+              },
+              radius == 32 && samples == 16 && !forward ? methodNames[method] : "" });
         }
       }
     }
-    forwardSteps->ReleaseGraphicsResources(window);
 
     // Blurred subframes (SetSubFrames(K), default radius and samples): K
     // renders an output frame at K evenly spaced times that tile the
@@ -598,96 +582,142 @@ int main(int argc, char* argv[])
     {
       for (int k : subframeCurve)
       {
-        vtkNew<vtkDeferredPipeline> pipeline;
-        pipeline->SetMaximumForwardLights(0);
-        pipeline->MotionBlurOn();
-        vtkRadiusMotionBlurPass* blur = pipeline->GetMotionBlurPass();
-        blur->SetMethod(method);
-        blur->SetShutter(1.0);
-        blur->SetSubFrames(k);
-        renderer->SetPass(pipeline);
-        std::vector<double> times;
-        for (int frame = -frames; frame <= 0; ++frame)
+        vtkNew<vtkRadiusMotionBlurPass> defaults;
+        configurations.push_back({ std::string(methodNames[method]) + " subframes",
+          std::to_string(k) + " subframes, radius " + std::to_string(defaults->GetMaximumRadius()) +
+            ", " + std::to_string(defaults->GetNumberOfSamples()) + " samples",
+          [=]()
+          {
+            auto pipeline = vtkSmartPointer<vtkDeferredPipeline>::New();
+            pipeline->SetMaximumForwardLights(0);
+            pipeline->MotionBlurOn();
+            vtkRadiusMotionBlurPass* blur = pipeline->GetMotionBlurPass();
+            blur->SetMethod(method);
+            blur->SetShutter(1.0);
+            blur->SetSubFrames(k);
+            return vtkSmartPointer<vtkRenderPass>(pipeline);
+          },
+          [&, k](int frame)
+          {
+            double total = 0.0;
+            for (int i = 0; i < k; ++i)
+            {
+              setTime(1.0 + shutter * (frame + (i + 0.5) / k - 0.5));
+              total += vtkBenchmark::TimedRender(window);
+            }
+            return total;
+          },
+          k == 4 && method == 3 ? "COVERAGE_4_subframes" : "" });
+      }
+    }
+
+    // vtkSimpleMotionBlurPass hands its delegate no framebuffer in the
+    // render state, which VTK's own passes expect (the lighting pass draws
+    // nothing there); VTK's forward rendering differs from the deferred
+    // lighting by at most 1/255.
+    for (int k : subframeCounts)
+    {
+      configurations.push_back({ "vtkSimpleMotionBlurPass", std::to_string(k) + " subframes",
+        [k]()
+        {
+          auto simple = vtkSmartPointer<vtkSimpleMotionBlurPass>::New();
+          simple->SetDelegatePass(vtkSmartPointer<vtkRenderStepsPass>::New());
+          simple->SetSubFrames(k);
+          return vtkSmartPointer<vtkRenderPass>(simple);
+        },
+        [&, k](int)
         {
           double total = 0.0;
           for (int i = 0; i < k; ++i)
           {
-            setTime(1.0 + shutter * (frame + (i + 0.5) / k - 0.5));
+            setTime(1.0 + shutter * ((i + 0.5) / k - 0.5));
             total += vtkBenchmark::TimedRender(window);
           }
-          if (frame > -frames) // the first builds the programs and has no motion
-          {
-            times.push_back(total);
-          }
-        }
-        const std::vector<float> picture = vtkReferenceMotionBlur::Capture(window);
-        rows.push_back({ name, std::string(methodNames[method]) + " subframes",
-          std::to_string(k) + " subframes, radius " + std::to_string(blur->GetMaximumRadius()) +
-            ", " + std::to_string(blur->GetNumberOfSamples()) + " samples",
-          vtkBenchmark::Median(times), vtkReferenceMotionBlur::RMSE(reference, picture) });
-        if (k == 4 && method == 3)
-        {
-          vtkBenchmark::WritePicture(
-            out + "/" + name + "_COVERAGE_4_subframes.png", picture, width, height);
-        }
-        renderer->SetPass(lighting);
-        pipeline->ReleaseGraphicsResources(window);
-      }
+          return total;
+        },
+        k == 8 ? "vtkSimpleMotionBlurPass" : "" });
     }
 
-    for (int k : subframeCounts)
+    // Run a configuration: its pass made and set, `warm` output frames
+    // that build the programs and set up the tracking, then `timed` ones
+    // (their milliseconds appended to `times`, if given), the last being
+    // frame 0; the pass released after.
+    auto run =
+      [&](Configuration& c, int timed, std::vector<double>* times, std::vector<float>* picture)
     {
-      // vtkSimpleMotionBlurPass hands its delegate no framebuffer in the
-      // render state, which VTK's own passes expect (the lighting pass
-      // draws nothing there); VTK's forward rendering differs from the
-      // deferred lighting by at most 1/255.
-      vtkNew<vtkRenderStepsPass> steps;
-      vtkNew<vtkSimpleMotionBlurPass> simple;
-      simple->SetDelegatePass(steps);
-      simple->SetSubFrames(k);
-      renderer->SetPass(simple);
-      std::vector<double> times;
-      std::vector<float> picture;
-      for (int frame = 0; frame < frames + 1; ++frame)
+      vtkSmartPointer<vtkRenderPass> pass = c.Make();
+      renderer->SetPass(pass);
+      const int warm = 2;
+      for (int frame = 1 - warm - timed; frame <= 0; ++frame)
       {
-        double total = 0.0;
-        for (int i = 0; i < k; ++i)
+        const double ms = c.OutputFrame(frame);
+        if (times && frame > -timed)
         {
-          setTime(1.0 + shutter * ((i + 0.5) / k - 0.5));
-          total += vtkBenchmark::TimedRender(window);
-        }
-        if (frame > 0) // the first builds the programs
-        {
-          times.push_back(total);
+          times->push_back(ms);
         }
       }
-      picture = vtkReferenceMotionBlur::Capture(window);
-      rows.push_back({ name, "vtkSimpleMotionBlurPass", std::to_string(k) + " subframes",
-        vtkBenchmark::Median(times), vtkReferenceMotionBlur::RMSE(reference, picture) });
-      if (k == 8)
+      if (picture)
       {
-        vtkBenchmark::WritePicture(
-          out + "/" + name + "_vtkSimpleMotionBlurPass.png", picture, width, height);
+        *picture = vtkReferenceMotionBlur::Capture(window);
       }
       renderer->SetPass(lighting);
-      simple->SetDelegatePass(nullptr);
-      simple->ReleaseGraphicsResources(window);
+      if (pass != lighting.Get())
+      {
+        if (auto* simple = vtkSimpleMotionBlurPass::SafeDownCast(pass))
+        {
+          simple->GetDelegatePass()->ReleaseGraphicsResources(window);
+        }
+        pass->ReleaseGraphicsResources(window);
+      }
+    };
+    // The pictures and errors first, each configuration in turn; the times
+    // after, in rounds that take the configurations in a new order.
+    const size_t firstRow = rows.size();
+    for (Configuration& c : configurations)
+    {
+      std::vector<float> picture;
+      run(c, 1, nullptr, &picture);
+      rows.push_back(
+        { name, c.Method, c.Setting, 0, 0, 0, vtkReferenceMotionBlur::RMSE(reference, picture) });
+      if (!c.Picture.empty())
+      {
+        vtkBenchmark::WritePicture(
+          out + "/" + name + "_" + c.Picture + ".png", picture, width, height);
+      }
+    }
+    std::vector<std::vector<double>> times(configurations.size());
+    for (int round = 0; round < rounds; ++round)
+    {
+      for (size_t c : vtkBenchmark::ShuffledOrder(configurations.size(), round))
+      {
+        run(configurations[c], frames, &times[c], nullptr);
+      }
+    }
+    for (size_t c = 0; c < configurations.size(); ++c)
+    {
+      const vtkBenchmark::Spread ms = vtkBenchmark::Quartiles(times[c]);
+      rows[firstRow + c].Milliseconds = ms.Median;
+      rows[firstRow + c].Q1 = ms.Q1;
+      rows[firstRow + c].Q3 = ms.Q3;
     }
     lighting->ReleaseGraphicsResources(window);
     window->RemoveRenderer(renderer);
   }
 
   std::ofstream csv(out + "/report_motion_blur.csv");
-  csv << "scene,method,setting,width,height,median_ms,rmse\n";
-  std::printf("%dx%d, reference %d subframes, shutter %.2f\n", width, height, subframes, shutter);
-  std::printf("%-14s %-24s %-26s %10s %8s\n", "scene", "method", "setting", "median ms", "RMSE");
+  csv << "scene,method,setting,width,height,median_ms,rmse,q1_ms,q3_ms\n";
+  std::printf("%dx%d, reference %d subframes, shutter %.2f; median and quartiles of %d rounds x "
+              "%d output frames\n",
+    width, height, subframes, shutter, rounds, frames);
+  std::printf("%-14s %-24s %-26s %10s %15s %8s\n", "scene", "method", "setting", "median ms",
+    "IQR ms", "RMSE");
   for (const Row& row : rows)
   {
-    std::printf("%-14s %-24s %-26s %10.2f %8.4f\n", row.Scene.c_str(), row.Method.c_str(),
-      row.Setting.c_str(), row.Milliseconds, row.RMSE);
+    std::printf("%-14s %-24s %-26s %10.2f %7.2f-%-7.2f %8.4f\n", row.Scene.c_str(),
+      row.Method.c_str(), row.Setting.c_str(), row.Milliseconds, row.Q1, row.Q3, row.RMSE);
     // Settings hold commas ("radius 16, 8 samples"): quoted.
     csv << row.Scene << "," << row.Method << ",\"" << row.Setting << "\"," << width << "," << height
-        << "," << row.Milliseconds << "," << row.RMSE << "\n";
+        << "," << row.Milliseconds << "," << row.RMSE << "," << row.Q1 << "," << row.Q3 << "\n";
   }
 
   Plot(rows, scenes, out + "/report_motion_blur.png");

@@ -3,7 +3,8 @@
 // kernel sizes 8 to 256, against ray-traced ambient occlusion (Embree) at
 // the same surface points with the same radius.
 //
-//   ReportSSAO [--size W H] [--frames N] [--rays R] [--out DIR] [--scenes a,b,...]
+//   ReportSSAO [--size W H] [--frames N] [--rounds R] [--rays R] [--out DIR]
+//              [--scenes a,b,...]
 //
 // For each scene (isosurface, spheres, molecule, terrain) the occlusion is
 // rendered alone (AO only: vtkDeferredSSAOPass's grey output; for
@@ -12,9 +13,12 @@
 // accumulation at a quarter of the default samples (1 direction of 6 steps,
 // blur radius 1) after 1, 4 and 16 still
 // frames (the time: a frame while accumulating; in the plot the three
-// points stand at that one time). Frame times are medians of N frames (after two that
-// build shaders), timed until the GPU is done; errors are RMSE and mean
-// absolute error over covered pixels. Writes DIR/report_ssao.csv,
+// points stand at that one time). The errors come first, each configuration
+// in turn; then the times: R rounds (default 3), in each every configuration
+// of the scene in a new order draws two frames (that build its shaders) and
+// N timed frames (default 10), timed until the GPU is done; a configuration's
+// time is the median of its R x N frames, with their interquartile range.
+// Errors are RMSE and mean absolute error over covered pixels. Writes DIR/report_ssao.csv,
 // DIR/report_ssao.png (error against milliseconds, VTK charts) and, per
 // scene, the reference, both estimates and their differences as PNGs.
 #include "vtkActor.h"
@@ -50,14 +54,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
 
 namespace
 {
-double TimeFrames(vtkRenderWindow* window, int frames)
+// Two frames that build the shaders, then `frames` timed ones (appended).
+void TimeFrames(vtkRenderWindow* window, int frames, std::vector<double>& times)
 {
-  std::vector<double> times;
   for (int frame = 0; frame < frames + 2; ++frame)
   {
     const double ms = vtkBenchmark::TimedRender(window);
@@ -66,7 +71,6 @@ double TimeFrames(vtkRenderWindow* window, int frames)
       times.push_back(ms);
     }
   }
-  return vtkBenchmark::Median(times);
 }
 
 void WriteGrey(
@@ -104,28 +108,23 @@ struct Row
   std::string Method;
   std::string Setting;
   int Samples;
-  double Milliseconds;
+  size_t Configuration; // whose times: an index into the scene's configurations
   double RMSE;
   double MAE;
+  vtkBenchmark::Spread Milliseconds;
 };
 }
 
 int main(int argc, char* argv[])
 {
-  int width = 1280, height = 720, frames = 10, rays = 512;
+  int width = 1280, height = 720, frames = 10, rounds = 3, rays = 512;
   std::string out = "out/ssao";
   std::vector<std::string> scenes = vtkAmbientOcclusionScenes::Names();
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
-    if (arg == "--size" && i + 2 < argc)
+    if (vtkBenchmark::ParseTimingArgument(argc, argv, i, width, height, frames, rounds))
     {
-      width = std::atoi(argv[++i]);
-      height = std::atoi(argv[++i]);
-    }
-    else if (arg == "--frames" && i + 1 < argc)
-    {
-      frames = std::max(1, std::atoi(argv[++i]));
     }
     else if (arg == "--rays" && i + 1 < argc)
     {
@@ -142,7 +141,9 @@ int main(int argc, char* argv[])
     else
     {
       std::fprintf(stderr,
-        "usage: %s [--size W H] [--frames N] [--rays R] [--out DIR] [--scenes a,b,...]\n", argv[0]);
+        "usage: %s [--size W H] [--frames N] [--rounds R] [--rays R] [--out DIR] "
+        "[--scenes a,b,...]\n",
+        argv[0]);
       return EXIT_FAILURE;
     }
   }
@@ -206,16 +207,77 @@ int main(int argc, char* argv[])
       }
       return v;
     };
+    auto readTheirs = [&]()
+    {
+      vtkNew<vtkUnsignedCharArray> pixels;
+      window->GetPixelData(0, 0, width - 1, height - 1, 0, pixels);
+      std::vector<float> theirs(static_cast<size_t>(width) * height);
+      for (size_t k = 0; k < theirs.size(); ++k)
+      {
+        theirs[k] = pixels->GetValue(static_cast<vtkIdType>(3 * k)) / 255.f;
+      }
+      return theirs;
+    };
+
+    vtkNew<vtkRenderStepsPass> steps;
+    vtkNew<vtkSSAOPass> vtkssao;
+    vtkssao->SetDelegatePass(steps);
+    vtkssao->SetRadius(radius);
+    vtkssao->SetBias(0.01 * radius);
+    vtkssao->BlurOn();
+
+    // The scene's configurations: each sets the renderer's pass and its
+    // settings, so that the timing rounds can take them in any order.
+    std::vector<std::function<void()>> configurations;
     for (const auto& setting : settings)
     {
-      ssao->SetNumberOfDirections(setting[0]);
-      ssao->SetNumberOfSteps(setting[1]);
-      ssao->SetHalfResolution(setting[2] != 0);
-      const double ms = TimeFrames(window, frames);
+      configurations.push_back(
+        [&, setting]()
+        {
+          renderer->SetPass(ssao);
+          ssao->TemporalAccumulationOff();
+          ssao->SetBlurRadius(3);
+          ssao->SetNumberOfDirections(setting[0]);
+          ssao->SetNumberOfSteps(setting[1]);
+          ssao->SetHalfResolution(setting[2] != 0);
+        });
+    }
+    // Temporal accumulation at a quarter of the default samples (1 x 6 at
+    // half resolution, blur radius 1, against 4 x 6, blur 3).
+    const size_t temporal = configurations.size();
+    configurations.push_back(
+      [&]()
+      {
+        renderer->SetPass(ssao);
+        ssao->SetNumberOfDirections(1);
+        ssao->SetNumberOfSteps(6);
+        ssao->SetHalfResolution(true);
+        ssao->SetBlurRadius(1);
+        ssao->TemporalAccumulationOn();
+      });
+    const size_t firstKernel = configurations.size();
+    for (int kernel : kernels)
+    {
+      configurations.push_back(
+        [&, kernel]()
+        {
+          renderer->SetPass(vtkssao);
+          vtkssao->SetKernelSize(kernel);
+        });
+    }
+
+    // The errors, each configuration in turn.
+    const size_t firstRow = rows.size();
+    for (size_t c = 0; c < temporal; ++c)
+    {
+      const int* setting = settings[c];
+      configurations[c]();
+      window->Render();
+      window->Render();
       const std::vector<float> ours = readOurs();
       Row row{ name, "vtkDeferredSSAOPass",
         std::to_string(setting[0]) + "x" + std::to_string(setting[1]) + (setting[2] ? " half" : ""),
-        2 * setting[0] * setting[1], ms, 0, 0 };
+        2 * setting[0] * setting[1], c, 0, 0, {} };
       vtkReferenceAmbientOcclusion::Compare(ours, reference, covered, row.RMSE, row.MAE);
       rows.push_back(row);
       if (setting[0] == 4 && setting[1] == 6 && !setting[2])
@@ -225,16 +287,9 @@ int main(int argc, char* argv[])
           Difference(ours, reference), width, height, 4.0);
       }
     }
-    // Temporal accumulation at a quarter of the default samples (1 x 6 at
-    // half resolution, blur radius 1, against 4 x 6, blur 3): the error
-    // after 1, 4 and 16 still frames; the time is that of a frame once
-    // accumulating.
-    ssao->SetNumberOfDirections(1);
-    ssao->SetNumberOfSteps(6);
-    ssao->SetHalfResolution(true);
-    ssao->SetBlurRadius(1);
-    ssao->TemporalAccumulationOn();
-    const size_t firstTemporal = rows.size();
+    // The temporal error after 1, 4 and 16 still frames; its time is that
+    // of a frame once accumulating.
+    configurations[temporal]();
     for (int frame = 1; frame <= 16; ++frame)
     {
       window->Render();
@@ -242,39 +297,18 @@ int main(int argc, char* argv[])
       {
         Row row{ name, "vtkDeferredSSAOPass temporal",
           "1x6 half blur 1 / " + std::to_string(ssao->GetNumberOfAccumulatedFrames()) + " frames",
-          12, 0, 0, 0 };
+          12, temporal, 0, 0, {} };
         vtkReferenceAmbientOcclusion::Compare(readOurs(), reference, covered, row.RMSE, row.MAE);
         rows.push_back(row);
       }
     }
-    const double temporalMs = TimeFrames(window, frames);
-    for (size_t r = firstTemporal; r < rows.size(); ++r)
+    for (size_t c = firstKernel; c < configurations.size(); ++c)
     {
-      rows[r].Milliseconds = temporalMs;
-    }
-    ssao->TemporalAccumulationOff();
-    ssao->SetBlurRadius(3);
-    ssao->ReleaseGraphicsResources(window);
-
-    vtkNew<vtkRenderStepsPass> steps;
-    vtkNew<vtkSSAOPass> vtkssao;
-    vtkssao->SetDelegatePass(steps);
-    vtkssao->SetRadius(radius);
-    vtkssao->SetBias(0.01 * radius);
-    vtkssao->BlurOn();
-    renderer->SetPass(vtkssao);
-    for (int kernel : kernels)
-    {
-      vtkssao->SetKernelSize(kernel);
-      const double ms = TimeFrames(window, frames);
-      vtkNew<vtkUnsignedCharArray> pixels;
-      window->GetPixelData(0, 0, width - 1, height - 1, 0, pixels);
-      std::vector<float> theirs(static_cast<size_t>(width) * height);
-      for (size_t k = 0; k < theirs.size(); ++k)
-      {
-        theirs[k] = pixels->GetValue(static_cast<vtkIdType>(3 * k)) / 255.f;
-      }
-      Row row{ name, "vtkSSAOPass", "kernel " + std::to_string(kernel), kernel, ms, 0, 0 };
+      const int kernel = kernels[c - firstKernel];
+      configurations[c]();
+      window->Render();
+      const std::vector<float> theirs = readTheirs();
+      Row row{ name, "vtkSSAOPass", "kernel " + std::to_string(kernel), kernel, c, 0, 0, {} };
       vtkReferenceAmbientOcclusion::Compare(theirs, reference, covered, row.RMSE, row.MAE);
       rows.push_back(row);
       if (kernel == 32)
@@ -284,23 +318,41 @@ int main(int argc, char* argv[])
           Difference(theirs, reference), width, height, 4.0);
       }
     }
-    vtkssao->ReleaseGraphicsResources(window);
+
+    // The times: every round takes the configurations in a new order.
+    std::vector<std::vector<double>> times(configurations.size());
+    for (int round = 0; round < rounds; ++round)
+    {
+      for (size_t c : vtkBenchmark::ShuffledOrder(configurations.size(), round))
+      {
+        configurations[c]();
+        TimeFrames(window, frames, times[c]);
+      }
+    }
+    for (size_t r = firstRow; r < rows.size(); ++r)
+    {
+      rows[r].Milliseconds = vtkBenchmark::Quartiles(times[rows[r].Configuration]);
+    }
     renderer->SetPass(nullptr);
+    ssao->ReleaseGraphicsResources(window);
+    vtkssao->ReleaseGraphicsResources(window);
   }
 
   std::ofstream csv(out + "/report_ssao.csv");
-  csv << "scene,method,setting,samples,width,height,median_ms,rmse,mae\n";
-  std::printf(
-    "%dx%d, median of %d frames, reference %d rays per pixel\n", width, height, frames, rays);
-  std::printf("%-11s %-20s %-12s %8s %10s %8s %8s\n", "scene", "method", "setting", "samples",
-    "median ms", "RMSE", "MAE");
+  csv << "scene,method,setting,samples,width,height,median_ms,q1_ms,q3_ms,rmse,mae\n";
+  std::printf("%dx%d, median and quartiles of %d rounds x %d frames, reference %d rays per pixel\n",
+    width, height, rounds, frames, rays);
+  std::printf("%-11s %-28s %-24s %7s %9s %15s %8s %8s\n", "scene", "method", "setting", "samples",
+    "median ms", "IQR ms", "RMSE", "MAE");
   for (const Row& row : rows)
   {
-    std::printf("%-11s %-20s %-12s %8d %10.2f %8.4f %8.4f\n", row.Scene.c_str(), row.Method.c_str(),
-      row.Setting.c_str(), row.Samples, row.Milliseconds, row.RMSE, row.MAE);
+    const vtkBenchmark::Spread& ms = row.Milliseconds;
+    std::printf("%-11s %-28s %-24s %7d %9.2f %7.2f-%-7.2f %8.4f %8.4f\n", row.Scene.c_str(),
+      row.Method.c_str(), row.Setting.c_str(), row.Samples, ms.Median, ms.Q1, ms.Q3, row.RMSE,
+      row.MAE);
     csv << row.Scene << "," << row.Method << "," << row.Setting << "," << row.Samples << ","
-        << width << "," << height << "," << row.Milliseconds << "," << row.RMSE << "," << row.MAE
-        << "\n";
+        << width << "," << height << "," << ms.Median << "," << ms.Q1 << "," << ms.Q3 << ","
+        << row.RMSE << "," << row.MAE << "\n";
   }
 
   // Error against milliseconds, one chart per scene.
@@ -320,9 +372,9 @@ int main(int argc, char* argv[])
     const float y0 = 10.f + 450.f * (chartRows - 1 - static_cast<int>(s / columns));
     chart->SetSize(vtkRectf(x0, y0, 580, 430));
     chart->GetAxis(vtkAxis::BOTTOM)
-      ->SetTitle(("median ms per frame (" + std::to_string(width) + "x" + std::to_string(height) +
-        ")")
-                   .c_str());
+      ->SetTitle(
+        ("median ms per frame (" + std::to_string(width) + "x" + std::to_string(height) + ")")
+          .c_str());
     chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
     chart->GetAxis(vtkAxis::LEFT)->SetTitle("RMSE against ray-traced AO");
     const char* methods[3] = { "vtkDeferredSSAOPass", "vtkSSAOPass",
@@ -340,7 +392,7 @@ int main(int argc, char* argv[])
       {
         if (row.Scene == scenes[s] && row.Method == methods[m])
         {
-          points.emplace_back(row.Milliseconds, row.RMSE);
+          points.emplace_back(row.Milliseconds.Median, row.RMSE);
         }
       }
       std::sort(points.begin(), points.end());

@@ -78,13 +78,14 @@ def reports(out, quick):
          (["--frames", "2", "--rounds", "1", "--forward-lights", "1,8", "--deferred-lights",
            "1,64,512", "--objects", "10,100"] if quick else ["--frames", "10", "--rounds", "2"])),
         ("ssao", ["ReportSSAO", "--out", os.path.join(out, "ssao")] + size +
-         (["--frames", "2", "--rays", "64", "--scenes", "spheres"] if quick
-          else ["--frames", "10", "--rays", "512"])),
+         (["--frames", "2", "--rounds", "1", "--rays", "64", "--scenes", "spheres"] if quick
+          else ["--frames", "10", "--rounds", "3", "--rays", "512"])),
         ("motion blur", ["ReportMotionBlur", "--out", os.path.join(out, "motion_blur")] + size +
-         (["--frames", "2", "--subframes", "32", "--quick", "--scenes", "fast_object,turning_model"]
-          if quick else [])),
+         (["--frames", "2", "--rounds", "1", "--subframes", "32", "--quick", "--scenes",
+           "fast_object,turning_model"] if quick else [])),
         ("anti-aliasing", ["ReportAntiAliasing", "--out", os.path.join(out, "anti_aliasing")] +
-         size + (["--frames", "2", "--scenes", "still_gears,moving_object"] if quick else [])),
+         size + (["--frames", "2", "--rounds", "1", "--scenes", "still_gears,moving_object"]
+                 if quick else [])),
         ("real scenes", ["BenchmarkRealScenes", "--out", os.path.join(out, "real_scenes")] + size +
          (["--frames", "2", "--rounds", "1"] if quick else [])),
     ]
@@ -257,11 +258,13 @@ def section_ssao(out):
     data = rows(os.path.join(out, "ssao", "report_ssao.csv"))
     if not data:
         return "No SSAO results in this directory.\n"
-    body = [(r["scene"], r["method"], r["setting"], "%.1f" % float(r["median_ms"]),
+    body = [(r["scene"], r["method"], r["setting"], "%.1f" % float(r["median_ms"]), spread(r),
              "%.4f" % float(r["rmse"])) for r in data]
     return ("Error against ray-traced ambient occlusion (Embree) and time, this pass, its "
-            "temporal accumulation and VTK's vtkSSAOPass (`ReportSSAO`):\n\n" +
-            table(["scene", "method", "setting", "ms", "RMSE"], body) +
+            "temporal accumulation and VTK's vtkSSAOPass (`ReportSSAO`; median ms and "
+            "interquartile range over the rounds' frames, the configurations in a new order "
+            "every round):\n\n" +
+            table(["scene", "method", "setting", "ms", "IQR ms", "RMSE"], body) +
             "\n\n![ssao](ssao/report_ssao.png)\n")
 
 
@@ -281,7 +284,11 @@ def section_motion_blur(out):
                   if r["method"] == "vtkSimpleMotionBlurPass"}
 
         def cell(r):
-            return "%.4f (%.0f ms)" % (float(r["rmse"]), float(r["median_ms"])) if r else "-"
+            if not r:
+                return "-"
+            iqr = spread(r)
+            return "%.4f (%.1f ms%s)" % (float(r["rmse"]), float(r["median_ms"]),
+                                         ", IQR " + iqr if iqr != "-" else "")
         body.append((scene, cell(sharp), cell(default), cell(ours), cell(simple.get("2")),
                      cell(simple.get("4")), cell(simple.get("8"))))
     speedup = ""
@@ -291,8 +298,9 @@ def section_motion_blur(out):
                                  os.path.join(out, "motion_blur", "report_motion_blur.csv")],
                                 capture_output=True, text=True)
         speedup = "\n\n```\n" + result.stdout.strip() + "\n```\n"
-    return ("RMSE against 256 accumulated subframes and time (`ReportMotionBlur`): the sharp "
-            "frame, COVERAGE at its default and its best setting, and VTK's "
+    return ("RMSE against 256 accumulated subframes and time (`ReportMotionBlur`; median ms "
+            "per output frame and interquartile range over the rounds, the configurations in a "
+            "new order every round): the sharp frame, COVERAGE at its default and its best setting, and VTK's "
             "vtkSimpleMotionBlurPass with 2, 4 and 8 subframes:\n\n" +
             table(["scene", "sharp", "COVERAGE default", "COVERAGE best", "2 subframes",
                    "4", "8"], body) + speedup +
@@ -303,23 +311,27 @@ def section_anti_aliasing(out):
     data = rows(os.path.join(out, "anti_aliasing", "report_anti_aliasing.csv"))
     if not data:
         return "No anti-aliasing results in this directory.\n"
-    body = [(r["scene"], r["method"], r["frames"], "%.1f" % float(r["median_ms"]),
+    body = [(r["scene"], r["method"], r["frames"], "%.1f" % float(r["median_ms"]), spread(r),
              "%.4f" % float(r["rmse"]), r["ghost"] if r["ghost"] != "-1" else "-") for r in data]
-    return ("RMSE against 64x supersampling and time (`ReportAntiAliasing`): VTK's forward "
-            "frame, FXAA and multisampling next to the deferred frame and its temporal "
-            "anti-aliasing:\n\n" + table(["scene", "method", "frames", "ms", "RMSE", "ghost"], body) +
+    return ("RMSE against 64x supersampling and time (`ReportAntiAliasing`; median ms and "
+            "interquartile range over the rounds' frames, the methods in a new order every "
+            "round): VTK's forward frame, FXAA and multisampling next to the deferred frame and "
+            "its temporal anti-aliasing:\n\n" +
+            table(["scene", "method", "frames", "ms", "IQR ms", "RMSE", "ghost"], body) +
             "\n\n![anti-aliasing](anti_aliasing/report_anti_aliasing.png)\n")
+
+
+def spread(r):
+    """A row's interquartile range of milliseconds, "-" in results written before it."""
+    if r.get("q1_ms") and r.get("q3_ms"):
+        return "%.1f–%.1f" % (float(r["q1_ms"]), float(r["q3_ms"]))
+    return "-"
 
 
 def section_real_scenes(out):
     data = rows(os.path.join(out, "real_scenes", "benchmark_real_scenes.csv"))
     if not data:
         return "No real-scene results in this directory.\n"
-    def spread(r):
-        # (results from before the interquartile range was written have none)
-        if r.get("q1_ms") and r.get("q3_ms"):
-            return "%.1f–%.1f" % (float(r["q1_ms"]), float(r["q3_ms"]))
-        return "-"
     body = [(r["scene"], r["configuration"], "%.1f" % float(r["median_ms"]), spread(r),
              "%.2f" % float(r["ratio_to_forward"])) for r in data]
     return ("The tests' real-data scenes (`BenchmarkRealScenes`), time against VTK's forward "
