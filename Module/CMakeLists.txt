@@ -14,6 +14,7 @@ set(classes
 set(private_classes
   Private/vtkDeferredAmbientOcclusion
   Private/vtkDeferredEffectStages
+  Private/vtkDeferredPipelineStages
   Private/vtkDeferredFrameGraph
   Private/vtkDeferredLightBinning
   Private/vtkDeferredPropCompositor

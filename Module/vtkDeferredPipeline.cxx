@@ -12,6 +12,7 @@
 #include "vtkDeferredLightingPass.h"
 #include "vtkDeferredMotionTracker.h"
 #include "vtkDeferredPassUtilities.h"
+#include "vtkDeferredPipelineStages.h"
 #include "vtkDeferredPropCompositor.h"
 #include "vtkDeferredSSAOPass.h"
 #include "vtkGBufferPass.h"
@@ -418,7 +419,6 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   using Stage = vtkDeferredFrameGraph::Stage;
   Graph& graph = internals.Graph;
   graph.Clear();
-  const int geometry = Bit(vtkGBufferPass::NORMAL) | Bit(vtkGBufferPass::DEPTH);
   const int motionChannels = Bit(vtkGBufferPass::DEPTH) | Bit(vtkGBufferPass::VELOCITY);
   const bool blurRuns = this->MotionBlur && motion;
   // Anti-aliasing: after the opaque frame, before the blur smears it and
@@ -471,51 +471,31 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     };
     graph.Add(std::move(stage));
   }
-  // Volumes' fronts, for the effects: SSAO's occluders, blur's motion.
-  const std::string frontAvailable = vtkGBufferVolumeFront::WhyNot(s);
-  {
-    Stage stage;
-    stage.Name = "Volume front";
-    stage.Channels = Bit(vtkGBufferPass::DEPTH) | (blurRuns ? Bit(vtkGBufferPass::VELOCITY) : 0);
-    stage.Writes = Graph::Bit(Graph::VOLUME_FRONT);
-    stage.LeftOut = frontAvailable;
-    stage.Execute = [&]()
-    {
-      if (haveGBuffer && volumeFront->RenderFront(s, gbuffer))
-      {
-        graph.SetVolumeFront(volumeFront);
-      }
-      return std::string();
-    };
-    stage.Skip = [&]() { release(volumeFront); };
-    graph.Add(std::move(stage));
-  }
-  // The effects' stages (shared with vtkDeferredCompositedEffects).
+  // What the stages below share (the effects' with vtkDeferredCompositedEffects).
   vtkDeferredStageFrame frame;
   frame.State = s;
   frame.GBuffer = gbuffer;
   frame.Graph = &graph;
   frame.HaveGBuffer = &haveGBuffer;
+  int* rendered = &this->NumberOfRenderedProps;
+  // Volumes' fronts, for the effects: SSAO's occluders, blur's motion.
+  const std::string frontAvailable = vtkGBufferVolumeFront::WhyNot(s);
+  graph.Add(vtkDeferredPipelineStages::VolumeFront(
+    volumeFront, frame, frontAvailable, blurRuns, [&]() { release(volumeFront); }));
   // Deferred, the lighting reads its occlusion; forward, it darkens the frame.
   Stage ssaoStage = vtkDeferredEffectStages::SSAO(
     ssao, frame, this->SSAO ? "" : "disabled", !deferred, [&]() { release(ssao); });
   vtkDeferredLightingPass* lighting = internals.LightingPass;
-  Stage deferredStage;
-  deferredStage.Name = "Deferred lighting";
+  Stage deferredStage = vtkDeferredPipelineStages::DeferredLighting(lighting, frame,
+    deferred ? std::string()
+             : (!this->Lighting ? std::string("disabled: VTK's forward lighting")
+                                : std::to_string(lights) + (lights == 1 ? " light" : " lights") +
+                     ": forward shading is cheaper"),
+    [&]() { release(lighting); });
   Stage forwardStage;
   forwardStage.Name = "Forward lighting";
   if (deferred)
   {
-    deferredStage.Channels = geometry | Bit(vtkGBufferPass::ALBEDO) | Bit(vtkGBufferPass::MATERIAL);
-    deferredStage.Reads = Graph::Bit(Graph::AMBIENT_OCCLUSION);
-    deferredStage.Execute = [&]()
-    {
-      if (haveGBuffer)
-      {
-        lighting->RenderLighting(s, gbuffer, graph.GetAmbientOcclusion());
-      }
-      return std::string();
-    };
     forwardStage.LeftOut = "deferred lighting draws the opaque props";
     graph.Add(std::move(ssaoStage)); // while lighting: it darkens ambient and diffuse light
     graph.Add(std::move(deferredStage));
@@ -523,10 +503,6 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   }
   else
   {
-    deferredStage.LeftOut = !this->Lighting ? std::string("disabled: VTK's forward lighting")
-                                            : std::to_string(lights) +
-        (lights == 1 ? " light" : " lights") + ": forward shading is cheaper";
-    deferredStage.Skip = [&]() { release(lighting); };
     forwardStage.Execute = [&]()
     {
       vtkDeferredPassUtilities::BeginViewport(renWin, ren, viewport);
@@ -593,72 +569,23 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     // behind those.)
     // The pipeline's compositor sorts the props as the G-buffer does.
     compositor->Split(s, gbuffer->GetDelegatePass() != nullptr);
-    Stage stage;
-    stage.Name = "Forward props";
-    stage.LeftOut = !deferred ? "forward lighting draws every prop"
-                              : (compositor->GetForwardOpaqueProps()->GetNumberOfItems() > 0
-                                    ? ""
-                                    : "every opaque prop is in the G-buffer");
-    stage.Execute = [&]()
-    {
-      if (haveGBuffer)
-      {
-        this->NumberOfRenderedProps += compositor->RenderForwardOpaque(s);
-      }
-      return std::string();
-    };
-    graph.Add(std::move(stage));
+    graph.Add(vtkDeferredPipelineStages::ForwardProps(compositor, frame,
+      !deferred ? "forward lighting draws every prop"
+                : (compositor->GetForwardOpaqueProps()->GetNumberOfItems() > 0
+                      ? ""
+                      : "every opaque prop is in the G-buffer"),
+      rendered));
   }
-  {
-    Stage stage;
-    stage.Name = "Translucent";
-    stage.LeftOut = vtkDeferredPropCompositor::HasTranslucent(s) ? "" : "no translucent props";
-    stage.Execute = [&]()
-    {
-      this->NumberOfRenderedProps += compositor->RenderTranslucent(s);
-      return std::string();
-    };
-    stage.Skip = [&]() { compositor->ReleaseTranslucentResources(renWin); };
-    graph.Add(std::move(stage));
-  }
-  {
-    Stage stage;
-    stage.Name = "Volumes";
-    stage.LeftOut = vtkDeferredPropCompositor::HasVolumes(s) ? "" : "no volumes";
-    stage.Execute = [&]()
-    {
-      this->NumberOfRenderedProps += compositor->RenderVolumes(s);
-      return std::string();
-    };
-    graph.Add(std::move(stage));
-  }
+  graph.Add(vtkDeferredPipelineStages::Translucent(compositor, frame, renWin, rendered));
+  graph.Add(vtkDeferredPipelineStages::Volumes(compositor, frame, rendered));
   if (blurLast)
   {
     graph.Add(std::move(blurStage)); // after the composite: smears translucent props and volumes
   }
-  {
-    Stage stage;
-    stage.Name = "Overlays";
-    stage.LeftOut = vtkDeferredPropCompositor::HasOverlays(s) ? "" : "no 2D props";
-    stage.Execute = [&]()
-    {
-      this->NumberOfRenderedProps += compositor->RenderOverlays(s);
-      return std::string();
-    };
-    graph.Add(std::move(stage));
-  }
-  {
-    Stage stage;
-    stage.Name = "Subframes";
-    stage.LeftOut = !this->MotionBlur ? "motion blur disabled"
-                                      : (blur->GetSubFrames() < 2 ? "one subframe a frame" : "");
-    stage.Execute = [&]()
-    {
-      blur->AccumulateSubFrame(s);
-      return std::string();
-    };
-    graph.Add(std::move(stage));
-  }
+  graph.Add(vtkDeferredPipelineStages::Overlays(compositor, frame, rendered));
+  graph.Add(vtkDeferredPipelineStages::SubFrames(blur, frame,
+    !this->MotionBlur ? "motion blur disabled"
+                      : (blur->GetSubFrames() < 2 ? "one subframe a frame" : "")));
 
   // ---- The frame: the G-buffer holds what the running stages read (and
   // velocity over a few still frames). ----

@@ -1,0 +1,60 @@
+// vtkDeferredPipelineStages: the stage records only vtkDeferredPipeline
+// runs (private).
+//
+// The stages of a frame drawn from the scene, besides the G-buffer's fill
+// and the effects (vtkDeferredEffectStages): the volumes' front, the
+// deferred lighting, and what VTK draws around the deferred frame (the
+// forward props, translucent props, volumes, overlays) and the subframes'
+// sum. Each function gives one record for the frame graph
+// (vtkDeferredFrameGraph), so that the pipeline's Render() is its list.
+// The props each draws are added to `*rendered`.
+#ifndef vtkDeferredPipelineStages_h
+#define vtkDeferredPipelineStages_h
+
+#include "vtkDeferredEffectStages.h"
+
+#include <functional>
+#include <string>
+
+class vtkDeferredLightingPass;
+class vtkDeferredPropCompositor;
+class vtkGBufferVolumeFront;
+class vtkRadiusMotionBlurPass;
+class vtkWindow;
+
+namespace vtkDeferredPipelineStages
+{
+/// The volumes' front ("volumeFront": SSAO's occluders, the blur's
+/// motion), with velocity when `velocity`.
+VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage VolumeFront(
+  vtkGBufferVolumeFront* front, const vtkDeferredStageFrame& frame, const std::string& leftOut,
+  bool velocity, std::function<void()> skip);
+
+/// VTK's lighting from the G-buffer, darkened by "ao" when there is one.
+VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage DeferredLighting(
+  vtkDeferredLightingPass* lighting, const vtkDeferredStageFrame& frame, const std::string& leftOut,
+  std::function<void()> skip);
+
+/// The opaque props the G-buffer does not hold, drawn by VTK depth tested
+/// against the deferred frame (the compositor split the props already).
+VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage ForwardProps(
+  vtkDeferredPropCompositor* compositor, const vtkDeferredStageFrame& frame,
+  const std::string& leftOut, int* rendered);
+
+/// Translucent props, volumes and 2D props (each left out when the scene
+/// has none); a translucent stage left out gives back its targets in `w`.
+VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage Translucent(
+  vtkDeferredPropCompositor* compositor, const vtkDeferredStageFrame& frame, vtkWindow* w,
+  int* rendered);
+VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage Volumes(
+  vtkDeferredPropCompositor* compositor, const vtkDeferredStageFrame& frame, int* rendered);
+VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage Overlays(
+  vtkDeferredPropCompositor* compositor, const vtkDeferredStageFrame& frame, int* rendered);
+
+/// The frame added to the blur's subframe average.
+VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage SubFrames(
+  vtkRadiusMotionBlurPass* blur, const vtkDeferredStageFrame& frame, const std::string& leftOut);
+}
+
+#endif
+// VTK-HeaderTest-Exclude: vtkDeferredPipelineStages.h
