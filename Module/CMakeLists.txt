@@ -70,6 +70,7 @@ vtk_module_add_module(vtkDeferred::RenderingDeferred
   HEADERS         vtkGBufferChannels.h
   PRIVATE_CLASSES ${private_classes}
   PRIVATE_HEADERS ${shader_headers} Private/vtkDeferredPassUtilities.h
+                  Private/vtkDeferredStageCost.h
                   Private/vtkDeferredCompatibility.h)
 # The VTK version differences: one private header (the tests include it too).
 vtk_module_include(vtkDeferred::RenderingDeferred

@@ -249,6 +249,7 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
     Stage stage;
     stage.Name = "Composited G-buffer";
     stage.WritesChannels = true;
+    stage.Cost = vtkDeferredFrameGraph::CountsOf(gbuffer);
     stage.Execute = [&]()
     {
       gbuffer->SetChannels(channels);

@@ -17,6 +17,9 @@ struct Stage
   std::string Reason;
   std::string Note;
   double Milliseconds = -1.0;
+  int FullScreenPasses = -1; // -1: not counted
+  double BytesRead = -1.0;
+  double BytesWritten = -1.0;
 };
 }
 
@@ -118,6 +121,27 @@ int vtkDeferredFrameReport::FindStage(const char* name) const
 }
 
 //------------------------------------------------------------------------------
+int vtkDeferredFrameReport::GetStageFullScreenPasses(int i) const
+{
+  const Stage* stage = this->Internals->Get(i);
+  return stage ? stage->FullScreenPasses : -1;
+}
+
+//------------------------------------------------------------------------------
+double vtkDeferredFrameReport::GetStageBytesRead(int i) const
+{
+  const Stage* stage = this->Internals->Get(i);
+  return stage ? stage->BytesRead : -1.0;
+}
+
+//------------------------------------------------------------------------------
+double vtkDeferredFrameReport::GetStageBytesWritten(int i) const
+{
+  const Stage* stage = this->Internals->Get(i);
+  return stage ? stage->BytesWritten : -1.0;
+}
+
+//------------------------------------------------------------------------------
 double vtkDeferredFrameReport::GetTotalMilliseconds() const
 {
   double total = 0.0;
@@ -195,6 +219,20 @@ int vtkDeferredFrameReport::AddStage(const char* name, bool ran, const char* rea
 }
 
 //------------------------------------------------------------------------------
+void vtkDeferredFrameReport::SetStageCost(
+  int i, int fullScreenPasses, double bytesRead, double bytesWritten)
+{
+  if (i >= 0 && i < static_cast<int>(this->Internals->Stages.size()))
+  {
+    Stage& stage = this->Internals->Stages[i];
+    stage.FullScreenPasses = fullScreenPasses;
+    stage.BytesRead = bytesRead;
+    stage.BytesWritten = bytesWritten;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkDeferredFrameReport::SetStageMilliseconds(int i, double ms)
 {
   if (i >= 0 && i < static_cast<int>(this->Internals->Stages.size()))
@@ -222,6 +260,14 @@ void vtkDeferredFrameReport::PrintSelf(ostream& os, vtkIndent indent)
         os << ", " << std::fixed << std::setprecision(2) << stage.Milliseconds << " ms";
         os.flags(flags);
       }
+      if (stage.FullScreenPasses >= 0)
+      {
+        os << ", " << stage.FullScreenPasses
+           << (stage.FullScreenPasses == 1 ? " pass, " : " passes, ") << std::fixed
+           << std::setprecision(1) << stage.BytesRead << " B read, " << stage.BytesWritten
+           << " B written a pixel";
+        os.flags(flags);
+      }
       if (!stage.Note.empty())
       {
         os << " (" << stage.Note << ")";
@@ -242,15 +288,9 @@ void vtkDeferredFrameReport::PrintSelf(ostream& os, vtkIndent indent)
   {
     os << indent << "Drawn forward, no SSAO or blur: " << prop << "\n";
   }
-  os << indent << "Channels:";
-  for (int c = 0; c < vtkGBufferChannels::NUMBER_OF_CHANNELS; ++c)
-  {
-    if (this->HasChannel(c))
-    {
-      os << " " << vtkGBufferChannels::GetName(c);
-    }
-  }
-  os << (this->Channels ? "\n" : " (none)\n");
+  os << indent
+     << "Channels:" << (this->Channels ? vtkGBufferChannels::GetNames(this->Channels) : " (none)")
+     << "\n";
   os << indent << "AllocatedBytes: " << this->AllocatedBytes << "\n";
   os << indent << "TimingAvailable: " << this->TimingAvailable << "\n";
 }

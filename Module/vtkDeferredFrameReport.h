@@ -7,8 +7,10 @@
  * why one was left out ("disabled", "nothing moved since the last frame",
  * "no translucent props", ...), each stage's GPU time from GL timer queries
  * (with vtkDeferredPipeline::SetStageTiming(); -1 without, where the
- * driver has none, or for a stage that did not run), the G-buffer
- * channels that existed, and the GPU memory the pipeline holds.
+ * driver has none, or for a stage that did not run), the full-screen
+ * passes of each stage that ran and the bytes they read and wrote a pixel
+ * (counts that carry over to any GPU), the G-buffer channels that existed,
+ * and the GPU memory the pipeline holds.
  *
  * @code{.cpp}
  * renderer->SetPass(pipeline);
@@ -50,6 +52,22 @@ public:
   const char* GetStageReason(int i) const;
   const char* GetStageNote(int i) const;
   double GetStageMilliseconds(int i) const;
+  ///@}
+
+  ///@{
+  /**
+   * What a stage that ran drew last frame: its full-screen passes, and the
+   * bytes they read and wrote a pixel of the frame, each texture or target
+   * counted once a pass (a half-resolution one a quarter; the G-buffer's
+   * geometry is no full-screen pass, its attachments count once as
+   * written). -1 where the stage does not count them (VTK's own drawing:
+   * forward lighting and props, translucent props, volumes, overlays), or
+   * for out-of-range indices. Documentation/design.md says how each
+   * stage's counts come about.
+   */
+  int GetStageFullScreenPasses(int i) const;
+  double GetStageBytesRead(int i) const;
+  double GetStageBytesWritten(int i) const;
   ///@}
 
   /**
@@ -117,6 +135,7 @@ public:
   void SetStageNote(int i, const char* note);
   void SetStageLeftOut(int i, const char* reason); // it ran, and found nothing to do
   void SetStageMilliseconds(int i, double ms);
+  void SetStageCost(int i, int fullScreenPasses, double bytesRead, double bytesWritten);
   void AddForwardProp(const char* description);
   void AddUnblurredProp(const char* description);
   vtkSetMacro(AllocatedBytes, vtkTypeInt64);

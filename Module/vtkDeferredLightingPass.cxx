@@ -2,6 +2,7 @@
 #include "vtkDeferredPropCompositor.h"
 
 #include "vtkDeferredPassUtilities.h"
+#include "vtkDeferredStageCost.h"
 
 #include "vtkCamera.h"
 #include "vtkDeferredAmbientOcclusion.h"
@@ -79,6 +80,7 @@ public:
   int TilesX = 0;
   int TilesY = 0;
   bool WarnedEmptyViewport = false;
+  vtkDeferredStageCost Cost; // of the last RenderLighting()
 };
 
 vtkStandardNewMacro(vtkDeferredLightingPass);
@@ -327,6 +329,7 @@ bool vtkDeferredLightingPass::RenderLighting(
   const vtkRenderState* s, vtkGBufferPass* gbuffer, const vtkDeferredAmbientOcclusion* ao)
 {
   vtkInternals& internals = *this->Internals;
+  internals.Cost.Clear();
   vtkRenderer* ren = s->GetRenderer();
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   this->Internals->LastWindow = renWin;
@@ -433,10 +436,18 @@ bool vtkDeferredLightingPass::RenderLighting(
   program->SetUniformi("tileIndexWidth", TileIndexWidth);
 
   vtkDeferredPassUtilities::RenderWithDepth(renWin, internals.Quad.get());
+  // The clear (as the renderer's), then one pass that writes colour and
+  // depth; the light tables count too (a few bytes a pixel at most).
+  const double pixels = static_cast<double>(viewport[2]) * viewport[3];
+  const double target = vtkDeferredStageCost::DrawTargetBytes(true);
+  internals.Cost.AddBytes(0.0, renWin->GetErase() && ren->GetErase() ? target : 0.0);
+  internals.Cost.AddPass(pixels, {}, {}, 0.0, target);
   for (const Binding& binding : bindings)
   {
+    internals.Cost.AddBytes(vtkDeferredStageCost::PerPixel(binding.Texture, pixels), 0.0);
     binding.Texture->Deactivate();
   }
+  internals.Cost.AddBytes(ao ? vtkDeferredStageCost::PerPixel(ao->Texture, pixels) : 0.0, 0.0);
   if (ao)
   {
     ao->Unbind();
@@ -490,4 +501,10 @@ void vtkDeferredLightingPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfTileEntries: " << this->NumberOfTileEntries << "\n";
   os << indent << "GBufferPass:\n";
   this->GBufferPass->PrintSelf(os, indent.GetNextIndent());
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredLightingPass::GetStageCost(double cost[3]) const
+{
+  vtkDeferredStageCost::Get(this->Internals->Cost, cost);
 }

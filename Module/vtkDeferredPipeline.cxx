@@ -438,6 +438,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     Stage stage;
     stage.Name = "G-buffer";
     stage.WritesChannels = true;
+    stage.Cost = Graph::CountsOf(gbuffer);
     stage.Execute = [&]()
     {
       double jitter[2] = { 0.0, 0.0 };

@@ -3,6 +3,7 @@
 
 #include "vtkDeferredAmbientOcclusion.h"
 #include "vtkDeferredPassUtilities.h"
+#include "vtkDeferredStageCost.h"
 
 #include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkFloatArray.h"
@@ -70,6 +71,7 @@ public:
   vtkWeakPointer<vtkGBufferPass> LastGBuffer; // of the last computation
   vtkWeakPointer<vtkWindow> LastWindow;       // the window it last drew in
   vtkDeferredAmbientOcclusion Product;        // handed to readers (GetAmbientOcclusion)
+  vtkDeferredStageCost Cost;                  // of the last ComputeAmbientOcclusion() on
   bool WarnedEmptyViewport = false;
 };
 
@@ -200,6 +202,8 @@ bool vtkDeferredSSAOPass::ComputeAmbientOcclusion(
   internals.LastGBuffer = gbuffer;
   internals.GBufferSize[0] = width;
   internals.GBufferSize[1] = height;
+  internals.Cost.Clear();
+  const double pixels = static_cast<double>(width) * height;
   const int aoWidth = this->HalfResolution ? (width + 1) / 2 : width;
   const int aoHeight = this->HalfResolution ? (height + 1) / 2 : height;
 
@@ -299,6 +303,9 @@ bool vtkDeferredSSAOPass::ComputeAmbientOcclusion(
       : 0.f);
   internals.NoiseFrame = this->TemporalAccumulation ? internals.NoiseFrame + 1 : 0;
   internals.OcclusionQuad->Render();
+  internals.Cost.AddPass(pixels,
+    { depth, viewDepth, normals, occluders != viewDepth ? occluders : nullptr },
+    { internals.Targets[0] });
   if (occluders != viewDepth)
   {
     occluders->Deactivate();
@@ -325,6 +332,7 @@ bool vtkDeferredSSAOPass::ComputeAmbientOcclusion(
       blur->SetUniformi("blurRadius", this->BlurRadius);
       blur->SetUniformf("depthSharpness", 20.0f);
       internals.BlurQuad->Render();
+      internals.Cost.AddPass(pixels, { source }, { internals.Targets[1 - pass] });
       source->Deactivate();
     }
   }
@@ -332,7 +340,7 @@ bool vtkDeferredSSAOPass::ComputeAmbientOcclusion(
   this->NumberOfAccumulatedFrames = 1;
   if (this->TemporalAccumulation)
   {
-    this->Accumulate(gbuffer, renWin);
+    this->Accumulate(gbuffer, renWin, pixels);
   }
   else
   {
@@ -353,7 +361,8 @@ bool vtkDeferredSSAOPass::ComputeAmbientOcclusion(
 }
 
 //------------------------------------------------------------------------------
-void vtkDeferredSSAOPass::Accumulate(vtkGBufferPass* gbuffer, vtkOpenGLRenderWindow* renWin)
+void vtkDeferredSSAOPass::Accumulate(
+  vtkGBufferPass* gbuffer, vtkOpenGLRenderWindow* renWin, double pixels)
 {
   // With this pass's framebuffer bound and its viewport set.
   vtkInternals& internals = *this->Internals;
@@ -401,6 +410,7 @@ void vtkDeferredSSAOPass::Accumulate(vtkGBufferPass* gbuffer, vtkOpenGLRenderWin
   accumulate->SetUniformi("restart", continues ? 0 : 1);
   accumulate->SetUniformf("maximumFrames", static_cast<float>(this->MaximumAccumulatedFrames));
   internals.AccumulateQuad->Render();
+  internals.Cost.AddPass(pixels, { now, before }, { internals.History[next] });
   before->Deactivate();
   now->Deactivate();
   internals.Newest = next;
@@ -520,6 +530,13 @@ bool vtkDeferredSSAOPass::DrawOcclusion(
   program->SetUniform2f("gbSize", size);
   ao->Bind(program);
   program->SetUniformf("depthOffset", darkenTarget ? 2e-6f : 0.f);
+  // Over the target: its colour read and written (the blend), its depth
+  // read (the test); else its colour and depth written.
+  const double colour = vtkDeferredStageCost::DrawTargetBytes();
+  const double colourAndDepth = vtkDeferredStageCost::DrawTargetBytes(true);
+  const double pixels = static_cast<double>(gbuffer->GetWidth()) * gbuffer->GetHeight();
+  internals.Cost.AddPass(pixels, { depth, viewDepth, skipUnlit ? material : nullptr, ao->Texture },
+    {}, darkenTarget ? colourAndDepth : 0.0, darkenTarget ? colour : colourAndDepth);
   if (darkenTarget)
   {
     // target colour x occlusion, only where the target shows the surface
@@ -739,4 +756,10 @@ void vtkDeferredSSAOPass::SetMaximumPixelRadius(double value)
 {
   vtkDeferredPassUtilities::SetFinite(
     this, "MaximumPixelRadius", this->MaximumPixelRadius, value, 1.0, 4096.0);
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredSSAOPass::GetStageCost(double cost[3]) const
+{
+  vtkDeferredStageCost::Get(this->Internals->Cost, cost);
 }

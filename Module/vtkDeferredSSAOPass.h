@@ -226,6 +226,14 @@ public:
   vtkTypeInt64 GetAllocatedBytes();
 
   /**
+   * What its last stage drew: the full-screen passes, and the bytes they
+   * read and wrote a pixel of the frame, each texture or target counted once
+   * a pass (see vtkDeferredFrameReport::GetStageFullScreenPasses()).
+   * As { full-screen passes, bytes read a pixel, bytes written a pixel }.
+   */
+  void GetStageCost(double cost[3]) const;
+
+  /**
    * The occlusion of the last ComputeAmbientOcclusion() with `gbuffer`, as
    * a later stage samples it (the frame graph's "ao" product), or nullptr
    * when none was computed for that G-buffer at its size.
@@ -249,7 +257,7 @@ protected:
   bool DrawOcclusion(const vtkRenderState* s, vtkGBufferPass* gbuffer, bool darkenTarget);
 
   // Temporal accumulation of the occlusion just computed (Targets[0]).
-  void Accumulate(vtkGBufferPass* gbuffer, vtkOpenGLRenderWindow* renWin);
+  void Accumulate(vtkGBufferPass* gbuffer, vtkOpenGLRenderWindow* renWin, double pixels);
 
   vtkGBufferPass* GBufferPass;
   double Radius;

@@ -4,6 +4,7 @@
 #include "vtkCamera.h"
 #include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkDeferredPassUtilities.h"
+#include "vtkDeferredStageCost.h"
 #include "vtkGBufferPass.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
@@ -59,7 +60,8 @@ public:
   vtkSmartPointer<vtkTextureObject> Motion[2]; // velocity, view depth, frames of each
   std::unique_ptr<vtkOpenGLQuadHelper> Resolve;
   std::unique_ptr<vtkOpenGLQuadHelper> Copy;
-  int Newest = 0; // index of the last resolve
+  int Newest = 0;            // index of the last resolve
+  vtkDeferredStageCost Cost; // of the last Resolve()
   bool HaveHistory = false;
   unsigned long long FrameIndex = 0; // of the jitter sequence
 };
@@ -168,6 +170,7 @@ bool vtkDeferredTemporalAntiAliasing::Resolve(
   const vtkRenderState* s, vtkGBufferPass* gbuffer, bool moving)
 {
   vtkInternals& internals = *this->Internals;
+  internals.Cost.Clear();
   vtkOpenGLRenderWindow* renWin =
     vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
   int viewport[4];
@@ -231,6 +234,8 @@ bool vtkDeferredTemporalAntiAliasing::Resolve(
     vtkDeferredPassUtilities::GetDrawTarget(ostate);
   const int last = internals.Newest;
   const int next = 1 - last;
+  const double pixels = static_cast<double>(w) * h;
+  const double targetBytes = vtkDeferredStageCost::DrawTargetBytes();
   {
     vtkDeferredPassUtilities::ScopedOwnTargetState saved(ostate); // depth, blend, scissor off
     ostate->PushFramebufferBindings();
@@ -239,6 +244,7 @@ bool vtkDeferredTemporalAntiAliasing::Resolve(
     fbo->AddColorAttachment(0, internals.Current);
     fbo->ActivateDrawBuffers(1);
     vtkDeferredPassUtilities::CopyTargetColor(ostate, target, viewport);
+    internals.Cost.AddPass(pixels, {}, { internals.Current }, targetBytes);
     fbo->Bind(GL_FRAMEBUFFER);
     fbo->AddColorAttachment(0, internals.Color[next]);
     fbo->AddColorAttachment(1, internals.Motion[next]);
@@ -273,6 +279,9 @@ bool vtkDeferredTemporalAntiAliasing::Resolve(
     resolve->SetUniformf("depthTolerance", static_cast<float>(this->DepthTolerance));
     resolve->SetUniformi("clampHistory", this->NeighborhoodClamping ? 1 : 0);
     internals.Resolve->Render();
+    internals.Cost.AddPass(pixels,
+      { internals.Current, internals.Color[last], internals.Motion[last], depth, velocity },
+      { internals.Color[next], internals.Motion[next] });
     if (velocity)
     {
       velocity->Deactivate();
@@ -291,6 +300,7 @@ bool vtkDeferredTemporalAntiAliasing::Resolve(
     copy->SetUniformi("source", internals.Color[next]->GetTextureUnit());
     copy->SetUniformf("scale", 1.f);
     internals.Copy->Render();
+    internals.Cost.AddPass(pixels, { internals.Color[next] }, {}, 0.0, targetBytes);
     internals.Color[next]->Deactivate();
   }
   internals.Newest = next;
@@ -377,4 +387,10 @@ void vtkDeferredTemporalAntiAliasing::SetCameraCutAngle(double value)
 {
   vtkDeferredPassUtilities::SetFinite(
     this, "CameraCutAngle", this->CameraCutAngle, value, 0.0, 180.0);
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredTemporalAntiAliasing::GetStageCost(double cost[3]) const
+{
+  vtkDeferredStageCost::Get(this->Internals->Cost, cost);
 }

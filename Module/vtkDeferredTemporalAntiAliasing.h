@@ -176,6 +176,14 @@ public:
   vtkTypeInt64 GetAllocatedBytes() const;
 
   /**
+   * What its last stage drew: the full-screen passes, and the bytes they
+   * read and wrote a pixel of the frame, each texture or target counted once
+   * a pass (see vtkDeferredFrameReport::GetStageFullScreenPasses()).
+   * As { full-screen passes, bytes read a pixel, bytes written a pixel }.
+   */
+  void GetStageCost(double cost[3]) const;
+
+  /**
    * Release the textures and shaders (the history restarts).
    */
   void ReleaseGraphicsResources(vtkWindow* w);

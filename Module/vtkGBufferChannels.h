@@ -8,6 +8,8 @@
 #ifndef vtkGBufferChannels_h
 #define vtkGBufferChannels_h
 
+#include <string> // for GetNames()
+
 namespace vtkGBufferChannels
 {
 enum Channel
@@ -32,6 +34,17 @@ inline const char* GetName(int channel)
 inline int GetBit(int channel)
 {
   return (channel >= 0 && channel < NUMBER_OF_CHANNELS) ? 1 << channel : 0;
+}
+
+/// The names of a mask's channels, each after a space (" Albedo Depth").
+inline std::string GetNames(int mask)
+{
+  std::string names;
+  for (int channel = 0; channel < NUMBER_OF_CHANNELS; ++channel)
+  {
+    names += (mask & GetBit(channel)) ? std::string(" ") + GetName(channel) : std::string();
+  }
+  return names;
 }
 }
 

@@ -3,6 +3,7 @@
 #include "vtkDeferredMotionTracker.h"
 #include "vtkDeferredPassUtilities.h"
 #include "vtkDeferredPropCompositor.h"
+#include "vtkDeferredStageCost.h"
 #include "vtkGBufferCodec.h"
 #include "vtkGBufferDisplay.h"
 #include "vtkGBufferForwardDepth.h"
@@ -205,6 +206,12 @@ vtkTypeInt64 vtkGBufferPass::GetAllocatedBytes() const
   return this->Internals->Targets->GetAllocatedBytes() +
     this->Internals->ForwardDepth->GetAllocatedBytes() +
     this->Internals->Motion.GetAllocatedBytes();
+}
+
+//------------------------------------------------------------------------------
+void vtkGBufferPass::GetStageCost(double cost[3]) const
+{
+  vtkDeferredStageCost::Get(this->Internals->Targets->GetCost(), cost);
 }
 
 //------------------------------------------------------------------------------
@@ -552,15 +559,7 @@ void vtkGBufferPass::GetProjectionMatrix(vtkMatrix4x4* m) const
 void vtkGBufferPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Channels:";
-  for (int c = 0; c < NUMBER_OF_CHANNELS; ++c)
-  {
-    if (this->Channels & (1 << c))
-    {
-      os << " " << GetChannelName(c);
-    }
-  }
-  os << "\n";
+  os << indent << "Channels:" << vtkGBufferChannels::GetNames(this->Channels) << "\n";
   os << indent << "DisplayChannel: " << GetChannelName(this->DisplayChannel) << "\n";
   os << indent << "DisplayEnabled: " << this->DisplayEnabled << "\n";
   os << indent << "FollowDeformation: " << this->Internals->Motion.GetFollowDeformation() << "\n";

@@ -352,6 +352,16 @@ public:
   vtkTypeInt64 GetAllocatedBytes() const;
 
   /**
+   * What its last fill drew: the full-screen passes (FillFromDepth(), the
+   * forward props' depth), and the bytes read and written a pixel of the
+   * frame, each texture or target counted once a pass; the attachments count
+   * once as written (the clear: the geometry's overdraw is not counted; see
+   * vtkDeferredFrameReport::GetStageFullScreenPasses()).
+   * As { full-screen passes, bytes read a pixel, bytes written a pixel }.
+   */
+  void GetStageCost(double cost[3]) const;
+
+  /**
    * The channels allocated by the last Render() (a mask of channel bits;
    * the requested ones plus the displayed one).
    */

@@ -3,6 +3,7 @@
 #include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkDeferredMotionTracker.h"
 #include "vtkDeferredPassUtilities.h"
+#include "vtkDeferredStageCost.h"
 #include "vtkGBufferPass.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
@@ -150,6 +151,7 @@ vtkStandardNewMacro(vtkGBufferVolumeFrontHooks);
 class vtkGBufferVolumeFront::vtkInternals
 {
 public:
+  vtkDeferredStageCost Cost; // of the last RenderFront()
   vtkNew<vtkGBufferVolumeFrontHooks> Hooks;
   vtkNew<vtkVolumetricPass> VolumetricPass;
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
@@ -203,6 +205,7 @@ std::string vtkGBufferVolumeFront::WhyNot(const vtkRenderState* s)
 bool vtkGBufferVolumeFront::RenderFront(const vtkRenderState* s, vtkGBufferPass* gbuffer)
 {
   vtkInternals& internals = *this->Internals;
+  internals.Cost.Clear();
   vtkOpenGLRenderWindow* renWin =
     vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
   vtkOpenGLFramebufferObject* gfbo = gbuffer ? gbuffer->GetFramebuffer() : nullptr;
@@ -311,6 +314,9 @@ bool vtkGBufferVolumeFront::RenderFront(const vtkRenderState* s, vtkGBufferPass*
       program->SetUniformi("velocityTexture", velocity->GetTextureUnit());
     }
     vtkDeferredPassUtilities::RenderWithDepth(renWin, internals.CopyQuad.get());
+    // (The ray caster's own work after it is not counted.)
+    internals.Cost.AddPass(static_cast<double>(width) * height, { viewDepth, depth, velocity },
+      { internals.ViewDepth, internals.Velocity, internals.Depth });
     if (velocity)
     {
       velocity->Deactivate();
@@ -414,4 +420,10 @@ void vtkGBufferVolumeFront::SetOpacityThreshold(double value)
 {
   vtkDeferredPassUtilities::SetFinite(
     this, "OpacityThreshold", this->OpacityThreshold, value, 0.001, 1.0);
+}
+
+//------------------------------------------------------------------------------
+void vtkGBufferVolumeFront::GetStageCost(double cost[3]) const
+{
+  vtkDeferredStageCost::Get(this->Internals->Cost, cost);
 }

@@ -3,6 +3,7 @@
 #include "vtkGBufferMotion.h"
 
 #include "vtkDeferredPassUtilities.h"
+#include "vtkDeferredStageCost.h"
 
 #include "vtkCamera.h"
 #include "vtkDeferredCompatibility.h" // GL loader
@@ -52,6 +53,7 @@ public:
   vtkSmartPointer<vtkOpenGLVertexArrayObject> TileArray;
   bool LastFrameBlurred = false; // for HoldMotion
   vtkNew<vtkMotionBlurSubFrames> SubFrames;
+  vtkDeferredStageCost Cost; // of the last BlurFrame() or AccumulateSubFrame()
 };
 
 vtkStandardNewMacro(vtkRadiusMotionBlurPass);
@@ -223,6 +225,7 @@ void vtkRadiusMotionBlurPass::SetSubFrames(int subFrames)
 bool vtkRadiusMotionBlurPass::AccumulateSubFrame(const vtkRenderState* s)
 {
   vtkInternals& internals = *this->Internals;
+  internals.Cost.Clear();
   if (this->SubFrames < 2)
   {
     if (internals.SubFrames->GetAllocatedBytes() > 0)
@@ -231,7 +234,7 @@ bool vtkRadiusMotionBlurPass::AccumulateSubFrame(const vtkRenderState* s)
     }
     return true;
   }
-  return internals.SubFrames->Accumulate(s, this->SubFrames);
+  return internals.SubFrames->Accumulate(s, this->SubFrames, &internals.Cost);
 }
 
 //------------------------------------------------------------------------------
@@ -241,6 +244,7 @@ bool vtkRadiusMotionBlurPass::BlurFrame(
   vtkOpenGLClearErrorMacro();
   this->BlurApplied = false;
   vtkInternals& internals = *this->Internals;
+  internals.Cost.Clear();
   vtkRenderer* ren = s->GetRenderer();
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   this->Internals->LastWindow = renWin;
@@ -328,6 +332,8 @@ bool vtkRadiusMotionBlurPass::BlurFrame(
     vtkErrorMacro("Could not set up the motion blur (shader or G-buffer missing).");
     return false;
   }
+  const double pixels = static_cast<double>(w) * h;
+  const double targetBytes = vtkDeferredStageCost::DrawTargetBytes();
   {
     // (The blit is scissored too: the scissor test is off.)
     vtkDeferredPassUtilities::ScopedOwnTargetState savedState(ostate);
@@ -336,6 +342,7 @@ bool vtkRadiusMotionBlurPass::BlurFrame(
     fbo->AddColorAttachment(0, internals.Color);
     fbo->ActivateDrawBuffers(1);
     vtkDeferredPassUtilities::CopyTargetColor(ostate, target, viewport);
+    internals.Cost.AddPass(pixels, {}, { internals.Color }, targetBytes);
 
     // Tile maxima of the blur vectors, then their 3 x 3 neighbourhood maxima.
     ostate->vtkglViewport(0, 0, tw, th);
@@ -356,6 +363,7 @@ bool vtkRadiusMotionBlurPass::BlurFrame(
       tileProgram->SetUniformf("shutter", static_cast<float>(this->Shutter));
       tileProgram->SetUniformf("maximumRadius", static_cast<float>(this->MaximumRadius));
       internals.TileQuad->Render();
+      internals.Cost.AddPass(pixels, { sources[mode] }, { targets[mode] });
       sources[mode]->Deactivate();
     }
     fbo->RemoveColorAttachments(1);
@@ -447,6 +455,9 @@ bool vtkRadiusMotionBlurPass::BlurFrame(
     glDrawArrays(GL_TRIANGLES, 0, 6 * tw * th);
     internals.TileArray->Release();
   }
+  // (Drawn over the moving tiles only: counted as the whole frame.)
+  internals.Cost.AddPass(
+    pixels, { internals.Color, velocity, viewDepth, internals.NeighbourMax }, {}, 0.0, targetBytes);
   for (const Binding& binding : bindings)
   {
     binding.Texture->Deactivate();
@@ -530,4 +541,10 @@ void vtkRadiusMotionBlurPass::PrintSelf(ostream& os, vtkIndent indent)
 void vtkRadiusMotionBlurPass::SetShutter(double value)
 {
   vtkDeferredPassUtilities::SetFinite(this, "Shutter", this->Shutter, value, 0.0, 1.0);
+}
+
+//------------------------------------------------------------------------------
+void vtkRadiusMotionBlurPass::GetStageCost(double cost[3]) const
+{
+  vtkDeferredStageCost::Get(this->Internals->Cost, cost);
 }

@@ -203,6 +203,15 @@ public:
   vtkTypeInt64 GetAllocatedBytes();
 
   /**
+   * What its last stage (BlurFrame() or AccumulateSubFrame()) drew: the
+   * full-screen passes, and the bytes they read and wrote a pixel of the
+   * frame, each texture or target counted once a pass (see
+   * vtkDeferredFrameReport::GetStageFullScreenPasses()).
+   * As { full-screen passes, bytes read a pixel, bytes written a pixel }.
+   */
+  void GetStageCost(double cost[3]) const;
+
+  /**
    * Release textures, framebuffers and shaders (and the delegate's).
    */
   void ReleaseGraphicsResources(vtkWindow* w) override;

@@ -58,6 +58,7 @@ Stage vtkDeferredEffectStages::SSAO(vtkDeferredSSAOPass* ssao, const vtkDeferred
     return std::string();
   };
   stage.Skip = std::move(skip);
+  stage.Cost = Graph::CountsOf(ssao);
   return stage;
 }
 
@@ -79,6 +80,7 @@ Stage vtkDeferredEffectStages::AntiAliasing(vtkDeferredTemporalAntiAliasing* ant
         : "the history could not be resolved");
   };
   stage.Skip = std::move(skip);
+  stage.Cost = Graph::CountsOf(antiAliasing);
   return stage;
 }
 
@@ -101,5 +103,6 @@ Stage vtkDeferredEffectStages::MotionBlur(vtkRadiusMotionBlurPass* blur,
     return *blurred ? std::string() : nothingMoved;
   };
   stage.Skip = std::move(skip);
+  stage.Cost = Graph::CountsOf(blur);
   return stage;
 }

@@ -164,6 +164,11 @@ void vtkDeferredFrameGraph::Execute(
     {
       report->SetStageLeftOut(index, nothingToDo.c_str());
     }
+    else if (stage.Cost)
+    {
+      const Counts counts = stage.Cost();
+      report->SetStageCost(index, counts.FullScreenPasses, counts.BytesRead, counts.BytesWritten);
+    }
   }
   this->TimesPending = timing;
 }

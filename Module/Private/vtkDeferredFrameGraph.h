@@ -44,6 +44,26 @@ public:
   static int Bit(Product product) { return 1 << product; }
   static const char* GetProductName(Product product);
 
+  /// What a stage that ran drew: its full-screen passes and the bytes they
+  /// read and wrote a pixel of the frame (see vtkDeferredStageCost).
+  struct Counts
+  {
+    int FullScreenPasses = -1;
+    double BytesRead = -1.0;
+    double BytesWritten = -1.0;
+  };
+  /// The counts a pass keeps of its last stage (its GetStageCost()).
+  template <typename Pass>
+  static std::function<Counts()> CountsOf(Pass* pass)
+  {
+    return [pass]()
+    {
+      double cost[3];
+      pass->GetStageCost(cost);
+      return Counts{ static_cast<int>(cost[0]), cost[1], cost[2] };
+    };
+  }
+
   /// One stage of a frame.
   struct Stage
   {
@@ -59,6 +79,8 @@ public:
     std::function<std::string()> Execute;
     /// When it does not run: give back what it holds (or keep its history).
     std::function<void()> Skip;
+    /// After it ran: what it drew (none: not counted, VTK's own drawing).
+    std::function<Counts()> Cost;
   };
 
   vtkDeferredFrameGraph();

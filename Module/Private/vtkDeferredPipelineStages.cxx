@@ -57,6 +57,7 @@ Stage vtkDeferredPipelineStages::VolumeFront(vtkGBufferVolumeFront* front,
     return std::string();
   };
   stage.Skip = std::move(skip);
+  stage.Cost = Graph::CountsOf(front);
   return stage;
 }
 
@@ -68,6 +69,7 @@ Stage vtkDeferredPipelineStages::DeferredLighting(vtkDeferredLightingPass* light
   stage.Name = "Deferred lighting";
   stage.LeftOut = leftOut;
   stage.Skip = std::move(skip);
+  stage.Cost = Graph::CountsOf(lighting);
   stage.Channels = Bit(vtkGBufferChannels::NORMAL) | Bit(vtkGBufferChannels::DEPTH) |
     Bit(vtkGBufferChannels::ALBEDO) | Bit(vtkGBufferChannels::MATERIAL);
   stage.Reads = Graph::Bit(Graph::AMBIENT_OCCLUSION);
@@ -138,5 +140,6 @@ Stage vtkDeferredPipelineStages::SubFrames(
     blur->AccumulateSubFrame(s);
     return std::string();
   };
+  stage.Cost = Graph::CountsOf(blur);
   return stage;
 }

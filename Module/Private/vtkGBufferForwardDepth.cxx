@@ -2,6 +2,7 @@
 
 #include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkDeferredPassUtilities.h"
+#include "vtkDeferredStageCost.h"
 #include "vtkGBufferTargets.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
@@ -94,6 +95,9 @@ int vtkGBufferForwardDepth::Render(const vtkRenderState* s, vtkPropCollection* p
   vtkOpenGLState* ostate = renWin->GetState();
   fbo->Bind(GL_FRAMEBUFFER);
   vtkDeferredPassUtilities::CopyReadDepth(internals.Depth[0], width, height);
+  const double pixels = static_cast<double>(width) * height;
+  vtkDeferredStageCost& cost = targets->GetCost();
+  cost.AddPass(pixels, { targets->GetDepthTexture() }, { internals.Depth[0] });
 
   // Depth only, with VTK's own shaders.
   vtkRenderState state(s->GetRenderer());
@@ -106,6 +110,7 @@ int vtkGBufferForwardDepth::Render(const vtkRenderState* s, vtkPropCollection* p
   }
   fbo->Bind(GL_READ_FRAMEBUFFER); // (VTK's passes may have bound another)
   vtkDeferredPassUtilities::CopyReadDepth(internals.Depth[1], width, height);
+  cost.AddPass(pixels, { targets->GetDepthTexture() }, { internals.Depth[1] });
 
   // What the forward props' pixels hold, attachment by attachment.
   using Targets = vtkGBufferTargets;
@@ -144,6 +149,8 @@ int vtkGBufferForwardDepth::Render(const vtkRenderState* s, vtkPropCollection* p
   program->SetUniformi("depthAfter", internals.Depth[1]->GetTextureUnit());
   vtkDeferredPassUtilities::SetProjectionRows(program, projection, { 2, 3 });
   internals.Quad->Render();
+  cost.AddPass(
+    pixels, { internals.Depth[0], internals.Depth[1] }, {}, 0.0, targets->GetBytesPerPixel(false));
   internals.Depth[1]->Deactivate();
   internals.Depth[0]->Deactivate();
   vtkOpenGLCheckErrorMacro("failed after vtkGBufferForwardDepth::Render");

@@ -2,6 +2,7 @@
 
 #include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkDeferredPassUtilities.h"
+#include "vtkDeferredStageCost.h"
 #include "vtkGBufferTargets.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
@@ -81,6 +82,9 @@ bool vtkGBufferFromDepth::Render(vtkOpenGLRenderWindow* renWin, vtkTextureObject
   vtkDeferredPassUtilities::SetMatrixUniform(program, "viewToClip", projection);
   vtkDeferredPassUtilities::SetMatrixUniform(program, "viewToLastClip", viewToLastClip);
   vtkDeferredPassUtilities::RenderWithDepth(renWin, internals.Quad.get());
+  targets->GetCost().AddPass(
+    static_cast<double>(windowDepth->GetWidth()) * windowDepth->GetHeight(), { windowDepth }, {},
+    0.0, targets->GetBytesPerPixel());
   windowDepth->Deactivate();
   vtkOpenGLCheckErrorMacro("failed after vtkGBufferFromDepth::Render");
   return true;

@@ -1,6 +1,7 @@
 #include "vtkGBufferTargets.h"
 
 #include "vtkDeferredCompatibility.h" // GL loader
+#include "vtkDeferredStageCost.h"
 #include "vtkFloatArray.h"
 #include "vtkGBufferChannels.h"
 #include "vtkGBufferCodec.h"
@@ -65,6 +66,7 @@ public:
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   std::string LastError;
   bool WarnedUpdate = false; // UpdateOrWarn() said why, since the last success
+  vtkDeferredStageCost Cost; // of this frame's fill
   vtkSmartPointer<vtkTextureObject> DepthTexture;
   vtkSmartPointer<vtkTextureObject> Textures[NUMBER_OF_TARGETS];
   int Attachment[NUMBER_OF_TARGETS];
@@ -120,6 +122,7 @@ bool vtkGBufferTargets::Update(
 {
   vtkInternals& internals = *this->Internals;
   internals.LastError.clear();
+  internals.Cost.Clear();
   layoutChanged = channelMask != internals.AllocatedChannels;
   // Beyond the GL's limits no texture can be allocated (and the driver's
   // error would leave the framebuffer incomplete).
@@ -269,6 +272,7 @@ void vtkGBufferTargets::Clear()
   }
   const float farDepth = 1.0f;
   glClearBufferfv(GL_DEPTH, 0, &farDepth);
+  this->Internals->Cost.AddBytes(0.0, this->GetBytesPerPixel());
 }
 
 //------------------------------------------------------------------------------
@@ -404,6 +408,24 @@ std::vector<float> vtkGBufferTargets::ReadDepth()
   glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, data.data());
   ostate->PopReadFramebufferBinding();
   return data;
+}
+
+//------------------------------------------------------------------------------
+double vtkGBufferTargets::GetBytesPerPixel(bool depth) const
+{
+  const vtkInternals& internals = *this->Internals;
+  double bytes = depth && internals.DepthTexture ? DepthBytesPerPixel : 0.0;
+  for (int t = 0; t < NUMBER_OF_TARGETS; ++t)
+  {
+    bytes += internals.Textures[t] ? TargetFormats[t].BytesPerPixel : 0.0;
+  }
+  return bytes;
+}
+
+//------------------------------------------------------------------------------
+vtkDeferredStageCost& vtkGBufferTargets::GetCost()
+{
+  return this->Internals->Cost;
 }
 
 //------------------------------------------------------------------------------

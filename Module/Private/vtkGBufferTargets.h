@@ -28,6 +28,7 @@ class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
 class vtkOpenGLState;
 class vtkObject;
+struct vtkDeferredStageCost;
 class vtkTextureObject;
 class vtkWindow;
 
@@ -146,9 +147,18 @@ public:
     vtkImageData* output, std::string& why);
 
   /**
-   * GPU memory held by the textures now, in bytes.
+   * GPU memory held by the textures now, in bytes; and a pixel (with the
+   * depth attachment or without).
    */
   vtkTypeInt64 GetAllocatedBytes() const;
+  double GetBytesPerPixel(bool depth = true) const;
+
+  /**
+   * What filling the targets cost this frame (vtkDeferredStageCost):
+   * cleared by Update(), added to by Clear() (every attachment written) and
+   * by the full-screen passes that fill them.
+   */
+  vtkDeferredStageCost& GetCost();
 
   void ReleaseGraphicsResources(vtkWindow* w);
 

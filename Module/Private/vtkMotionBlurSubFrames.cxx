@@ -2,7 +2,7 @@
 
 #include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkDeferredPassUtilities.h"
-#include "vtkDeferredPassUtilities.h"
+#include "vtkDeferredStageCost.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLFramebufferObject.h"
@@ -41,8 +41,11 @@ vtkMotionBlurSubFrames::vtkMotionBlurSubFrames()
 vtkMotionBlurSubFrames::~vtkMotionBlurSubFrames() = default;
 
 //------------------------------------------------------------------------------
-bool vtkMotionBlurSubFrames::Accumulate(const vtkRenderState* s, int subFrames)
+bool vtkMotionBlurSubFrames::Accumulate(
+  const vtkRenderState* s, int subFrames, vtkDeferredStageCost* cost)
 {
+  vtkDeferredStageCost unused;
+  cost = cost ? cost : &unused;
   vtkInternals& internals = *this->Internals;
   vtkOpenGLRenderWindow* renWin =
     vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
@@ -88,9 +91,15 @@ bool vtkMotionBlurSubFrames::Accumulate(const vtkRenderState* s, int subFrames)
   const vtkDeferredPassUtilities::DrawTarget target =
     vtkDeferredPassUtilities::GetDrawTarget(ostate);
   vtkOpenGLFramebufferObject* fbo = internals.Framebuffer;
-  // Draw `source` x `scale` into the bound framebuffer's (x, y, w, h).
-  auto draw = [&](vtkTextureObject* source, float scale, int x, int y)
+  // Draw `source` x `scale` into the bound framebuffer's (x, y, w, h),
+  // which is `written` (nullptr: the target) and read too with `blend`.
+  const double pixels = static_cast<double>(w) * h;
+  const double targetBytes = vtkDeferredStageCost::DrawTargetBytes();
+  auto draw =
+    [&](vtkTextureObject* source, float scale, int x, int y, vtkTextureObject* written, bool blend)
   {
+    cost->AddPass(
+      pixels, { source, blend ? written : nullptr }, { written }, 0.0, written ? 0.0 : targetBytes);
     ostate->vtkglViewport(x, y, w, h);
     source->Activate();
     program->SetUniformi("source", source->GetTextureUnit());
@@ -109,19 +118,20 @@ bool vtkMotionBlurSubFrames::Accumulate(const vtkRenderState* s, int subFrames)
     fbo->AddColorAttachment(0, internals.Copy);
     fbo->ActivateDrawBuffers(1);
     vtkDeferredPassUtilities::CopyTargetColor(ostate, target, viewport);
+    cost->AddPass(pixels, {}, { internals.Copy }, targetBytes);
     // Into the sum.
     fbo->Bind(GL_FRAMEBUFFER);
     fbo->AddColorAttachment(0, internals.Sum);
     fbo->ActivateDrawBuffers(1);
     if (internals.Pending == 0)
     {
-      draw(internals.Copy, 1.f, 0, 0);
+      draw(internals.Copy, 1.f, 0, 0, internals.Sum, false);
     }
     else
     {
       ostate->vtkglEnable(GL_BLEND);
       ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
-      draw(internals.Copy, 1.f, 0, 0);
+      draw(internals.Copy, 1.f, 0, 0, internals.Sum, true);
       ostate->vtkglDisable(GL_BLEND);
     }
     ++internals.Pending;
@@ -129,7 +139,8 @@ bool vtkMotionBlurSubFrames::Accumulate(const vtkRenderState* s, int subFrames)
     {
       fbo->AddColorAttachment(0, internals.Output);
       fbo->ActivateDrawBuffers(1);
-      draw(internals.Sum, 1.f / static_cast<float>(internals.Pending), 0, 0);
+      draw(
+        internals.Sum, 1.f / static_cast<float>(internals.Pending), 0, 0, internals.Output, false);
       internals.Pending = 0;
       internals.HaveOutput = true;
       completed = true;
@@ -141,7 +152,7 @@ bool vtkMotionBlurSubFrames::Accumulate(const vtkRenderState* s, int subFrames)
   {
     // The frame shows the last output frame (this one's, if it completed).
     vtkDeferredPassUtilities::ScopedOwnTargetState saved(ostate);
-    draw(internals.Output, 1.f, viewport[0], viewport[1]);
+    draw(internals.Output, 1.f, viewport[0], viewport[1], nullptr, false);
   }
   vtkOpenGLCheckErrorMacro("failed after vtkMotionBlurSubFrames::Accumulate");
   return completed;

@@ -21,6 +21,7 @@
 #include <memory> // for std::unique_ptr
 
 class vtkRenderState;
+struct vtkDeferredStageCost;
 class vtkWindow;
 
 class VTK_WRAPEXCLUDE VTKRENDERINGDEFERRED_EXPORT vtkMotionBlurSubFrames : public vtkObject
@@ -33,9 +34,10 @@ public:
   /**
    * Add the picture in the framebuffer bound now (the state's viewport) as
    * one of `subFrames` subframes, and put what the frame shows into it.
-   * Returns true on the renders that completed an output frame.
+   * Returns true on the renders that completed an output frame. Its
+   * full-screen passes and their bytes are added to `cost`, if given.
    */
-  bool Accumulate(const vtkRenderState* s, int subFrames);
+  bool Accumulate(const vtkRenderState* s, int subFrames, vtkDeferredStageCost* cost = nullptr);
 
   /**
    * Subframes summed since the last output frame.

@@ -25,7 +25,11 @@
 //
 // With --stages (scene and configuration as indices into the lists below),
 // one process renders that pipeline configuration with StageTiming on and
-// prints its frame report: where the milliseconds go.
+// prints its frame report: where the milliseconds go. The main run also
+// writes DIR/benchmark_real_scenes_stages.csv: for each scene and pipeline
+// configuration, a process that draws it with StageTiming on, and each
+// stage that ran with its GPU ms, full-screen passes and bytes read and
+// written a pixel (vtkDeferredFrameReport).
 //
 // With --channels SCENE, the G-buffer stage alone (vtkGBufferPass, no
 // display) on that scene with each set of channels, against VTK's forward
@@ -35,6 +39,7 @@
 #include "vtkChartXY.h"
 #include "vtkContextScene.h"
 #include "vtkContextView.h"
+#include "vtkDeferredFrameReport.h"
 #include "vtkDeferredPipeline.h"
 #include "vtkFloatArray.h"
 #include "vtkGBufferPass.h"
@@ -341,9 +346,19 @@ int RunChannels(const char* program, int sceneIndex, int width, int height, int 
   return failed ? EXIT_FAILURE : EXIT_SUCCESS;
 }
 
+// How a child reports its pipeline's stages: not at all, its frame report,
+// or one tab-separated row a stage that ran ("stage", name, ms, full-screen
+// passes, bytes read and written a pixel) for the parent's stages CSV.
+enum StageOutput
+{
+  NO_STAGES,
+  STAGE_REPORT,
+  STAGE_ROWS
+};
+
 // One process: one scene and configuration; prints the ms of each frame.
-int RunChild(
-  int sceneIndex, int configuration, int width, int height, int frames, bool stages = false)
+int RunChild(int sceneIndex, int configuration, int width, int height, int frames,
+  StageOutput stages = NO_STAGES)
 {
   vtkNew<vtkRenderer> renderer;
   auto window = vtkBenchmark::NewOffscreenWindow(width, height);
@@ -360,7 +375,7 @@ int RunChild(
     auto pipeline = vtkSmartPointer<vtkDeferredPipeline>::New();
     pipeline->SetSSAO(configuration == 2);
     pipeline->SetMotionBlur(configuration == 3);
-    pipeline->SetStageTiming(stages);
+    pipeline->SetStageTiming(stages != NO_STAGES);
     pass = pipeline;
   }
   else if (configuration == 4)
@@ -369,9 +384,24 @@ int RunChild(
   }
   renderer->SetPass(pass);
   TurnAndTime(scene, window, frames);
-  if (stages && vtkDeferredPipeline::SafeDownCast(pass))
+  // (The report of the last frame timed.)
+  auto* pipeline = vtkDeferredPipeline::SafeDownCast(pass);
+  if (stages == STAGE_REPORT && pipeline)
   {
-    vtkDeferredPipeline::SafeDownCast(pass)->GetFrameReport()->Print(std::cout);
+    pipeline->GetFrameReport()->Print(std::cout);
+  }
+  else if (stages == STAGE_ROWS && pipeline)
+  {
+    vtkDeferredFrameReport* report = pipeline->GetFrameReport();
+    for (int i = 0; i < report->GetNumberOfStages(); ++i)
+    {
+      if (report->GetStageRan(i))
+      {
+        std::printf("stage\t%s\t%.3f\t%d\t%.2f\t%.2f\n", report->GetStageName(i),
+          report->GetStageMilliseconds(i), report->GetStageFullScreenPasses(i),
+          report->GetStageBytesRead(i), report->GetStageBytesWritten(i));
+      }
+    }
   }
   if (pass)
   {
@@ -388,7 +418,7 @@ int main(int argc, char* argv[])
   int childScene = -1;
   int childConfiguration = 0;
   int accuracyRays = 0;
-  bool stages = false;
+  StageOutput stages = NO_STAGES;
   int channelsScene = -1;
   int channelsChildSet = -1;
   for (int i = 1; i < argc; ++i)
@@ -414,10 +444,13 @@ int main(int argc, char* argv[])
       channelsScene = std::atoi(argv[++i]);
       channelsChildSet = std::atoi(argv[++i]);
     }
-    else if ((!std::strcmp(argv[i], "--child") || !std::strcmp(argv[i], "--stages")) &&
+    else if ((!std::strcmp(argv[i], "--child") || !std::strcmp(argv[i], "--stages") ||
+               !std::strcmp(argv[i], "--stage-rows")) &&
       i + 2 < argc)
     {
-      stages = !std::strcmp(argv[i], "--stages");
+      stages = !std::strcmp(argv[i], "--stages")
+        ? STAGE_REPORT
+        : (!std::strcmp(argv[i], "--stage-rows") ? STAGE_ROWS : NO_STAGES);
       childScene = std::atoi(argv[++i]);
       childConfiguration = std::atoi(argv[++i]);
     }
@@ -425,7 +458,7 @@ int main(int argc, char* argv[])
     {
       std::fprintf(stderr,
         "usage: %s [--size W H] [--frames N] [--rounds R] [--out DIR] [--accuracy RAYS] "
-        "[--stages SCENE CONFIGURATION] [--channels SCENE]\n",
+        "[--stages SCENE CONFIGURATION] [--stage-rows SCENE CONFIGURATION] [--channels SCENE]\n",
         argv[0]);
       return EXIT_FAILURE;
     }
@@ -507,6 +540,46 @@ int main(int argc, char* argv[])
       csv << Scenes[s] << ",\"" << Configurations[c] << "\"," << median << "," << ratio << ","
           << spread.Q1 << "," << spread.Q3 << "\n";
       table->SetValue(s, c + 1, median);
+    }
+  }
+
+  // Where each pipeline configuration's frame goes, stage by stage: a
+  // process each, with StageTiming on (its GL timer queries are not in the
+  // times above).
+  std::ofstream stageCsv(out + "/benchmark_real_scenes_stages.csv");
+  stageCsv << "scene,configuration,stage,ms,full_screen_passes,bytes_read,bytes_written\n";
+  std::printf("Stages (one frame, StageTiming on; passes, bytes read and written a pixel):\n");
+  for (int s = 0; s < NumberOfScenes; ++s)
+  {
+    for (int c = 1; c <= 3; ++c)
+    {
+      const std::string command = std::string("\"") + argv[0] + "\" --stage-rows " +
+        std::to_string(s) + " " + std::to_string(c) + " --frames 2 --size " +
+        std::to_string(width) + " " + std::to_string(height) + " 2>/dev/null";
+      const bool ran = vtkBenchmark::RunProcess(command,
+        [&](FILE* child)
+        {
+          char line[512];
+          while (std::fgets(line, sizeof(line), child))
+          {
+            char name[128];
+            double ms = 0.0, read = 0.0, written = 0.0;
+            int passes = 0;
+            if (std::sscanf(line, "stage\t%127[^\t]\t%lf\t%d\t%lf\t%lf", name, &ms, &passes, &read,
+                  &written) == 5)
+            {
+              std::printf("%-11s %-32s %-18s %8.2f ms %3d %8.1f %8.1f\n", Scenes[s],
+                Configurations[c], name, ms, passes, read, written);
+              stageCsv << Scenes[s] << ",\"" << Configurations[c] << "\"," << name << "," << ms
+                       << "," << passes << "," << read << "," << written << "\n";
+            }
+          }
+        });
+      if (!ran)
+      {
+        std::fprintf(stderr, "%s, %s: the stages failed\n", Scenes[s], Configurations[c]);
+        failed = true;
+      }
     }
   }
 

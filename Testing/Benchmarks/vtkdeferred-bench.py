@@ -338,7 +338,27 @@ def section_real_scenes(out):
             "frame (median ms and interquartile range over the rounds' frames, the "
             "configurations in a new order every round):\n\n" +
             table(["scene", "configuration", "ms", "IQR ms", "× forward"], body) +
-            "\n\n![real scenes](real_scenes/benchmark_real_scenes.png)\n")
+            "\n\n![real scenes](real_scenes/benchmark_real_scenes.png)\n" +
+            section_stages(out))
+
+
+def section_stages(out):
+    """Each pipeline configuration's stages on each scene: GPU ms, full-screen passes, bytes."""
+    data = rows(os.path.join(out, "real_scenes", "benchmark_real_scenes_stages.csv"))
+    if not data:
+        return ""
+
+    def count(value, form):
+        return "-" if float(value) < 0 else form % float(value)
+    body = [(r["scene"], r["configuration"], r["stage"], count(r["ms"], "%.2f"),
+             count(r["full_screen_passes"], "%.0f"), count(r["bytes_read"], "%.1f"),
+             count(r["bytes_written"], "%.1f")) for r in data]
+    return ("\nWhere each pipeline frame goes, stage by stage (one frame with `StageTimingOn()`, "
+            "a process each; full-screen passes and the bytes they read and write a pixel, as "
+            "the frame report counts them: counts that carry over to any GPU; \"-\": VTK's own "
+            "drawing, not counted):\n\n" +
+            table(["scene", "configuration", "stage", "GPU ms", "passes", "B read/px",
+                   "B written/px"], body) + "\n")
 
 
 def collect(out, seconds=None, quick=False):

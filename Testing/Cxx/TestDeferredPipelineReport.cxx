@@ -88,6 +88,24 @@ int TestDeferredPipelineReport(int, char*[])
       vtkGBufferPass::MATERIAL });
     check(report->GetChannels() == lit, "static: the lighting channels, no velocity");
     const vtkTypeInt64 staticBytes = report->GetAllocatedBytes();
+    // Counts: the G-buffer writes albedo (16), normal (4), view depth (4),
+    // material (8) and depth (4) bytes a pixel; lighting is one pass that
+    // reads them and the AO (2).
+    const int gbufferStage = report->FindStage("G-buffer");
+    const int lighting = report->FindStage("Deferred lighting");
+    std::printf("G-buffer %g B written a pixel; lighting %d pass(es), %g B read\n",
+      report->GetStageBytesWritten(gbufferStage), report->GetStageFullScreenPasses(lighting),
+      report->GetStageBytesRead(lighting));
+    check(report->GetStageFullScreenPasses(gbufferStage) == 0 &&
+        report->GetStageBytesWritten(gbufferStage) == 36.0,
+      "G-buffer: no full-screen pass, 36 bytes a pixel written");
+    check(report->GetStageFullScreenPasses(lighting) == 1 &&
+        report->GetStageBytesRead(lighting) >= 38.0,
+      "lighting: one pass that reads the G-buffer and the AO");
+    check(report->GetStageFullScreenPasses(report->FindStage("SSAO")) >= 1, "SSAO: counted");
+    check(report->GetStageFullScreenPasses(report->FindStage("Motion blur")) == -1 &&
+        report->GetStageBytesRead(report->FindStage("Motion blur")) == -1.0,
+      "a stage left out has no counts");
     // Timing: each stage that ran has a time, the others -1.
     if (report->GetTimingAvailable())
     {
@@ -111,6 +129,10 @@ int TestDeferredPipelineReport(int, char*[])
     check(Ran(pipeline, "Motion blur"), "moving: motion blur runs");
     check(report->GetChannels() == (lit | Mask({ vtkGBufferPass::VELOCITY })),
       "moving: velocity is added");
+    check(report->GetStageBytesWritten(report->FindStage("G-buffer")) == 44.0,
+      "moving: every channel, 44 bytes a pixel written");
+    check(report->GetStageFullScreenPasses(report->FindStage("Motion blur")) >= 1,
+      "motion blur: counted");
     const vtkTypeInt64 movingBytes = report->GetAllocatedBytes();
     std::printf("bytes: static %lld, moving %lld\n", static_cast<long long>(staticBytes),
       static_cast<long long>(movingBytes));

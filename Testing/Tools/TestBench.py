@@ -41,7 +41,16 @@ result = subprocess.run([bench, "all", "--out", quick, "--quick"], capture_outpu
 check(result.returncode == 0, "all --quick runs (exit %d: %s)" % (result.returncode,
                                                                   result.stderr.strip()[-300:]))
 report_ok(os.path.join(quick, "report.md"), "all --quick")
-check("Run times:" in open(os.path.join(quick, "report.md")).read(), "all --quick: the run times")
+text = open(os.path.join(quick, "report.md")).read()
+check("Run times:" in text, "all --quick: the run times")
+# Each pipeline stage that ran, with its GPU ms, passes and bytes a pixel.
+stage_rows = [l.split("|")[1:-1] for l in text.splitlines()
+              if l.startswith("| ") and l.count("|") == 8 and "pipeline" in l]
+lit = [[c.strip() for c in r] for r in stage_rows if r[2].strip() == "Deferred lighting"]
+check(len(lit) >= 6 and all(r[3] != "-" and r[4] == "1" and float(r[5]) > 0 and float(r[6]) > 0
+                            for r in lit),
+      "all --quick: the stage table gives each scene's deferred lighting its ms, 1 pass and "
+      "bytes (%d rows)" % len(lit))
 
 copy = os.path.join(work, "results")
 shutil.copytree(results, copy)
