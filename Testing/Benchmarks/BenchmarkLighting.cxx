@@ -212,6 +212,10 @@ int main(int argc, char* argv[])
   {
     return RunConfiguration(childMode == 1, childLights, childObjects, width, height, frames);
   }
+  if (!vtkBenchmark::MakeOutputDirectory(out))
+  {
+    return EXIT_FAILURE;
+  }
 
   struct Run
   {

@@ -231,6 +231,10 @@ int main(int argc, char* argv[])
     return RunChild(childStudy, childConfiguration, width, height, frames, picture);
   }
 
+  if (!vtkBenchmark::MakeOutputDirectory(out))
+  {
+    return EXIT_FAILURE;
+  }
   std::ofstream csv(out + "/benchmark_pipeline.csv");
   csv << "study,configuration,median_ms,ratio,q1_ms,q3_ms,ratio_low,ratio_high\n";
   std::printf("%dx%d, %d rounds of %d frames (a process each, shuffled each round), medians "

@@ -473,6 +473,10 @@ int main(int argc, char* argv[])
       ? RunChannelsChild(channelsScene, channelsChildSet, width, height, frames)
       : RunChannels(argv[0], channelsScene, width, height, frames, rounds);
   }
+  if (!vtkBenchmark::MakeOutputDirectory(out))
+  {
+    return EXIT_FAILURE;
+  }
   if (accuracyRays > 0)
   {
     return RunAccuracy(width, height, accuracyRays, out);

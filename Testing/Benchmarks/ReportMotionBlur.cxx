@@ -447,7 +447,7 @@ int main(int argc, char* argv[])
       return EXIT_FAILURE;
     }
   }
-  if (std::system(("mkdir -p \"" + out + "\"").c_str()) != 0)
+  if (!vtkBenchmark::MakeOutputDirectory(out))
   {
     return EXIT_FAILURE;
   }

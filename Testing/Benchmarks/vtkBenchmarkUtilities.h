@@ -12,6 +12,8 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
 
+#include <vtksys/SystemTools.hxx>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -158,6 +160,18 @@ inline bool RunProcess(const std::string& command, const std::function<void(FILE
   }
   read(child);
   return pclose(child) == 0;
+}
+
+/// Makes the output directory `dir` (and its parents) if it is not there;
+/// says so on stderr when it cannot.
+inline bool MakeOutputDirectory(const std::string& dir)
+{
+  if (!vtksys::SystemTools::MakeDirectory(dir))
+  {
+    std::fprintf(stderr, "cannot make the output directory %s\n", dir.c_str());
+    return false;
+  }
+  return true;
 }
 
 /// "a,b,c" as {"a", "b", "c"}.
