@@ -138,7 +138,8 @@ void AddChart(vtkContextView* view, const char* title, const char* xTitle,
     }
     table->AddColumn(x);
     table->AddColumn(y);
-    vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+    // One point is no line (VTK's charts print an error for it).
+    vtkPlot* line = chart->AddPlot(s.X.size() < 2 ? vtkChart::POINTS : vtkChart::LINE);
     line->SetInputData(table, 0, 1);
     line->SetColor(colors[index % 2][0], colors[index % 2][1], colors[index % 2][2], 255);
     line->SetWidth(2.5);
