@@ -100,6 +100,12 @@ void main()
       visibility += 1.0;
       continue;
     }
+    // Samples sit at texel centres, up to half a pixel off the slice; a
+    // point of the tangent plane off the slice can look above the slice's
+    // tangent. Each sample is moved within the tangent plane onto the
+    // slice, which keeps its height above that plane.
+    vec3 alongPlane = axis - normal * dot(axis, normal);
+    float alongAxis = max(dot(alongPlane, axis), 0.05);
     float signNormal = sign(dot(orthoDirection, projectedNormal));
     float cosNormal = clamp(dot(projectedNormal, toEye) / projectedLength, -1.0, 1.0);
     float normalAngle = signNormal * acos(cosNormal);
@@ -128,7 +134,9 @@ void main()
         }
         vec3 delta = gbViewPosition(sampleIndex, occluder.r) - position;
         float distance = length(delta);
-        if (distance <= 0.0)
+        delta -= alongPlane * (dot(delta, axis) / alongAxis);
+        float sliceDistance = length(delta);
+        if (distance <= 0.0 || sliceDistance <= 0.0)
         {
           continue;
         }
@@ -138,7 +146,7 @@ void main()
         // up to FALLOFF_START radii and fade out by FALLOFF_END radii.
         float weight = clamp((FALLOFF_END * radius - distance) / ((FALLOFF_END - FALLOFF_START) * radius), 0.0, 1.0) *
           (1.0 - occluder.g);
-        float horizon = mix(side == 0 ? lowHorizon0 : lowHorizon1, dot(delta / distance, toEye), weight);
+        float horizon = mix(side == 0 ? lowHorizon0 : lowHorizon1, dot(delta / sliceDistance, toEye), weight);
         if (side == 0)
         {
           horizon0 = max(horizon0, horizon);

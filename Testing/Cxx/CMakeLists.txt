@@ -48,6 +48,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestSSAOStability.cxx,NO_VALID
   TestSSAOUnlit.cxx,NO_VALID
   TestSSAOTemporal.cxx,NO_VALID
+  TestSSAOConvex.cxx,NO_VALID
   TestMotionBlurStatic.cxx,NO_VALID
   TestMotionBlurHold.cxx,NO_VALID
   TestMotionBlurDeforming.cxx,NO_VALID

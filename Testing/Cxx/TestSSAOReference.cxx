@@ -1,8 +1,8 @@
 // vtkDeferredSSAOPass against the ray-traced reference (Embree, 256
 // stratified cosine rays per pixel, same radius) on the four report scenes
 // at test size (240x160), at full and at half resolution (the default).
-// The bounds guard what was measured here (RMSE 0.037 to 0.118, mean
-// occlusion within 0.051 of the reference); the project's goal of 0.08
+// The bounds guard what was measured here (RMSE 0.039 to 0.118, mean
+// occlusion within 0.054 of the reference); the project's goal of 0.08
 // everywhere is tracked at 1280x720 by ReportSSAO, not asserted here.
 #include "vtkGBufferTestUtilities.h"
 
