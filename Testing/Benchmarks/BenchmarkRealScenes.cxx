@@ -553,6 +553,7 @@ int main(int argc, char* argv[])
   std::ofstream stageCsv(out + "/benchmark_real_scenes_stages.csv");
   stageCsv << "scene,configuration,stage,ms,full_screen_passes,bytes_read,bytes_written\n";
   std::printf("Stages (one frame, StageTiming on; passes, bytes read and written a pixel):\n");
+  std::vector<double> ssaoStage(NumberOfScenes, -1.0);
   for (int s = 0; s < NumberOfScenes; ++s)
   {
     for (int c = 1; c <= 3; ++c)
@@ -576,6 +577,10 @@ int main(int argc, char* argv[])
                 Configurations[c], name, ms, passes, read, written);
               stageCsv << Scenes[s] << ",\"" << Configurations[c] << "\"," << name << "," << ms
                        << "," << passes << "," << read << "," << written << "\n";
+              if (c == 2 && std::string(name) == "SSAO")
+              {
+                ssaoStage[s] = ms;
+              }
             }
           }
         });
@@ -585,6 +590,18 @@ int main(int argc, char* argv[])
         failed = true;
       }
     }
+  }
+
+  // Issue 24's SSAO goal: the SSAO stage against what vtkSSAOPass adds to
+  // VTK's frame (its frame minus VTK's; negative where vtkSSAOPass's frame
+  // is the cheaper one, which no stage can beat).
+  std::printf("SSAO stage against vtkSSAOPass's added cost (its frame minus VTK's):\n");
+  for (int s = 0; s < NumberOfScenes; ++s)
+  {
+    const double added = vtkBenchmark::Median(times[s][4]) - vtkBenchmark::Median(times[s][0]);
+    std::printf("%-11s SSAO stage %8.2f ms, vtkSSAOPass adds %8.2f ms: %s\n", Scenes[s],
+      ssaoStage[s], added,
+      ssaoStage[s] < 0.0 ? "not measured" : (ssaoStage[s] < added ? "cheaper" : "not cheaper"));
   }
 
   vtkNew<vtkContextView> view;
