@@ -261,9 +261,9 @@ def section_ssao(out):
     body = [(r["scene"], r["method"], r["setting"], "%.1f" % float(r["median_ms"]), spread(r),
              "%.4f" % float(r["rmse"])) for r in data]
     return ("Error against ray-traced ambient occlusion (Embree) and time, this pass, its "
-            "temporal accumulation and VTK's vtkSSAOPass (`ReportSSAO`; median ms and "
-            "interquartile range over the rounds' frames, the configurations in a new order "
-            "every round):\n\n" +
+            "temporal accumulation and VTK's vtkSSAOPass (`ReportSSAO`; " +
+            timing(data, "median ms and interquartile range over the rounds' frames, the "
+                   "configurations in a new order every round") + "):\n\n" +
             table(["scene", "method", "setting", "ms", "IQR ms", "RMSE"], body) +
             "\n\n![ssao](ssao/report_ssao.png)\n")
 
@@ -298,9 +298,9 @@ def section_motion_blur(out):
                                  os.path.join(out, "motion_blur", "report_motion_blur.csv")],
                                 capture_output=True, text=True)
         speedup = "\n\n```\n" + result.stdout.strip() + "\n```\n"
-    return ("RMSE against 256 accumulated subframes and time (`ReportMotionBlur`; median ms "
-            "per output frame and interquartile range over the rounds, the configurations in a "
-            "new order every round): the sharp frame, COVERAGE at its default and its best setting, and VTK's "
+    return ("RMSE against 256 accumulated subframes and time (`ReportMotionBlur`; " +
+            timing(data, "median ms per output frame and interquartile range over the rounds, "
+                   "the configurations in a new order every round") + "): the sharp frame, COVERAGE at its default and its best setting, and VTK's "
             "vtkSimpleMotionBlurPass with 2, 4 and 8 subframes:\n\n" +
             table(["scene", "sharp", "COVERAGE default", "COVERAGE best", "2 subframes",
                    "4", "8"], body) + speedup +
@@ -313,12 +313,20 @@ def section_anti_aliasing(out):
         return "No anti-aliasing results in this directory.\n"
     body = [(r["scene"], r["method"], r["frames"], "%.1f" % float(r["median_ms"]), spread(r),
              "%.4f" % float(r["rmse"]), r["ghost"] if r["ghost"] != "-1" else "-") for r in data]
-    return ("RMSE against 64x supersampling and time (`ReportAntiAliasing`; median ms and "
-            "interquartile range over the rounds' frames, the methods in a new order every "
-            "round): VTK's forward frame, FXAA and multisampling next to the deferred frame and "
+    return ("RMSE against 64x supersampling and time (`ReportAntiAliasing`; " +
+            timing(data, "median ms and interquartile range over the rounds' frames, the "
+                   "methods in a new order every round") + "): VTK's forward frame, FXAA and multisampling next to the deferred frame and "
             "its temporal anti-aliasing:\n\n" +
             table(["scene", "method", "frames", "ms", "IQR ms", "RMSE", "ghost"], body) +
             "\n\n![anti-aliasing](anti_aliasing/report_anti_aliasing.png)\n")
+
+
+def timing(data, rounds):
+    """How the rows' times were taken: `rounds` when they carry quartiles,
+    else the single fixed-order run of results written before the rounds."""
+    if data and all(r.get("q1_ms") and r.get("q3_ms") for r in data):
+        return rounds
+    return "median ms of one run, configurations in a fixed order (written before the rounds)"
 
 
 def spread(r):
@@ -335,8 +343,9 @@ def section_real_scenes(out):
     body = [(r["scene"], r["configuration"], "%.1f" % float(r["median_ms"]), spread(r),
              "%.2f" % float(r["ratio_to_forward"])) for r in data]
     return ("The tests' real-data scenes (`BenchmarkRealScenes`), time against VTK's forward "
-            "frame (median ms and interquartile range over the rounds' frames, the "
-            "configurations in a new order every round):\n\n" +
+            "frame (" + timing(data, "median ms and interquartile range over the rounds' "
+                               "frames, the configurations in a new order every round") +
+            "):\n\n" +
             table(["scene", "configuration", "ms", "IQR ms", "× forward"], body) +
             "\n\n![real scenes](real_scenes/benchmark_real_scenes.png)\n" +
             section_stages(out))

@@ -14,7 +14,6 @@
 
 #include "vtkCubeSource.h"
 #include "vtkSphereSource.h"
-#include "vtkTransform.h"
 
 namespace
 {
