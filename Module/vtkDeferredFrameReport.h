@@ -43,7 +43,8 @@ public:
   /**
    * The stages of the frame, in the order they run: the reason of a stage
    * left out, and a note on one that ran for a reason of the pipeline's own
-   * (anti-aliasing in a multisampled window), "" otherwise. Out-of-range
+   * (anti-aliasing in a multisampled window) or left part of its work out
+   * (the G-buffer's ambient colour, when no prop has one), "" otherwise. Out-of-range
    * indices give "", false, "", "" and -1.
    */
   int GetNumberOfStages() const;

@@ -352,8 +352,11 @@ bool vtkDeferredLightingPass::RenderLighting(
   ao = ao && ao->Texture ? ao : nullptr; // none computed: no darkening
   const int occlusion = ao ? (ao->DarkenWholeColor ? 2 : 1) : 0;
   const bool occludeUnlit = ao && ao->OccludeUnlitProps;
+  // A G-buffer without an ambient target (no prop has an ambient term).
+  vtkTextureObject* ambient = gbuffer->GetChannelTexture(vtkGBufferPass::ALBEDO, 1);
   const int variant =
-    2 * (2 * (3 * internals.Complexity + occlusion) + (occludeUnlit ? 1 : 0)) + (tiled ? 1 : 0);
+    2 * (2 * (2 * (3 * internals.Complexity + occlusion) + (occludeUnlit ? 1 : 0)) + (tiled ? 1 : 0)) +
+    (ambient ? 1 : 0);
   if (internals.Quad && internals.QuadVariant != variant)
   {
     // The shader cache keeps the other variant's program.
@@ -364,7 +367,8 @@ bool vtkDeferredLightingPass::RenderLighting(
     std::string fs = vtkDeferredLightingFS;
     vtkShaderProgram::Substitute(fs, "//VTK::LightingConfig::Dec",
       "#define GB_LIGHTING_COMPLEXITY " + std::to_string(internals.Complexity) +
-        "\n#define GB_TILED " + (tiled ? "1" : "0") + "\n");
+        "\n#define GB_TILED " + (tiled ? "1" : "0") + "\n#define GB_AMBIENT " +
+        (ambient ? "1" : "0") + "\n");
     vtkShaderProgram::Substitute(fs, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
     vtkShaderProgram::Substitute(fs, "//VTK::AmbientOcclusion::Dec",
       occlusion ? vtkDeferredAmbientOcclusion::GetShaderCode() : std::string());
@@ -411,7 +415,7 @@ bool vtkDeferredLightingPass::RenderLighting(
   const Binding bindings[] = {
     { "gbDepthTexture", gbuffer->GetDepthTexture() },
     { "gbDiffuseTexture", gbuffer->GetChannelTexture(vtkGBufferPass::ALBEDO, 0) },
-    { "gbAmbientTexture", gbuffer->GetChannelTexture(vtkGBufferPass::ALBEDO, 1) },
+    { "gbAmbientTexture", ambient },
     { "gbNormalTexture", gbuffer->GetChannelTexture(vtkGBufferPass::NORMAL) },
     { "gbViewDepthTexture", gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH) },
     { "gbMaterialTexture", gbuffer->GetChannelTexture(vtkGBufferPass::MATERIAL) },
@@ -421,6 +425,10 @@ bool vtkDeferredLightingPass::RenderLighting(
   };
   for (const Binding& binding : bindings)
   {
+    if (!binding.Texture)
+    {
+      continue; // (the ambient target, left out; the shader does not read it)
+    }
     binding.Texture->Activate();
     program->SetUniformi(binding.Name, binding.Texture->GetTextureUnit());
   }
@@ -444,8 +452,11 @@ bool vtkDeferredLightingPass::RenderLighting(
   internals.Cost.AddPass(pixels, {}, {}, 0.0, target);
   for (const Binding& binding : bindings)
   {
-    internals.Cost.AddBytes(vtkDeferredStageCost::PerPixel(binding.Texture, pixels), 0.0);
-    binding.Texture->Deactivate();
+    if (binding.Texture)
+    {
+      internals.Cost.AddBytes(vtkDeferredStageCost::PerPixel(binding.Texture, pixels), 0.0);
+      binding.Texture->Deactivate();
+    }
   }
   internals.Cost.AddBytes(ao ? vtkDeferredStageCost::PerPixel(ao->Texture, pixels) : 0.0, 0.0);
   if (ao)

@@ -598,6 +598,11 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   graph.Execute(report, renWin, this->StageTiming);
   state.LastFrameBlurred = blurred;
   state.LastFrameAntiAliased = antiAliasingRuns && haveGBuffer;
+  if (haveGBuffer && gbuffer->GetAmbientLeftOut())
+  {
+    report->SetStageNote(report->FindStage("G-buffer"),
+      "ambient colour left out: no prop has an ambient term");
+  }
   if (automaticAntiAliasing && !automaticYields)
   {
     report->SetStageNote(report->FindStage("Anti-aliasing"),

@@ -249,8 +249,12 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
   {
     wanted |= 1 << this->DisplayChannel;
   }
+  // No ambient term in the scene: the ambient colour would be zero everywhere.
+  const int leftOut = vtkDeferredPropCompositor::NeedsAmbientColor(s)
+    ? 0
+    : 1 << vtkGBufferTargets::AMBIENT;
   bool layoutChanged = false;
-  if (!this->BeginTargets(renWin, wanted, width, height, layoutChanged))
+  if (!this->BeginTargets(renWin, wanted, width, height, layoutChanged, leftOut))
   {
     return;
   }
@@ -278,8 +282,14 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
 }
 
 //------------------------------------------------------------------------------
-bool vtkGBufferPass::BeginTargets(
-  vtkOpenGLRenderWindow* renWin, int channels, int width, int height, bool& layoutChanged)
+bool vtkGBufferPass::GetAmbientLeftOut() const
+{
+  return (this->Internals->Targets->GetLeftOutTargets() & (1 << vtkGBufferTargets::AMBIENT)) != 0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkGBufferPass::BeginTargets(vtkOpenGLRenderWindow* renWin, int channels, int width,
+  int height, bool& layoutChanged, int leftOutTargets)
 {
   // The targets first: a frame they cannot hold changes nothing else (the
   // tracker does not advance), and readers see an empty G-buffer rather
@@ -288,8 +298,8 @@ bool vtkGBufferPass::BeginTargets(
   vtkInternals& internals = *this->Internals;
   vtkOpenGLState* ostate = renWin->GetState();
   ostate->PushFramebufferBindings();
-  const bool made =
-    internals.Targets->UpdateOrWarn(this, renWin, channels, width, height, layoutChanged);
+  const bool made = internals.Targets->UpdateOrWarn(
+    this, renWin, channels, width, height, layoutChanged, leftOutTargets);
   internals.Motion.SetVelocityAllocated(
     (internals.Targets->GetAllocatedChannels() & (1 << VELOCITY)) != 0);
   if (!made)
@@ -344,8 +354,9 @@ bool vtkGBufferPass::FillFromDepth(const vtkRenderState* s, vtkTextureObject* wi
     return false;
   }
   internals.LastWindow = renWin;
-  bool layoutChanged = false;
-  if (!this->BeginTargets(renWin, this->Channels, width, height, layoutChanged))
+  bool layoutChanged = false; // (a depth image has no ambient colour)
+  if (!this->BeginTargets(
+        renWin, this->Channels, width, height, layoutChanged, 1 << vtkGBufferTargets::AMBIENT))
   {
     return false;
   }

@@ -19,7 +19,9 @@
  *   lookup tables and textures) and ambient colour (ambient coefficient times
  *   ambient colour, after lookup tables and textures): what VTK's lighting
  *   adds as `ambientColor + diffuseColor * diffuseLight`. Both in RGBA16
- *   (unorm: exact for VTK's 8-bit colours).
+ *   (unorm: exact for VTK's 8-bit colours). A frame whose props have no
+ *   ambient term (ambient coefficient 0, no edges or vertices: VTK's
+ *   default) leaves the ambient target out; see GetAmbientLeftOut().
  * - NORMAL: the view-space normal VTK lights with (after the two-sided flip),
  *   octahedral encoded in RG16 (angular error below 0.005 degree).
  *   Props without a usable normal store (0,0,1).
@@ -215,7 +217,8 @@ public:
   /**
    * Read a channel of the last frame back into `output` as float point data,
    * pixel (0,0) at the bottom left, one point per pixel:
-   * - ALBEDO: scalars "Albedo" (diffuse RGB), array "Ambient" (RGB).
+   * - ALBEDO: scalars "Albedo" (diffuse RGB), array "Ambient" (RGB; zero
+   *   where the frame left it out).
    * - NORMAL: scalars "Normal" (decoded unit view-space normal).
    * - DEPTH: scalars "Depth" (linear view depth, 0 on the background),
    *   arrays "WindowDepth" (the depth attachment) and "Position"
@@ -374,6 +377,15 @@ public:
   vtkGetMacro(NumberOfInjectionFailures, int);
 
   /**
+   * Whether the last frame left the ALBEDO channel's ambient target out:
+   * no prop had an ambient term (vtkProperty::GetAmbient() above 0, front
+   * or back, or edges or vertices shown, which VTK colours through it), so
+   * the ambient colour is zero everywhere and takes no memory or bandwidth.
+   * FillFromDepth() always leaves it out. False without ALBEDO.
+   */
+  bool GetAmbientLeftOut() const;
+
+  /**
    * Number of Render() calls that filled the G-buffer.
    */
   vtkGetMacro(FrameCount, vtkTypeUInt64);
@@ -417,8 +429,9 @@ protected:
 
   // Make the targets exist at the size and bind them (false, size 0 and one
   // warning when they cannot be made); then this frame's camera matrices.
-  bool BeginTargets(
-    vtkOpenGLRenderWindow* renWin, int channels, int width, int height, bool& layoutChanged);
+  // `leftOutTargets`: vtkGBufferTargets::Update()'s.
+  bool BeginTargets(vtkOpenGLRenderWindow* renWin, int channels, int width, int height,
+    bool& layoutChanged, int leftOutTargets);
   void BeginCamera(vtkRenderer* ren, vtkMatrix4x4* view);
 
   vtkRenderPass* DelegatePass;

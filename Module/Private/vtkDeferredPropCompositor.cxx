@@ -6,6 +6,7 @@
 #include "vtkDataSetMapper.h"
 #include "vtkDeferredCompatibility.h" // the composite mapper
 #include "vtkDualDepthPeelingPass.h"
+#include "vtkImageProperty.h"
 #include "vtkImageSlice.h"
 #include "vtkImageSliceMapper.h"
 #include "vtkMath.h"
@@ -18,6 +19,7 @@
 #include "vtkPointGaussianMapper.h"
 #include "vtkProp.h"
 #include "vtkProp3D.h"
+#include "vtkProperty.h"
 #include "vtkPropCollection.h"
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
@@ -147,6 +149,40 @@ bool vtkDeferredPropCompositor::HasVolumes(const vtkRenderState* s)
     if (volumes->GetNumberOfItems() > 0)
     {
       return true;
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredPropCompositor::NeedsAmbientColor(const vtkRenderState* s)
+{
+  const auto ambient = [](vtkProperty* property)
+  {
+    return property &&
+      (property->GetAmbient() > 0.0 || property->GetEdgeVisibility() ||
+        property->GetVertexVisibility());
+  };
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkProp* prop = s->GetPropArray()[i];
+    prop->InitPathTraversal();
+    while (vtkAssemblyPath* path = prop->GetNextPath())
+    {
+      vtkProp* part = path->GetLastNode() ? path->GetLastNode()->GetViewProp() : nullptr;
+      vtkActor* actor = vtkActor::SafeDownCast(part);
+      vtkImageSlice* slice = vtkImageSlice::SafeDownCast(part);
+      if (!part || !part->GetVisibility())
+      {
+        continue;
+      }
+      // (VTK draws an image slice with its image property's ambient and
+      // diffuse coefficients, 1 and 0 by default.)
+      if ((actor && (ambient(actor->GetProperty()) || ambient(actor->GetBackfaceProperty()))) ||
+        (slice && slice->GetProperty()->GetAmbient() > 0.0))
+      {
+        return true;
+      }
     }
   }
   return false;

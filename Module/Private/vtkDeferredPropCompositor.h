@@ -84,6 +84,16 @@ public:
   static bool HasOverlays(const vtkRenderState* s);
   ///@}
 
+  /**
+   * Whether a prop of the state may give its fragments an ambient colour:
+   * an actor (or an assembly's part) with an ambient coefficient above 0,
+   * front or back, or that draws edges or vertices (VTK colours those
+   * through the ambient term), or an image slice with one (VTK's default
+   * image property has ambient 1). False lets the G-buffer leave its ambient
+   * target out: the colour is zero everywhere.
+   */
+  static bool NeedsAmbientColor(const vtkRenderState* s);
+
   ///@{
   /**
    * Draw into the bound framebuffer; each returns the props drawn.

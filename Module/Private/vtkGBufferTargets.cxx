@@ -73,6 +73,7 @@ public:
   int NumberOfAttachments = 0;
   bool AttachmentsValid = false;
   int AllocatedChannels = 0;
+  int LeftOutTargets = 0; // of the allocated channels
   int Size[2] = { 0, 0 };
   int MaxSize[2] = { 0, 0 };                           // GL's limits for the targets
   vtkWeakPointer<vtkOpenGLRenderWindow> MaxSizeWindow; // whose context they are of
@@ -117,13 +118,22 @@ int vtkGBufferTargets::GetFirstTarget(int channel)
 }
 
 //------------------------------------------------------------------------------
-bool vtkGBufferTargets::Update(
-  vtkOpenGLRenderWindow* renWin, int channelMask, int width, int height, bool& layoutChanged)
+bool vtkGBufferTargets::Update(vtkOpenGLRenderWindow* renWin, int channelMask, int width,
+  int height, bool& layoutChanged, int leftOutTargets)
 {
   vtkInternals& internals = *this->Internals;
   internals.LastError.clear();
   internals.Cost.Clear();
-  layoutChanged = channelMask != internals.AllocatedChannels;
+  int leftOut = 0; // only targets of the channels asked for count as left out
+  for (int t = 0; t < NUMBER_OF_TARGETS; ++t)
+  {
+    if ((leftOutTargets & (1 << t)) && (channelMask & (1 << TargetFormats[t].Channel)))
+    {
+      leftOut |= 1 << t;
+    }
+  }
+  layoutChanged =
+    channelMask != internals.AllocatedChannels || leftOut != internals.LeftOutTargets;
   // Beyond the GL's limits no texture can be allocated (and the driver's
   // error would leave the framebuffer incomplete).
   // (Asked once per context: they do not change.)
@@ -174,7 +184,7 @@ bool vtkGBufferTargets::Update(
   {
     const TargetFormat& format = TargetFormats[t];
     vtkSmartPointer<vtkTextureObject>& texture = internals.Textures[t];
-    if (!(channelMask & (1 << format.Channel)))
+    if (!(channelMask & (1 << format.Channel)) || (leftOut & (1 << t)))
     {
       if (texture)
       {
@@ -225,6 +235,7 @@ bool vtkGBufferTargets::Update(
   }
   fbo->ActivateDrawBuffers(internals.NumberOfAttachments);
   internals.AllocatedChannels = channelMask;
+  internals.LeftOutTargets = leftOut;
   internals.Size[0] = width;
   internals.Size[1] = height;
   const char* status = nullptr;
@@ -239,10 +250,10 @@ bool vtkGBufferTargets::Update(
 
 //------------------------------------------------------------------------------
 bool vtkGBufferTargets::UpdateOrWarn(vtkObject* reporter, vtkOpenGLRenderWindow* renWin,
-  int channelMask, int width, int height, bool& layoutChanged)
+  int channelMask, int width, int height, bool& layoutChanged, int leftOutTargets)
 {
   vtkInternals& internals = *this->Internals;
-  if (this->Update(renWin, channelMask, width, height, layoutChanged))
+  if (this->Update(renWin, channelMask, width, height, layoutChanged, leftOutTargets))
   {
     internals.WarnedUpdate = false;
     return true;
@@ -333,6 +344,11 @@ int vtkGBufferTargets::GetNumberOfAttachments() const
 int vtkGBufferTargets::GetAllocatedChannels() const
 {
   return this->Internals->AllocatedChannels;
+}
+
+int vtkGBufferTargets::GetLeftOutTargets() const
+{
+  return this->Internals->LeftOutTargets;
 }
 
 vtkTextureObject* vtkGBufferTargets::GetTexture(int target)
@@ -471,6 +487,7 @@ void vtkGBufferTargets::ReleaseGraphicsResources(vtkWindow* w)
   internals.NumberOfAttachments = 0;
   internals.AttachmentsValid = false;
   internals.AllocatedChannels = 0;
+  internals.LeftOutTargets = 0;
   internals.Size[0] = internals.Size[1] = 0;
 }
 
@@ -485,6 +502,10 @@ void vtkGBufferTargets::PrintSelf(ostream& os, vtkIndent indent)
     if (this->Internals->Attachment[t] >= 0)
     {
       os << " " << TargetFormats[t].Name;
+    }
+    else if (this->Internals->LeftOutTargets & (1 << t))
+    {
+      os << " (" << TargetFormats[t].Name << " left out)";
     }
   }
   os << "\n" << indent << "AllocatedBytes: " << this->GetAllocatedBytes() << "\n";
@@ -540,7 +561,11 @@ bool vtkGBufferTargets::ReadChannel(int channel, int width, int height,
     case vtkGBufferChannels::ALBEDO:
     {
       const std::vector<float> diffuse = read(vtkGBufferTargets::DIFFUSE, 4);
-      const std::vector<float> ambient = read(vtkGBufferTargets::AMBIENT, 4);
+      std::vector<float> ambient = read(vtkGBufferTargets::AMBIENT, 4);
+      if (ambient.empty()) // left out: zero everywhere
+      {
+        ambient.assign(diffuse.size(), 0.f);
+      }
       auto albedo = NewArray("Albedo", 3, n);
       auto amb = NewArray("Ambient", 3, n);
       for (vtkIdType i = 0; i < n; ++i)

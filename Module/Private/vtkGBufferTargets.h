@@ -63,21 +63,23 @@ public:
 
   /**
    * Make the targets of the channels in `channelMask` exist at the size,
-   * bind the framebuffer (GL_FRAMEBUFFER) with all of them as draw buffers.
+   * but those in `leftOutTargets` (bits 1 << Target: a scene that writes
+   * nothing there), and bind the framebuffer (GL_FRAMEBUFFER) with all of
+   * them as draw buffers.
    * `layoutChanged` tells whether the attachments changed (the mapper
    * shaders then write other outputs). Returns false, allocating nothing
    * more, if the size is outside the GL's limits, and false if the
    * framebuffer is incomplete; GetLastError() then says which.
    */
-  bool Update(
-    vtkOpenGLRenderWindow* renWin, int channelMask, int width, int height, bool& layoutChanged);
+  bool Update(vtkOpenGLRenderWindow* renWin, int channelMask, int width, int height,
+    bool& layoutChanged, int leftOutTargets = 0);
 
   /**
    * Update(), warning through `reporter` (once, until a frame succeeds
    * again) when the targets cannot be made.
    */
   bool UpdateOrWarn(vtkObject* reporter, vtkOpenGLRenderWindow* renWin, int channelMask, int width,
-    int height, bool& layoutChanged);
+    int height, bool& layoutChanged, int leftOutTargets = 0);
 
   /**
    * Why the last Update() failed ("" if it did not).
@@ -110,12 +112,14 @@ public:
   ///@{
   /**
    * Colour attachment of a target (-1 if not allocated), number of them,
-   * the channels allocated now (a mask).
+   * the channels allocated now (a mask), and the targets of those
+   * channels that the last Update() left out (bits 1 << Target).
    */
   int GetAttachment(int target) const;
   void GetAttachments(int attachments[]) const; // NUMBER_OF_TARGETS of them
   int GetNumberOfAttachments() const;
   int GetAllocatedChannels() const;
+  int GetLeftOutTargets() const;
   ///@}
 
   ///@{

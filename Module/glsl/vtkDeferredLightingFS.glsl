@@ -7,7 +7,8 @@
 //VTK::Output::Dec
 
 // Set by vtkDeferredLightingPass: VTK's light complexity (0 none, 1 headlight,
-// 2 directional, 3 positional) and whether ranged lights are tiled. The
+// 2 directional, 3 positional), whether ranged lights are tiled and whether
+// the G-buffer has an ambient target. The
 // shader is specialised on them because software rasterizers run both sides
 // of a branch.
 //VTK::LightingConfig::Dec
@@ -93,7 +94,11 @@ void main()
     discard;
   }
   vec4 diffuseColor = texelFetch(gbDiffuseTexture, pixel, 0);
+#if GB_AMBIENT
   vec3 ambientColor = texelFetch(gbAmbientTexture, pixel, 0).rgb;
+#else
+  vec3 ambientColor = vec3(0.0); // no prop has an ambient term: the target is left out
+#endif
   float ambientFactor = 1.0;
   float diffuseFactor = 1.0;
   float colorFactor = 1.0;

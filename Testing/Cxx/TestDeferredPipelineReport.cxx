@@ -143,6 +143,28 @@ int TestDeferredPipelineReport(int, char*[])
     }
     check(report->GetChannels() == lit && report->GetAllocatedBytes() == staticBytes,
       "still again for 8 frames: velocity and blur targets released");
+    check(std::string(report->GetStageNote(gbufferStage)).empty(),
+      "the ground's ambient term keeps the ambient target");
+
+    // Without an ambient term anywhere (VTK's default) the ambient target is
+    // left out, and the report says so: 28 bytes a pixel, 36 moving.
+    scene.Ground->GetProperty()->SetAmbient(0.0);
+    window->Render();
+    check(report->GetStageBytesWritten(gbufferStage) == 28.0 &&
+        std::string(report->GetStageNote(gbufferStage)) ==
+          "ambient colour left out: no prop has an ambient term",
+      "no ambient term: 28 bytes a pixel written, and the report says why");
+    scene.Isosurface->RotateZ(10.0);
+    window->Render();
+    check(report->GetStageBytesWritten(gbufferStage) == 36.0, "moving without it: 36 bytes");
+    scene.Ground->GetProperty()->SetAmbient(0.1);
+    for (int frame = 0; frame < 9; ++frame)
+    {
+      window->Render();
+    }
+    check(report->GetStageBytesWritten(gbufferStage) == 36.0 &&
+        report->GetAllocatedBytes() == staticBytes,
+      "the ambient term back: its target too");
 
     // A disabled effect holds nothing.
     pipeline->SSAOOff();

@@ -2,6 +2,7 @@
 // viewport size; ReleaseGraphicsResources frees everything.
 #include "vtkGBufferTestUtilities.h"
 
+#include "vtkProperty.h"
 #include "vtkTextureObject.h"
 
 int TestGBufferChannels(int, char*[])
@@ -10,13 +11,49 @@ int TestGBufferChannels(int, char*[])
   vtkNew<vtkRenderer> renderer;
   auto window = vtkGBufferTest::MakeWindow(renderer, 120, 90);
   vtkGBufferTest::SetCamera(renderer, 0, 0, 10.0, 30.0, 1.0, 100.0);
-  vtkGBufferTest::MakeSquare(0, 0, 0, 4.0, renderer);
+  vtkSmartPointer<vtkActor> square = vtkGBufferTest::MakeSquare(0, 0, 0, 4.0, renderer);
   vtkNew<vtkGBufferPass> gbuffer;
   renderer->SetPass(gbuffer);
 
+  // VTK's default property has no ambient term: the ambient target is left
+  // out, and reads back as zero.
   window->Render();
   check(gbuffer->GetChannelTexture(vtkGBufferPass::ALBEDO, 0) != nullptr, "albedo allocated");
-  check(gbuffer->GetChannelTexture(vtkGBufferPass::ALBEDO, 1) != nullptr, "ambient allocated");
+  check(gbuffer->GetChannelTexture(vtkGBufferPass::ALBEDO, 1) == nullptr &&
+      gbuffer->GetAmbientLeftOut(),
+    "ambient left out without an ambient term");
+  const auto ambientRange = [&](double range[2])
+  {
+    vtkNew<vtkImageData> albedo;
+    range[0] = range[1] = -1.0;
+    vtkDataArray* ambient = gbuffer->ReadChannel(vtkGBufferPass::ALBEDO, albedo)
+      ? albedo->GetPointData()->GetArray("Ambient")
+      : nullptr;
+    if (ambient)
+    {
+      ambient->GetRange(range, 0);
+    }
+  };
+  double range[2];
+  ambientRange(range);
+  check(range[0] == 0.0 && range[1] == 0.0, "the left-out ambient reads back as zero");
+  // An ambient coefficient, and edges (VTK colours them through the ambient
+  // term), each bring it back; the mapper shaders then write it.
+  for (int kind = 0; kind < 2; ++kind)
+  {
+    square->GetProperty()->SetAmbient(kind == 0 ? 0.5 : 0.0);
+    square->GetProperty()->SetEdgeVisibility(kind == 1);
+    square->GetProperty()->SetEdgeColor(1.0, 1.0, 0.0);
+    window->Render();
+    check(gbuffer->GetChannelTexture(vtkGBufferPass::ALBEDO, 1) != nullptr &&
+        !gbuffer->GetAmbientLeftOut(),
+      kind == 0 ? "ambient allocated with an ambient coefficient" : "ambient allocated with edges");
+    ambientRange(range);
+    check(range[1] > 0.0, "and written");
+  }
+  square->GetProperty()->SetEdgeVisibility(false);
+  window->Render();
+  check(gbuffer->GetAmbientLeftOut(), "left out again without");
   for (int c : { vtkGBufferPass::NORMAL, vtkGBufferPass::DEPTH, vtkGBufferPass::MATERIAL,
          vtkGBufferPass::VELOCITY })
   {
