@@ -124,6 +124,13 @@ void vtkDeferredTemporalAntiAliasing::GetJitter(double jitter[2]) const
 }
 
 //------------------------------------------------------------------------------
+vtkTextureObject* vtkDeferredTemporalAntiAliasing::GetResolvedColor()
+{
+  return this->Internals->HaveHistory ? this->Internals->Color[this->Internals->Newest].Get()
+                                      : nullptr;
+}
+
+//------------------------------------------------------------------------------
 void vtkDeferredTemporalAntiAliasing::ResetHistory()
 {
   if (this->Internals->HaveHistory)

@@ -50,6 +50,7 @@
 
 class vtkGBufferPass;
 class vtkRenderState;
+class vtkTextureObject;
 class vtkWindow;
 
 class VTKRENDERINGDEFERRED_EXPORT vtkDeferredTemporalAntiAliasing : public vtkObject
@@ -142,6 +143,14 @@ public:
    * history and returns false; false too if its shaders do not build.
    */
   bool Resolve(const vtkRenderState* s, vtkGBufferPass* gbuffer, bool moving);
+
+  /**
+   * The frame the last successful Resolve() wrote back (the viewport's
+   * size, RGBA16F): a stage that reads the frame's colour right after it
+   * (the motion blur) takes it instead of copying the framebuffer.
+   * nullptr before, and after ReleaseGraphicsResources().
+   */
+  vtkTextureObject* GetResolvedColor();
 
   /**
    * Forget the history: the next Resolve() starts again.

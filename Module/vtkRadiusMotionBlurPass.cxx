@@ -238,8 +238,8 @@ bool vtkRadiusMotionBlurPass::AccumulateSubFrame(const vtkRenderState* s)
 }
 
 //------------------------------------------------------------------------------
-bool vtkRadiusMotionBlurPass::BlurFrame(
-  const vtkRenderState* s, vtkGBufferPass* gbuffer, vtkGBufferVolumeFront* front)
+bool vtkRadiusMotionBlurPass::BlurFrame(const vtkRenderState* s, vtkGBufferPass* gbuffer,
+  vtkGBufferVolumeFront* front, vtkTextureObject* frameColor)
 {
   vtkOpenGLClearErrorMacro();
   this->BlurApplied = false;
@@ -278,18 +278,22 @@ bool vtkRadiusMotionBlurPass::BlurFrame(
       GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &componentType);
   }
   const bool floatTarget = componentType == GL_FLOAT;
-  if (internals.Color && internals.ColorIsFloat != floatTarget)
+  // A texture of the frame as it is now (the anti-aliasing's resolve) needs
+  // no copy, and the copy's texture is given back.
+  const bool haveFrame = frameColor && static_cast<int>(frameColor->GetWidth()) == w &&
+    static_cast<int>(frameColor->GetHeight()) == h;
+  if (internals.Color && (internals.ColorIsFloat != floatTarget || haveFrame))
   {
     internals.Color->ReleaseGraphicsResources(renWin);
     internals.Color = nullptr;
   }
   internals.ColorIsFloat = floatTarget;
-  if (floatTarget)
+  if (floatTarget && !haveFrame)
   {
     vtkDeferredPassUtilities::ReserveTarget(
       internals.Color, renWin, w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT);
   }
-  else
+  else if (!haveFrame)
   {
     vtkDeferredPassUtilities::ReserveTarget(
       internals.Color, renWin, w, h, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, VTK_UNSIGNED_CHAR);
@@ -339,10 +343,13 @@ bool vtkRadiusMotionBlurPass::BlurFrame(
     vtkDeferredPassUtilities::ScopedOwnTargetState savedState(ostate);
     ostate->PushFramebufferBindings();
     fbo->Bind(GL_FRAMEBUFFER);
-    fbo->AddColorAttachment(0, internals.Color);
-    fbo->ActivateDrawBuffers(1);
-    vtkDeferredPassUtilities::CopyTargetColor(ostate, target, viewport);
-    internals.Cost.AddPass(pixels, {}, { internals.Color }, targetBytes);
+    if (!haveFrame)
+    {
+      fbo->AddColorAttachment(0, internals.Color);
+      fbo->ActivateDrawBuffers(1);
+      vtkDeferredPassUtilities::CopyTargetColor(ostate, target, viewport);
+      internals.Cost.AddPass(pixels, {}, { internals.Color }, targetBytes);
+    }
 
     // Tile maxima of the blur vectors, then their 3 x 3 neighbourhood maxima.
     ostate->vtkglViewport(0, 0, tw, th);
@@ -399,7 +406,8 @@ bool vtkRadiusMotionBlurPass::BlurFrame(
     const char* Name;
     vtkTextureObject* Texture;
   };
-  const Binding bindings[] = { { "colorTexture", internals.Color }, { "velocityTexture", velocity },
+  vtkTextureObject* color = haveFrame ? frameColor : internals.Color.Get();
+  const Binding bindings[] = { { "colorTexture", color }, { "velocityTexture", velocity },
     { "viewDepthTexture", viewDepth }, { "neighbourMaxTexture", internals.NeighbourMax } };
   for (const Binding& binding : bindings)
   {
@@ -457,7 +465,7 @@ bool vtkRadiusMotionBlurPass::BlurFrame(
   }
   // (Drawn over the moving tiles only: counted as the whole frame.)
   internals.Cost.AddPass(
-    pixels, { internals.Color, velocity, viewDepth, internals.NeighbourMax }, {}, 0.0, targetBytes);
+    pixels, { color, velocity, viewDepth, internals.NeighbourMax }, {}, 0.0, targetBytes);
   for (const Binding& binding : bindings)
   {
     binding.Texture->Deactivate();

@@ -51,6 +51,7 @@
 
 class vtkGBufferPass;
 class vtkGBufferVolumeFront;
+class vtkTextureObject;
 
 class VTKRENDERINGDEFERRED_EXPORT vtkRadiusMotionBlurPass : public vtkRenderPass
 {
@@ -190,12 +191,16 @@ public:
    * with the velocity and depth of `gbuffer`, filled this frame at the
    * viewport's size with DEPTH and VELOCITY, or, with `front` rendered this
    * frame, those of the nearest things, volume fronts included (volumes
-   * drawn in the colour are then blurred with their own motion). This is
-   * the stage vtkDeferredPipeline runs; Render() is it plus its delegate
-   * and own G-buffer. Returns whether it blurred (GetBlurApplied()).
+   * drawn in the colour are then blurred with their own motion). With
+   * `frameColor`, a texture of the viewport's size that holds what the
+   * framebuffer holds now (the anti-aliasing's resolved frame), the blur
+   * reads that instead of copying the framebuffer: one full-screen pass
+   * fewer. This is the stage vtkDeferredPipeline runs; Render() is it plus
+   * its delegate and own G-buffer. Returns whether it blurred
+   * (GetBlurApplied()).
    */
-  bool BlurFrame(
-    const vtkRenderState* s, vtkGBufferPass* gbuffer, vtkGBufferVolumeFront* front = nullptr);
+  bool BlurFrame(const vtkRenderState* s, vtkGBufferPass* gbuffer,
+    vtkGBufferVolumeFront* front = nullptr, vtkTextureObject* frameColor = nullptr);
 
   /**
    * GPU memory held by the colour copy and the tile maxima, in bytes.

@@ -71,13 +71,14 @@ Stage vtkDeferredEffectStages::AntiAliasing(vtkDeferredTemporalAntiAliasing* ant
   stage.Name = "Anti-aliasing";
   stage.Channels = channels;
   stage.LeftOut = leftOut;
+  stage.Offers = Graph::Bit(Graph::FRAME_COLOR); // the resolved frame, for the blur
   stage.LateLeftOut = NeedsGBuffer(frame);
   stage.Execute = [antiAliasing, frame, moving]()
   {
     Bind(frame);
-    return std::string(antiAliasing->Resolve(frame.State, frame.GBuffer, moving())
-        ? ""
-        : "the history could not be resolved");
+    const bool resolved = antiAliasing->Resolve(frame.State, frame.GBuffer, moving());
+    frame.Graph->SetFrameColor(resolved ? antiAliasing->GetResolvedColor() : nullptr);
+    return std::string(resolved ? "" : "the history could not be resolved");
   };
   stage.Skip = std::move(skip);
   stage.Cost = Graph::CountsOf(antiAliasing);
@@ -93,13 +94,14 @@ Stage vtkDeferredEffectStages::MotionBlur(vtkRadiusMotionBlurPass* blur,
   stage.Name = "Motion blur";
   stage.Channels = vtkGBufferChannels::GetBit(vtkGBufferChannels::DEPTH) |
     vtkGBufferChannels::GetBit(vtkGBufferChannels::VELOCITY);
-  stage.Reads = Graph::Bit(Graph::VOLUME_FRONT);
+  stage.Reads = Graph::Bit(Graph::VOLUME_FRONT) | Graph::Bit(Graph::FRAME_COLOR);
   stage.LeftOut = leftOut;
   stage.LateLeftOut = NeedsGBuffer(frame);
   stage.Execute = [blur, frame, blurred, nothingMoved]()
   {
     Bind(frame);
-    *blurred = blur->BlurFrame(frame.State, frame.GBuffer, frame.Graph->GetVolumeFront());
+    *blurred = blur->BlurFrame(frame.State, frame.GBuffer, frame.Graph->GetVolumeFront(),
+      frame.Graph->GetFrameColor());
     return *blurred ? std::string() : nothingMoved;
   };
   stage.Skip = std::move(skip);

@@ -27,6 +27,8 @@ const char* vtkDeferredFrameGraph::GetProductName(Product product)
       return "ao";
     case VOLUME_FRONT:
       return "volumeFront";
+    case FRAME_COLOR:
+      return "frameColor";
     default:
       return "";
   }
@@ -38,6 +40,7 @@ void vtkDeferredFrameGraph::Clear()
   this->Stages.clear();
   this->AmbientOcclusion = nullptr;
   this->VolumeFront = nullptr;
+  this->FrameColor = nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -159,6 +162,10 @@ void vtkDeferredFrameGraph::Execute(
     if (timer)
     {
       timer->Query.Stop();
+    }
+    if (stage.Writes == 0 && !stage.WritesChannels && !(stage.Offers & Bit(FRAME_COLOR)))
+    {
+      this->FrameColor = nullptr; // it drew into the frame: the texture of it is old
     }
     if (!nothingToDo.empty())
     {

@@ -29,6 +29,7 @@ class vtkDeferredFrameReport;
 class vtkGBufferVolumeFront;
 class vtkOpenGLRenderTimer;
 class vtkOpenGLRenderWindow;
+class vtkTextureObject;
 struct vtkDeferredAmbientOcclusion;
 
 class VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph
@@ -39,6 +40,7 @@ public:
   {
     AMBIENT_OCCLUSION, ///< "ao": SSAO's occlusion (vtkDeferredAmbientOcclusion)
     VOLUME_FRONT,      ///< "volumeFront": the volumes' nearest surface
+    FRAME_COLOR,       ///< "frameColor": a texture of the frame as drawn now (the resolve's)
     NUMBER_OF_PRODUCTS
   };
   static int Bit(Product product) { return 1 << product; }
@@ -71,6 +73,7 @@ public:
     int Channels = 0;            ///< G-buffer channels it reads (bits)
     int Reads = 0;               ///< products it reads (Bit()); it runs without them too
     int Writes = 0;              ///< products it writes; none: it draws into the frame
+    int Offers = 0;              ///< products it writes as well as drawing (never culled for them)
     bool WritesChannels = false; ///< it fills the G-buffer: culled when no one reads a channel
     std::string LeftOut;         ///< why it does not run this frame; "" when it runs
     /// A reason to leave it out known only once the stages before it ran.
@@ -119,12 +122,17 @@ public:
   const vtkDeferredAmbientOcclusion* GetAmbientOcclusion() const { return this->AmbientOcclusion; }
   void SetVolumeFront(vtkGBufferVolumeFront* front) { this->VolumeFront = front; }
   vtkGBufferVolumeFront* GetVolumeFront() const { return this->VolumeFront; }
+  /// FRAME_COLOR: valid until a later stage draws into the frame (the
+  /// runner then drops it).
+  void SetFrameColor(vtkTextureObject* color) { this->FrameColor = color; }
+  vtkTextureObject* GetFrameColor() const { return this->FrameColor; }
   ///@}
 
 private:
   std::vector<Stage> Stages;
   const vtkDeferredAmbientOcclusion* AmbientOcclusion = nullptr;
   vtkGBufferVolumeFront* VolumeFront = nullptr;
+  vtkTextureObject* FrameColor = nullptr;
 
   struct Timer;
   std::vector<std::unique_ptr<Timer>> Timers; // by report index

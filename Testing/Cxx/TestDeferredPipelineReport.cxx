@@ -233,6 +233,32 @@ int TestDeferredPipelineReport(int, char*[])
     check(Ran(pipeline, "Motion blur") && !Ran(pipeline, "SSAO"), "blur alone runs");
     check(report->GetChannels() == Mask({ vtkGBufferPass::DEPTH, vtkGBufferPass::VELOCITY }),
       "blur over forward lighting: depth and velocity only");
+    check(report->GetStageFullScreenPasses(report->FindStage("Motion blur")) == 4,
+      "the blur copies the frame: 4 passes");
+    // After the anti-aliasing it reads the resolved frame instead.
+    pipeline->LightingOn(); // (the jitter needs deferred lighting)
+    pipeline->AntiAliasingOn();
+    window->Render();
+    scene.Isosurface->RotateZ(10.0);
+    window->Render();
+    std::printf("anti-aliasing and blur: blur %d passes\n",
+      report->GetStageFullScreenPasses(report->FindStage("Motion blur")));
+    check(Ran(pipeline, "Anti-aliasing") && Ran(pipeline, "Motion blur") &&
+        report->GetStageFullScreenPasses(report->FindStage("Motion blur")) == 3,
+      "after the anti-aliasing the blur reads its resolved frame: no copy, 3 passes");
+    // Translucent props drawn between them make that texture old: the blur
+    // copies the frame again.
+    pipeline->GetMotionBlurPass()->BlurNonOpaquePropsOn();
+    scene.Cube->GetProperty()->SetOpacity(0.5);
+    scene.Isosurface->RotateZ(10.0);
+    window->Render();
+    check(Ran(pipeline, "Translucent") && Ran(pipeline, "Motion blur") &&
+        report->GetStageFullScreenPasses(report->FindStage("Motion blur")) == 4,
+      "translucent props drawn after the anti-aliasing: the blur copies the frame, 4 passes");
+    scene.Cube->GetProperty()->SetOpacity(1.0);
+    pipeline->GetMotionBlurPass()->BlurNonOpaquePropsOff();
+    pipeline->AntiAliasingOff();
+    pipeline->LightingOff();
     pipeline->MotionBlurOff();
     window->Render();
     check(report->GetChannels() == 0 && report->GetAllocatedBytes() == 0,
