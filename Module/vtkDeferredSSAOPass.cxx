@@ -493,8 +493,9 @@ bool vtkDeferredSSAOPass::DrawOcclusion(
     vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
   vtkTextureObject* depth = gbuffer->GetDepthTexture();
   vtkTextureObject* viewDepth = gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH);
+  vtkTextureObject* normals = gbuffer->GetChannelTexture(vtkGBufferPass::NORMAL);
   const vtkDeferredAmbientOcclusion* ao = this->GetAmbientOcclusion(gbuffer);
-  if (!renWin || !depth || !viewDepth || !ao)
+  if (!renWin || !depth || !viewDepth || !normals || !ao)
   {
     return false;
   }
@@ -504,7 +505,8 @@ bool vtkDeferredSSAOPass::DrawOcclusion(
     fs = vtkSSAODisplayFS;
     vtkShaderProgram::Substitute(fs, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
     vtkShaderProgram::Substitute(fs, "//VTK::AmbientOcclusion::Dec",
-      "uniform sampler2D gbViewDepthTexture;\n" + vtkDeferredAmbientOcclusion::GetShaderCode());
+      "uniform sampler2D gbViewDepthTexture;\nuniform sampler2D gbNormalTexture;\n" +
+        vtkDeferredAmbientOcclusion::GetShaderCode());
   }
   vtkShaderProgram* program = ReadyQuad(internals.DisplayQuad, renWin, fs);
   if (!program)
@@ -514,8 +516,10 @@ bool vtkDeferredSSAOPass::DrawOcclusion(
   }
   depth->Activate();
   viewDepth->Activate();
+  normals->Activate(); // (the upsampling follows normals)
   program->SetUniformi("gbDepthTexture", depth->GetTextureUnit());
   program->SetUniformi("gbViewDepthTexture", viewDepth->GetTextureUnit());
+  program->SetUniformi("gbNormalTexture", normals->GetTextureUnit());
   // Unlit fragments (a negative specular power) keep their colour.
   vtkTextureObject* material = gbuffer->GetChannelTexture(vtkGBufferPass::MATERIAL);
   const bool skipUnlit = !this->OccludeUnlitProps && material;
@@ -535,7 +539,9 @@ bool vtkDeferredSSAOPass::DrawOcclusion(
   const double colour = vtkDeferredStageCost::DrawTargetBytes();
   const double colourAndDepth = vtkDeferredStageCost::DrawTargetBytes(true);
   const double pixels = static_cast<double>(gbuffer->GetWidth()) * gbuffer->GetHeight();
-  internals.Cost.AddPass(pixels, { depth, viewDepth, skipUnlit ? material : nullptr, ao->Texture },
+  internals.Cost.AddPass(pixels,
+    { depth, viewDepth, ao->Scale[0] < 1.f ? normals : nullptr, skipUnlit ? material : nullptr,
+      ao->Texture },
     {}, darkenTarget ? colourAndDepth : 0.0, darkenTarget ? colour : colourAndDepth);
   if (darkenTarget)
   {
@@ -565,6 +571,7 @@ bool vtkDeferredSSAOPass::DrawOcclusion(
   {
     material->Deactivate();
   }
+  normals->Deactivate();
   viewDepth->Deactivate();
   depth->Deactivate();
   return true;
@@ -632,6 +639,12 @@ bool vtkDeferredSSAOPass::ReadAmbientOcclusion(vtkImageData* output)
     return false;
   }
   vtkDataArray* viewDepth = depthImage->GetPointData()->GetScalars();
+  vtkNew<vtkImageData> normalImage;
+  if (!internals.LastGBuffer->ReadChannel(vtkGBufferPass::NORMAL, normalImage))
+  {
+    return false;
+  }
+  vtkDataArray* normals = normalImage->GetPointData()->GetScalars();
   vtkDataArray* windowDepth = depthImage->GetPointData()->GetArray("WindowDepth");
   const int width = internals.GBufferSize[0];
   const int height = internals.GBufferSize[1];
@@ -657,6 +670,8 @@ bool vtkDeferredSSAOPass::ReadAmbientOcclusion(vtkImageData* output)
         else
         {
           const double d = viewDepth->GetComponent(k, 0);
+          double normal[3];
+          normals->GetTuple(k, normal);
           const double px = (i + 0.5) * scale[0] - 0.5;
           const double py = (j + 0.5) * scale[1] - 0.5;
           const double bx = std::floor(px);
@@ -673,7 +688,13 @@ bool vtkDeferredSSAOPass::ReadAmbientOcclusion(vtkImageData* output)
             const size_t t = 2 * (static_cast<size_t>(y) * aoWidth + x);
             const double bilinear = (cx ? f[0] : 1.0 - f[0]) * (cy ? f[1] : 1.0 - f[1]);
             const double relative = std::abs(ao[t + 1] - d) / std::max(d, 1e-30);
-            const double weight = bilinear * (std::max(0.0, 1.0 - 20.0 * relative) + 1e-4);
+            const int sx = std::min(static_cast<int>((x + 0.5) / scale[0]), width - 1);
+            const int sy = std::min(static_cast<int>((y + 0.5) / scale[1]), height - 1);
+            double other[3];
+            normals->GetTuple(static_cast<vtkIdType>(sy) * width + sx, other);
+            const double facing = std::max(vtkMath::Dot(normal, other), 0.0);
+            const double weight = bilinear * (std::max(0.0, 1.0 - 20.0 * relative) + 1e-4) *
+              (std::pow(facing, 32.0) + 1e-4);
             sum += weight * ao[t];
             weights += weight;
           }

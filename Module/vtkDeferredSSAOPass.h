@@ -8,8 +8,8 @@
  * horizon-based estimator (after GTAO, Jimenez et al. 2016): a few
  * screen-space slices around the view vector, per-pixel rotation noise, the
  * visible arc of each slice integrated analytically, then a depth-aware
- * separable blur; optionally at half resolution with depth-aware
- * upsampling. The quantity is the one a ray tracer measures with the same
+ * separable blur; optionally at half resolution with an upsampling that
+ * follows depth and normal edges. The quantity is the one a ray tracer measures with the same
  * radius (a hit closer than the radius occludes), which is how the project
  * checks it (Testing/Reference, Testing/Benchmarks/ReportSSAO). Since the
  * depth buffer only holds the front of what is seen, a sampled occluder
@@ -143,7 +143,8 @@ public:
 
   ///@{
   /**
-   * Compute the occlusion at half resolution and upsample it by depth.
+   * Compute the occlusion at half resolution and upsample it by depth and
+   * normal.
    * Default on: on the report's scenes it costs 35 to 55 % of full
    * resolution for the same error.
    */
