@@ -29,7 +29,7 @@ set(vtkdeferred_test_components # Module/vtk.module's TEST_DEPENDS (checked belo
   RenderingAnnotation RenderingImage RenderingLOD RenderingVolumeOpenGL2)
 set(vtkdeferred_examples_components
   CommonCore CommonDataModel CommonMath DomainsChemistry DomainsChemistryOpenGL2
-  FiltersCore FiltersGeneral FiltersModeling FiltersSources ImagingCore IOChemistry
+  FiltersCore FiltersFlowPaths FiltersGeneral FiltersModeling FiltersSources ImagingCore IOChemistry
   IOGeometry IOImage IOLegacy IOPLY RenderingCore RenderingFreeType RenderingOpenGL2
   TestingRendering InteractionStyle)
 set(vtkdeferred_cli_components

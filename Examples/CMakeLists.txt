@@ -16,10 +16,11 @@ if (vtkdeferred_build_examples)
   # Programs users copy from (each run by a test: Testing/Tools/TestExamples.py).
   set(example_modules
     vtkDeferred::RenderingDeferred VTK::CommonCore VTK::CommonDataModel VTK::CommonMath
-    VTK::DomainsChemistry VTK::DomainsChemistryOpenGL2 VTK::FiltersCore VTK::FiltersSources
-    VTK::IOChemistry VTK::IOGeometry VTK::IOImage VTK::IOLegacy VTK::IOPLY VTK::RenderingCore
+    VTK::DomainsChemistry VTK::DomainsChemistryOpenGL2 VTK::FiltersCore VTK::FiltersFlowPaths
+    VTK::FiltersGeneral VTK::FiltersSources VTK::IOChemistry VTK::IOGeometry VTK::IOImage VTK::IOLegacy VTK::IOPLY VTK::RenderingCore
     VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::TestingRendering VTK::InteractionStyle)
-  foreach (example IN ITEMS QuickStart Turntable ManyLights DepthCues SceneRegressionTest)
+  foreach (example IN ITEMS QuickStart Turntable ManyLights DepthCues PointsAndLines
+      SceneRegressionTest)
     add_executable(vtkDeferred${example} ${example}.cxx)
     target_link_libraries(vtkDeferred${example} PRIVATE ${example_modules})
     vtk_module_autoinit(TARGETS vtkDeferred${example}

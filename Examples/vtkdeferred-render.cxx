@@ -1,7 +1,7 @@
 // vtkdeferred-render: render real data through vtkDeferredPipeline to PNG.
 //
 //   vtkdeferred-render INPUT... -o OUT.png [--size WxH] [--color-by ARRAY]
-//       [--contour VALUE] [--volume] [--ssao] [--motion-blur]
+//       [--contour VALUE] [--volume] [--ssao] [--eye-dome-lighting] [--motion-blur]
 //       [--anti-aliasing] [--lights N] [--azimuth DEG] [--elevation DEG]
 //       [--turntable N] [--direct-colors] [--report] [--help]
 //
@@ -96,9 +96,9 @@ namespace
 {
 const char* const Usage =
   "usage: vtkdeferred-render INPUT... -o OUT.png [--size WxH] [--color-by ARRAY]\n"
-  "    [--contour VALUE] [--volume] [--ssao] [--motion-blur] [--anti-aliasing]\n"
-  "    [--lights N] [--azimuth DEG] [--elevation DEG] [--turntable N] [--direct-colors]\n"
-  "    [--report] [--help]\n"
+  "    [--contour VALUE] [--volume] [--ssao] [--eye-dome-lighting] [--motion-blur]\n"
+  "    [--anti-aliasing] [--lights N] [--azimuth DEG] [--elevation DEG] [--turntable N]\n"
+  "    [--direct-colors] [--report] [--help]\n"
   "Reads .vtp .vtu .vts .vti .vtk .stl .ply .obj .pdb .slc .dem.\n";
 
 // Where the run's one line goes: stderr, or, in the child process that
@@ -137,6 +137,7 @@ struct Options
   double ContourValue = 0.0;
   bool Volume = false;
   bool SSAO = false;
+  bool EyeDomeLighting = false;
   bool MotionBlur = false;
   bool AntiAliasing = false;
   int Lights = 0;
@@ -219,6 +220,10 @@ Options ParseOptions(int argc, char* argv[])
     else if (arg == "--ssao")
     {
       options.SSAO = true;
+    }
+    else if (arg == "--eye-dome-lighting")
+    {
+      options.EyeDomeLighting = true;
     }
     else if (arg == "--motion-blur")
     {
@@ -1255,6 +1260,7 @@ int Run(const Options& options)
 
   vtkNew<vtkDeferredPipeline> pipeline;
   pipeline->SetSSAO(ssao);
+  pipeline->SetEyeDomeLighting(options.EyeDomeLighting);
   pipeline->SetMotionBlur(options.MotionBlur);
   pipeline->SetAntiAliasing(options.AntiAliasing);
   renderer->SetPass(pipeline);

@@ -1,5 +1,6 @@
 set(classes
   vtkDeferredCompositedEffects
+  vtkDeferredEyeDomeLighting
   vtkDeferredFrameReport
   vtkDeferredLightingPass
   vtkDeferredMotionTracker
@@ -31,6 +32,7 @@ set(private_classes
 # Shaders are kept as .glsl files and turned into C strings at build time.
 set(shader_files
   glsl/vtkDeferredCopyFS.glsl
+  glsl/vtkDeferredEyeDomeLightingFS.glsl
   glsl/vtkDeferredLightingFS.glsl
   glsl/vtkGBufferCommon.glsl
   glsl/vtkGBufferDisplayFS.glsl

@@ -6,6 +6,7 @@
 #include "vtkDeferredFrameGraph.h"
 #include "vtkDeferredFrameReport.h"
 #include "vtkDeferredPassUtilities.h"
+#include "vtkDeferredEyeDomeLighting.h"
 #include "vtkDeferredSSAOPass.h"
 #include "vtkDeferredTemporalAntiAliasing.h"
 #include "vtkGBufferPass.h"
@@ -29,6 +30,7 @@ class vtkDeferredCompositedEffects::vtkInternals
 public:
   vtkNew<vtkGBufferPass> GBuffer;
   vtkNew<vtkDeferredSSAOPass> SSAO;
+  vtkNew<vtkDeferredEyeDomeLighting> EyeDomeLighting;
   vtkNew<vtkRadiusMotionBlurPass> Blur;
   vtkNew<vtkDeferredTemporalAntiAliasing> AntiAliasing;
   vtkNew<vtkDeferredFrameReport> Report;
@@ -65,6 +67,7 @@ public:
     }
     this->GBuffer->ReleaseGraphicsResources(w);
     this->SSAO->ReleaseGraphicsResources(w);
+    this->EyeDomeLighting->ReleaseGraphicsResources(w);
     this->Blur->ReleaseGraphicsResources(w);
     this->AntiAliasing->ReleaseGraphicsResources(w);
   }
@@ -140,6 +143,7 @@ vtkStandardNewMacro(vtkDeferredCompositedEffects);
 //------------------------------------------------------------------------------
 vtkDeferredCompositedEffects::vtkDeferredCompositedEffects()
   : SSAO(false)
+  , EyeDomeLighting(false)
   , MotionBlur(false)
   , AntiAliasing(false)
   , Internals(new vtkInternals)
@@ -166,6 +170,11 @@ vtkDeferredCompositedEffects::~vtkDeferredCompositedEffects()
 vtkDeferredSSAOPass* vtkDeferredCompositedEffects::GetSSAOPass()
 {
   return this->Internals->SSAO;
+}
+
+vtkDeferredEyeDomeLighting* vtkDeferredCompositedEffects::GetEyeDomeLightingPass()
+{
+  return this->Internals->EyeDomeLighting;
 }
 
 vtkRadiusMotionBlurPass* vtkDeferredCompositedEffects::GetMotionBlurPass()
@@ -271,6 +280,8 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
   frame.BindTarget = bindFrame;
   graph.Add(vtkDeferredEffectStages::SSAO(internals.SSAO, frame, this->SSAO ? "" : "switched off",
     true, [&]() { release(internals.SSAO.GetPointer()); }));
+  graph.Add(vtkDeferredEffectStages::EyeDomeLighting(
+    internals.EyeDomeLighting, frame, this->EyeDomeLighting ? "" : "switched off"));
   graph.Add(vtkDeferredEffectStages::AntiAliasing(
     internals.AntiAliasing, frame, this->AntiAliasing ? "" : "switched off", depth | velocity,
     [gbuffer]() { return gbuffer->GetNumberOfMovingDraws() > 0; },
@@ -419,6 +430,7 @@ void vtkDeferredCompositedEffects::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SSAO: " << this->SSAO << "\n";
+  os << indent << "EyeDomeLighting: " << this->EyeDomeLighting << "\n";
   os << indent << "MotionBlur: " << this->MotionBlur << "\n";
   os << indent << "AntiAliasing: " << this->AntiAliasing << "\n";
   os << indent << "AllocatedBytes: " << this->GetAllocatedBytes() << "\n";

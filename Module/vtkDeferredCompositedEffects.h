@@ -1,6 +1,7 @@
 /**
  * @class   vtkDeferredCompositedEffects
- * @brief   SSAO, anti-aliasing and motion blur on a composited frame (colour and depth only).
+ * @brief   SSAO, eye-dome lighting, anti-aliasing and motion blur on a composited frame
+ * (colour and depth only).
  *
  * In parallel rendering (ParaView's IceT, or any compositor that hands back
  * colour and depth) each process draws its piece of the data; the effects
@@ -9,7 +10,8 @@
  * runs them once, after: its delegate draws (and composites) the frame into
  * a colour and a depth texture, a G-buffer is made from that depth alone
  * (vtkGBufferPass::FillFromDepth(): view depth, normals of the depth's
- * surface, the camera's motion), then SSAO darkens the colour, temporal
+ * surface, the camera's motion), then SSAO and eye-dome lighting darken
+ * the colour, temporal
  * anti-aliasing resolves it and the blur smears it, and the result, with its
  * depth, goes to the target.
  *
@@ -33,6 +35,7 @@
 
 #include <memory> // for std::unique_ptr
 
+class vtkDeferredEyeDomeLighting;
 class vtkDeferredFrameReport;
 class vtkDeferredSSAOPass;
 class vtkDeferredTemporalAntiAliasing;
@@ -53,6 +56,16 @@ public:
   vtkSetMacro(SSAO, bool);
   vtkGetMacro(SSAO, bool);
   vtkBooleanMacro(SSAO, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Eye-dome lighting of the composited frame, from its depth (see
+   * vtkDeferredEyeDomeLighting). Default off.
+   */
+  vtkSetMacro(EyeDomeLighting, bool);
+  vtkGetMacro(EyeDomeLighting, bool);
+  vtkBooleanMacro(EyeDomeLighting, bool);
   ///@}
 
   ///@{
@@ -82,6 +95,7 @@ public:
    * The stages, for their settings (radius, intensity, shutter, ...).
    */
   vtkDeferredSSAOPass* GetSSAOPass();
+  vtkDeferredEyeDomeLighting* GetEyeDomeLightingPass();
   vtkRadiusMotionBlurPass* GetMotionBlurPass();
   vtkDeferredTemporalAntiAliasing* GetTemporalAntiAliasing();
   vtkGBufferPass* GetGBufferPass();
@@ -105,6 +119,7 @@ protected:
   ~vtkDeferredCompositedEffects() override;
 
   bool SSAO;
+  bool EyeDomeLighting;
   bool MotionBlur;
   bool AntiAliasing;
 

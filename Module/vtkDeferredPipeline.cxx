@@ -103,6 +103,7 @@ public:
   RendererState* Current = nullptr;
   vtkNew<vtkDeferredLightingPass> LightingPass;
   vtkNew<vtkDeferredSSAOPass> SSAOPass;
+  vtkNew<vtkDeferredEyeDomeLighting> EyeDomeLighting;
   vtkNew<vtkRadiusMotionBlurPass> BlurPass;
   vtkNew<vtkGBufferVolumeFront> VolumeFront;
   vtkNew<vtkDeferredPropCompositor> Compositor;
@@ -120,6 +121,7 @@ public:
     this->Graph.ReleaseGraphicsResources();
     this->LightingPass->ReleaseGraphicsResources(w);
     this->SSAOPass->ReleaseGraphicsResources(w);
+    this->EyeDomeLighting->ReleaseGraphicsResources(w);
     this->BlurPass->ReleaseGraphicsResources(w);
     this->VolumeFront->ReleaseGraphicsResources(w);
     this->Compositor->ReleaseGraphicsResources(w);
@@ -221,6 +223,7 @@ vtkStandardNewMacro(vtkDeferredPipeline);
 vtkDeferredPipeline::vtkDeferredPipeline()
   : Lighting(true)
   , SSAO(false)
+  , EyeDomeLighting(false)
   , MotionBlur(false)
   , AntiAliasing(false)
   , AutomaticAntiAliasing(true)
@@ -261,6 +264,11 @@ vtkDeferredLightingPass* vtkDeferredPipeline::GetLightingPass()
 vtkDeferredSSAOPass* vtkDeferredPipeline::GetSSAOPass()
 {
   return this->Internals->SSAOPass;
+}
+
+vtkDeferredEyeDomeLighting* vtkDeferredPipeline::GetEyeDomeLightingPass()
+{
+  return this->Internals->EyeDomeLighting;
 }
 
 vtkRadiusMotionBlurPass* vtkDeferredPipeline::GetMotionBlurPass()
@@ -363,8 +371,9 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   // Forward only when no effect needs a G-buffer either: drawing the held
   // props into it and again forward would make VTK rebuild their shaders
   // twice a frame (a change in the number of render passes on a prop).
-  const bool forwardCheaper = this->Lighting && !this->SSAO && !this->MotionBlur &&
-    !this->AntiAliasing && this->MaximumForwardLights > 0 && lights <= this->MaximumForwardLights;
+  const bool forwardCheaper = this->Lighting && !this->SSAO && !this->EyeDomeLighting &&
+    !this->MotionBlur && !this->AntiAliasing && this->MaximumForwardLights > 0 &&
+    lights <= this->MaximumForwardLights;
   const bool deferred = this->Lighting && !forwardCheaper;
   // A multisampled window's samples do not reach a deferred frame: its
   // edges are smoothed over frames instead (AutomaticAntiAliasing).
@@ -515,6 +524,10 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     graph.Add(std::move(forwardStage));
     graph.Add(std::move(ssaoStage)); // after the opaque frame: it darkens the colour
   }
+  // Eye-dome lighting darkens the lit frame, before the anti-aliasing (the
+  // jittered depth is smoothed with the colour) and the blur.
+  graph.Add(vtkDeferredEffectStages::EyeDomeLighting(
+    internals.EyeDomeLighting, frame, this->EyeDomeLighting ? "" : "disabled"));
   {
     std::string leftOut;
     if (automaticYields)
@@ -718,6 +731,7 @@ void vtkDeferredPipeline::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Lighting: " << this->Lighting << "\n";
   os << indent << "SSAO: " << this->SSAO << "\n";
+  os << indent << "EyeDomeLighting: " << this->EyeDomeLighting << "\n";
   os << indent << "MotionBlur: " << this->MotionBlur << "\n";
   os << indent << "AntiAliasing: " << this->AntiAliasing << "\n";
   os << indent << "AutomaticAntiAliasing: " << this->AutomaticAntiAliasing << "\n";

@@ -32,6 +32,8 @@
  * - volumes drawn by VTK's GPU ray caster get a front when SSAO or blur
  *   runs (vtkGBufferVolumeFront, GetVolumeFront()): SSAO's occluders and
  *   blur's depth and velocity include it;
+ * - eye-dome lighting (SetEyeDomeLighting()) reads DEPTH and darkens the
+ *   lit frame, after SSAO and before the anti-aliasing and the blur;
  * - temporal anti-aliasing (SetAntiAliasing()) reads DEPTH, and VELOCITY
  *   on frames with motion; it runs after the opaque frame, before the
  *   blur, translucent props, volumes and overlays;
@@ -39,7 +41,7 @@
  *   velocity stays allocated for 8 still frames (a change of channels
  *   makes the mappers rebuild their shaders), then is released;
  * - lighting is forward (VTK's own) when SetLighting(false), or when
- *   SSAO and motion blur are off and the renderer has at most
+ *   every effect is off and the renderer has at most
  *   GetMaximumForwardLights() lights on, where forward shading is cheaper
  *   and gives the same picture;
  * - a stage left out allocates nothing; translucent, volume and overlay
@@ -65,6 +67,7 @@
 // The stages and the report, so that their settings are at hand.
 #include "vtkDeferredFrameReport.h"          // for GetFrameReport()
 #include "vtkDeferredLightingPass.h"         // for GetLightingPass()
+#include "vtkDeferredEyeDomeLighting.h"      // for GetEyeDomeLightingPass()
 #include "vtkDeferredSSAOPass.h"             // for GetSSAOPass()
 #include "vtkDeferredTemporalAntiAliasing.h" // for GetTemporalAntiAliasing()
 #include "vtkGBufferPass.h"                  // for GetGBufferPass()
@@ -97,6 +100,19 @@ public:
   vtkSetMacro(SSAO, bool);
   vtkGetMacro(SSAO, bool);
   vtkBooleanMacro(SSAO, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Eye-dome lighting (default off): a depth cue from the G-buffer's view
+   * depth alone, for points, lines and surfaces alike
+   * (vtkDeferredEyeDomeLighting, GetEyeDomeLightingPass()). It darkens
+   * the lit frame (after SSAO, before anti-aliasing and motion blur) and
+   * reads DEPTH only.
+   */
+  vtkSetMacro(EyeDomeLighting, bool);
+  vtkGetMacro(EyeDomeLighting, bool);
+  vtkBooleanMacro(EyeDomeLighting, bool);
   ///@}
 
   ///@{
@@ -178,6 +194,7 @@ public:
   vtkGBufferPass* GetGBufferPass();
   vtkDeferredLightingPass* GetLightingPass();
   vtkDeferredSSAOPass* GetSSAOPass();
+  vtkDeferredEyeDomeLighting* GetEyeDomeLightingPass();
   vtkRadiusMotionBlurPass* GetMotionBlurPass();
   vtkGBufferVolumeFront* GetVolumeFront();
   ///@}
@@ -223,6 +240,7 @@ protected:
 
   bool Lighting;
   bool SSAO;
+  bool EyeDomeLighting;
   bool MotionBlur;
   bool AntiAliasing;
   bool AutomaticAntiAliasing;

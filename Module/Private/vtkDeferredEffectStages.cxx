@@ -1,5 +1,6 @@
 #include "vtkDeferredEffectStages.h"
 
+#include "vtkDeferredEyeDomeLighting.h"
 #include "vtkDeferredSSAOPass.h"
 #include "vtkDeferredTemporalAntiAliasing.h"
 #include "vtkGBufferChannels.h"
@@ -59,6 +60,32 @@ Stage vtkDeferredEffectStages::SSAO(vtkDeferredSSAOPass* ssao, const vtkDeferred
   };
   stage.Skip = std::move(skip);
   stage.Cost = Graph::CountsOf(ssao);
+  return stage;
+}
+
+//------------------------------------------------------------------------------
+Stage vtkDeferredEffectStages::EyeDomeLighting(
+  vtkDeferredEyeDomeLighting* edl, const vtkDeferredStageFrame& frame, const std::string& leftOut)
+{
+  Stage stage;
+  stage.Name = "Eye-dome lighting";
+  stage.Channels = vtkGBufferChannels::GetBit(vtkGBufferChannels::DEPTH);
+  stage.LeftOut = leftOut;
+  const std::function<std::string()> needsGBuffer = NeedsGBuffer(frame);
+  vtkGBufferPass* gbuffer = frame.GBuffer;
+  stage.LateLeftOut = [needsGBuffer, gbuffer]()
+  {
+    const std::string why = needsGBuffer();
+    return !why.empty() || gbuffer->GetNumberOfGBufferDraws() > 0
+      ? why
+      : std::string("nothing drawn into the G-buffer to shade");
+  };
+  stage.Execute = [edl, frame]()
+  {
+    Bind(frame);
+    return std::string(edl->Shade(frame.State, frame.GBuffer) ? "" : "the depth could not be read");
+  };
+  stage.Cost = Graph::CountsOf(edl);
   return stage;
 }
 

@@ -1,6 +1,6 @@
 // vtkDeferredEffectStages: the effects' stage records, written once (private).
 //
-// SSAO, anti-aliasing and motion blur run in both orchestrators: in
+// SSAO, eye-dome lighting, anti-aliasing and motion blur run in both orchestrators: in
 // vtkDeferredPipeline on the G-buffer it filled, and in
 // vtkDeferredCompositedEffects on a G-buffer filled from a composited
 // depth. Each function here gives an effect's stage for the frame graph
@@ -16,6 +16,7 @@
 #include <functional>
 #include <string>
 
+class vtkDeferredEyeDomeLighting;
 class vtkDeferredSSAOPass;
 class vtkDeferredTemporalAntiAliasing;
 class vtkGBufferPass;
@@ -41,6 +42,11 @@ namespace vtkDeferredEffectStages
 VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage SSAO(vtkDeferredSSAOPass* ssao,
   const vtkDeferredStageFrame& frame, const std::string& leftOut, bool overFrame,
   std::function<void()> skip);
+
+/// Eye-dome lighting: darkens the frame's colour from the G-buffer's view
+/// depth; left out late when the G-buffer holds nothing (no prop drawn).
+VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage EyeDomeLighting(
+  vtkDeferredEyeDomeLighting* edl, const vtkDeferredStageFrame& frame, const std::string& leftOut);
 
 /// Temporal anti-aliasing of the frame; `moving()` says whether velocity
 /// reprojects the history this frame.

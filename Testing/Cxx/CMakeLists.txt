@@ -23,6 +23,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestRealDataViewports.cxx
   TestRealDataCaffeine.cxx
   TestTemporalAntiAliasingImage.cxx
+  TestEyeDomeLightingImage.cxx
   TestGBufferVelocityActor.cxx,NO_VALID
   TestGBufferVelocityCamera.cxx,NO_VALID
   TestGBufferTracker.cxx,NO_VALID
@@ -69,6 +70,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestMotionBlurStillProps.cxx,NO_VALID
   TestPipelineLifecycle.cxx,NO_VALID
   TestEffectOptions.cxx,NO_VALID
+  TestEyeDomeLighting.cxx,NO_VALID
   )
 vtk_test_cxx_executable(vtkDeferredCxxTests tests RENDERING_FACTORY)
 target_link_libraries(vtkDeferredCxxTests PRIVATE vtkDeferredReference)

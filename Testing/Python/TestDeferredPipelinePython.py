@@ -66,6 +66,19 @@ check(report.GetStageRan(report.FindStage("Anti-aliasing")), "anti-aliasing ran"
 check(pipeline.GetTemporalAntiAliasing().GetConverged(), "16 still frames: converged")
 pipeline.SetAntiAliasing(False)
 
+# Eye-dome lighting: a stage of its own, from Python too.
+pipeline.SetEyeDomeLighting(True)
+pipeline.GetEyeDomeLightingPass().SetRadius(3.0)
+pipeline.GetEyeDomeLightingPass().SetStrength(10.0)
+window.Render()
+report = pipeline.GetFrameReport()
+check(report.GetStageRan(report.FindStage("Eye-dome lighting")), "eye-dome lighting ran")
+check(pipeline.GetEyeDomeLightingPass().GetRadius() == 3.0, "its radius is set")
+pipeline.SetEyeDomeLighting(False)
+window.Render()
+check(report.GetStageReason(report.FindStage("Eye-dome lighting")) == "disabled",
+      "off again: left out, and why")
+
 # Settings of the stages are reachable.
 pipeline.GetMotionBlurPass().SetMethod(pipeline.GetMotionBlurPass().COVERAGE)
 pipeline.GetSSAOPass().SetRadius(0.1)

@@ -1,6 +1,6 @@
 """The example programs run and write their pictures.
 
-Each C++ example (QuickStart, Turntable, ManyLights, DepthCues) and the
+Each C++ example (QuickStart, Turntable, ManyLights, DepthCues, PointsAndLines) and the
 Python quick start runs on the repository's data and writes a PNG of the
 expected size that is not blank (more than 100 distinct colours);
 SceneRegressionTest is its own ctest (it compares with a baseline).
@@ -68,5 +68,8 @@ run("ManyLights", [exe("vtkDeferredManyLights"), os.path.join(data, "bunny.ply")
     [os.path.join(work, "many_lights.png")], (400, 300))
 run("DepthCues", [exe("vtkDeferredDepthCues"), data, os.path.join(work, "depth_cues.png")],
     [os.path.join(work, "depth_cues.png")], (800, 600))
+run("PointsAndLines", [exe("vtkDeferredPointsAndLines"), data,
+                       os.path.join(work, "points_and_lines.png")],
+    [os.path.join(work, "points_and_lines.png")], (800, 600))
 print("%d failures" % len(failures))
 sys.exit(1 if failures else 0)

@@ -21,6 +21,8 @@ The README's sample frame report is what the command it names prints.
   python3 TestRenderCommand.py BINARY DATA_DIR WORK_DIR [--without-mni]
 """
 import os
+import re
+import shutil
 import subprocess
 import sys
 import zlib
@@ -201,8 +203,23 @@ lines = our_lines(stderr)
 check(code == 0 and len(image) > 0 and len(lines) == 1 and "--ssao" in lines[0],
       "--ssao on points alone: one line, exit 0 (got %d: %s)" % (code, lines))
 
-# Bad input.
+# Eye-dome lighting needs no surface: it runs on points, and darkens them
+# where they lie in front of each other.
+code, stdout, stderr = run(cloud, "-o", os.path.join(work, "edl.png"), "--size", "160x120",
+                           "--eye-dome-lighting", "--report")
+check(code == 0 and re.search(r"Eye-dome lighting +ran", stdout) is not None,
+      "--eye-dome-lighting on points: exit 0, the stage ran (got %d: %s)" %
+      (code, our_lines(stderr)))
 bunny = os.path.join(data, "bunny.ply")
+scan = os.path.join(work, "bunny_scan.ply")  # (render() writes beside its input)
+shutil.copyfile(bunny, scan)
+code, plain_image, _ = render(scan)
+code_edl, edl_image, _ = render(scan, "--eye-dome-lighting")
+darker = sum(1 for a, b in zip(plain_image, edl_image) if sum(b) < sum(a))
+check(code == 0 and code_edl == 0 and darker > 100,
+      "--eye-dome-lighting darkens the bunny's silhouettes and folds (%d pixels darker)" % darker)
+
+# Bad input.
 missing = os.path.join(work, "no_such_file.vtp")
 bad([missing, "-o", os.path.join(work, "x.png")], "no_such_file.vtp", "a missing file")
 bad([work, "-o", os.path.join(work, "x.png")], "directory", "a directory")

@@ -36,6 +36,19 @@
         <Documentation>Screen-space ambient occlusion from the G-buffer.</Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="EyeDomeLighting"
+          label="Eye-Dome Lighting"
+          command="SetEyeDomeLighting"
+          number_of_elements="1"
+          default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Eye-dome lighting after compositing: a depth cue from the
+          composited depth alone, for points, lines and surfaces; its
+          shading does not change with the clipping range.
+        </Documentation>
+      </IntVectorProperty>
+
       <DoubleVectorProperty name="SSAORadiusInfo"
           command="GetSSAORadius"
           information_only="1">
@@ -132,6 +145,7 @@
       <PropertyGroup label="Deferred Rendering">
         <Property name="DeferredLighting" />
         <Property name="SSAO" />
+        <Property name="EyeDomeLighting" />
         <Property name="SSAORadius" />
         <Property name="SSAOIntensity" />
         <Property name="MotionBlur" />

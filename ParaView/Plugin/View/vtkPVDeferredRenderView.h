@@ -48,13 +48,16 @@ public:
   ///@{
   /**
    * The switches (0/1): deferred lighting, per rank (default 1; 0 keeps
-   * VTK's forward lighting with the effects over it); SSAO, motion blur and
-   * temporal anti-aliasing, after compositing (default 0).
+   * VTK's forward lighting with the effects over it); SSAO, eye-dome
+   * lighting, motion blur and temporal anti-aliasing, after compositing
+   * (default 0).
    */
   void SetDeferredLighting(int on);
   int GetDeferredLighting();
   void SetSSAO(int on);
   int GetSSAO();
+  void SetEyeDomeLighting(int on);
+  int GetEyeDomeLighting();
   void SetMotionBlur(int on);
   int GetMotionBlur();
   void SetAntiAliasing(int on);

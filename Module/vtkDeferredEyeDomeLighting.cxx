@@ -1,0 +1,139 @@
+#include "vtkDeferredEyeDomeLighting.h"
+
+#include "vtkDeferredCompatibility.h" // GL loader
+#include "vtkDeferredPassUtilities.h"
+#include "vtkDeferredStageCost.h"
+#include "vtkGBufferPass.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkRenderState.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+
+#include "vtkDeferredEyeDomeLightingFS.h"
+
+class vtkDeferredEyeDomeLighting::vtkInternals
+{
+public:
+  std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+  vtkDeferredStageCost Cost; // of the last Shade()
+};
+
+vtkStandardNewMacro(vtkDeferredEyeDomeLighting);
+
+//------------------------------------------------------------------------------
+vtkDeferredEyeDomeLighting::vtkDeferredEyeDomeLighting()
+  : Strength(20.0)
+  , Radius(2.0)
+  , Internals(new vtkInternals)
+{
+}
+
+//------------------------------------------------------------------------------
+vtkDeferredEyeDomeLighting::~vtkDeferredEyeDomeLighting() = default;
+
+//------------------------------------------------------------------------------
+void vtkDeferredEyeDomeLighting::SetStrength(double value)
+{
+  vtkDeferredPassUtilities::SetFinite(this, "Strength", this->Strength, value, 0.0, 1e6);
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredEyeDomeLighting::SetRadius(double value)
+{
+  vtkDeferredPassUtilities::SetFinite(this, "Radius", this->Radius, value, 0.5, 64.0);
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredEyeDomeLighting::Shade(const vtkRenderState* s, vtkGBufferPass* gbuffer)
+{
+  vtkOpenGLClearErrorMacro();
+  vtkInternals& internals = *this->Internals;
+  internals.Cost.Clear();
+  vtkOpenGLRenderWindow* renWin =
+    vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
+  int viewport[4];
+  vtkDeferredPassUtilities::GetRenderViewport(s, viewport);
+  vtkTextureObject* viewDepth =
+    gbuffer ? gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH) : nullptr;
+  vtkTextureObject* depth = gbuffer ? gbuffer->GetDepthTexture() : nullptr;
+  if (!renWin || !viewDepth || !depth || gbuffer->GetWidth() != viewport[2] ||
+    gbuffer->GetHeight() != viewport[3] || viewport[2] < 1 || viewport[3] < 1)
+  {
+    return false;
+  }
+  vtkShaderProgram* program = vtkDeferredPassUtilities::ReadyQuad(
+    internals.Quad, renWin, internals.Quad ? "" : vtkDeferredEyeDomeLightingFS);
+  if (!program)
+  {
+    vtkErrorMacro("Could not build the eye-dome lighting shader.");
+    return false;
+  }
+  depth->Activate();
+  viewDepth->Activate();
+  program->SetUniformi("gbDepthTexture", depth->GetTextureUnit());
+  program->SetUniformi("gbViewDepthTexture", viewDepth->GetTextureUnit());
+  const float size[2] = { static_cast<float>(viewport[2]), static_cast<float>(viewport[3]) };
+  program->SetUniform2f("gbSize", size);
+  program->SetUniformf("radius", static_cast<float>(this->Radius));
+  program->SetUniformf("strength", static_cast<float>(this->Strength));
+  program->SetUniformf("depthOffset", 2e-6f);
+  {
+    // The frame's colour times the shade, where the frame shows the
+    // G-buffer's surface (its depth, a hair nearer, passes the test); the
+    // frame keeps its depth.
+    vtkOpenGLState* ostate = renWin->GetState();
+    vtkOpenGLState::ScopedglViewport savedViewport(ostate);
+    vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglDepthMask savedDepthMask(ostate);
+    vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(ostate);
+    vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
+    vtkOpenGLState::ScopedglBlendFuncSeparate savedBlendFunc(ostate);
+    ostate->vtkglViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    ostate->vtkglEnable(GL_DEPTH_TEST);
+    ostate->vtkglDepthFunc(GL_LEQUAL);
+    ostate->vtkglDepthMask(GL_FALSE);
+    ostate->vtkglEnable(GL_BLEND);
+    // colour x shade; alpha as black of coverage 1 - shade laid over it (a
+    // transparent background gets the silhouette's rim too)
+    ostate->vtkglBlendFuncSeparate(GL_ZERO, GL_SRC_COLOR, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    internals.Quad->Render();
+  }
+  viewDepth->Deactivate();
+  depth->Deactivate();
+  // One pass: the depths read, the target's colour and depth read (blend,
+  // test) and its colour written.
+  const double pixels = static_cast<double>(viewport[2]) * viewport[3];
+  internals.Cost.AddPass(pixels, { depth, viewDepth }, {},
+    vtkDeferredStageCost::DrawTargetBytes(true), vtkDeferredStageCost::DrawTargetBytes());
+  vtkOpenGLCheckErrorMacro("failed after vtkDeferredEyeDomeLighting::Shade");
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredEyeDomeLighting::GetStageCost(double cost[3]) const
+{
+  vtkDeferredStageCost::Get(this->Internals->Cost, cost);
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredEyeDomeLighting::ReleaseGraphicsResources(vtkWindow* w)
+{
+  if (this->Internals->Quad)
+  {
+    this->Internals->Quad->ReleaseGraphicsResources(w);
+    this->Internals->Quad.reset();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredEyeDomeLighting::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Strength: " << this->Strength << "\n";
+  os << indent << "Radius: " << this->Radius << "\n";
+}
