@@ -38,6 +38,7 @@ set(vtkdeferred_cli_components
   RenderingCore RenderingFreeType RenderingOpenGL2 RenderingVolumeOpenGL2 InteractionStyle)
 set(vtkdeferred_benchmark_components
   ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2 FiltersTexture
+  FiltersExtraction FiltersFlowPaths
   ${vtkdeferred_test_components})
 set(vtkdeferred_optional_components
   ${vtkdeferred_test_components} ${vtkdeferred_examples_components}

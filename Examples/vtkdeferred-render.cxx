@@ -1,8 +1,8 @@
 // vtkdeferred-render: render real data through vtkDeferredPipeline to PNG.
 //
 //   vtkdeferred-render INPUT... -o OUT.png [--size WxH] [--color-by ARRAY]
-//       [--contour VALUE] [--volume] [--ssao] [--eye-dome-lighting] [--motion-blur]
-//       [--anti-aliasing] [--lights N] [--azimuth DEG] [--elevation DEG]
+//       [--contour VALUE] [--volume] [--ssao] [--eye-dome-lighting] [--outlines]
+//       [--motion-blur] [--anti-aliasing] [--lights N] [--azimuth DEG] [--elevation DEG]
 //       [--turntable N] [--direct-colors] [--report] [--help]
 //
 // Reads .vtp .vtu .vts .vti .vtk (legacy, any dataset type), .stl .ply .obj
@@ -96,9 +96,9 @@ namespace
 {
 const char* const Usage =
   "usage: vtkdeferred-render INPUT... -o OUT.png [--size WxH] [--color-by ARRAY]\n"
-  "    [--contour VALUE] [--volume] [--ssao] [--eye-dome-lighting] [--motion-blur]\n"
-  "    [--anti-aliasing] [--lights N] [--azimuth DEG] [--elevation DEG] [--turntable N]\n"
-  "    [--direct-colors] [--report] [--help]\n"
+  "    [--contour VALUE] [--volume] [--ssao] [--eye-dome-lighting] [--outlines]\n"
+  "    [--motion-blur] [--anti-aliasing] [--lights N] [--azimuth DEG] [--elevation DEG]\n"
+  "    [--turntable N] [--direct-colors] [--report] [--help]\n"
   "Reads .vtp .vtu .vts .vti .vtk .stl .ply .obj .pdb .slc .dem.\n";
 
 // Where the run's one line goes: stderr, or, in the child process that
@@ -138,6 +138,7 @@ struct Options
   bool Volume = false;
   bool SSAO = false;
   bool EyeDomeLighting = false;
+  bool Outlines = false;
   bool MotionBlur = false;
   bool AntiAliasing = false;
   int Lights = 0;
@@ -224,6 +225,10 @@ Options ParseOptions(int argc, char* argv[])
     else if (arg == "--eye-dome-lighting")
     {
       options.EyeDomeLighting = true;
+    }
+    else if (arg == "--outlines")
+    {
+      options.Outlines = true;
     }
     else if (arg == "--motion-blur")
     {
@@ -1261,6 +1266,7 @@ int Run(const Options& options)
   vtkNew<vtkDeferredPipeline> pipeline;
   pipeline->SetSSAO(ssao);
   pipeline->SetEyeDomeLighting(options.EyeDomeLighting);
+  pipeline->SetOutlines(options.Outlines);
   pipeline->SetMotionBlur(options.MotionBlur);
   pipeline->SetAntiAliasing(options.AntiAliasing);
   renderer->SetPass(pipeline);

@@ -4,6 +4,7 @@ set(classes
   vtkDeferredFrameReport
   vtkDeferredLightingPass
   vtkDeferredMotionTracker
+  vtkDeferredOutlines
   vtkDeferredPipeline
   vtkDeferredSSAOPass
   vtkDeferredTemporalAntiAliasing
@@ -34,6 +35,7 @@ set(shader_files
   glsl/vtkDeferredCopyFS.glsl
   glsl/vtkDeferredEyeDomeLightingFS.glsl
   glsl/vtkDeferredLightingFS.glsl
+  glsl/vtkDeferredOutlinesFS.glsl
   glsl/vtkGBufferCommon.glsl
   glsl/vtkGBufferDisplayFS.glsl
   glsl/vtkGBufferForwardDepthFS.glsl

@@ -7,6 +7,7 @@
 #include "vtkDeferredFrameReport.h"
 #include "vtkDeferredPassUtilities.h"
 #include "vtkDeferredEyeDomeLighting.h"
+#include "vtkDeferredOutlines.h"
 #include "vtkDeferredSSAOPass.h"
 #include "vtkDeferredTemporalAntiAliasing.h"
 #include "vtkGBufferPass.h"
@@ -31,6 +32,7 @@ public:
   vtkNew<vtkGBufferPass> GBuffer;
   vtkNew<vtkDeferredSSAOPass> SSAO;
   vtkNew<vtkDeferredEyeDomeLighting> EyeDomeLighting;
+  vtkNew<vtkDeferredOutlines> Outlines;
   vtkNew<vtkRadiusMotionBlurPass> Blur;
   vtkNew<vtkDeferredTemporalAntiAliasing> AntiAliasing;
   vtkNew<vtkDeferredFrameReport> Report;
@@ -68,6 +70,7 @@ public:
     this->GBuffer->ReleaseGraphicsResources(w);
     this->SSAO->ReleaseGraphicsResources(w);
     this->EyeDomeLighting->ReleaseGraphicsResources(w);
+    this->Outlines->ReleaseGraphicsResources(w);
     this->Blur->ReleaseGraphicsResources(w);
     this->AntiAliasing->ReleaseGraphicsResources(w);
   }
@@ -144,6 +147,7 @@ vtkStandardNewMacro(vtkDeferredCompositedEffects);
 vtkDeferredCompositedEffects::vtkDeferredCompositedEffects()
   : SSAO(false)
   , EyeDomeLighting(false)
+  , Outlines(false)
   , MotionBlur(false)
   , AntiAliasing(false)
   , Internals(new vtkInternals)
@@ -175,6 +179,11 @@ vtkDeferredSSAOPass* vtkDeferredCompositedEffects::GetSSAOPass()
 vtkDeferredEyeDomeLighting* vtkDeferredCompositedEffects::GetEyeDomeLightingPass()
 {
   return this->Internals->EyeDomeLighting;
+}
+
+vtkDeferredOutlines* vtkDeferredCompositedEffects::GetOutlinesPass()
+{
+  return this->Internals->Outlines;
 }
 
 vtkRadiusMotionBlurPass* vtkDeferredCompositedEffects::GetMotionBlurPass()
@@ -282,6 +291,8 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
     true, [&]() { release(internals.SSAO.GetPointer()); }));
   graph.Add(vtkDeferredEffectStages::EyeDomeLighting(
     internals.EyeDomeLighting, frame, this->EyeDomeLighting ? "" : "switched off"));
+  graph.Add(vtkDeferredEffectStages::Outlines(
+    internals.Outlines, frame, this->Outlines ? "" : "switched off"));
   graph.Add(vtkDeferredEffectStages::AntiAliasing(
     internals.AntiAliasing, frame, this->AntiAliasing ? "" : "switched off", depth | velocity,
     [gbuffer]() { return gbuffer->GetNumberOfMovingDraws() > 0; },
@@ -431,6 +442,7 @@ void vtkDeferredCompositedEffects::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SSAO: " << this->SSAO << "\n";
   os << indent << "EyeDomeLighting: " << this->EyeDomeLighting << "\n";
+  os << indent << "Outlines: " << this->Outlines << "\n";
   os << indent << "MotionBlur: " << this->MotionBlur << "\n";
   os << indent << "AntiAliasing: " << this->AntiAliasing << "\n";
   os << indent << "AllocatedBytes: " << this->GetAllocatedBytes() << "\n";

@@ -11,7 +11,7 @@
  * a colour and a depth texture, a G-buffer is made from that depth alone
  * (vtkGBufferPass::FillFromDepth(): view depth, normals of the depth's
  * surface, the camera's motion), then SSAO and eye-dome lighting darken
- * the colour, temporal
+ * the colour, outlines are drawn over it, temporal
  * anti-aliasing resolves it and the blur smears it, and the result, with its
  * depth, goes to the target.
  *
@@ -37,6 +37,7 @@
 
 class vtkDeferredEyeDomeLighting;
 class vtkDeferredFrameReport;
+class vtkDeferredOutlines;
 class vtkDeferredSSAOPass;
 class vtkDeferredTemporalAntiAliasing;
 class vtkGBufferPass;
@@ -70,6 +71,16 @@ public:
 
   ///@{
   /**
+   * Outlines of the composited frame, from its depth and the normals made
+   * from it (see vtkDeferredOutlines). Default off.
+   */
+  vtkSetMacro(Outlines, bool);
+  vtkGetMacro(Outlines, bool);
+  vtkBooleanMacro(Outlines, bool);
+  ///@}
+
+  ///@{
+  /**
    * Motion blur of the camera's motion. Default off.
    */
   vtkSetMacro(MotionBlur, bool);
@@ -96,6 +107,7 @@ public:
    */
   vtkDeferredSSAOPass* GetSSAOPass();
   vtkDeferredEyeDomeLighting* GetEyeDomeLightingPass();
+  vtkDeferredOutlines* GetOutlinesPass();
   vtkRadiusMotionBlurPass* GetMotionBlurPass();
   vtkDeferredTemporalAntiAliasing* GetTemporalAntiAliasing();
   vtkGBufferPass* GetGBufferPass();
@@ -120,6 +132,7 @@ protected:
 
   bool SSAO;
   bool EyeDomeLighting;
+  bool Outlines;
   bool MotionBlur;
   bool AntiAliasing;
 

@@ -82,27 +82,11 @@ bool vtkDeferredEyeDomeLighting::Shade(const vtkRenderState* s, vtkGBufferPass* 
   program->SetUniformf("radius", static_cast<float>(this->Radius));
   program->SetUniformf("strength", static_cast<float>(this->Strength));
   program->SetUniformf("depthOffset", 2e-6f);
-  {
-    // The frame's colour times the shade, where the frame shows the
-    // G-buffer's surface (its depth, a hair nearer, passes the test); the
-    // frame keeps its depth.
-    vtkOpenGLState* ostate = renWin->GetState();
-    vtkOpenGLState::ScopedglViewport savedViewport(ostate);
-    vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglDepthMask savedDepthMask(ostate);
-    vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(ostate);
-    vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
-    vtkOpenGLState::ScopedglBlendFuncSeparate savedBlendFunc(ostate);
-    ostate->vtkglViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-    ostate->vtkglEnable(GL_DEPTH_TEST);
-    ostate->vtkglDepthFunc(GL_LEQUAL);
-    ostate->vtkglDepthMask(GL_FALSE);
-    ostate->vtkglEnable(GL_BLEND);
-    // colour x shade; alpha as black of coverage 1 - shade laid over it (a
-    // transparent background gets the silhouette's rim too)
-    ostate->vtkglBlendFuncSeparate(GL_ZERO, GL_SRC_COLOR, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    internals.Quad->Render();
-  }
+  // The frame's colour times the shade, where the frame shows the
+  // G-buffer's surface or background; alpha as black of coverage
+  // 1 - shade laid over it (a transparent background gets the rim too).
+  vtkDeferredPassUtilities::RenderOverFrame(renWin, viewport, internals.Quad.get(), GL_ZERO,
+    GL_SRC_COLOR, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   viewDepth->Deactivate();
   depth->Deactivate();
   // One pass: the depths read, the target's colour and depth read (blend,

@@ -104,6 +104,7 @@ public:
   vtkNew<vtkDeferredLightingPass> LightingPass;
   vtkNew<vtkDeferredSSAOPass> SSAOPass;
   vtkNew<vtkDeferredEyeDomeLighting> EyeDomeLighting;
+  vtkNew<vtkDeferredOutlines> Outlines;
   vtkNew<vtkRadiusMotionBlurPass> BlurPass;
   vtkNew<vtkGBufferVolumeFront> VolumeFront;
   vtkNew<vtkDeferredPropCompositor> Compositor;
@@ -122,6 +123,7 @@ public:
     this->LightingPass->ReleaseGraphicsResources(w);
     this->SSAOPass->ReleaseGraphicsResources(w);
     this->EyeDomeLighting->ReleaseGraphicsResources(w);
+    this->Outlines->ReleaseGraphicsResources(w);
     this->BlurPass->ReleaseGraphicsResources(w);
     this->VolumeFront->ReleaseGraphicsResources(w);
     this->Compositor->ReleaseGraphicsResources(w);
@@ -224,6 +226,7 @@ vtkDeferredPipeline::vtkDeferredPipeline()
   : Lighting(true)
   , SSAO(false)
   , EyeDomeLighting(false)
+  , Outlines(false)
   , MotionBlur(false)
   , AntiAliasing(false)
   , AutomaticAntiAliasing(true)
@@ -269,6 +272,11 @@ vtkDeferredSSAOPass* vtkDeferredPipeline::GetSSAOPass()
 vtkDeferredEyeDomeLighting* vtkDeferredPipeline::GetEyeDomeLightingPass()
 {
   return this->Internals->EyeDomeLighting;
+}
+
+vtkDeferredOutlines* vtkDeferredPipeline::GetOutlinesPass()
+{
+  return this->Internals->Outlines;
 }
 
 vtkRadiusMotionBlurPass* vtkDeferredPipeline::GetMotionBlurPass()
@@ -372,6 +380,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   // props into it and again forward would make VTK rebuild their shaders
   // twice a frame (a change in the number of render passes on a prop).
   const bool forwardCheaper = this->Lighting && !this->SSAO && !this->EyeDomeLighting &&
+    !this->Outlines &&
     !this->MotionBlur && !this->AntiAliasing && this->MaximumForwardLights > 0 &&
     lights <= this->MaximumForwardLights;
   const bool deferred = this->Lighting && !forwardCheaper;
@@ -528,6 +537,8 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   // jittered depth is smoothed with the colour) and the blur.
   graph.Add(vtkDeferredEffectStages::EyeDomeLighting(
     internals.EyeDomeLighting, frame, this->EyeDomeLighting ? "" : "disabled"));
+  graph.Add(vtkDeferredEffectStages::Outlines(
+    internals.Outlines, frame, this->Outlines ? "" : "disabled"));
   {
     std::string leftOut;
     if (automaticYields)
@@ -732,6 +743,7 @@ void vtkDeferredPipeline::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Lighting: " << this->Lighting << "\n";
   os << indent << "SSAO: " << this->SSAO << "\n";
   os << indent << "EyeDomeLighting: " << this->EyeDomeLighting << "\n";
+  os << indent << "Outlines: " << this->Outlines << "\n";
   os << indent << "MotionBlur: " << this->MotionBlur << "\n";
   os << indent << "AntiAliasing: " << this->AntiAliasing << "\n";
   os << indent << "AutomaticAntiAliasing: " << this->AutomaticAntiAliasing << "\n";

@@ -34,6 +34,7 @@
  *   blur's depth and velocity include it;
  * - eye-dome lighting (SetEyeDomeLighting()) reads DEPTH and darkens the
  *   lit frame, after SSAO and before the anti-aliasing and the blur;
+ *   outlines (SetOutlines()) read DEPTH and NORMAL and draw after it;
  * - temporal anti-aliasing (SetAntiAliasing()) reads DEPTH, and VELOCITY
  *   on frames with motion; it runs after the opaque frame, before the
  *   blur, translucent props, volumes and overlays;
@@ -68,6 +69,7 @@
 #include "vtkDeferredFrameReport.h"          // for GetFrameReport()
 #include "vtkDeferredLightingPass.h"         // for GetLightingPass()
 #include "vtkDeferredEyeDomeLighting.h"      // for GetEyeDomeLightingPass()
+#include "vtkDeferredOutlines.h"             // for GetOutlinesPass()
 #include "vtkDeferredSSAOPass.h"             // for GetSSAOPass()
 #include "vtkDeferredTemporalAntiAliasing.h" // for GetTemporalAntiAliasing()
 #include "vtkGBufferPass.h"                  // for GetGBufferPass()
@@ -113,6 +115,18 @@ public:
   vtkSetMacro(EyeDomeLighting, bool);
   vtkGetMacro(EyeDomeLighting, bool);
   vtkBooleanMacro(EyeDomeLighting, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Outlines (default off): silhouette and crease lines from the G-buffer's
+   * depth and normals (vtkDeferredOutlines, GetOutlinesPass(): width in
+   * pixels, colour, depth threshold, crease angle), drawn over the lit
+   * frame after eye-dome lighting and before the anti-aliasing.
+   */
+  vtkSetMacro(Outlines, bool);
+  vtkGetMacro(Outlines, bool);
+  vtkBooleanMacro(Outlines, bool);
   ///@}
 
   ///@{
@@ -195,6 +209,7 @@ public:
   vtkDeferredLightingPass* GetLightingPass();
   vtkDeferredSSAOPass* GetSSAOPass();
   vtkDeferredEyeDomeLighting* GetEyeDomeLightingPass();
+  vtkDeferredOutlines* GetOutlinesPass();
   vtkRadiusMotionBlurPass* GetMotionBlurPass();
   vtkGBufferVolumeFront* GetVolumeFront();
   ///@}
@@ -241,6 +256,7 @@ protected:
   bool Lighting;
   bool SSAO;
   bool EyeDomeLighting;
+  bool Outlines;
   bool MotionBlur;
   bool AntiAliasing;
   bool AutomaticAntiAliasing;

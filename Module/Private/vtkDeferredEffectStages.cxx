@@ -1,6 +1,7 @@
 #include "vtkDeferredEffectStages.h"
 
 #include "vtkDeferredEyeDomeLighting.h"
+#include "vtkDeferredOutlines.h"
 #include "vtkDeferredSSAOPass.h"
 #include "vtkDeferredTemporalAntiAliasing.h"
 #include "vtkGBufferChannels.h"
@@ -16,6 +17,19 @@ std::function<std::string()> NeedsGBuffer(const vtkDeferredStageFrame& frame)
 {
   const bool* have = frame.HaveGBuffer;
   return [have]() { return std::string(have && *have ? "" : "no G-buffer this frame"); };
+}
+
+// As NeedsGBuffer, and `empty` when nothing was drawn into it.
+std::function<std::string()> NeedsDrawnGBuffer(
+  const vtkDeferredStageFrame& frame, const std::string& empty)
+{
+  const std::function<std::string()> needsGBuffer = NeedsGBuffer(frame);
+  vtkGBufferPass* gbuffer = frame.GBuffer;
+  return [needsGBuffer, gbuffer, empty]()
+  {
+    const std::string why = needsGBuffer();
+    return !why.empty() || gbuffer->GetNumberOfGBufferDraws() > 0 ? why : empty;
+  };
 }
 
 void Bind(const vtkDeferredStageFrame& frame)
@@ -71,21 +85,33 @@ Stage vtkDeferredEffectStages::EyeDomeLighting(
   stage.Name = "Eye-dome lighting";
   stage.Channels = vtkGBufferChannels::GetBit(vtkGBufferChannels::DEPTH);
   stage.LeftOut = leftOut;
-  const std::function<std::string()> needsGBuffer = NeedsGBuffer(frame);
-  vtkGBufferPass* gbuffer = frame.GBuffer;
-  stage.LateLeftOut = [needsGBuffer, gbuffer]()
-  {
-    const std::string why = needsGBuffer();
-    return !why.empty() || gbuffer->GetNumberOfGBufferDraws() > 0
-      ? why
-      : std::string("nothing drawn into the G-buffer to shade");
-  };
+  stage.LateLeftOut = NeedsDrawnGBuffer(frame, "nothing drawn into the G-buffer to shade");
   stage.Execute = [edl, frame]()
   {
     Bind(frame);
     return std::string(edl->Shade(frame.State, frame.GBuffer) ? "" : "the depth could not be read");
   };
   stage.Cost = Graph::CountsOf(edl);
+  return stage;
+}
+
+//------------------------------------------------------------------------------
+Stage vtkDeferredEffectStages::Outlines(
+  vtkDeferredOutlines* outlines, const vtkDeferredStageFrame& frame, const std::string& leftOut)
+{
+  Stage stage;
+  stage.Name = "Outlines";
+  stage.Channels = vtkGBufferChannels::GetBit(vtkGBufferChannels::DEPTH) |
+    vtkGBufferChannels::GetBit(vtkGBufferChannels::NORMAL);
+  stage.LeftOut = leftOut;
+  stage.LateLeftOut = NeedsDrawnGBuffer(frame, "nothing drawn into the G-buffer to outline");
+  stage.Execute = [outlines, frame]()
+  {
+    Bind(frame);
+    return std::string(
+      outlines->Draw(frame.State, frame.GBuffer) ? "" : "the depth and normals could not be read");
+  };
+  stage.Cost = Graph::CountsOf(outlines);
   return stage;
 }
 

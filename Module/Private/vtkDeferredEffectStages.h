@@ -1,6 +1,6 @@
 // vtkDeferredEffectStages: the effects' stage records, written once (private).
 //
-// SSAO, eye-dome lighting, anti-aliasing and motion blur run in both orchestrators: in
+// SSAO, eye-dome lighting, outlines, anti-aliasing and motion blur run in both orchestrators: in
 // vtkDeferredPipeline on the G-buffer it filled, and in
 // vtkDeferredCompositedEffects on a G-buffer filled from a composited
 // depth. Each function here gives an effect's stage for the frame graph
@@ -17,6 +17,7 @@
 #include <string>
 
 class vtkDeferredEyeDomeLighting;
+class vtkDeferredOutlines;
 class vtkDeferredSSAOPass;
 class vtkDeferredTemporalAntiAliasing;
 class vtkGBufferPass;
@@ -47,6 +48,11 @@ VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage SSAO(vtkDeferredSSAO
 /// depth; left out late when the G-buffer holds nothing (no prop drawn).
 VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage EyeDomeLighting(
   vtkDeferredEyeDomeLighting* edl, const vtkDeferredStageFrame& frame, const std::string& leftOut);
+
+/// Outlines: silhouette and crease lines drawn over the frame's colour from
+/// the G-buffer's depth and normals; left out late as eye-dome lighting.
+VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage Outlines(
+  vtkDeferredOutlines* outlines, const vtkDeferredStageFrame& frame, const std::string& leftOut);
 
 /// Temporal anti-aliasing of the frame; `moving()` says whether velocity
 /// reprojects the history this frame.

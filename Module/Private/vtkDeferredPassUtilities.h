@@ -253,6 +253,31 @@ inline void RenderWithDepth(
   quad->Render();
 }
 
+/// Draw a full-screen quad over the frame in `viewport` where the frame
+/// shows the G-buffer's surface or its background: depth test LEQUAL
+/// against the frame's depth (the fragment shader writes the G-buffer's
+/// depth moved a hair toward the camera), depth writes off, blending with
+/// the given factors (colour, then alpha). The previous state is restored.
+inline void RenderOverFrame(vtkOpenGLRenderWindow* renWin, const int viewport[4],
+  vtkOpenGLQuadHelper* quad, unsigned int srcColor, unsigned int dstColor, unsigned int srcAlpha,
+  unsigned int dstAlpha)
+{
+  vtkOpenGLState* ostate = renWin->GetState();
+  vtkOpenGLState::ScopedglViewport savedViewport(ostate);
+  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglDepthMask savedDepthMask(ostate);
+  vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(ostate);
+  vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglBlendFuncSeparate savedBlendFunc(ostate);
+  ostate->vtkglViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_LEQUAL);
+  ostate->vtkglDepthMask(GL_FALSE);
+  ostate->vtkglEnable(GL_BLEND);
+  ostate->vtkglBlendFuncSeparate(srcColor, dstColor, srcAlpha, dstAlpha);
+  quad->Render();
+}
+
 /// Set the viewport and scissor to a pass's pixel rectangle and clear it as
 /// the renderer would (background, or depth only for a layered renderer).
 inline void BeginViewport(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, const int viewport[4])

@@ -75,14 +75,14 @@ endforeach ()
 
 add_test(NAME vtkDeferredParaView.ComparePartitions
   COMMAND ${compare_partitions} "${partitions_dir}"
-    --check lighting ssao edl antialiasing motionblur all --markdown "${partitions_dir}/partitions.md")
+    --check lighting ssao edl outlines antialiasing motionblur all --markdown "${partitions_dir}/partitions.md")
 set_tests_properties(vtkDeferredParaView.ComparePartitions PROPERTIES
   FIXTURES_REQUIRED "vtkDeferredParaViewPartitions-np1;vtkDeferredParaViewPartitions-np2;vtkDeferredParaViewPartitions-np4"
   TIMEOUT 60)
 
 add_test(NAME vtkDeferredParaView.CompareBaselines
   COMMAND ${compare_partitions} "${partitions_dir}"
-    --against "${CMAKE_CURRENT_SOURCE_DIR}/Baseline" --check lighting ssao edl antialiasing motionblur)
+    --against "${CMAKE_CURRENT_SOURCE_DIR}/Baseline" --check lighting ssao edl outlines antialiasing motionblur)
 set_tests_properties(vtkDeferredParaView.CompareBaselines PROPERTIES
   FIXTURES_REQUIRED "vtkDeferredParaViewPartitions-np1"
   TIMEOUT 60)

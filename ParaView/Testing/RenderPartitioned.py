@@ -61,6 +61,7 @@ configs = [
     ("lighting", "DeferredRenderView", {}, 1, 0.0),
     ("ssao", "DeferredRenderView", {"SSAO": 1}, 1, 0.0),
     ("edl", "DeferredRenderView", {"EyeDomeLighting": 1}, 1, 0.0),
+    ("outlines", "DeferredRenderView", {"Outlines": 1}, 1, 0.0),
     ("motionblur", "DeferredRenderView", {"MotionBlur": 1}, 2, 4.0),
     ("antialiasing", "DeferredRenderView", {"AntiAliasing": 1}, 16, 0.0),
     ("all", "DeferredRenderView", {"SSAO": 1, "MotionBlur": 1, "AntiAliasing": 1}, 3, 2.0),

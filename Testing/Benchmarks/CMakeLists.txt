@@ -34,6 +34,18 @@ vtk_module_autoinit(TARGETS ReportSSAO
   MODULES vtkDeferred::RenderingDeferred VTK::RenderingContextOpenGL2 VTK::RenderingFreeType
           VTK::RenderingOpenGL2)
 
+add_executable(ReportEyeDomeLighting ReportEyeDomeLighting.cxx)
+target_compile_definitions(ReportEyeDomeLighting PRIVATE
+  VTKDEFERRED_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data")
+target_link_libraries(ReportEyeDomeLighting PRIVATE
+  vtkDeferred::RenderingDeferred
+  VTK::CommonDataModel VTK::FiltersCore VTK::FiltersExtraction VTK::FiltersFlowPaths
+  VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersSources VTK::ImagingCore VTK::IOImage
+  VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::RenderingCore VTK::RenderingFreeType
+  VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS ReportEyeDomeLighting
+  MODULES vtkDeferred::RenderingDeferred VTK::RenderingFreeType VTK::RenderingOpenGL2)
+
 add_executable(ReportMotionBlur ReportMotionBlur.cxx)
 target_include_directories(ReportMotionBlur PRIVATE "${CMAKE_SOURCE_DIR}/Examples")
 target_link_libraries(ReportMotionBlur PRIVATE

@@ -24,6 +24,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestRealDataCaffeine.cxx
   TestTemporalAntiAliasingImage.cxx
   TestEyeDomeLightingImage.cxx
+  TestOutlinesImage.cxx
   TestGBufferVelocityActor.cxx,NO_VALID
   TestGBufferVelocityCamera.cxx,NO_VALID
   TestGBufferTracker.cxx,NO_VALID
@@ -71,6 +72,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestPipelineLifecycle.cxx,NO_VALID
   TestEffectOptions.cxx,NO_VALID
   TestEyeDomeLighting.cxx,NO_VALID
+  TestOutlines.cxx,NO_VALID
   )
 vtk_test_cxx_executable(vtkDeferredCxxTests tests RENDERING_FACTORY)
 target_link_libraries(vtkDeferredCxxTests PRIVATE vtkDeferredReference)

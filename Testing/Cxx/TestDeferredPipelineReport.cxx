@@ -66,7 +66,7 @@ int TestDeferredPipelineReport(int, char*[])
     window->Render();
     vtkDeferredFrameReport* report = pipeline->GetFrameReport();
     report->Print(std::cout);
-    check(report->GetNumberOfStages() == 13, "thirteen stages reported");
+    check(report->GetNumberOfStages() == 14, "fourteen stages reported");
     check(Reason(pipeline, "Anti-aliasing") == "disabled (the window is single-sampled)",
       "anti-aliasing off: left out, and why");
     check(Reason(pipeline, "Subframes") == "one subframe a frame", "one subframe: no accumulation");

@@ -78,6 +78,12 @@ pipeline.SetEyeDomeLighting(False)
 window.Render()
 check(report.GetStageReason(report.FindStage("Eye-dome lighting")) == "disabled",
       "off again: left out, and why")
+pipeline.SetOutlines(True)
+pipeline.GetOutlinesPass().SetWidth(2)
+pipeline.GetOutlinesPass().SetColor(0.1, 0.1, 0.1)
+window.Render()
+check(report.GetStageRan(report.FindStage("Outlines")), "outlines ran")
+pipeline.SetOutlines(False)
 
 # Settings of the stages are reachable.
 pipeline.GetMotionBlurPass().SetMethod(pipeline.GetMotionBlurPass().COVERAGE)

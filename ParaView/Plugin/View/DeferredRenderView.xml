@@ -49,6 +49,18 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="Outlines"
+          label="Outlines"
+          command="SetOutlines"
+          number_of_elements="1"
+          default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Silhouette and crease lines after compositing, from the composited
+          depth and the normals made from it; one pixel wide at any rank count.
+        </Documentation>
+      </IntVectorProperty>
+
       <DoubleVectorProperty name="SSAORadiusInfo"
           command="GetSSAORadius"
           information_only="1">
@@ -146,6 +158,7 @@
         <Property name="DeferredLighting" />
         <Property name="SSAO" />
         <Property name="EyeDomeLighting" />
+        <Property name="Outlines" />
         <Property name="SSAORadius" />
         <Property name="SSAOIntensity" />
         <Property name="MotionBlur" />

@@ -184,12 +184,13 @@ void vtkPVDeferredRenderView::UpdateEffects()
   // camera alike, its resolve reads neighbours). With neither on, no image-processing pass: the
   // view composites as a plain render view does.
   const bool wanted = this->Effects->GetSSAO() || this->Effects->GetEyeDomeLighting() ||
-    this->Effects->GetMotionBlur() || this->Effects->GetAntiAliasing();
+    this->Effects->GetOutlines() || this->Effects->GetMotionBlur() ||
+    this->Effects->GetAntiAliasing();
   if (wanted && this->OrderedCompositing && !this->WarnedOrderedCompositing)
   {
-    vtkWarningMacro("SSAO, eye-dome lighting, anti-aliasing and motion blur are left out while "
-                    "ParaView composites in order (volumes or translucent geometry on several "
-                    "ranks): IceT gives no depth then.");
+    vtkWarningMacro("SSAO, eye-dome lighting, outlines, anti-aliasing and motion blur are left "
+                    "out while ParaView composites in order (volumes or translucent geometry "
+                    "on several ranks): IceT gives no depth then.");
     this->WarnedOrderedCompositing = true;
   }
   this->WarnedOrderedCompositing = this->WarnedOrderedCompositing && this->OrderedCompositing;
@@ -247,6 +248,7 @@ vtkPVDeferredRenderViewSwitch(DeferredLighting, Lighting);
 
 vtkPVDeferredRenderViewEffect(SSAO);
 vtkPVDeferredRenderViewEffect(EyeDomeLighting);
+vtkPVDeferredRenderViewEffect(Outlines);
 vtkPVDeferredRenderViewEffect(MotionBlur);
 vtkPVDeferredRenderViewEffect(AntiAliasing);
 #undef vtkPVDeferredRenderViewEffect

@@ -49,7 +49,7 @@ public:
   /**
    * The switches (0/1): deferred lighting, per rank (default 1; 0 keeps
    * VTK's forward lighting with the effects over it); SSAO, eye-dome
-   * lighting, motion blur and temporal anti-aliasing, after compositing
+   * lighting, outlines, motion blur and temporal anti-aliasing, after compositing
    * (default 0).
    */
   void SetDeferredLighting(int on);
@@ -58,6 +58,8 @@ public:
   int GetSSAO();
   void SetEyeDomeLighting(int on);
   int GetEyeDomeLighting();
+  void SetOutlines(int on);
+  int GetOutlines();
   void SetMotionBlur(int on);
   int GetMotionBlur();
   void SetAntiAliasing(int on);

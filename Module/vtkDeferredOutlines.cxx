@@ -1,0 +1,150 @@
+#include "vtkDeferredOutlines.h"
+
+#include "vtkCamera.h"
+#include "vtkDeferredCompatibility.h" // GL loader
+#include "vtkDeferredPassUtilities.h"
+#include "vtkDeferredStageCost.h"
+#include "vtkGBufferPass.h"
+#include "vtkMath.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkRenderState.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+
+#include "vtkDeferredOutlinesFS.h"
+#include "vtkGBufferCommon.h"
+
+#include <cmath>
+
+class vtkDeferredOutlines::vtkInternals
+{
+public:
+  std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+  vtkDeferredStageCost Cost; // of the last Draw()
+};
+
+vtkStandardNewMacro(vtkDeferredOutlines);
+
+//------------------------------------------------------------------------------
+vtkDeferredOutlines::vtkDeferredOutlines()
+  : Width(1)
+  , Color{ 0.0, 0.0, 0.0 }
+  , DepthThreshold(0.02)
+  , CreaseAngle(40.0)
+  , Internals(new vtkInternals)
+{
+}
+
+//------------------------------------------------------------------------------
+vtkDeferredOutlines::~vtkDeferredOutlines() = default;
+
+//------------------------------------------------------------------------------
+void vtkDeferredOutlines::SetDepthThreshold(double value)
+{
+  vtkDeferredPassUtilities::SetFinite(this, "DepthThreshold", this->DepthThreshold, value, 1e-6, 100.0);
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredOutlines::SetCreaseAngle(double value)
+{
+  vtkDeferredPassUtilities::SetFinite(this, "CreaseAngle", this->CreaseAngle, value, 0.0, 180.0);
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredOutlines::Draw(const vtkRenderState* s, vtkGBufferPass* gbuffer)
+{
+  vtkOpenGLClearErrorMacro();
+  vtkInternals& internals = *this->Internals;
+  internals.Cost.Clear();
+  vtkRenderer* ren = s->GetRenderer();
+  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  int viewport[4];
+  vtkDeferredPassUtilities::GetRenderViewport(s, viewport);
+  vtkTextureObject* viewDepth =
+    gbuffer ? gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH) : nullptr;
+  vtkTextureObject* normals = gbuffer ? gbuffer->GetChannelTexture(vtkGBufferPass::NORMAL) : nullptr;
+  vtkTextureObject* depth = gbuffer ? gbuffer->GetDepthTexture() : nullptr;
+  if (!renWin || !viewDepth || !normals || !depth || gbuffer->GetWidth() != viewport[2] ||
+    gbuffer->GetHeight() != viewport[3] || viewport[2] < 1 || viewport[3] < 1)
+  {
+    return false;
+  }
+  std::string fs; // the source is needed only to build the program
+  if (!internals.Quad)
+  {
+    fs = vtkDeferredOutlinesFS;
+    vtkShaderProgram::Substitute(fs, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
+  }
+  vtkShaderProgram* program = vtkDeferredPassUtilities::ReadyQuad(internals.Quad, renWin, fs);
+  if (!program)
+  {
+    vtkErrorMacro("Could not build the outline shader.");
+    return false;
+  }
+  for (vtkTextureObject* texture : { depth, viewDepth, normals })
+  {
+    texture->Activate();
+  }
+  program->SetUniformi("gbDepthTexture", depth->GetTextureUnit());
+  program->SetUniformi("gbViewDepthTexture", viewDepth->GetTextureUnit());
+  program->SetUniformi("gbNormalTexture", normals->GetTextureUnit());
+  const float size[2] = { static_cast<float>(viewport[2]), static_cast<float>(viewport[3]) };
+  program->SetUniform2f("gbSize", size);
+  program->SetUniformi("width", this->Width);
+  program->SetUniformf("depthThreshold", static_cast<float>(this->DepthThreshold));
+  program->SetUniformf("creaseCosine",
+    this->CreaseAngle >= 180.0 ? -2.f
+                               : static_cast<float>(std::cos(vtkMath::RadiansFromDegrees(this->CreaseAngle))));
+  program->SetUniformi("parallelProjection", ren->GetActiveCamera()->GetParallelProjection());
+  const float color[3] = { static_cast<float>(this->Color[0]), static_cast<float>(this->Color[1]),
+    static_cast<float>(this->Color[2]) };
+  program->SetUniform3f("lineColor", color);
+  program->SetUniformf("depthOffset", 2e-6f);
+  // The lines replace the frame's colour (opaque), where it shows the
+  // G-buffer's surface.
+  vtkDeferredPassUtilities::RenderOverFrame(
+    renWin, viewport, internals.Quad.get(), GL_ONE, GL_ZERO, GL_ONE, GL_ZERO);
+  for (vtkTextureObject* texture : { depth, viewDepth, normals })
+  {
+    texture->Deactivate();
+  }
+  // One pass: depth, view depth and normals read (the neighbourhood's
+  // fetches hit the same texels), the target's depth read and colour written.
+  const double pixels = static_cast<double>(viewport[2]) * viewport[3];
+  internals.Cost.AddPass(pixels, { depth, viewDepth, normals }, {},
+    vtkDeferredStageCost::DrawTargetBytes(true) - vtkDeferredStageCost::DrawTargetBytes(),
+    vtkDeferredStageCost::DrawTargetBytes());
+  vtkOpenGLCheckErrorMacro("failed after vtkDeferredOutlines::Draw");
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredOutlines::GetStageCost(double cost[3]) const
+{
+  vtkDeferredStageCost::Get(this->Internals->Cost, cost);
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredOutlines::ReleaseGraphicsResources(vtkWindow* w)
+{
+  if (this->Internals->Quad)
+  {
+    this->Internals->Quad->ReleaseGraphicsResources(w);
+    this->Internals->Quad.reset();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredOutlines::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Width: " << this->Width << "\n";
+  os << indent << "Color: " << this->Color[0] << " " << this->Color[1] << " " << this->Color[2]
+     << "\n";
+  os << indent << "DepthThreshold: " << this->DepthThreshold << "\n";
+  os << indent << "CreaseAngle: " << this->CreaseAngle << "\n";
+}

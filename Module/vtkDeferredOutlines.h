@@ -1,0 +1,119 @@
+/**
+ * @class   vtkDeferredOutlines
+ * @brief   Silhouette and crease lines from the G-buffer's depth and normals.
+ *
+ * A pixel of the G-buffer is on a line when it lies on the near side of a
+ * depth discontinuity or of a crease. Depth: the second difference of the
+ * inverse view depth (of the view depth in parallel projection) across the
+ * pixel, along x or y, relative to the pixel's own, exceeds DepthThreshold;
+ * it is zero on any plane, however slanted, so only steps and silhouettes
+ * (the background counts as infinitely far) draw lines, on the nearer
+ * surface. Crease: a neighbour's normal turns by more than CreaseAngle, and
+ * the pixel is the nearer of the two. Lines are drawn Width pixels wide in
+ * Color, over the lit frame (after SSAO and eye-dome lighting, before the
+ * anti-aliasing, whose history then steadies them on still frames), only
+ * where the frame shows the G-buffer's surface; overlays are drawn after.
+ *
+ * A stage of vtkDeferredPipeline (SetOutlines()) and of
+ * vtkDeferredCompositedEffects. It reads DEPTH and NORMAL and holds no
+ * texture: only its shader.
+ */
+
+#ifndef vtkDeferredOutlines_h
+#define vtkDeferredOutlines_h
+
+#include "vtkObject.h"
+#include "vtkRenderingDeferredModule.h" // for export macro
+
+#include <memory> // for std::unique_ptr
+
+class vtkGBufferPass;
+class vtkRenderState;
+class vtkWindow;
+
+class VTKRENDERINGDEFERRED_EXPORT vtkDeferredOutlines : public vtkObject
+{
+public:
+  static vtkDeferredOutlines* New();
+  vtkTypeMacro(vtkDeferredOutlines, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Line width in pixels, 1 to 8. Default 1.
+   */
+  vtkSetClampMacro(Width, int, 1, 8);
+  vtkGetMacro(Width, int);
+  ///@}
+
+  ///@{
+  /**
+   * Line colour (RGB in [0, 1]). Default black.
+   */
+  vtkSetVector3Macro(Color, double);
+  vtkGetVector3Macro(Color, double);
+  ///@}
+
+  ///@{
+  /**
+   * Relative depth step that draws a line (the second difference of the
+   * inverse depth over the pixel's own), above 0. Default 0.02: a step of
+   * 2 % of the depth. A NaN is refused and a value out of range (1e-6 to
+   * 100) clamped, each with a warning.
+   */
+  virtual void SetDepthThreshold(double value);
+  vtkGetMacro(DepthThreshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * Angle between neighbouring normals, in degrees, above which a crease
+   * draws a line (0 to 180; 180: no creases). Default 40. A NaN is refused
+   * and a value out of range clamped, each with a warning.
+   */
+  virtual void SetCreaseAngle(double value);
+  vtkGetMacro(CreaseAngle, double);
+  ///@}
+
+  /**
+   * Draw the lines into the framebuffer bound now (the state's viewport)
+   * from `gbuffer`, filled this frame at the viewport's size with DEPTH and
+   * NORMAL. Returns false, drawing nothing, when the G-buffer does not
+   * match the viewport or the shader does not build.
+   */
+  bool Draw(const vtkRenderState* s, vtkGBufferPass* gbuffer);
+
+  /**
+   * What the last Draw() drew: { full-screen passes, bytes read a pixel,
+   * bytes written a pixel } (see vtkDeferredFrameReport).
+   */
+  void GetStageCost(double cost[3]) const;
+
+  /**
+   * GPU memory it holds: 0 (a shader only).
+   */
+  vtkTypeInt64 GetAllocatedBytes() const { return 0; }
+
+  /**
+   * Release the shader.
+   */
+  void ReleaseGraphicsResources(vtkWindow* w);
+
+protected:
+  vtkDeferredOutlines();
+  ~vtkDeferredOutlines() override;
+
+  int Width;
+  double Color[3];
+  double DepthThreshold;
+  double CreaseAngle;
+
+private:
+  vtkDeferredOutlines(const vtkDeferredOutlines&) = delete;
+  void operator=(const vtkDeferredOutlines&) = delete;
+
+  class vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif
