@@ -19,41 +19,41 @@ uniform float radius;      // pixels
 uniform float strength;    // darkening per unit of mean log-depth step
 uniform float depthOffset; // toward the camera, to pass a depth test against itself
 
-// Each neighbour's step counts up to a depth ratio of 2 (ln 2): a pixel of
-// the background, infinitely far, next to the G-buffer's surfaces gets the
-// dark rim of a silhouette, bounded, whatever the depth behind it.
-#define EDL_MAXIMUM_STEP 0.693147
+// Each neighbour's step counts up to a depth ratio of 2: a pixel of the
+// background, infinitely far, next to the G-buffer's surfaces gets the dark
+// rim of a silhouette, bounded, whatever the depth behind it.
+// mean(clamp(ln z - ln z_k, 0, ln 2)) is ln of the product of the ratios
+// clamp(z / z_k, 1, 2), over 8: one log for the pixel instead of nine, and
+// exp(-strength * that) is the product to the power -strength / 8.
 
-// log of a usable view depth; a background, NaN or infinite one counts as
-// infinitely far (it never darkens a neighbour).
-float edlLogDepth(ivec2 pixel)
+// A usable view depth, or 0 for a background, NaN or infinite one
+// (infinitely far: it never darkens a neighbour).
+float edlDepth(ivec2 pixel)
 {
   float z = texelFetch(gbViewDepthTexture, pixel, 0).r;
-  return (z > 0.0 && z < 3.0e38) ? log(z) : 1.0e30;
+  return (z > 0.0 && z < 3.0e38) ? z : 0.0;
 }
 
 void main()
 {
   ivec2 pixel = ivec2(texCoord * gbSize);
   float depth = texelFetch(gbDepthTexture, pixel, 0).r;
-  float here = edlLogDepth(pixel);
-  bool background = !(depth < 1.0) || here > 1.0e29;
+  float here = edlDepth(pixel);
+  bool background = !(depth < 1.0) || here == 0.0;
   ivec2 limit = ivec2(gbSize) - 1;
-  float response = 0.0;
+  float product = 1.0;
   for (int k = 0; k < 8; ++k)
   {
     float angle = float(k) * 0.785398163;
     ivec2 offset = ivec2(round(radius * vec2(cos(angle), sin(angle))));
-    float there = edlLogDepth(clamp(pixel + offset, ivec2(0), limit));
-    response += there > 1.0e29 ? 0.0
-                               : (background ? EDL_MAXIMUM_STEP
-                                             : clamp(here - there, 0.0, EDL_MAXIMUM_STEP));
+    float there = edlDepth(clamp(pixel + offset, ivec2(0), limit));
+    product *= there == 0.0 ? 1.0 : (background ? 2.0 : clamp(here / there, 1.0, 2.0));
   }
-  if (background && response == 0.0)
+  if (background && product == 1.0)
   {
     discard; // the background away from every silhouette keeps its colour
   }
-  float shade = exp(-strength * response / 8.0);
+  float shade = pow(product, -strength / 8.0);
   // (Alpha: the darkening as black of coverage 1 - shade, so a transparent
   // background, as ParaView composites it, shows the rim over what is
   // drawn behind.)

@@ -39,12 +39,14 @@ target_compile_definitions(ReportEyeDomeLighting PRIVATE
   VTKDEFERRED_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data")
 target_link_libraries(ReportEyeDomeLighting PRIVATE
   vtkDeferred::RenderingDeferred
+  VTK::ChartsCore VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::ViewsContext2D
   VTK::CommonDataModel VTK::FiltersCore VTK::FiltersExtraction VTK::FiltersFlowPaths
-  VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersSources VTK::ImagingCore VTK::IOImage
-  VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::RenderingCore VTK::RenderingFreeType
+  VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersSources VTK::ImagingCore VTK::IOExodus
+  VTK::IOImage VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::RenderingCore VTK::RenderingFreeType
   VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS ReportEyeDomeLighting
-  MODULES vtkDeferred::RenderingDeferred VTK::RenderingFreeType VTK::RenderingOpenGL2)
+  MODULES vtkDeferred::RenderingDeferred VTK::RenderingContextOpenGL2 VTK::RenderingFreeType
+          VTK::RenderingOpenGL2)
 
 add_executable(ReportMotionBlur ReportMotionBlur.cxx)
 target_include_directories(ReportMotionBlur PRIVATE "${CMAKE_SOURCE_DIR}/Examples")

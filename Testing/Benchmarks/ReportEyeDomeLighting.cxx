@@ -19,24 +19,33 @@
 // VTK's. Stability: the picture before and after a speck far behind the
 // scene, off screen, is added and the clipping range reset (the far plane
 // moves out, the near plane with it): the largest and mean change of a
-// colour value, over the whole picture. Writes DIR/report_edl.csv and,
-// per scene, both effects' pictures before and after the speck.
+// colour value, over the whole picture. Then one frame of the pipeline
+// with stage timing, printed. Writes DIR/report_edl.csv, DIR/report_edl.png
+// (each effect's added ms against its largest change, a point a scene)
+// and, per scene, both effects' pictures before and after the speck.
 #include "vtkBenchmarkUtilities.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkAxis.h"
 #include "vtkCellArray.h"
+#include "vtkChartLegend.h"
+#include "vtkChartXY.h"
+#include "vtkContextScene.h"
+#include "vtkContextView.h"
 #include "vtkDEMReader.h"
 #include "vtkDataArray.h"
 #include "vtkDeferredFrameReport.h"
 #include "vtkDeferredPipeline.h"
 #include "vtkEDLShading.h"
 #include "vtkExtractEdges.h"
+#include "vtkFloatArray.h"
 #include "vtkImageDataGeometryFilter.h"
 #include "vtkImageShrink3D.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkPLYReader.h"
+#include "vtkPlot.h"
 #include "vtkPointData.h"
 #include "vtkPointSource.h"
 #include "vtkPoints.h"
@@ -49,6 +58,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkStreamTracer.h"
 #include "vtkStructuredPointsReader.h"
+#include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkVertexGlyphFilter.h"
 #include "vtkWarpScalar.h"
@@ -218,6 +228,8 @@ int main(int argc, char* argv[])
   std::printf("%-20s %-14s %10s %16s %9s %8s %9s %9s\n", "scene", "configuration", "median ms",
     "IQR", "added ms", "vs EDL", "far: max", "far: mean");
 
+  // For the plot: each effect's added ms and largest far-plane change, per scene.
+  std::vector<float> plotted[2][2];
   auto window = vtkBenchmark::NewOffscreenWindow(width, height);
   for (const std::string& name : scenes)
   {
@@ -350,10 +362,34 @@ int main(int argc, char* argv[])
       std::printf("%-20s %-14s %10.1f %7.1f-%-8.1f %9.1f %8.2f %9.0f %9.4f\n", name.c_str(),
         Configurations[c], spread[c].Median, spread[c].Q1, spread[c].Q3, added, ratio,
         maxChange[c], meanChange[c]);
+      if (c > 0)
+      {
+        plotted[c - 1][0].push_back(static_cast<float>(added));
+        plotted[c - 1][1].push_back(static_cast<float>(maxChange[c]));
+      }
       csv << name << "," << Configurations[c] << "," << primitives << "," << width << ","
           << height << "," << spread[c].Median << "," << spread[c].Q1 << "," << spread[c].Q3
           << "," << added << "," << (c > 0 ? std::to_string(ratio) : std::string()) << ","
           << maxChange[c] << "," << meanChange[c] << "\n";
+    }
+    // Where the pipeline's time goes: one frame with stage timing.
+    {
+      vtkDeferredPipeline* pipeline = setups[2].Pipeline;
+      renderer->SetPass(pipeline);
+      pipeline->StageTimingOn();
+      window->Render();
+      window->Render();
+      vtkDeferredFrameReport* report = pipeline->GetFrameReport();
+      std::printf("%-20s stages (ms):", name.c_str());
+      for (int i = 0; i < report->GetNumberOfStages(); ++i)
+      {
+        if (report->GetStageRan(i) && report->GetStageMilliseconds(i) >= 0.0)
+        {
+          std::printf(" %s %.1f;", report->GetStageName(i), report->GetStageMilliseconds(i));
+        }
+      }
+      std::printf("\n");
+      pipeline->StageTimingOff();
     }
     std::fflush(stdout);
     for (int c = 0; c < NumberOfConfigurations; ++c)
@@ -366,6 +402,39 @@ int main(int argc, char* argv[])
     renderer->SetPass(nullptr);
     window->RemoveRenderer(renderer);
   }
-  std::printf("CSV: %s/report_edl.csv\n", out.c_str());
+  vtkNew<vtkContextView> view;
+  view->GetRenderWindow()->SetOffScreenRendering(1);
+  view->GetRenderWindow()->SetSize(700, 500);
+  view->GetRenderer()->SetBackground(1, 1, 1);
+  vtkNew<vtkChartXY> chart;
+  chart->SetTitle("eye-dome lighting: added ms against the change when the far plane moves "
+                  "(one point a scene)");
+  chart->SetShowLegend(true);
+  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::CENTER); // (the corners hold points)
+  chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("ms added to VTK's frame");
+  chart->GetAxis(vtkAxis::LEFT)->SetTitle("largest change of a colour value (/255)");
+  const unsigned char colors[2][3] = { { 220, 30, 30 }, { 40, 90, 200 } };
+  for (int e = 0; e < 2; ++e)
+  {
+    vtkNew<vtkTable> table;
+    vtkNew<vtkFloatArray> x;
+    x->SetName("ms");
+    vtkNew<vtkFloatArray> y;
+    y->SetName(Configurations[e + 1]);
+    for (size_t k = 0; k < plotted[e][0].size(); ++k)
+    {
+      x->InsertNextValue(plotted[e][0][k]);
+      y->InsertNextValue(plotted[e][1][k]);
+    }
+    table->AddColumn(x);
+    table->AddColumn(y);
+    vtkPlot* plot = chart->AddPlot(vtkChart::POINTS);
+    plot->SetInputData(table, 0, 1);
+    plot->SetColor(colors[e][0], colors[e][1], colors[e][2], 255);
+    plot->SetWidth(3.0);
+  }
+  view->GetScene()->AddItem(chart);
+  vtkBenchmark::WritePNG(view->GetRenderWindow(), out + "/report_edl.png");
+  std::printf("CSV: %s/report_edl.csv\nplot: %s/report_edl.png\n", out.c_str(), out.c_str());
   return EXIT_SUCCESS;
 }

@@ -8,7 +8,8 @@
 
 `all` runs, each into its part of DIR (the layout of Testing/Benchmarks/Results):
 BenchmarkLighting (DIR/), ReportSSAO (DIR/ssao), ReportMotionBlur
-(DIR/motion_blur), ReportAntiAliasing (DIR/anti_aliasing) and
+(DIR/motion_blur), ReportAntiAliasing (DIR/anti_aliasing),
+ReportEyeDomeLighting (DIR/eye_dome_lighting) and
 BenchmarkRealScenes (DIR/real_scenes), under xvfb-run when there is no
 display. `--quick` runs small versions (small sizes, few frames, few
 scenes) for trying a change: minutes, not the hour of the full report.
@@ -86,6 +87,10 @@ def reports(out, quick):
         ("anti-aliasing", ["ReportAntiAliasing", "--out", os.path.join(out, "anti_aliasing")] +
          size + (["--frames", "2", "--rounds", "1", "--scenes", "still_gears,moving_object"]
                  if quick else [])),
+        ("eye-dome lighting", ["ReportEyeDomeLighting", "--out",
+                               os.path.join(out, "eye_dome_lighting")] + size +
+         (["--frames", "2", "--rounds", "1", "--scenes", "bunny_points,can_edges"] if quick
+          else [])),
         ("real scenes", ["BenchmarkRealScenes", "--out", os.path.join(out, "real_scenes")] + size +
          (["--frames", "2", "--rounds", "1"] if quick else [])),
     ]
@@ -321,6 +326,26 @@ def section_anti_aliasing(out):
             "\n\n![anti-aliasing](anti_aliasing/report_anti_aliasing.png)\n")
 
 
+def section_eye_dome_lighting(out):
+    data = rows(os.path.join(out, "eye_dome_lighting", "report_edl.csv"))
+    if not data:
+        return "No eye-dome lighting results in this directory.\n"
+    body = [(r["scene"], r["config"], "%.1f" % float(r["median_ms"]), spread(r),
+             "%.1f" % float(r["added_ms"]),
+             "%.2f" % float(r["added_vs_vtkedlshading"]) if r["added_vs_vtkedlshading"] else "-",
+             "%.0f" % float(r["far_plane_max_change"]), "%.4f" % float(r["far_plane_mean_change"]))
+            for r in data]
+    return ("Cost and stability against VTK's vtkEDLShading on point clouds and line sets "
+            "(`ReportEyeDomeLighting`; " +
+            timing(data, "median ms and interquartile range over the rounds' frames, the "
+                   "configurations in a new order every round") +
+            "); stability: the largest and mean change of a colour value when a speck far "
+            "behind, off screen, moves the clipping range:\n\n" +
+            table(["scene", "configuration", "ms", "IQR ms", "added ms", "× vtkEDLShading's",
+                   "far plane: max /255", "mean /255"], body) +
+            "\n\n![eye-dome lighting](eye_dome_lighting/report_edl.png)\n")
+
+
 def timing(data, rounds):
     """How the rows' times were taken: `rounds` when they carry quartiles,
     else the single fixed-order run of results written before the rounds."""
@@ -387,6 +412,7 @@ def collect(out, seconds=None, quick=False):
                            ("Ambient occlusion", section_ssao),
                            ("Motion blur", section_motion_blur),
                            ("Anti-aliasing", section_anti_aliasing),
+                           ("Eye-dome lighting", section_eye_dome_lighting),
                            ("Real scenes", section_real_scenes)):
         parts.append("## %s\n\n%s" % (title, section(out)))
     path = os.path.join(out, "report.md")

@@ -28,7 +28,7 @@ def report_ok(path, what):
         check(False, what + ": report.md written")
         return
     for section in ("Deferred lighting", "Ambient occlusion", "Motion blur", "Anti-aliasing",
-                    "Real scenes"):
+                    "Eye-dome lighting", "Real scenes"):
         part = text.split("## " + section)[1].split("\n## ")[0] if "## " + section in text else ""
         check(part.count("\n|") > 3 and "No " not in part.split("\n")[2],
               "%s: a table for %s" % (what, section))
