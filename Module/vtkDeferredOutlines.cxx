@@ -67,8 +67,10 @@ bool vtkDeferredOutlines::Draw(const vtkRenderState* s, vtkGBufferPass* gbuffer)
   vtkTextureObject* viewDepth =
     gbuffer ? gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH) : nullptr;
   vtkTextureObject* normals = gbuffer ? gbuffer->GetChannelTexture(vtkGBufferPass::NORMAL) : nullptr;
+  vtkTextureObject* material =
+    gbuffer ? gbuffer->GetChannelTexture(vtkGBufferPass::MATERIAL) : nullptr;
   vtkTextureObject* depth = gbuffer ? gbuffer->GetDepthTexture() : nullptr;
-  if (!renWin || !viewDepth || !normals || !depth || gbuffer->GetWidth() != viewport[2] ||
+  if (!renWin || !viewDepth || !normals || !material || !depth || gbuffer->GetWidth() != viewport[2] ||
     gbuffer->GetHeight() != viewport[3] || viewport[2] < 1 || viewport[3] < 1)
   {
     return false;
@@ -85,13 +87,14 @@ bool vtkDeferredOutlines::Draw(const vtkRenderState* s, vtkGBufferPass* gbuffer)
     vtkErrorMacro("Could not build the outline shader.");
     return false;
   }
-  for (vtkTextureObject* texture : { depth, viewDepth, normals })
+  for (vtkTextureObject* texture : { depth, viewDepth, normals, material })
   {
     texture->Activate();
   }
   program->SetUniformi("gbDepthTexture", depth->GetTextureUnit());
   program->SetUniformi("gbViewDepthTexture", viewDepth->GetTextureUnit());
   program->SetUniformi("gbNormalTexture", normals->GetTextureUnit());
+  program->SetUniformi("gbMaterialTexture", material->GetTextureUnit());
   const float size[2] = { static_cast<float>(viewport[2]), static_cast<float>(viewport[3]) };
   program->SetUniform2f("gbSize", size);
   program->SetUniformi("width", this->Width);
@@ -108,14 +111,14 @@ bool vtkDeferredOutlines::Draw(const vtkRenderState* s, vtkGBufferPass* gbuffer)
   // G-buffer's surface.
   vtkDeferredPassUtilities::RenderOverFrame(
     renWin, viewport, internals.Quad.get(), GL_ONE, GL_ZERO, GL_ONE, GL_ZERO);
-  for (vtkTextureObject* texture : { depth, viewDepth, normals })
+  for (vtkTextureObject* texture : { depth, viewDepth, normals, material })
   {
     texture->Deactivate();
   }
-  // One pass: depth, view depth and normals read (the neighbourhood's
+  // One pass: depth, view depth, normals and material read (the neighbourhood's
   // fetches hit the same texels), the target's depth read and colour written.
   const double pixels = static_cast<double>(viewport[2]) * viewport[3];
-  internals.Cost.AddPass(pixels, { depth, viewDepth, normals }, {},
+  internals.Cost.AddPass(pixels, { depth, viewDepth, normals, material }, {},
     vtkDeferredStageCost::DrawTargetBytes(true) - vtkDeferredStageCost::DrawTargetBytes(),
     vtkDeferredStageCost::DrawTargetBytes());
   vtkOpenGLCheckErrorMacro("failed after vtkDeferredOutlines::Draw");

@@ -2,8 +2,10 @@
  * @class   vtkDeferredOutlines
  * @brief   Silhouette and crease lines from the G-buffer's depth and normals.
  *
- * A pixel of the G-buffer is on a line when it lies on the near side of a
- * depth discontinuity or of a crease. Depth: the second difference of the
+ * A pixel of a lit surface in the G-buffer is on a line when it lies on
+ * the near side of a depth discontinuity or of a crease (unlit points and
+ * lines, which VTK draws without normals, get none: eye-dome lighting is
+ * their cue). Depth: the second difference of the
  * inverse view depth (of the view depth in parallel projection) across the
  * pixel, along x or y, relative to the pixel's own, exceeds DepthThreshold;
  * it is zero on any plane, however slanted, so only steps and silhouettes
@@ -15,7 +17,7 @@
  * where the frame shows the G-buffer's surface; overlays are drawn after.
  *
  * A stage of vtkDeferredPipeline (SetOutlines()) and of
- * vtkDeferredCompositedEffects. It reads DEPTH and NORMAL and holds no
+ * vtkDeferredCompositedEffects. It reads DEPTH, NORMAL and MATERIAL and holds no
  * texture: only its shader.
  */
 
@@ -77,8 +79,8 @@ public:
 
   /**
    * Draw the lines into the framebuffer bound now (the state's viewport)
-   * from `gbuffer`, filled this frame at the viewport's size with DEPTH and
-   * NORMAL. Returns false, drawing nothing, when the G-buffer does not
+   * from `gbuffer`, filled this frame at the viewport's size with DEPTH,
+   * NORMAL and MATERIAL. Returns false, drawing nothing, when the G-buffer does not
    * match the viewport or the shader does not build.
    */
   bool Draw(const vtkRenderState* s, vtkGBufferPass* gbuffer);

@@ -34,7 +34,7 @@
  *   blur's depth and velocity include it;
  * - eye-dome lighting (SetEyeDomeLighting()) reads DEPTH and darkens the
  *   lit frame, after SSAO and before the anti-aliasing and the blur;
- *   outlines (SetOutlines()) read DEPTH and NORMAL and draw after it;
+ *   outlines (SetOutlines()) read DEPTH, NORMAL and MATERIAL and draw after it;
  * - temporal anti-aliasing (SetAntiAliasing()) reads DEPTH, and VELOCITY
  *   on frames with motion; it runs after the opaque frame, before the
  *   blur, translucent props, volumes and overlays;

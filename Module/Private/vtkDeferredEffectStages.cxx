@@ -102,7 +102,8 @@ Stage vtkDeferredEffectStages::Outlines(
   Stage stage;
   stage.Name = "Outlines";
   stage.Channels = vtkGBufferChannels::GetBit(vtkGBufferChannels::DEPTH) |
-    vtkGBufferChannels::GetBit(vtkGBufferChannels::NORMAL);
+    vtkGBufferChannels::GetBit(vtkGBufferChannels::NORMAL) |
+    vtkGBufferChannels::GetBit(vtkGBufferChannels::MATERIAL);
   stage.LeftOut = leftOut;
   stage.LateLeftOut = NeedsDrawnGBuffer(frame, "nothing drawn into the G-buffer to outline");
   stage.Execute = [outlines, frame]()

@@ -1,6 +1,7 @@
 //VTK::System::Dec
 // vtkDeferredOutlinesFS.glsl: silhouette and crease lines from the
-// G-buffer. A pixel is an edge when it is the nearer side of a depth step
+// G-buffer. A pixel of a lit surface (not an unlit point or line: the
+// material's mark) is an edge when it is the nearer side of a depth step
 // (the second difference of the inverse view depth across it, relative to
 // its own, above depthThreshold: zero on any plane, since the inverse depth
 // is affine on screen in perspective, and the depth itself in parallel
@@ -16,6 +17,7 @@ in vec2 texCoord;
 uniform sampler2D gbDepthTexture;
 uniform sampler2D gbViewDepthTexture;
 uniform sampler2D gbNormalTexture;
+uniform sampler2D gbMaterialTexture;
 uniform vec2 gbSize;
 uniform int width;             // of a line, in pixels
 uniform float depthThreshold;  // relative second difference
@@ -42,6 +44,11 @@ bool olEdge(ivec2 pixel)
   if (parallelProjection != 0 ? here < -1.0e38 : !(here > 0.0))
   {
     return false; // the background draws no line
+  }
+  float lighting = texelFetch(gbMaterialTexture, pixel, 0).a;
+  if (lighting < -0.5 && lighting > -1.5)
+  {
+    return false; // unlit points and lines: eye-dome lighting is their cue
   }
   float scale = parallelProjection != 0 ? max(-here, 1e-30) : here;
   const ivec2 axes[2] = ivec2[2](ivec2(1, 0), ivec2(0, 1));

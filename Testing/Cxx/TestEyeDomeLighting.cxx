@@ -7,8 +7,9 @@
 //   moves only the far plane changes no pixel by more than 1/255;
 // - left out, and why, when off or when nothing is in the G-buffer; it
 //   holds no memory;
-// - stiff cases: a 1x1 window, points on the near plane, depths of 1e7,
-//   NaN points: finite pictures, the stage runs, no GL error.
+// - stiff cases, with outlines on too: a 1x1 window, points on the near
+//   plane, depths of 1e7, a NaN point, one and two points: the stages run,
+//   the points are drawn, no error or warning.
 #include "vtkGBufferTestUtilities.h"
 #include "vtkMotionBlurTestUtilities.h"
 
@@ -57,6 +58,14 @@ vtkSmartPointer<vtkActor> MakeCloud(
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> verts;
+  if (n < 0) // -1: one point at c; -2: two, one behind the other, side by side on screen
+  {
+    for (int k = 0; k < -n; ++k)
+    {
+      verts->InsertNextCell(1);
+      verts->InsertCellPoint(points->InsertNextPoint(c[0] + 0.05 * r * k, c[1], c[2] - r * k));
+    }
+  }
   for (int i = 0; i < n; ++i)
   {
     for (int j = 0; j < 2 * n; ++j)
@@ -267,12 +276,15 @@ int TestEyeDomeLighting(int, char*[])
       double Near;     // clipping range (0: reset)
       double Far;
       bool NaN;
+      int Points; // the cloud's rings (-1, -2: one or two points)
     };
     const Case cases[] = {
-      { "1x1 window", 1, 9.0, 0.0, 0.0, false },
-      { "points on the near plane", 80, 9.0, 7.0, 20.0, false },
-      { "depth 1e7", 80, 1e7, 0.0, 0.0, false },
-      { "a NaN point", 80, 9.0, 1.0, 30.0, true },
+      { "1x1 window", 1, 9.0, 0.0, 0.0, false, 12 },
+      { "points on the near plane", 80, 9.0, 7.0, 20.0, false, 12 },
+      { "depth 1e7", 80, 1e7, 0.0, 0.0, false, 12 },
+      { "a NaN point", 80, 9.0, 1.0, 30.0, true, 12 },
+      { "one point", 80, 9.0, 1.0, 30.0, false, -1 },
+      { "two points", 80, 9.0, 1.0, 30.0, false, -2 },
     };
     for (const Case& c : cases)
     {
@@ -280,7 +292,7 @@ int TestEyeDomeLighting(int, char*[])
       auto window = vtkGBufferTest::MakeWindow(renderer, c.Size, c.Size);
       const double centre[3] = { 0, 0, 0 };
       const double scale = c.Distance / 9.0;
-      MakeCloud(centre, 2.0 * scale, 12, 3.0, renderer, c.NaN);
+      MakeCloud(centre, 2.0 * scale, c.Points, 3.0, renderer, c.NaN);
       vtkCamera* camera = renderer->GetActiveCamera();
       camera->SetPosition(0, 0, c.Distance);
       camera->SetFocalPoint(0, 0, 0);
@@ -294,6 +306,7 @@ int TestEyeDomeLighting(int, char*[])
       }
       vtkNew<vtkDeferredPipeline> pipeline;
       pipeline->EyeDomeLightingOn();
+      pipeline->OutlinesOn(); // (the other depth cue, through the same cases)
       renderer->SetPass(pipeline);
       pipeline->AddObserver(vtkCommand::ErrorEvent, errors);
       pipeline->AddObserver(vtkCommand::WarningEvent, errors);
@@ -307,7 +320,8 @@ int TestEyeDomeLighting(int, char*[])
       std::printf("%s: stage %s, %d non-black pixels of %d\n", c.Name,
         Ran(pipeline, "Eye-dome lighting") ? "ran" : Reason(pipeline, "Eye-dome lighting").c_str(),
         lit, c.Size * c.Size);
-      check(Ran(pipeline, "Eye-dome lighting"), (std::string(c.Name) + ": the stage runs").c_str());
+      check(Ran(pipeline, "Eye-dome lighting") && Ran(pipeline, "Outlines"),
+        (std::string(c.Name) + ": both stages run").c_str());
       check(c.Size == 1 || lit > 0, (std::string(c.Name) + ": the points are drawn").c_str());
       pipeline->ReleaseGraphicsResources(window);
     }

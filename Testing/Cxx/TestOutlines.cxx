@@ -9,6 +9,7 @@
 // - still frames with the anti-aliasing's jitter: the converged lines do
 //   not crawl (frames 32 and 33 at most 8/255 apart; measured 7, and 4
 //   for the anti-aliasing without outlines);
+// - unlit points (no normals) get no outline;
 // - left out, and why, when off or with nothing in the G-buffer.
 #include "vtkGBufferTestUtilities.h"
 #include "vtkMotionBlurTestUtilities.h"
@@ -239,6 +240,37 @@ int TestOutlines(int, char*[])
     // A line that moved by a pixel would change it by the surface's whole
     // brightness; the history keeps what is left to a shimmer.
     check(worst[1] <= 8, "converged lines do not crawl: at most 8/255 from frame to frame");
+  }
+
+  // Unlit points (no normals) get no outline: eye-dome lighting is their cue.
+  {
+    vtkNew<vtkRenderer> renderer;
+    renderer->SetBackground(0.32, 0.34, 0.43);
+    auto window = vtkGBufferTest::MakeWindow(renderer, w, h);
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetThetaResolution(40);
+    sphere->SetPhiResolution(20);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(sphere->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetRepresentationToPoints();
+    actor->GetProperty()->SetPointSize(3);
+    actor->GetProperty()->LightingOff();
+    renderer->AddActor(actor);
+    renderer->ResetCamera();
+    vtkNew<vtkDeferredPipeline> pipeline;
+    pipeline->SetMaximumForwardLights(0);
+    renderer->SetPass(pipeline);
+    window->Render();
+    const std::vector<unsigned char> plain = Capture(window);
+    pipeline->OutlinesOn();
+    window->Render();
+    bool allBlack = false;
+    const std::vector<int> changed = Changed(plain, Capture(window), allBlack);
+    std::printf("unlit points: %zu pixels changed by the outlines\n", changed.size());
+    check(Ran(pipeline) && changed.empty(), "unlit points get no outline");
+    pipeline->ReleaseGraphicsResources(window);
   }
 
   // Nothing in the G-buffer; bad values.
