@@ -125,15 +125,6 @@ vtkSmartPointer<vtkSSAOPass> NewVTKSSAO(
   return ssao;
 }
 
-std::vector<unsigned char> Capture(vtkRenderWindow* window)
-{
-  const int* size = window->GetSize();
-  vtkNew<vtkUnsignedCharArray> pixels;
-  window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, pixels);
-  return std::vector<unsigned char>(
-    pixels->GetPointer(0), pixels->GetPointer(0) + pixels->GetNumberOfValues());
-}
-
 double MeanChange(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b)
 {
   double sum = 0.0;
@@ -176,12 +167,12 @@ int RunAccuracy(int width, int height, int rays, const std::string& out)
     plain->SetMaximumForwardLights(0);
     renderer->SetPass(plain);
     window->Render();
-    const std::vector<unsigned char> sharp = Capture(window);
+    const std::vector<unsigned char> sharp = vtkBenchmark::Capture(window);
     vtkNew<vtkDeferredPipeline> pipeline;
     pipeline->SSAOOn();
     renderer->SetPass(pipeline);
     window->Render();
-    const std::vector<unsigned char> occluded = Capture(window);
+    const std::vector<unsigned char> occluded = vtkBenchmark::Capture(window);
     vtkDeferredSSAOPass* ssao = pipeline->GetSSAOPass();
     vtkGBufferPass* gbuffer = pipeline->GetGBufferPass();
     vtkNew<vtkImageData> estimate;
@@ -205,7 +196,7 @@ int RunAccuracy(int width, int height, int rays, const std::string& out)
     vtkNew<vtkRenderStepsPass> steps;
     renderer->SetPass(steps);
     window->Render();
-    const std::vector<unsigned char> forward = Capture(window);
+    const std::vector<unsigned char> forward = vtkBenchmark::Capture(window);
     const double radii[2] = { 0.1 * Diagonal(renderer), ssao->GetWorldRadius() };
     const char* const methods[2] = { "vtkSSAOPass, F3D's radius",
       "vtkSSAOPass, the pipeline's radius" };
@@ -217,7 +208,7 @@ int RunAccuracy(int width, int height, int rays, const std::string& out)
       vtkSmartPointer<vtkSSAOPass> vtkSSAO = NewVTKSSAO(renderer, steps, radii[r]);
       renderer->SetPass(vtkSSAO);
       window->Render();
-      const std::vector<unsigned char> vtkOccluded = Capture(window);
+      const std::vector<unsigned char> vtkOccluded = vtkBenchmark::Capture(window);
       std::vector<float> theirs(mask.size(), 1.f);
       for (size_t k = 0; k < mask.size(); ++k)
       {

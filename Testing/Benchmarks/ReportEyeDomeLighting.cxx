@@ -135,15 +135,6 @@ vtkSmartPointer<vtkPolyData> Geometry(const std::string& name, const std::string
   return result;
 }
 
-std::vector<unsigned char> Capture(vtkRenderWindow* window)
-{
-  const int* size = window->GetSize();
-  vtkNew<vtkUnsignedCharArray> pixels;
-  window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, pixels);
-  return std::vector<unsigned char>(
-    pixels->GetPointer(0), pixels->GetPointer(0) + pixels->GetNumberOfValues());
-}
-
 void WriteCapture(const std::string& path, const std::vector<unsigned char>& rgb, int w, int h)
 {
   std::vector<float> values(rgb.size());
@@ -268,7 +259,7 @@ int main(int argc, char* argv[])
       renderer->SetPass(setup.Pass);
       renderer->ResetCameraClippingRange();
       window->Render();
-      const std::vector<unsigned char> before = Capture(window);
+      const std::vector<unsigned char> before = vtkBenchmark::Capture(window);
       // A speck far behind, off screen: only the clipping range moves.
       double bounds[6];
       geometry->GetBounds(bounds);
@@ -296,7 +287,7 @@ int main(int argc, char* argv[])
       renderer->AddActor(speckActor);
       renderer->ResetCameraClippingRange();
       window->Render();
-      const std::vector<unsigned char> after = Capture(window);
+      const std::vector<unsigned char> after = vtkBenchmark::Capture(window);
       renderer->RemoveActor(speckActor);
       renderer->ResetCameraClippingRange();
       double sum = 0.0;

@@ -77,6 +77,16 @@ inline std::vector<size_t> ShuffledOrder(size_t n, unsigned round)
   return order;
 }
 
+/// The window's picture (RGB, rows from the bottom).
+inline std::vector<unsigned char> Capture(vtkRenderWindow* window)
+{
+  const int* size = window->GetSize();
+  vtkNew<vtkUnsignedCharArray> pixels;
+  window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, pixels);
+  return std::vector<unsigned char>(
+    pixels->GetPointer(0), pixels->GetPointer(0) + pixels->GetNumberOfValues());
+}
+
 /// Milliseconds of one Render(), until the GPU is done with it.
 inline double TimedRender(vtkRenderWindow* window)
 {

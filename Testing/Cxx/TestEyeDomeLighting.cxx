@@ -10,6 +10,7 @@
 // - stiff cases, with outlines on too: a 1x1 window, points on the near
 //   plane, depths of 1e7, a NaN point, one and two points: the stages run,
 //   the points are drawn, no error or warning.
+#include "vtkDeferredLightingTestUtilities.h"
 #include "vtkGBufferTestUtilities.h"
 #include "vtkMotionBlurTestUtilities.h"
 
@@ -29,15 +30,6 @@
 
 namespace
 {
-std::vector<unsigned char> Capture(vtkRenderWindow* window)
-{
-  const int* size = window->GetSize();
-  vtkNew<vtkUnsignedCharArray> pixels;
-  window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, pixels);
-  return std::vector<unsigned char>(
-    pixels->GetPointer(0), pixels->GetPointer(0) + pixels->GetNumberOfValues());
-}
-
 std::string Reason(vtkDeferredPipeline* pipeline, const char* stage)
 {
   vtkDeferredFrameReport* report = pipeline->GetFrameReport();
@@ -112,7 +104,7 @@ int TestEyeDomeLighting(int, char*[])
     renderer->SetPass(pipeline);
     window->Render();
     check(Reason(pipeline, "Eye-dome lighting") == "disabled", "off by default, and why");
-    const std::vector<unsigned char> plain = Capture(window);
+    const std::vector<unsigned char> plain = vtkDeferredLightingTest::Capture(window);
     pipeline->EyeDomeLightingOn();
     window->Render();
     check(Ran(pipeline, "Eye-dome lighting"), "on: it runs");
@@ -120,7 +112,7 @@ int TestEyeDomeLighting(int, char*[])
     const int stage = report->FindStage("Eye-dome lighting");
     check(report->GetStageFullScreenPasses(stage) == 1, "one full-screen pass");
     check(report->HasChannel(vtkGBufferPass::DEPTH), "it reads the view depth");
-    const std::vector<unsigned char> shaded = Capture(window);
+    const std::vector<unsigned char> shaded = vtkDeferredLightingTest::Capture(window);
 
     // Classify the pixels by view depth: 0 background, 1 near, 2 far.
     vtkNew<vtkImageData> depthImage;
@@ -231,7 +223,7 @@ int TestEyeDomeLighting(int, char*[])
     renderer->SetPass(pipeline);
     window->Render();
     check(Ran(pipeline, "Eye-dome lighting"), "points: it runs");
-    const std::vector<unsigned char> before = Capture(window);
+    const std::vector<unsigned char> before = vtkDeferredLightingTest::Capture(window);
     double range[2];
     camera->GetClippingRange(range);
     const double speck[3] = { 500, 0, -1000 };
@@ -240,7 +232,7 @@ int TestEyeDomeLighting(int, char*[])
     double moved[2];
     camera->GetClippingRange(moved);
     window->Render();
-    const std::vector<unsigned char> after = Capture(window);
+    const std::vector<unsigned char> after = vtkDeferredLightingTest::Capture(window);
     int differing = 0;
     const int worst = vtkMotionBlurTest::MaxDifference(before, after, &differing);
     std::printf("clipping range %g..%g -> %g..%g: largest change %d/255 (%d values differ)\n",
@@ -311,7 +303,7 @@ int TestEyeDomeLighting(int, char*[])
       pipeline->AddObserver(vtkCommand::ErrorEvent, errors);
       pipeline->AddObserver(vtkCommand::WarningEvent, errors);
       window->Render();
-      const std::vector<unsigned char> image = Capture(window);
+      const std::vector<unsigned char> image = vtkDeferredLightingTest::Capture(window);
       int lit = 0;
       for (size_t k = 0; k + 2 < image.size(); k += 3)
       {

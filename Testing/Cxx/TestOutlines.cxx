@@ -11,6 +11,7 @@
 //   for the anti-aliasing without outlines);
 // - unlit points (no normals) get no outline;
 // - left out, and why, when off or with nothing in the G-buffer.
+#include "vtkDeferredLightingTestUtilities.h"
 #include "vtkGBufferTestUtilities.h"
 #include "vtkMotionBlurTestUtilities.h"
 
@@ -28,13 +29,18 @@
 
 namespace
 {
-std::vector<unsigned char> Capture(vtkRenderWindow* window)
+// A unit cube turned so that three faces (and their creases) show.
+void AddTurnedCube(vtkRenderer* renderer)
 {
-  const int* size = window->GetSize();
-  vtkNew<vtkUnsignedCharArray> pixels;
-  window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, pixels);
-  return std::vector<unsigned char>(
-    pixels->GetPointer(0), pixels->GetPointer(0) + pixels->GetNumberOfValues());
+  vtkNew<vtkCubeSource> cube;
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(cube->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->RotateX(30);
+  actor->RotateY(40);
+  renderer->AddActor(actor);
+  renderer->ResetCamera();
 }
 
 bool Ran(vtkDeferredPipeline* pipeline)
@@ -82,7 +88,7 @@ int TestOutlines(int, char*[])
                               pipeline->GetFrameReport()->FindStage("Outlines")) ==
         std::string("disabled"),
       "off by default, and why");
-    const std::vector<unsigned char> plain = Capture(window);
+    const std::vector<unsigned char> plain = vtkDeferredLightingTest::Capture(window);
     vtkNew<vtkImageData> depthImage;
     pipeline->GetGBufferPass()->RequestChannel(vtkGBufferPass::DEPTH);
     pipeline->OutlinesOn();
@@ -119,7 +125,7 @@ int TestOutlines(int, char*[])
         return false;
       };
       bool allBlack = false;
-      const std::vector<int> changed = Changed(plain, Capture(window), allBlack);
+      const std::vector<int> changed = Changed(plain, vtkDeferredLightingTest::Capture(window), allBlack);
       int onBoundary = 0;
       for (int k : changed)
       {
@@ -146,27 +152,31 @@ int TestOutlines(int, char*[])
     vtkNew<vtkRenderer> renderer;
     renderer->SetBackground(0.32, 0.34, 0.43);
     auto window = vtkGBufferTest::MakeWindow(renderer, w, h);
-    vtkNew<vtkPolyDataMapper> mapper;
-    vtkNew<vtkSphereSource> sphere;
-    sphere->SetThetaResolution(128);
-    sphere->SetPhiResolution(64);
-    vtkNew<vtkCubeSource> cube;
-    mapper->SetInputConnection(shape == 0 ? sphere->GetOutputPort() : cube->GetOutputPort());
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    actor->RotateX(30);
-    actor->RotateY(40);
-    renderer->AddActor(actor);
-    renderer->ResetCamera();
+    if (shape == 0)
+    {
+      vtkNew<vtkSphereSource> sphere;
+      sphere->SetThetaResolution(128);
+      sphere->SetPhiResolution(64);
+      vtkNew<vtkPolyDataMapper> mapper;
+      mapper->SetInputConnection(sphere->GetOutputPort());
+      vtkNew<vtkActor> actor;
+      actor->SetMapper(mapper);
+      renderer->AddActor(actor);
+      renderer->ResetCamera();
+    }
+    else
+    {
+      AddTurnedCube(renderer);
+    }
     vtkNew<vtkDeferredPipeline> pipeline;
     pipeline->SetMaximumForwardLights(0);
     renderer->SetPass(pipeline);
     window->Render();
-    const std::vector<unsigned char> plain = Capture(window);
+    const std::vector<unsigned char> plain = vtkDeferredLightingTest::Capture(window);
     pipeline->OutlinesOn();
     window->Render();
     bool allBlack = false;
-    const std::vector<int> changed = Changed(plain, Capture(window), allBlack);
+    const std::vector<int> changed = Changed(plain, vtkDeferredLightingTest::Capture(window), allBlack);
     vtkNew<vtkImageData> depthImage;
     pipeline->GetGBufferPass()->ReadChannel(vtkGBufferPass::DEPTH, depthImage);
     vtkDataArray* depth = depthImage->GetPointData()->GetScalars();
@@ -202,15 +212,7 @@ int TestOutlines(int, char*[])
     vtkNew<vtkRenderer> renderer;
     renderer->SetBackground(0.32, 0.34, 0.43);
     auto window = vtkGBufferTest::MakeWindow(renderer, w, h);
-    vtkNew<vtkPolyDataMapper> mapper;
-    vtkNew<vtkCubeSource> cube;
-    mapper->SetInputConnection(cube->GetOutputPort());
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    actor->RotateX(30);
-    actor->RotateY(40);
-    renderer->AddActor(actor);
-    renderer->ResetCamera();
+    AddTurnedCube(renderer);
     int above[2] = { 0, 0 };
     int worst[2] = { 0, 0 };
     for (int outlines = 0; outlines < 2; ++outlines)
@@ -223,9 +225,9 @@ int TestOutlines(int, char*[])
       {
         window->Render();
       }
-      const std::vector<unsigned char> a = Capture(window);
+      const std::vector<unsigned char> a = vtkDeferredLightingTest::Capture(window);
       window->Render();
-      const std::vector<unsigned char> b = Capture(window);
+      const std::vector<unsigned char> b = vtkDeferredLightingTest::Capture(window);
       worst[outlines] = vtkMotionBlurTest::MaxDifference(a, b, nullptr);
       for (size_t k = 0; k < a.size(); ++k)
       {
@@ -263,11 +265,11 @@ int TestOutlines(int, char*[])
     pipeline->SetMaximumForwardLights(0);
     renderer->SetPass(pipeline);
     window->Render();
-    const std::vector<unsigned char> plain = Capture(window);
+    const std::vector<unsigned char> plain = vtkDeferredLightingTest::Capture(window);
     pipeline->OutlinesOn();
     window->Render();
     bool allBlack = false;
-    const std::vector<int> changed = Changed(plain, Capture(window), allBlack);
+    const std::vector<int> changed = Changed(plain, vtkDeferredLightingTest::Capture(window), allBlack);
     std::printf("unlit points: %zu pixels changed by the outlines\n", changed.size());
     check(Ran(pipeline) && changed.empty(), "unlit points get no outline");
     pipeline->ReleaseGraphicsResources(window);
