@@ -1,14 +1,14 @@
 """The example programs run and write their pictures.
 
-Each C++ example (QuickStart, Turntable, ManyLights, DepthCues, PointsAndLines) and the
-Python quick start runs on the repository's data and writes a PNG of the
-expected size that is not blank (more than 100 distinct colours);
+Each C++ example (QuickStart, Turntable, ManyLights, DepthCues, PointsAndLines) and
+each Python one (quick_start.py, depth_cues.py) runs on the repository's data and
+writes a PNG of the expected size that is not blank (more than 100 distinct colours);
 SceneRegressionTest is its own ctest (it compares with a baseline).
 
   python3 TestExamples.py BIN_DIR DATA_DIR EXAMPLES_DIR WORK_DIR [--without-python]
 
 --without-python (a VTK without Python wrapping, such as the 9.7 prefix):
-the Python quick start is left out, and the output says so.
+the Python examples are left out, and the output says so.
 """
 import os
 import subprocess
@@ -58,8 +58,11 @@ if with_python:
     run("quick_start.py", [sys.executable, os.path.join(examples, "Python", "quick_start.py"),
                            os.path.join(data, "bunny.ply"), os.path.join(work, "quick_start_py.png")],
         [os.path.join(work, "quick_start_py.png")], (400, 300))
+    run("depth_cues.py", [sys.executable, os.path.join(examples, "Python", "depth_cues.py"),
+                          data, os.path.join(work, "depth_cues_py.png")],
+        [os.path.join(work, "depth_cues_py.png")], (800, 300))
 else:
-    print("left out: quick_start.py (this VTK has no Python wrapping)")
+    print("left out: quick_start.py and depth_cues.py (this VTK has no Python wrapping)")
 run("Turntable", [exe("vtkDeferredTurntable"), os.path.join(data, "gears.stl"),
                   os.path.join(work, "turntable"), "3"],
     [os.path.join(work, "turntable_%04d.png" % k) for k in range(3)], (400, 300))
