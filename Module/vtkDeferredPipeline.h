@@ -178,7 +178,8 @@ public:
 
   ///@{
   /**
-   * With lighting on and SSAO, blur and anti-aliasing off, light forward (VTK's shaders) when the
+   * With lighting on and every effect off (SSAO, eye-dome lighting,
+   * outlines, blur, anti-aliasing), light forward (VTK's shaders) when the
    * renderer has at most this many lights switched on: the picture is the
    * same and a G-buffer costs more than it saves. 0: always deferred.
    * Default 1 (see Documentation/design.md for the measurement).

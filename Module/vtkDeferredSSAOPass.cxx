@@ -549,18 +549,10 @@ bool vtkDeferredSSAOPass::DrawOcclusion(
     // the G-buffer holds (depth test against the target's depth, the
     // G-buffer's depth moved a hair toward the camera): a prop drawn only
     // forward, in front of it, keeps its colour. The target keeps its depth.
-    vtkOpenGLState* ostate = renWin->GetState();
-    vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglDepthMask savedDepthMask(ostate);
-    vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(ostate);
-    vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
-    vtkOpenGLState::ScopedglBlendFuncSeparate savedBlendFunc(ostate);
-    ostate->vtkglEnable(GL_DEPTH_TEST);
-    ostate->vtkglDepthFunc(GL_LEQUAL);
-    ostate->vtkglDepthMask(GL_FALSE);
-    ostate->vtkglEnable(GL_BLEND);
-    ostate->vtkglBlendFuncSeparate(GL_ZERO, GL_SRC_COLOR, GL_ZERO, GL_ONE);
-    internals.DisplayQuad->Render();
+    int viewport[4];
+    vtkDeferredPassUtilities::GetRenderViewport(s, viewport);
+    vtkDeferredPassUtilities::RenderOverFrame(
+      renWin, viewport, internals.DisplayQuad.get(), GL_ZERO, GL_SRC_COLOR, GL_ZERO, GL_ONE);
   }
   else
   {
@@ -589,10 +581,7 @@ bool vtkDeferredSSAOPass::ApplyToTarget(const vtkRenderState* s, vtkGBufferPass*
   {
     return false;
   }
-  vtkOpenGLState* ostate = renWin->GetState();
-  vtkOpenGLState::ScopedglViewport savedViewport(ostate);
-  ostate->vtkglViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-  const bool drawn = this->DrawOcclusion(s, gbuffer, true);
+  const bool drawn = this->DrawOcclusion(s, gbuffer, true); // (in the state's viewport)
   vtkOpenGLCheckErrorMacro("failed after vtkDeferredSSAOPass::ApplyToTarget");
   return drawn;
 }

@@ -77,7 +77,7 @@ namespace
 const char* const Configurations[] = { "vtk", "vtkEDLShading", "pipeline EDL" };
 constexpr int NumberOfConfigurations = 3;
 
-// The scene's geometry (points or lines), and whether it was read.
+// The scene's geometry (points or lines); empty when nothing was read.
 vtkSmartPointer<vtkPolyData> Geometry(const std::string& name, const std::string& data)
 {
   vtkSmartPointer<vtkPolyData> result;

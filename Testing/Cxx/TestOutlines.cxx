@@ -65,6 +65,20 @@ std::vector<int> Changed(const std::vector<unsigned char>& a, const std::vector<
   }
   return changed;
 }
+// The pixels the outlines change in the renderer's scene: a frame of
+// `pipeline` (lit deferred, with and without them alike) without, then with.
+std::vector<int> OutlineChanges(
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkDeferredPipeline* pipeline, bool& allBlack)
+{
+  pipeline->SetMaximumForwardLights(0);
+  renderer->SetPass(pipeline);
+  window->Render();
+  const std::vector<unsigned char> plain = vtkDeferredLightingTest::Capture(window);
+  pipeline->OutlinesOn();
+  window->Render();
+  return Changed(plain, vtkDeferredLightingTest::Capture(window), allBlack);
+}
+
 }
 
 int TestOutlines(int, char*[])
@@ -169,14 +183,8 @@ int TestOutlines(int, char*[])
       AddTurnedCube(renderer);
     }
     vtkNew<vtkDeferredPipeline> pipeline;
-    pipeline->SetMaximumForwardLights(0);
-    renderer->SetPass(pipeline);
-    window->Render();
-    const std::vector<unsigned char> plain = vtkDeferredLightingTest::Capture(window);
-    pipeline->OutlinesOn();
-    window->Render();
     bool allBlack = false;
-    const std::vector<int> changed = Changed(plain, vtkDeferredLightingTest::Capture(window), allBlack);
+    const std::vector<int> changed = OutlineChanges(window, renderer, pipeline, allBlack);
     vtkNew<vtkImageData> depthImage;
     pipeline->GetGBufferPass()->ReadChannel(vtkGBufferPass::DEPTH, depthImage);
     vtkDataArray* depth = depthImage->GetPointData()->GetScalars();
@@ -262,14 +270,8 @@ int TestOutlines(int, char*[])
     renderer->AddActor(actor);
     renderer->ResetCamera();
     vtkNew<vtkDeferredPipeline> pipeline;
-    pipeline->SetMaximumForwardLights(0);
-    renderer->SetPass(pipeline);
-    window->Render();
-    const std::vector<unsigned char> plain = vtkDeferredLightingTest::Capture(window);
-    pipeline->OutlinesOn();
-    window->Render();
     bool allBlack = false;
-    const std::vector<int> changed = Changed(plain, vtkDeferredLightingTest::Capture(window), allBlack);
+    const std::vector<int> changed = OutlineChanges(window, renderer, pipeline, allBlack);
     std::printf("unlit points: %zu pixels changed by the outlines\n", changed.size());
     check(Ran(pipeline) && changed.empty(), "unlit points get no outline");
     pipeline->ReleaseGraphicsResources(window);

@@ -1,7 +1,8 @@
 /**
  * @class   vtkPVDeferredRenderView
  * @brief   A ParaView render view with deferred lighting per rank and SSAO,
- * temporal anti-aliasing and motion blur after compositing.
+ * eye-dome lighting, outlines, temporal anti-aliasing and motion blur after
+ * compositing.
  *
  * The server-manager proxy is `views, DeferredRenderView` (vtkDeferred
  * plugin): in Python, `CreateView('DeferredRenderView')`. It is a render
@@ -11,7 +12,8 @@
  * What is local to a pixel runs on each rank before IceT composites: the
  * G-buffer and deferred lighting (vtkDeferredPipeline as the render pass).
  * What reads neighbouring pixels runs once, on the composited colour and
- * depth: SSAO, anti-aliasing and motion blur (vtkDeferredCompositedEffects as the
+ * depth: SSAO, eye-dome lighting, outlines, anti-aliasing and motion blur
+ * (vtkDeferredCompositedEffects as the
  * image-processing pass; its blur follows the camera's motion, the only
  * motion a depth image holds). So their pictures do not depend on how the
  * data is split. For anti-aliasing the jitter moves the camera's window
