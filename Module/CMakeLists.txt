@@ -1,12 +1,14 @@
 set(classes
   vtkDeferredCompositedEffects
   vtkDeferredEyeDomeLighting
+  vtkDeferredFrameContext
   vtkDeferredFrameReport
   vtkDeferredLightingPass
   vtkDeferredMotionTracker
   vtkDeferredOutlines
   vtkDeferredPipeline
   vtkDeferredSSAOPass
+  vtkDeferredStage
   vtkDeferredTemporalAntiAliasing
   vtkGBufferPass
   vtkGBufferVolumeFront
@@ -20,6 +22,7 @@ set(private_classes
   Private/vtkDeferredFrameGraph
   Private/vtkDeferredLightBinning
   Private/vtkDeferredPropCompositor
+  Private/vtkDeferredStageList
   Private/vtkGBufferCodec
   Private/vtkGBufferDeformation
   Private/vtkGBufferDisplay

@@ -8,6 +8,7 @@
 #include "vtkDeferredPassUtilities.h"
 #include "vtkDeferredEyeDomeLighting.h"
 #include "vtkDeferredOutlines.h"
+#include "vtkDeferredStageList.h"
 #include "vtkDeferredSSAOPass.h"
 #include "vtkDeferredTemporalAntiAliasing.h"
 #include "vtkGBufferPass.h"
@@ -37,6 +38,9 @@ public:
   vtkNew<vtkDeferredTemporalAntiAliasing> AntiAliasing;
   vtkNew<vtkDeferredFrameReport> Report;
   vtkDeferredFrameGraph Graph;
+  vtkDeferredStageList Stages; // the registration list
+  vtkNew<vtkDeferredFrameContext> Context;
+  vtkDeferredFrameContext::StateStore States; // the stages' states (one renderer's)
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   vtkSmartPointer<vtkTextureObject> Color;
   vtkSmartPointer<vtkTextureObject> Depth;
@@ -69,8 +73,8 @@ public:
     }
     this->GBuffer->ReleaseGraphicsResources(w);
     this->SSAO->ReleaseGraphicsResources(w);
-    this->EyeDomeLighting->ReleaseGraphicsResources(w);
-    this->Outlines->ReleaseGraphicsResources(w);
+    this->Stages.ReleaseGraphicsResources(w);
+    this->Stages.ReleaseStates(this->States, w);
     this->Blur->ReleaseGraphicsResources(w);
     this->AntiAliasing->ReleaseGraphicsResources(w);
   }
@@ -146,8 +150,6 @@ vtkStandardNewMacro(vtkDeferredCompositedEffects);
 //------------------------------------------------------------------------------
 vtkDeferredCompositedEffects::vtkDeferredCompositedEffects()
   : SSAO(false)
-  , EyeDomeLighting(false)
-  , Outlines(false)
   , MotionBlur(false)
   , AntiAliasing(false)
   , Internals(new vtkInternals)
@@ -158,6 +160,56 @@ vtkDeferredCompositedEffects::vtkDeferredCompositedEffects()
   // The SSAO pass's own setting that unlit props stay unoccluded cannot
   // apply: a depth image does not say which props were lit.
   this->Internals->SSAO->SetOccludeUnlitProps(true);
+  this->Internals->EyeDomeLighting->EnabledOff();
+  this->Internals->Outlines->EnabledOff();
+  this->Internals->Stages.AddBuiltIn(
+    this->Internals->EyeDomeLighting, vtkDeferredStage::AFTER_LIGHTING);
+  this->Internals->Stages.AddBuiltIn(this->Internals->Outlines, vtkDeferredStage::AFTER_LIGHTING);
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredCompositedEffects::SetEyeDomeLighting(bool on)
+{
+  this->Internals->EyeDomeLighting->SetEnabled(on);
+}
+
+bool vtkDeferredCompositedEffects::GetEyeDomeLighting()
+{
+  return this->Internals->EyeDomeLighting->GetEnabled();
+}
+
+void vtkDeferredCompositedEffects::SetOutlines(bool on)
+{
+  this->Internals->Outlines->SetEnabled(on);
+}
+
+bool vtkDeferredCompositedEffects::GetOutlines()
+{
+  return this->Internals->Outlines->GetEnabled();
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredCompositedEffects::AddStage(vtkDeferredStage* stage, int where)
+{
+  const bool added = this->Internals->Stages.Add(this, stage, where);
+  if (added)
+  {
+    this->Modified();
+  }
+  return added;
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredCompositedEffects::RemoveStage(vtkDeferredStage* stage)
+{
+  vtkInternals& internals = *this->Internals;
+  const bool removed =
+    internals.Stages.Remove(stage, internals.LastWindow, { &internals.States });
+  if (removed)
+  {
+    this->Modified();
+  }
+  return removed;
 }
 
 //------------------------------------------------------------------------------
@@ -213,7 +265,8 @@ vtkTypeInt64 vtkDeferredCompositedEffects::GetAllocatedBytes()
   return vtkDeferredPassUtilities::TextureBytes(internals.Color) +
     vtkDeferredPassUtilities::TextureBytes(internals.Depth) +
     internals.GBuffer->GetAllocatedBytes() + internals.SSAO->GetAllocatedBytes() +
-    internals.Blur->GetAllocatedBytes() + internals.AntiAliasing->GetAllocatedBytes();
+    internals.Blur->GetAllocatedBytes() + internals.AntiAliasing->GetAllocatedBytes() +
+    internals.Stages.GetAllocatedBytes();
 }
 
 //------------------------------------------------------------------------------
@@ -284,15 +337,12 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
   vtkDeferredStageFrame frame;
   frame.State = &own;
   frame.GBuffer = gbuffer;
-  frame.Graph = &graph;
+  frame.Context = internals.Context;
   frame.HaveGBuffer = &haveGBuffer;
   frame.BindTarget = bindFrame;
   graph.Add(vtkDeferredEffectStages::SSAO(internals.SSAO, frame, this->SSAO ? "" : "switched off",
     true, [&]() { release(internals.SSAO.GetPointer()); }));
-  graph.Add(vtkDeferredEffectStages::EyeDomeLighting(
-    internals.EyeDomeLighting, frame, this->EyeDomeLighting ? "" : "switched off"));
-  graph.Add(vtkDeferredEffectStages::Outlines(
-    internals.Outlines, frame, this->Outlines ? "" : "switched off"));
+  internals.Stages.AddTo(graph, vtkDeferredStage::AFTER_LIGHTING, frame, "switched off", renWin);
   graph.Add(vtkDeferredEffectStages::AntiAliasing(
     internals.AntiAliasing, frame, this->AntiAliasing ? "" : "switched off", depth | velocity,
     [gbuffer]() { return gbuffer->GetNumberOfMovingDraws() > 0; },
@@ -301,10 +351,16 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
       internals.AntiAliasing->ResetHistory();       // a later frame starts afresh
       release(internals.AntiAliasing.GetPointer()); // nothing held when off
     }));
+  internals.Stages.AddTo(
+    graph, vtkDeferredStage::AFTER_ANTI_ALIASING, frame, "switched off", renWin);
   bool blurred = false;
   graph.Add(vtkDeferredEffectStages::MotionBlur(internals.Blur, frame,
     this->MotionBlur ? "" : "switched off", &blurred, "the camera did not move",
     [&]() { release(internals.Blur.GetPointer()); }));
+  // After compositing, the frame is whole: the later points come last.
+  internals.Stages.AddTo(graph, vtkDeferredStage::AFTER_OPAQUE, frame, "switched off", renWin);
+  internals.Stages.AddTo(
+    graph, vtkDeferredStage::BEFORE_OVERLAYS, frame, "switched off", renWin);
   channels = graph.Compile();
   if (channels == 0)
   {
@@ -315,7 +371,9 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
     }
     this->DelegatePass->Render(s);
     this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
-    graph.Execute(report, renWin, false);
+    int none[4] = { 0, 0, 0, 0 };
+    internals.Context->BeginFrame(&own, gbuffer, none, jitter, nullptr, &internals.States);
+    graph.Execute(report, renWin, false, internals.Context);
     return;
   }
   int viewport[4];
@@ -395,7 +453,9 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
   }
 
   // The effects on the colour.
-  graph.Execute(report, renWin, false);
+  const int frameViewport[4] = { 0, 0, w, h };
+  internals.Context->BeginFrame(&own, gbuffer, frameViewport, jitter, fbo, &internals.States);
+  graph.Execute(report, renWin, false, internals.Context);
   fbo->Bind(GL_FRAMEBUFFER);
   fbo->RemoveColorAttachments(1);
   fbo->RemoveDepthAttachment();
@@ -441,8 +501,11 @@ void vtkDeferredCompositedEffects::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SSAO: " << this->SSAO << "\n";
-  os << indent << "EyeDomeLighting: " << this->EyeDomeLighting << "\n";
-  os << indent << "Outlines: " << this->Outlines << "\n";
+  os << indent << "EyeDomeLighting: " << this->GetEyeDomeLighting() << "\n";
+  os << indent << "Outlines: " << this->GetOutlines() << "\n";
+  os << indent << "Stages:";
+  this->Internals->Stages.Print(os);
+  os << "\n";
   os << indent << "MotionBlur: " << this->MotionBlur << "\n";
   os << indent << "AntiAliasing: " << this->AntiAliasing << "\n";
   os << indent << "AllocatedBytes: " << this->GetAllocatedBytes() << "\n";

@@ -39,6 +39,7 @@ class vtkDeferredEyeDomeLighting;
 class vtkDeferredFrameReport;
 class vtkDeferredOutlines;
 class vtkDeferredSSAOPass;
+class vtkDeferredStage;
 class vtkDeferredTemporalAntiAliasing;
 class vtkGBufferPass;
 class vtkRadiusMotionBlurPass;
@@ -64,8 +65,8 @@ public:
    * Eye-dome lighting of the composited frame, from its depth (see
    * vtkDeferredEyeDomeLighting). Default off.
    */
-  vtkSetMacro(EyeDomeLighting, bool);
-  vtkGetMacro(EyeDomeLighting, bool);
+  void SetEyeDomeLighting(bool on);
+  bool GetEyeDomeLighting();
   vtkBooleanMacro(EyeDomeLighting, bool);
   ///@}
 
@@ -74,8 +75,8 @@ public:
    * Outlines of the composited frame, from its depth and the normals made
    * from it (see vtkDeferredOutlines). Default off.
    */
-  vtkSetMacro(Outlines, bool);
-  vtkGetMacro(Outlines, bool);
+  void SetOutlines(bool on);
+  bool GetOutlines();
   vtkBooleanMacro(Outlines, bool);
   ///@}
 
@@ -99,6 +100,17 @@ public:
   vtkSetMacro(AntiAliasing, bool);
   vtkGetMacro(AntiAliasing, bool);
   vtkBooleanMacro(AntiAliasing, bool);
+  ///@}
+
+  ///@{
+  /**
+   * A stage of one's own (vtkDeferredStage), as vtkDeferredPipeline::AddStage():
+   * it runs on the composited frame (after IceT in ParaView), from the
+   * G-buffer made from the composited depth (vtkGBufferPass::FillFromDepth()).
+   * The points after the anti-aliasing's come last (the frame is whole).
+   */
+  bool AddStage(vtkDeferredStage* stage, int where);
+  bool RemoveStage(vtkDeferredStage* stage);
   ///@}
 
   ///@{
@@ -131,8 +143,6 @@ protected:
   ~vtkDeferredCompositedEffects() override;
 
   bool SSAO;
-  bool EyeDomeLighting;
-  bool Outlines;
   bool MotionBlur;
   bool AntiAliasing;
 

@@ -3,7 +3,8 @@
 #include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkDeferredPassUtilities.h"
 #include "vtkDeferredStageCost.h"
-#include "vtkGBufferPass.h"
+#include "vtkDeferredFrameContext.h"
+#include "vtkGBufferChannels.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLQuadHelper.h"
@@ -20,7 +21,7 @@ class vtkDeferredEyeDomeLighting::vtkInternals
 {
 public:
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
-  vtkDeferredStageCost Cost; // of the last Shade()
+  vtkDeferredStageCost Cost; // of the last Render()
 };
 
 vtkStandardNewMacro(vtkDeferredEyeDomeLighting);
@@ -31,6 +32,8 @@ vtkDeferredEyeDomeLighting::vtkDeferredEyeDomeLighting()
   , Radius(2.0)
   , Internals(new vtkInternals)
 {
+  this->SetStageName("Eye-dome lighting");
+  this->ReadChannel(vtkGBufferChannels::DEPTH);
 }
 
 //------------------------------------------------------------------------------
@@ -49,20 +52,30 @@ void vtkDeferredEyeDomeLighting::SetRadius(double value)
 }
 
 //------------------------------------------------------------------------------
-bool vtkDeferredEyeDomeLighting::Shade(const vtkRenderState* s, vtkGBufferPass* gbuffer)
+std::string vtkDeferredEyeDomeLighting::GetLeftOutReason(vtkDeferredFrameContext* context)
+{
+  return context->GetNumberOfGBufferDraws() > 0 ? std::string() : "nothing drawn into the G-buffer to shade";
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredEyeDomeLighting::GetHoldsGraphicsResources()
+{
+  return this->Internals->Quad != nullptr;
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredEyeDomeLighting::Render(vtkDeferredFrameContext* context)
 {
   vtkOpenGLClearErrorMacro();
   vtkInternals& internals = *this->Internals;
   internals.Cost.Clear();
-  vtkOpenGLRenderWindow* renWin =
-    vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
+  vtkOpenGLRenderWindow* renWin = context->GetRenderWindow();
   int viewport[4];
-  vtkDeferredPassUtilities::GetRenderViewport(s, viewport);
-  vtkTextureObject* viewDepth =
-    gbuffer ? gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH) : nullptr;
-  vtkTextureObject* depth = gbuffer ? gbuffer->GetDepthTexture() : nullptr;
-  if (!renWin || !viewDepth || !depth || gbuffer->GetWidth() != viewport[2] ||
-    gbuffer->GetHeight() != viewport[3] || viewport[2] < 1 || viewport[3] < 1)
+  context->GetViewport(viewport);
+  vtkTextureObject* viewDepth = context->GetChannelTexture(vtkGBufferChannels::DEPTH);
+  vtkTextureObject* depth = context->GetDepthTexture();
+  if (!renWin || !viewDepth || !depth || static_cast<int>(viewDepth->GetWidth()) != viewport[2] ||
+    static_cast<int>(viewDepth->GetHeight()) != viewport[3] || viewport[2] < 1 || viewport[3] < 1)
   {
     return false;
   }
@@ -94,12 +107,12 @@ bool vtkDeferredEyeDomeLighting::Shade(const vtkRenderState* s, vtkGBufferPass* 
   const double pixels = static_cast<double>(viewport[2]) * viewport[3];
   internals.Cost.AddPass(pixels, { depth, viewDepth }, {},
     vtkDeferredStageCost::DrawTargetBytes(true), vtkDeferredStageCost::DrawTargetBytes());
-  vtkOpenGLCheckErrorMacro("failed after vtkDeferredEyeDomeLighting::Shade");
+  vtkOpenGLCheckErrorMacro("failed after vtkDeferredEyeDomeLighting::Render");
   return true;
 }
 
 //------------------------------------------------------------------------------
-void vtkDeferredEyeDomeLighting::GetStageCost(double cost[3]) const
+void vtkDeferredEyeDomeLighting::GetStageCost(double cost[3])
 {
   vtkDeferredStageCost::Get(this->Internals->Cost, cost);
 }

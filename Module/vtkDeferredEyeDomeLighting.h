@@ -25,20 +25,17 @@
 #ifndef vtkDeferredEyeDomeLighting_h
 #define vtkDeferredEyeDomeLighting_h
 
-#include "vtkObject.h"
+#include "vtkDeferredStage.h"
 #include "vtkRenderingDeferredModule.h" // for export macro
 
 #include <memory> // for std::unique_ptr
 
-class vtkGBufferPass;
-class vtkRenderState;
-class vtkWindow;
 
-class VTKRENDERINGDEFERRED_EXPORT vtkDeferredEyeDomeLighting : public vtkObject
+class VTKRENDERINGDEFERRED_EXPORT vtkDeferredEyeDomeLighting : public vtkDeferredStage
 {
 public:
   static vtkDeferredEyeDomeLighting* New();
-  vtkTypeMacro(vtkDeferredEyeDomeLighting, vtkObject);
+  vtkTypeMacro(vtkDeferredEyeDomeLighting, vtkDeferredStage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -62,28 +59,33 @@ public:
   ///@}
 
   /**
-   * Darken the colour of the framebuffer bound now (the state's viewport)
-   * with the view depth of `gbuffer`, filled this frame at the viewport's
-   * size with DEPTH. Returns false, drawing nothing, when the G-buffer
+   * Darken the colour of the framebuffer the frame context binds (its viewport)
+   * with the view depth of the G-buffer,
+   * filled this frame at the viewport's size with DEPTH. Returns false, drawing nothing, when the G-buffer
    * does not match the viewport or the shader does not build.
    */
-  bool Shade(const vtkRenderState* s, vtkGBufferPass* gbuffer);
+  bool Render(vtkDeferredFrameContext* context) override;
 
   /**
-   * What the last Shade() drew: { full-screen passes, bytes read a pixel,
+   * Left out when nothing was drawn into the G-buffer.
+   */
+  std::string GetLeftOutReason(vtkDeferredFrameContext* context) override;
+
+  /**
+   * What the last Render() drew: { full-screen passes, bytes read a pixel,
    * bytes written a pixel } (see vtkDeferredFrameReport).
    */
-  void GetStageCost(double cost[3]) const;
+  void GetStageCost(double cost[3]) override;
 
   /**
-   * GPU memory it holds: 0 (a shader only).
+   * Whether it holds its shader (it holds no texture: GetAllocatedBytes() is 0).
    */
-  vtkTypeInt64 GetAllocatedBytes() const { return 0; }
+  bool GetHoldsGraphicsResources() override;
 
   /**
    * Release the shader.
    */
-  void ReleaseGraphicsResources(vtkWindow* w);
+  void ReleaseGraphicsResources(vtkWindow* w) override;
 
 protected:
   vtkDeferredEyeDomeLighting();

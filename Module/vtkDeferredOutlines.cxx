@@ -4,7 +4,8 @@
 #include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkDeferredPassUtilities.h"
 #include "vtkDeferredStageCost.h"
-#include "vtkGBufferPass.h"
+#include "vtkDeferredFrameContext.h"
+#include "vtkGBufferChannels.h"
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
@@ -24,7 +25,7 @@ class vtkDeferredOutlines::vtkInternals
 {
 public:
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
-  vtkDeferredStageCost Cost; // of the last Draw()
+  vtkDeferredStageCost Cost; // of the last Render()
 };
 
 vtkStandardNewMacro(vtkDeferredOutlines);
@@ -37,6 +38,10 @@ vtkDeferredOutlines::vtkDeferredOutlines()
   , CreaseAngle(40.0)
   , Internals(new vtkInternals)
 {
+  this->SetStageName("Outlines");
+  this->ReadChannel(vtkGBufferChannels::DEPTH);
+  this->ReadChannel(vtkGBufferChannels::NORMAL);
+  this->ReadChannel(vtkGBufferChannels::MATERIAL);
 }
 
 //------------------------------------------------------------------------------
@@ -55,23 +60,33 @@ void vtkDeferredOutlines::SetCreaseAngle(double value)
 }
 
 //------------------------------------------------------------------------------
-bool vtkDeferredOutlines::Draw(const vtkRenderState* s, vtkGBufferPass* gbuffer)
+std::string vtkDeferredOutlines::GetLeftOutReason(vtkDeferredFrameContext* context)
+{
+  return context->GetNumberOfGBufferDraws() > 0 ? std::string() : "nothing drawn into the G-buffer to outline";
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredOutlines::GetHoldsGraphicsResources()
+{
+  return this->Internals->Quad != nullptr;
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredOutlines::Render(vtkDeferredFrameContext* context)
 {
   vtkOpenGLClearErrorMacro();
   vtkInternals& internals = *this->Internals;
   internals.Cost.Clear();
-  vtkRenderer* ren = s->GetRenderer();
-  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  vtkOpenGLRenderWindow* renWin = context->GetRenderWindow();
   int viewport[4];
-  vtkDeferredPassUtilities::GetRenderViewport(s, viewport);
-  vtkTextureObject* viewDepth =
-    gbuffer ? gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH) : nullptr;
-  vtkTextureObject* normals = gbuffer ? gbuffer->GetChannelTexture(vtkGBufferPass::NORMAL) : nullptr;
-  vtkTextureObject* material =
-    gbuffer ? gbuffer->GetChannelTexture(vtkGBufferPass::MATERIAL) : nullptr;
-  vtkTextureObject* depth = gbuffer ? gbuffer->GetDepthTexture() : nullptr;
-  if (!renWin || !viewDepth || !normals || !material || !depth || gbuffer->GetWidth() != viewport[2] ||
-    gbuffer->GetHeight() != viewport[3] || viewport[2] < 1 || viewport[3] < 1)
+  context->GetViewport(viewport);
+  vtkTextureObject* viewDepth = context->GetChannelTexture(vtkGBufferChannels::DEPTH);
+  vtkTextureObject* normals = context->GetChannelTexture(vtkGBufferChannels::NORMAL);
+  vtkTextureObject* material = context->GetChannelTexture(vtkGBufferChannels::MATERIAL);
+  vtkTextureObject* depth = context->GetDepthTexture();
+  if (!renWin || !viewDepth || !normals || !material || !depth ||
+    static_cast<int>(viewDepth->GetWidth()) != viewport[2] ||
+    static_cast<int>(viewDepth->GetHeight()) != viewport[3] || viewport[2] < 1 || viewport[3] < 1)
   {
     return false;
   }
@@ -102,7 +117,7 @@ bool vtkDeferredOutlines::Draw(const vtkRenderState* s, vtkGBufferPass* gbuffer)
   program->SetUniformf("creaseCosine",
     this->CreaseAngle >= 180.0 ? -2.f
                                : static_cast<float>(std::cos(vtkMath::RadiansFromDegrees(this->CreaseAngle))));
-  program->SetUniformi("parallelProjection", ren->GetActiveCamera()->GetParallelProjection());
+  program->SetUniformi("parallelProjection", context->GetCamera()->GetParallelProjection());
   const float color[3] = { static_cast<float>(this->Color[0]), static_cast<float>(this->Color[1]),
     static_cast<float>(this->Color[2]) };
   program->SetUniform3f("lineColor", color);
@@ -121,12 +136,12 @@ bool vtkDeferredOutlines::Draw(const vtkRenderState* s, vtkGBufferPass* gbuffer)
   internals.Cost.AddPass(pixels, { depth, viewDepth, normals, material }, {},
     vtkDeferredStageCost::DrawTargetBytes(true) - vtkDeferredStageCost::DrawTargetBytes(),
     vtkDeferredStageCost::DrawTargetBytes());
-  vtkOpenGLCheckErrorMacro("failed after vtkDeferredOutlines::Draw");
+  vtkOpenGLCheckErrorMacro("failed after vtkDeferredOutlines::Render");
   return true;
 }
 
 //------------------------------------------------------------------------------
-void vtkDeferredOutlines::GetStageCost(double cost[3]) const
+void vtkDeferredOutlines::GetStageCost(double cost[3])
 {
   vtkDeferredStageCost::Get(this->Internals->Cost, cost);
 }

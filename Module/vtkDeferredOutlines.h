@@ -24,20 +24,17 @@
 #ifndef vtkDeferredOutlines_h
 #define vtkDeferredOutlines_h
 
-#include "vtkObject.h"
+#include "vtkDeferredStage.h"
 #include "vtkRenderingDeferredModule.h" // for export macro
 
 #include <memory> // for std::unique_ptr
 
-class vtkGBufferPass;
-class vtkRenderState;
-class vtkWindow;
 
-class VTKRENDERINGDEFERRED_EXPORT vtkDeferredOutlines : public vtkObject
+class VTKRENDERINGDEFERRED_EXPORT vtkDeferredOutlines : public vtkDeferredStage
 {
 public:
   static vtkDeferredOutlines* New();
-  vtkTypeMacro(vtkDeferredOutlines, vtkObject);
+  vtkTypeMacro(vtkDeferredOutlines, vtkDeferredStage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -78,28 +75,33 @@ public:
   ///@}
 
   /**
-   * Draw the lines into the framebuffer bound now (the state's viewport)
-   * from `gbuffer`, filled this frame at the viewport's size with DEPTH,
+   * Draw the lines into the framebuffer the frame context binds (its viewport)
+   * from the G-buffer, filled this frame at the viewport's size with DEPTH,
    * NORMAL and MATERIAL. Returns false, drawing nothing, when the G-buffer does not
    * match the viewport or the shader does not build.
    */
-  bool Draw(const vtkRenderState* s, vtkGBufferPass* gbuffer);
+  bool Render(vtkDeferredFrameContext* context) override;
 
   /**
-   * What the last Draw() drew: { full-screen passes, bytes read a pixel,
+   * Left out when nothing was drawn into the G-buffer.
+   */
+  std::string GetLeftOutReason(vtkDeferredFrameContext* context) override;
+
+  /**
+   * What the last Render() drew: { full-screen passes, bytes read a pixel,
    * bytes written a pixel } (see vtkDeferredFrameReport).
    */
-  void GetStageCost(double cost[3]) const;
+  void GetStageCost(double cost[3]) override;
 
   /**
-   * GPU memory it holds: 0 (a shader only).
+   * Whether it holds its shader (it holds no texture: GetAllocatedBytes() is 0).
    */
-  vtkTypeInt64 GetAllocatedBytes() const { return 0; }
+  bool GetHoldsGraphicsResources() override;
 
   /**
    * Release the shader.
    */
-  void ReleaseGraphicsResources(vtkWindow* w);
+  void ReleaseGraphicsResources(vtkWindow* w) override;
 
 protected:
   vtkDeferredOutlines();

@@ -7,6 +7,7 @@
 #include "vtkCommand.h"
 #include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkDeferredEffectStages.h"
+#include "vtkDeferredFrameContext.h"
 #include "vtkDeferredFrameGraph.h"
 #include "vtkDeferredFrameReport.h"
 #include "vtkDeferredLightingPass.h"
@@ -15,6 +16,8 @@
 #include "vtkDeferredPipelineStages.h"
 #include "vtkDeferredPropCompositor.h"
 #include "vtkDeferredSSAOPass.h"
+#include "vtkDeferredStage.h"
+#include "vtkDeferredStageList.h"
 #include "vtkGBufferPass.h"
 #include "vtkGBufferVolumeFront.h"
 #include "vtkLight.h"
@@ -74,6 +77,8 @@ struct RendererState
   unsigned long RenderStarts = 0;
   unsigned long RenderStartsAtLastFrame = 0;
   unsigned long StartObserver = 0;
+  // The registered stages' states for this renderer (vtkDeferredFrameContext::SetState()).
+  vtkDeferredFrameContext::StateStore StageStates;
 
   void Observe(vtkRenderer* ren)
   {
@@ -105,6 +110,8 @@ public:
   vtkNew<vtkDeferredSSAOPass> SSAOPass;
   vtkNew<vtkDeferredEyeDomeLighting> EyeDomeLighting;
   vtkNew<vtkDeferredOutlines> Outlines;
+  vtkDeferredStageList Stages; // the registration list
+  vtkNew<vtkDeferredFrameContext> Context;
   vtkNew<vtkRadiusMotionBlurPass> BlurPass;
   vtkNew<vtkGBufferVolumeFront> VolumeFront;
   vtkNew<vtkDeferredPropCompositor> Compositor;
@@ -122,8 +129,7 @@ public:
     this->Graph.ReleaseGraphicsResources();
     this->LightingPass->ReleaseGraphicsResources(w);
     this->SSAOPass->ReleaseGraphicsResources(w);
-    this->EyeDomeLighting->ReleaseGraphicsResources(w);
-    this->Outlines->ReleaseGraphicsResources(w);
+    this->Stages.ReleaseGraphicsResources(w);
     this->BlurPass->ReleaseGraphicsResources(w);
     this->VolumeFront->ReleaseGraphicsResources(w);
     this->Compositor->ReleaseGraphicsResources(w);
@@ -134,6 +140,10 @@ public:
   vtkInternals()
   {
     this->ForwardOpaquePass = vtkDeferredPassUtilities::NewLightsAndOpaquePass();
+    this->EyeDomeLighting->EnabledOff(); // the pipeline's effects are off until asked for
+    this->Outlines->EnabledOff();
+    this->Stages.AddBuiltIn(this->EyeDomeLighting, vtkDeferredStage::AFTER_LIGHTING);
+    this->Stages.AddBuiltIn(this->Outlines, vtkDeferredStage::AFTER_LIGHTING);
     this->Renderers.emplace_back();
     this->Renderers.back().GBuffer = vtkSmartPointer<vtkGBufferPass>::New();
     this->Renderers.back().AntiAliasing = vtkSmartPointer<vtkDeferredTemporalAntiAliasing>::New();
@@ -153,6 +163,24 @@ public:
       }
     }
     return nullptr;
+  }
+
+  // The states of renderers deleted since: their stage states are released
+  // in `w` (the shared stages' window), and they are dropped.
+  void Prune(vtkWindow* w)
+  {
+    for (auto state = this->Renderers.begin(); state != this->Renderers.end();)
+    {
+      if (!state->Renderer && state->StartObserver != 0 && &*state != this->Current)
+      {
+        this->Stages.ReleaseStates(state->StageStates, w); // (its G-buffer and history release themselves)
+        state = this->Renderers.erase(state);
+      }
+      else
+      {
+        ++state;
+      }
+    }
   }
 
   RendererState& StateOf(vtkRenderer* ren)
@@ -225,8 +253,6 @@ vtkStandardNewMacro(vtkDeferredPipeline);
 vtkDeferredPipeline::vtkDeferredPipeline()
   : Lighting(true)
   , SSAO(false)
-  , EyeDomeLighting(false)
-  , Outlines(false)
   , MotionBlur(false)
   , AntiAliasing(false)
   , AutomaticAntiAliasing(true)
@@ -249,6 +275,10 @@ vtkDeferredPipeline::~vtkDeferredPipeline()
   if (vtkWindow* window = this->Internals->StageWindow)
   {
     window->MakeCurrent();
+    for (RendererState& state : this->Internals->Renderers)
+    {
+      this->Internals->Stages.ReleaseStates(state.StageStates, window);
+    }
     this->Internals->ReleaseSharedStages(window);
   }
 }
@@ -299,6 +329,66 @@ vtkDeferredFrameReport* vtkDeferredPipeline::GetFrameReport()
 {
   this->Internals->Graph.ResolveTimes(this->Internals->Report);
   return this->Internals->Report;
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredPipeline::SetEyeDomeLighting(bool on)
+{
+  this->Internals->EyeDomeLighting->SetEnabled(on);
+}
+
+bool vtkDeferredPipeline::GetEyeDomeLighting()
+{
+  return this->Internals->EyeDomeLighting->GetEnabled();
+}
+
+void vtkDeferredPipeline::SetOutlines(bool on)
+{
+  this->Internals->Outlines->SetEnabled(on);
+}
+
+bool vtkDeferredPipeline::GetOutlines()
+{
+  return this->Internals->Outlines->GetEnabled();
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredPipeline::AddStage(vtkDeferredStage* stage, int where)
+{
+  const bool added = this->Internals->Stages.Add(this, stage, where);
+  if (added)
+  {
+    this->Modified();
+  }
+  return added;
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredPipeline::RemoveStage(vtkDeferredStage* stage)
+{
+  vtkInternals& internals = *this->Internals;
+  std::vector<vtkDeferredFrameContext::StateStore*> stores;
+  for (RendererState& state : internals.Renderers)
+  {
+    stores.push_back(&state.StageStates);
+  }
+  const bool removed = internals.Stages.Remove(stage, internals.StageWindow, stores);
+  if (removed)
+  {
+    this->Modified();
+  }
+  return removed;
+}
+
+//------------------------------------------------------------------------------
+int vtkDeferredPipeline::GetNumberOfStages()
+{
+  return this->Internals->Stages.GetNumberOfStages();
+}
+
+vtkDeferredStage* vtkDeferredPipeline::GetStage(int i)
+{
+  return this->Internals->Stages.GetStage(i);
 }
 
 //------------------------------------------------------------------------------
@@ -360,6 +450,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     renWin->MakeCurrent();
   }
   internals.StageWindow = renWin;
+  internals.Prune(renWin);
   // Frames the renderer drew without this pipeline (another pass meanwhile):
   // what moved then is no motion of this frame. (A caller that renders the
   // pipeline itself, or several times a frame, starts no renderer frame.)
@@ -379,8 +470,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   // Forward only when no effect needs a G-buffer either: drawing the held
   // props into it and again forward would make VTK rebuild their shaders
   // twice a frame (a change in the number of render passes on a prop).
-  const bool forwardCheaper = this->Lighting && !this->SSAO && !this->EyeDomeLighting &&
-    !this->Outlines &&
+  const bool forwardCheaper = this->Lighting && !this->SSAO && !internals.Stages.ReadGBuffer() &&
     !this->MotionBlur && !this->AntiAliasing && this->MaximumForwardLights > 0 &&
     lights <= this->MaximumForwardLights;
   const bool deferred = this->Lighting && !forwardCheaper;
@@ -444,6 +534,11 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   const bool antiAliasingRuns = antiAliasingOn && deferred;
   // (With subframes, the blur's accumulator sums the still frames too.)
   const bool subFrames = this->MotionBlur && blur->GetSubFrames() >= 2;
+  double jitter[2] = { 0.0, 0.0 };
+  if (antiAliasingRuns)
+  {
+    antiAliasing->GetJitter(jitter);
+  }
   // What a stage that does not run holds is given back.
   const auto release = [renWin](auto* holder)
   {
@@ -459,11 +554,6 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     stage.Cost = Graph::CountsOf(gbuffer);
     stage.Execute = [&]()
     {
-      double jitter[2] = { 0.0, 0.0 };
-      if (antiAliasingRuns)
-      {
-        antiAliasing->GetJitter(jitter);
-      }
       gbuffer->SetJitter(jitter);
       gbuffer->SetChannels(channels);
       gbuffer->DisplayEnabledOff();
@@ -494,8 +584,11 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   vtkDeferredStageFrame frame;
   frame.State = s;
   frame.GBuffer = gbuffer;
-  frame.Graph = &graph;
+  frame.Context = internals.Context;
   frame.HaveGBuffer = &haveGBuffer;
+  // The registered stages at a point of the frame.
+  const auto addStagesAt = [&](int point)
+  { internals.Stages.AddTo(graph, point, frame, "disabled", renWin); };
   int* rendered = &this->NumberOfRenderedProps;
   // Volumes' fronts, for the effects: SSAO's occluders, blur's motion.
   const std::string frontAvailable = vtkGBufferVolumeFront::WhyNot(s);
@@ -533,12 +626,9 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     graph.Add(std::move(forwardStage));
     graph.Add(std::move(ssaoStage)); // after the opaque frame: it darkens the colour
   }
-  // Eye-dome lighting darkens the lit frame, before the anti-aliasing (the
-  // jittered depth is smoothed with the colour) and the blur.
-  graph.Add(vtkDeferredEffectStages::EyeDomeLighting(
-    internals.EyeDomeLighting, frame, this->EyeDomeLighting ? "" : "disabled"));
-  graph.Add(vtkDeferredEffectStages::Outlines(
-    internals.Outlines, frame, this->Outlines ? "" : "disabled"));
+  // Eye-dome lighting and outlines darken the lit frame, before the
+  // anti-aliasing (the jittered depth is smoothed with the colour) and the blur.
+  addStagesAt(vtkDeferredStage::AFTER_LIGHTING);
   {
     std::string leftOut;
     if (automaticYields)
@@ -562,6 +652,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
       Bit(vtkGBufferPass::DEPTH) | (moved ? Bit(vtkGBufferPass::VELOCITY) : 0),
       [moved]() { return moved; }, [&]() { release(antiAliasing); }));
   }
+  addStagesAt(vtkDeferredStage::AFTER_ANTI_ALIASING);
   // (Not blurred: the pipeline says why below, from the props that moved.)
   Stage blurStage = vtkDeferredEffectStages::MotionBlur(blur, frame,
     blurRuns ? std::string()
@@ -601,12 +692,14 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
                       : "every opaque prop is in the G-buffer"),
       rendered));
   }
+  addStagesAt(vtkDeferredStage::AFTER_OPAQUE);
   graph.Add(vtkDeferredPipelineStages::Translucent(compositor, frame, renWin, rendered));
   graph.Add(vtkDeferredPipelineStages::Volumes(compositor, frame, rendered));
   if (blurLast)
   {
     graph.Add(std::move(blurStage)); // after the composite: smears translucent props and volumes
   }
+  addStagesAt(vtkDeferredStage::BEFORE_OVERLAYS);
   graph.Add(vtkDeferredPipelineStages::Overlays(compositor, frame, rendered));
   graph.Add(vtkDeferredPipelineStages::SubFrames(blur, frame,
     !this->MotionBlur ? "motion blur disabled"
@@ -619,7 +712,10 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   {
     channels |= motionChannels;
   }
-  graph.Execute(report, renWin, this->StageTiming);
+  internals.Context->BeginFrame(s, gbuffer, viewport, jitter, nullptr, &state.StageStates);
+  graph.Execute(report, renWin, this->StageTiming, internals.Context);
+  const bool haveFront = internals.Context->Get(Graph::VolumeFront()) != nullptr;
+  internals.Context->BeginFrame(nullptr, nullptr, viewport, jitter, nullptr, nullptr); // held by none
   state.LastFrameBlurred = blurred;
   state.LastFrameAntiAliased = antiAliasingRuns && haveGBuffer;
   if (haveGBuffer && gbuffer->GetAmbientLeftOut())
@@ -647,7 +743,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
       vtkProp* prop = s->GetPropArray()[i];
       vtkProp3D* prop3D = vtkProp3D::SafeDownCast(prop);
       const bool volume = vtkGBufferVolumeFront::HasFront(prop);
-      if (!prop3D || vtkDeferredPropCompositor::CanHold(prop) || (graph.GetVolumeFront() && volume))
+      if (!prop3D || vtkDeferredPropCompositor::CanHold(prop) || (haveFront && volume))
       {
         continue; // 2D props are overlays, drawn after the effects anyway
       }
@@ -705,6 +801,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   vtkTypeInt64 bytes = internals.LightingPass->GetAllocatedBytes() +
     internals.SSAOPass->GetAllocatedBytes() + blur->GetAllocatedBytes() +
     volumeFront->GetAllocatedBytes();
+  bytes += internals.Stages.GetAllocatedBytes();
   for (const RendererState& other : internals.Renderers)
   {
     bytes += other.GBuffer->GetAllocatedBytes() + other.AntiAliasing->GetAllocatedBytes();
@@ -726,6 +823,7 @@ void vtkDeferredPipeline::ReleaseGraphicsResources(vtkWindow* w)
     {
       state.GBuffer->ReleaseGraphicsResources(w);
       state.AntiAliasing->ReleaseGraphicsResources(w);
+      internals.Stages.ReleaseStates(state.StageStates, w);
       state.TrackedLastFrame = false;
     }
   }
@@ -742,8 +840,11 @@ void vtkDeferredPipeline::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Lighting: " << this->Lighting << "\n";
   os << indent << "SSAO: " << this->SSAO << "\n";
-  os << indent << "EyeDomeLighting: " << this->EyeDomeLighting << "\n";
-  os << indent << "Outlines: " << this->Outlines << "\n";
+  os << indent << "EyeDomeLighting: " << this->GetEyeDomeLighting() << "\n";
+  os << indent << "Outlines: " << this->GetOutlines() << "\n";
+  os << indent << "Stages:";
+  this->Internals->Stages.Print(os);
+  os << "\n";
   os << indent << "MotionBlur: " << this->MotionBlur << "\n";
   os << indent << "AntiAliasing: " << this->AntiAliasing << "\n";
   os << indent << "AutomaticAntiAliasing: " << this->AutomaticAntiAliasing << "\n";

@@ -71,6 +71,7 @@
 #include "vtkDeferredEyeDomeLighting.h"      // for GetEyeDomeLightingPass()
 #include "vtkDeferredOutlines.h"             // for GetOutlinesPass()
 #include "vtkDeferredSSAOPass.h"             // for GetSSAOPass()
+#include "vtkDeferredStage.h"                // for AddStage()
 #include "vtkDeferredTemporalAntiAliasing.h" // for GetTemporalAntiAliasing()
 #include "vtkGBufferPass.h"                  // for GetGBufferPass()
 #include "vtkGBufferVolumeFront.h"           // for GetVolumeFront()
@@ -112,8 +113,8 @@ public:
    * the lit frame (after SSAO, before anti-aliasing and motion blur) and
    * reads DEPTH only.
    */
-  vtkSetMacro(EyeDomeLighting, bool);
-  vtkGetMacro(EyeDomeLighting, bool);
+  void SetEyeDomeLighting(bool on);
+  bool GetEyeDomeLighting();
   vtkBooleanMacro(EyeDomeLighting, bool);
   ///@}
 
@@ -124,8 +125,8 @@ public:
    * pixels, colour, depth threshold, crease angle), drawn over the lit
    * frame after eye-dome lighting and before the anti-aliasing.
    */
-  vtkSetMacro(Outlines, bool);
-  vtkGetMacro(Outlines, bool);
+  void SetOutlines(bool on);
+  bool GetOutlines();
   vtkBooleanMacro(Outlines, bool);
   ///@}
 
@@ -240,6 +241,29 @@ public:
   bool GetMotionBlurApplied(vtkRenderer* renderer) const;
   ///@}
 
+  ///@{
+  /**
+   * Add a stage of one's own (vtkDeferredStage) at a point of the frame
+   * (vtkDeferredStage::Point: AFTER_LIGHTING, AFTER_ANTI_ALIASING,
+   * AFTER_OPAQUE, BEFORE_OVERLAYS), after the stages already there; it
+   * runs when enabled, with the G-buffer channels and products it declared.
+   * RemoveStage() takes it out and gives back what it holds (the built-in
+   * eye-dome lighting and outlines stay: switch them off). Both return
+   * whether they changed the list; a stage is added once.
+   */
+  bool AddStage(vtkDeferredStage* stage, int where);
+  bool RemoveStage(vtkDeferredStage* stage);
+  ///@}
+
+  ///@{
+  /**
+   * The registered stages, built-in first (eye-dome lighting, outlines),
+   * in the order they run at each point.
+   */
+  int GetNumberOfStages();
+  vtkDeferredStage* GetStage(int i);
+  ///@}
+
   /**
    * Draw the frame; see the class description.
    */
@@ -256,8 +280,6 @@ protected:
 
   bool Lighting;
   bool SSAO;
-  bool EyeDomeLighting;
-  bool Outlines;
   bool MotionBlur;
   bool AntiAliasing;
   bool AutomaticAntiAliasing;

@@ -1,8 +1,7 @@
 #include "vtkDeferredEffectStages.h"
 
-#include "vtkDeferredEyeDomeLighting.h"
-#include "vtkDeferredOutlines.h"
 #include "vtkDeferredSSAOPass.h"
+#include "vtkDeferredStage.h"
 #include "vtkDeferredTemporalAntiAliasing.h"
 #include "vtkGBufferChannels.h"
 #include "vtkGBufferPass.h"
@@ -17,19 +16,6 @@ std::function<std::string()> NeedsGBuffer(const vtkDeferredStageFrame& frame)
 {
   const bool* have = frame.HaveGBuffer;
   return [have]() { return std::string(have && *have ? "" : "no G-buffer this frame"); };
-}
-
-// As NeedsGBuffer, and `empty` when nothing was drawn into it.
-std::function<std::string()> NeedsDrawnGBuffer(
-  const vtkDeferredStageFrame& frame, const std::string& empty)
-{
-  const std::function<std::string()> needsGBuffer = NeedsGBuffer(frame);
-  vtkGBufferPass* gbuffer = frame.GBuffer;
-  return [needsGBuffer, gbuffer, empty]()
-  {
-    const std::string why = needsGBuffer();
-    return !why.empty() || gbuffer->GetNumberOfGBufferDraws() > 0 ? why : empty;
-  };
 }
 
 void Bind(const vtkDeferredStageFrame& frame)
@@ -50,18 +36,24 @@ Stage vtkDeferredEffectStages::SSAO(vtkDeferredSSAOPass* ssao, const vtkDeferred
   stage.Channels = vtkGBufferChannels::GetBit(vtkGBufferChannels::NORMAL) |
     vtkGBufferChannels::GetBit(vtkGBufferChannels::DEPTH) |
     (ssao->GetOccludeUnlitProps() ? 0 : vtkGBufferChannels::GetBit(vtkGBufferChannels::MATERIAL));
-  stage.Reads = Graph::Bit(Graph::VOLUME_FRONT);
-  stage.Writes = overFrame ? 0 : Graph::Bit(Graph::AMBIENT_OCCLUSION);
+  stage.Reads = { Graph::VolumeFront().Name };
+  if (!overFrame)
+  {
+    stage.Writes = { Graph::AmbientOcclusion().Name };
+  }
   stage.LeftOut = leftOut;
   stage.LateLeftOut = NeedsGBuffer(frame);
   stage.Execute = [ssao, frame, overFrame]()
   {
     Bind(frame);
-    if (!ssao->ComputeAmbientOcclusion(frame.State, frame.GBuffer, frame.Graph->GetVolumeFront()))
+    if (!ssao->ComputeAmbientOcclusion(frame.State, frame.GBuffer, frame.Context->Get(Graph::VolumeFront())))
     {
       return std::string("the occlusion could not be computed");
     }
-    frame.Graph->SetAmbientOcclusion(ssao->GetAmbientOcclusion(frame.GBuffer));
+    if (!overFrame)
+    {
+      frame.Context->Set(Graph::AmbientOcclusion(), ssao->GetAmbientOcclusion(frame.GBuffer));
+    }
     if (overFrame)
     {
       Bind(frame);
@@ -78,41 +70,36 @@ Stage vtkDeferredEffectStages::SSAO(vtkDeferredSSAOPass* ssao, const vtkDeferred
 }
 
 //------------------------------------------------------------------------------
-Stage vtkDeferredEffectStages::EyeDomeLighting(
-  vtkDeferredEyeDomeLighting* edl, const vtkDeferredStageFrame& frame, const std::string& leftOut)
+Stage vtkDeferredEffectStages::Registered(vtkDeferredStage* registered,
+  const vtkDeferredStageFrame& frame, const std::string& disabled, vtkWindow* window)
 {
   Stage stage;
-  stage.Name = "Eye-dome lighting";
-  stage.Channels = vtkGBufferChannels::GetBit(vtkGBufferChannels::DEPTH);
-  stage.LeftOut = leftOut;
-  stage.LateLeftOut = NeedsDrawnGBuffer(frame, "nothing drawn into the G-buffer to shade");
-  stage.Execute = [edl, frame]()
+  stage.Name = registered->GetStageName();
+  stage.Channels = registered->GetReadChannels();
+  stage.Reads = registered->GetReadProducts();
+  stage.Writes = registered->GetWrittenProducts();
+  stage.LeftOut = registered->GetEnabled() ? "" : disabled;
+  stage.StateKey = registered;
+  const std::function<std::string()> needsGBuffer = NeedsGBuffer(frame);
+  vtkDeferredFrameContext* context = frame.Context;
+  stage.LateLeftOut = [needsGBuffer, registered, context]()
+  {
+    const std::string why = registered->GetReadChannels() != 0 ? needsGBuffer() : "";
+    return why.empty() ? registered->GetLeftOutReason(context) : why;
+  };
+  stage.Execute = [registered, frame]()
   {
     Bind(frame);
-    return std::string(edl->Shade(frame.State, frame.GBuffer) ? "" : "the depth could not be read");
+    return std::string(registered->Render(frame.Context) ? "" : "it could not draw");
   };
-  stage.Cost = Graph::CountsOf(edl);
-  return stage;
-}
-
-//------------------------------------------------------------------------------
-Stage vtkDeferredEffectStages::Outlines(
-  vtkDeferredOutlines* outlines, const vtkDeferredStageFrame& frame, const std::string& leftOut)
-{
-  Stage stage;
-  stage.Name = "Outlines";
-  stage.Channels = vtkGBufferChannels::GetBit(vtkGBufferChannels::DEPTH) |
-    vtkGBufferChannels::GetBit(vtkGBufferChannels::NORMAL) |
-    vtkGBufferChannels::GetBit(vtkGBufferChannels::MATERIAL);
-  stage.LeftOut = leftOut;
-  stage.LateLeftOut = NeedsDrawnGBuffer(frame, "nothing drawn into the G-buffer to outline");
-  stage.Execute = [outlines, frame]()
+  stage.Skip = [registered, window]()
   {
-    Bind(frame);
-    return std::string(
-      outlines->Draw(frame.State, frame.GBuffer) ? "" : "the depth and normals could not be read");
+    if (window && registered->GetHoldsGraphicsResources())
+    {
+      registered->ReleaseGraphicsResources(window);
+    }
   };
-  stage.Cost = Graph::CountsOf(outlines);
+  stage.Cost = Graph::CountsOf(registered);
   return stage;
 }
 
@@ -125,13 +112,13 @@ Stage vtkDeferredEffectStages::AntiAliasing(vtkDeferredTemporalAntiAliasing* ant
   stage.Name = "Anti-aliasing";
   stage.Channels = channels;
   stage.LeftOut = leftOut;
-  stage.Offers = Graph::Bit(Graph::FRAME_COLOR); // the resolved frame, for the blur
+  stage.Offers = { Graph::FrameColor().Name }; // the resolved frame, for the blur
   stage.LateLeftOut = NeedsGBuffer(frame);
   stage.Execute = [antiAliasing, frame, moving]()
   {
     Bind(frame);
     const bool resolved = antiAliasing->Resolve(frame.State, frame.GBuffer, moving());
-    frame.Graph->SetFrameColor(resolved ? antiAliasing->GetResolvedColor() : nullptr);
+    frame.Context->Set(Graph::FrameColor(), resolved ? antiAliasing->GetResolvedColor() : nullptr);
     return std::string(resolved ? "" : "the history could not be resolved");
   };
   stage.Skip = std::move(skip);
@@ -148,14 +135,14 @@ Stage vtkDeferredEffectStages::MotionBlur(vtkRadiusMotionBlurPass* blur,
   stage.Name = "Motion blur";
   stage.Channels = vtkGBufferChannels::GetBit(vtkGBufferChannels::DEPTH) |
     vtkGBufferChannels::GetBit(vtkGBufferChannels::VELOCITY);
-  stage.Reads = Graph::Bit(Graph::VOLUME_FRONT) | Graph::Bit(Graph::FRAME_COLOR);
+  stage.Reads = { Graph::VolumeFront().Name, Graph::FrameColor().Name };
   stage.LeftOut = leftOut;
   stage.LateLeftOut = NeedsGBuffer(frame);
   stage.Execute = [blur, frame, blurred, nothingMoved]()
   {
     Bind(frame);
-    *blurred = blur->BlurFrame(frame.State, frame.GBuffer, frame.Graph->GetVolumeFront(),
-      frame.Graph->GetFrameColor());
+    *blurred = blur->BlurFrame(frame.State, frame.GBuffer, frame.Context->Get(Graph::VolumeFront()),
+      frame.Context->Get(Graph::FrameColor()));
     return *blurred ? std::string() : nothingMoved;
   };
   stage.Skip = std::move(skip);

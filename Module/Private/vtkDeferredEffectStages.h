@@ -1,6 +1,7 @@
 // vtkDeferredEffectStages: the effects' stage records, written once (private).
 //
-// SSAO, eye-dome lighting, outlines, anti-aliasing and motion blur run in both orchestrators: in
+// SSAO, anti-aliasing, motion blur and the registered stages (vtkDeferredStage:
+// eye-dome lighting, outlines, a user's) run in both orchestrators: in
 // vtkDeferredPipeline on the G-buffer it filled, and in
 // vtkDeferredCompositedEffects on a G-buffer filled from a composited
 // depth. Each function here gives an effect's stage for the frame graph
@@ -16,20 +17,20 @@
 #include <functional>
 #include <string>
 
-class vtkDeferredEyeDomeLighting;
-class vtkDeferredOutlines;
 class vtkDeferredSSAOPass;
+class vtkDeferredStage;
 class vtkDeferredTemporalAntiAliasing;
 class vtkGBufferPass;
 class vtkRadiusMotionBlurPass;
 class vtkRenderState;
+class vtkWindow;
 
 /// What a frame's effect stages share.
 struct VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredStageFrame
 {
   const vtkRenderState* State = nullptr; ///< what the effects draw into
   vtkGBufferPass* GBuffer = nullptr;
-  vtkDeferredFrameGraph* Graph = nullptr; ///< the products ("ao", "volumeFront")
+  vtkDeferredFrameContext* Context = nullptr; ///< the products ("ao", "volumeFront")
   const bool* HaveGBuffer = nullptr;      ///< set once the G-buffer stage ran
   std::function<void()> BindTarget;       ///< before an effect draws (none: the bound one)
 };
@@ -44,15 +45,13 @@ VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage SSAO(vtkDeferredSSAO
   const vtkDeferredStageFrame& frame, const std::string& leftOut, bool overFrame,
   std::function<void()> skip);
 
-/// Eye-dome lighting: darkens the frame's colour from the G-buffer's view
-/// depth; left out late when the G-buffer holds nothing (no prop drawn).
-VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage EyeDomeLighting(
-  vtkDeferredEyeDomeLighting* edl, const vtkDeferredStageFrame& frame, const std::string& leftOut);
-
-/// Outlines: silhouette and crease lines drawn over the frame's colour from
-/// the G-buffer's depth and normals; left out late as eye-dome lighting.
-VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage Outlines(
-  vtkDeferredOutlines* outlines, const vtkDeferredStageFrame& frame, const std::string& leftOut);
+/// A registered stage (vtkDeferredStage: a built-in effect such as eye-dome
+/// lighting or outlines, or a user's): left out when disabled (`disabled`
+/// says so), late when there is no G-buffer or the stage says why
+/// (GetLeftOutReason()); when it does not run it gives back what it holds
+/// in `window`.
+VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage Registered(vtkDeferredStage* stage,
+  const vtkDeferredStageFrame& frame, const std::string& disabled, vtkWindow* window);
 
 /// Temporal anti-aliasing of the frame; `moving()` says whether velocity
 /// reprojects the history this frame.

@@ -5,6 +5,9 @@
 #include "vtkOpenGLRenderTimer.h"
 #include "vtkOpenGLRenderWindow.h"
 
+#include <algorithm>
+#include <set>
+
 // One stage's GPU timer, and whether it timed the last frame.
 struct vtkDeferredFrameGraph::Timer
 {
@@ -19,28 +22,9 @@ vtkDeferredFrameGraph::vtkDeferredFrameGraph() = default;
 vtkDeferredFrameGraph::~vtkDeferredFrameGraph() = default;
 
 //------------------------------------------------------------------------------
-const char* vtkDeferredFrameGraph::GetProductName(Product product)
-{
-  switch (product)
-  {
-    case AMBIENT_OCCLUSION:
-      return "ao";
-    case VOLUME_FRONT:
-      return "volumeFront";
-    case FRAME_COLOR:
-      return "frameColor";
-    default:
-      return "";
-  }
-}
-
-//------------------------------------------------------------------------------
 void vtkDeferredFrameGraph::Clear()
 {
   this->Stages.clear();
-  this->AmbientOcclusion = nullptr;
-  this->VolumeFront = nullptr;
-  this->FrameColor = nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -54,7 +38,7 @@ int vtkDeferredFrameGraph::Compile()
 {
   // From the last stage back: a stage runs if it is on and something
   // running after it reads what it writes (the frame is always read).
-  int readProducts = 0;
+  std::set<std::string> readProducts;
   int readChannels = 0;
   for (auto stage = this->Stages.rbegin(); stage != this->Stages.rend(); ++stage)
   {
@@ -67,54 +51,27 @@ int vtkDeferredFrameGraph::Compile()
       stage->LeftOut = "no running stage reads it";
       continue;
     }
-    if (stage->Writes != 0 && (stage->Writes & readProducts) == 0)
+    if (!stage->Writes.empty() &&
+      std::none_of(stage->Writes.begin(), stage->Writes.end(),
+        [&](const std::string& name) { return readProducts.count(name) > 0; }))
     {
       std::string names;
-      for (int p = 0; p < NUMBER_OF_PRODUCTS; ++p)
+      for (const std::string& name : stage->Writes)
       {
-        if (stage->Writes & Bit(static_cast<Product>(p)))
-        {
-          names += std::string(names.empty() ? "" : ", ") + GetProductName(static_cast<Product>(p));
-        }
+        names += (names.empty() ? "" : ", ") + name;
       }
       stage->LeftOut = "no running stage reads its " + names;
       continue;
     }
-    readProducts |= stage->Reads;
+    readProducts.insert(stage->Reads.begin(), stage->Reads.end());
     readChannels |= stage->Channels;
   }
   return readChannels;
 }
 
 //------------------------------------------------------------------------------
-bool vtkDeferredFrameGraph::Runs(const std::string& name) const
-{
-  for (const Stage& stage : this->Stages)
-  {
-    if (stage.Name == name)
-    {
-      return stage.LeftOut.empty();
-    }
-  }
-  return false;
-}
-
-//------------------------------------------------------------------------------
-std::string vtkDeferredFrameGraph::WhyNot(const std::string& name) const
-{
-  for (const Stage& stage : this->Stages)
-  {
-    if (stage.Name == name)
-    {
-      return stage.LeftOut;
-    }
-  }
-  return std::string();
-}
-
-//------------------------------------------------------------------------------
-void vtkDeferredFrameGraph::Execute(
-  vtkDeferredFrameReport* report, vtkOpenGLRenderWindow* window, bool timing)
+void vtkDeferredFrameGraph::Execute(vtkDeferredFrameReport* report,
+  vtkOpenGLRenderWindow* window, bool timing, vtkDeferredFrameContext* context)
 {
   timing = timing && window && vtkOpenGLRenderTimer::IsSupported();
   this->TimerWindow = window;
@@ -130,6 +87,10 @@ void vtkDeferredFrameGraph::Execute(
   }
   for (const Stage& stage : this->Stages)
   {
+    // What the stage declared is all it reaches (and writes) through the context.
+    std::vector<std::string> writes = stage.Writes;
+    writes.insert(writes.end(), stage.Offers.begin(), stage.Offers.end());
+    context->BeginStage(stage.Name, stage.Channels, stage.Reads, writes, stage.StateKey);
     const std::string reason =
       stage.LeftOut.empty() && stage.LateLeftOut ? stage.LateLeftOut() : stage.LeftOut;
     const bool runs = reason.empty();
@@ -140,6 +101,7 @@ void vtkDeferredFrameGraph::Execute(
       {
         stage.Skip(); // left out late
       }
+      context->EndStage();
       continue;
     }
     Timer* timer = nullptr;
@@ -159,13 +121,16 @@ void vtkDeferredFrameGraph::Execute(
       timer->Used = true;
     }
     const std::string nothingToDo = stage.Execute ? stage.Execute() : std::string();
+    context->EndStage();
     if (timer)
     {
       timer->Query.Stop();
     }
-    if (stage.Writes == 0 && !stage.WritesChannels && !(stage.Offers & Bit(FRAME_COLOR)))
+    const std::string frameColor = FrameColor().Name;
+    if (stage.Writes.empty() && !stage.WritesChannels &&
+      std::find(stage.Offers.begin(), stage.Offers.end(), frameColor) == stage.Offers.end())
     {
-      this->FrameColor = nullptr; // it drew into the frame: the texture of it is old
+      context->RemoveProduct(frameColor.c_str()); // it drew into the frame: the texture is old
     }
     if (!nothingToDo.empty())
     {

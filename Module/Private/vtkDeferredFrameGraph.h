@@ -2,21 +2,23 @@
 //
 // An orchestrator (vtkDeferredPipeline, vtkDeferredCompositedEffects) lists
 // the stages of a frame in the order they run. Each stage declares what it
-// reads (G-buffer channels and named products), what it writes (products,
+// reads (G-buffer channels and named products, open: any name), what it writes (products,
 // or the G-buffer's channels, or the frame's colour when it names none),
 // and whether it runs this frame and why not. The runner then culls the
 // stages whose products no running stage reads, gives the union of the
 // channels the running stages read, executes the stages in order (each
 // timed on the GPU when asked, each entered in the frame report), and calls
 // the Skip of every stage that does not run, which gives back what that
-// stage holds. Products are handed from stage to stage through the runner:
-// a reader sees the product, never the stage that wrote it.
+// stage holds. Products are handed from stage to stage through the frame
+// context (vtkDeferredFrameContext), which lets a stage reach only what it
+// declared: a reader sees the product, never the stage that wrote it.
 //
 // The model is Filament's frame graph (filament/src/fg); see
 // Documentation/design.md, "The frame graph".
 #ifndef vtkDeferredFrameGraph_h
 #define vtkDeferredFrameGraph_h
 
+#include "vtkDeferredFrameContext.h"    // for the products
 #include "vtkRenderingDeferredModule.h" // for export macro
 #include "vtkWeakPointer.h"
 
@@ -35,16 +37,21 @@ struct vtkDeferredAmbientOcclusion;
 class VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph
 {
 public:
-  /// The named products stages hand each other.
-  enum Product
+  ///@{
+  /// The products the built-in stages hand each other (vtkDeferredFrameContext
+  /// holds them; a user's stage names its own).
+  static vtkDeferredProduct<const vtkDeferredAmbientOcclusion> AmbientOcclusion()
   {
-    AMBIENT_OCCLUSION, ///< "ao": SSAO's occlusion (vtkDeferredAmbientOcclusion)
-    VOLUME_FRONT,      ///< "volumeFront": the volumes' nearest surface
-    FRAME_COLOR,       ///< "frameColor": a texture of the frame as drawn now (the resolve's)
-    NUMBER_OF_PRODUCTS
-  };
-  static int Bit(Product product) { return 1 << product; }
-  static const char* GetProductName(Product product);
+    return { "ao" }; // SSAO's occlusion
+  }
+  static vtkDeferredProduct<vtkGBufferVolumeFront> VolumeFront()
+  {
+    return { "volumeFront" }; // the volumes' nearest surface
+  }
+  /// A texture of the frame as drawn now (the resolve's): valid until a
+  /// later stage draws into the frame (the runner then drops it).
+  static vtkDeferredProduct<vtkTextureObject> FrameColor() { return { "frameColor" }; }
+  ///@}
 
   /// What a stage that ran drew: its full-screen passes and the bytes they
   /// read and wrote a pixel of the frame (see vtkDeferredStageCost).
@@ -70,12 +77,13 @@ public:
   struct Stage
   {
     std::string Name;
-    int Channels = 0;            ///< G-buffer channels it reads (bits)
-    int Reads = 0;               ///< products it reads (Bit()); it runs without them too
-    int Writes = 0;              ///< products it writes; none: it draws into the frame
-    int Offers = 0;              ///< products it writes as well as drawing (never culled for them)
-    bool WritesChannels = false; ///< it fills the G-buffer: culled when no one reads a channel
-    std::string LeftOut;         ///< why it does not run this frame; "" when it runs
+    int Channels = 0;                ///< G-buffer channels it reads (bits)
+    std::vector<std::string> Reads;  ///< products it reads; it runs without them too
+    std::vector<std::string> Writes; ///< products it writes; none: it draws into the frame
+    std::vector<std::string> Offers; ///< products it writes as well as drawing (never culled for them)
+    bool WritesChannels = false;     ///< it fills the G-buffer: culled when no one reads a channel
+    std::string LeftOut;             ///< why it does not run this frame; "" when it runs
+    const void* StateKey = nullptr;  ///< the key of its per-renderer state in the context
     /// A reason to leave it out known only once the stages before it ran.
     std::function<std::string()> LateLeftOut;
     /// Its work: "" when done, else why it ran and found nothing to do.
@@ -91,7 +99,7 @@ public:
   vtkDeferredFrameGraph(const vtkDeferredFrameGraph&) = delete;
   vtkDeferredFrameGraph& operator=(const vtkDeferredFrameGraph&) = delete;
 
-  /// Start a frame's list: no stages, no products.
+  /// Start a frame's list: no stages.
   void Clear();
   void Add(Stage stage);
 
@@ -99,15 +107,13 @@ public:
   /// return the channels the running stages read.
   int Compile();
 
-  /// After Compile(): whether the named stage runs, and why not ("" if it
-  /// does, or if there is no such stage).
-  bool Runs(const std::string& name) const;
-  std::string WhyNot(const std::string& name) const;
-
   /// Run the compiled list: first the Skip of the stages left out, then
   /// each stage in order into the report, timed on the GPU of `window` when
-  /// `timing` (and the Skip of a stage left out late).
-  void Execute(vtkDeferredFrameReport* report, vtkOpenGLRenderWindow* window, bool timing);
+  /// `timing` (and the Skip of a stage left out late). Each stage runs
+  /// between the context's BeginStage() and EndStage(), with what it
+  /// declared; the products pass through the context.
+  void Execute(vtkDeferredFrameReport* report, vtkOpenGLRenderWindow* window, bool timing,
+    vtkDeferredFrameContext* context);
 
   /// The GPU times of the last Execute() with timing into `report` (the
   /// window's context is made current, and waited for); once a frame.
@@ -116,23 +122,8 @@ public:
   /// Release the timers.
   void ReleaseGraphicsResources();
 
-  ///@{
-  /// The products of the frame being executed; nullptr until written.
-  void SetAmbientOcclusion(const vtkDeferredAmbientOcclusion* ao) { this->AmbientOcclusion = ao; }
-  const vtkDeferredAmbientOcclusion* GetAmbientOcclusion() const { return this->AmbientOcclusion; }
-  void SetVolumeFront(vtkGBufferVolumeFront* front) { this->VolumeFront = front; }
-  vtkGBufferVolumeFront* GetVolumeFront() const { return this->VolumeFront; }
-  /// FRAME_COLOR: valid until a later stage draws into the frame (the
-  /// runner then drops it).
-  void SetFrameColor(vtkTextureObject* color) { this->FrameColor = color; }
-  vtkTextureObject* GetFrameColor() const { return this->FrameColor; }
-  ///@}
-
 private:
   std::vector<Stage> Stages;
-  const vtkDeferredAmbientOcclusion* AmbientOcclusion = nullptr;
-  vtkGBufferVolumeFront* VolumeFront = nullptr;
-  vtkTextureObject* FrameColor = nullptr;
 
   struct Timer;
   std::vector<std::unique_ptr<Timer>> Timers; // by report index

@@ -46,13 +46,13 @@ Stage vtkDeferredPipelineStages::VolumeFront(vtkGBufferVolumeFront* front,
   stage.Name = "Volume front";
   stage.Channels =
     Bit(vtkGBufferChannels::DEPTH) | (velocity ? Bit(vtkGBufferChannels::VELOCITY) : 0);
-  stage.Writes = Graph::Bit(Graph::VOLUME_FRONT);
+  stage.Writes = { Graph::VolumeFront().Name };
   stage.LeftOut = leftOut;
   stage.Execute = [front, frame]()
   {
     if (HaveGBuffer(frame) && front->RenderFront(frame.State, frame.GBuffer))
     {
-      frame.Graph->SetVolumeFront(front);
+      frame.Context->Set(Graph::VolumeFront(), front);
     }
     return std::string();
   };
@@ -72,12 +72,12 @@ Stage vtkDeferredPipelineStages::DeferredLighting(vtkDeferredLightingPass* light
   stage.Cost = Graph::CountsOf(lighting);
   stage.Channels = Bit(vtkGBufferChannels::NORMAL) | Bit(vtkGBufferChannels::DEPTH) |
     Bit(vtkGBufferChannels::ALBEDO) | Bit(vtkGBufferChannels::MATERIAL);
-  stage.Reads = Graph::Bit(Graph::AMBIENT_OCCLUSION);
+  stage.Reads = { Graph::AmbientOcclusion().Name };
   stage.Execute = [lighting, frame]()
   {
     if (HaveGBuffer(frame))
     {
-      lighting->RenderLighting(frame.State, frame.GBuffer, frame.Graph->GetAmbientOcclusion());
+      lighting->RenderLighting(frame.State, frame.GBuffer, frame.Context->Get(Graph::AmbientOcclusion()));
     }
     return std::string();
   };
