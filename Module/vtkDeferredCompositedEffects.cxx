@@ -338,6 +338,7 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
   frame.State = &own;
   frame.GBuffer = gbuffer;
   frame.Context = internals.Context;
+  frame.States = &internals.States;
   frame.HaveGBuffer = &haveGBuffer;
   frame.BindTarget = bindFrame;
   graph.Add(vtkDeferredEffectStages::SSAO(internals.SSAO, frame, this->SSAO ? "" : "switched off",

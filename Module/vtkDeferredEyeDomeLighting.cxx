@@ -20,7 +20,6 @@
 class vtkDeferredEyeDomeLighting::vtkInternals
 {
 public:
-  std::unique_ptr<vtkOpenGLQuadHelper> Quad;
   vtkDeferredStageCost Cost; // of the last Render()
 };
 
@@ -58,12 +57,6 @@ std::string vtkDeferredEyeDomeLighting::GetLeftOutReason(vtkDeferredFrameContext
 }
 
 //------------------------------------------------------------------------------
-bool vtkDeferredEyeDomeLighting::GetHoldsGraphicsResources()
-{
-  return this->Internals->Quad != nullptr;
-}
-
-//------------------------------------------------------------------------------
 bool vtkDeferredEyeDomeLighting::Render(vtkDeferredFrameContext* context)
 {
   vtkOpenGLClearErrorMacro();
@@ -79,11 +72,9 @@ bool vtkDeferredEyeDomeLighting::Render(vtkDeferredFrameContext* context)
   {
     return false;
   }
-  vtkShaderProgram* program = vtkDeferredPassUtilities::ReadyQuad(
-    internals.Quad, renWin, internals.Quad ? "" : vtkDeferredEyeDomeLightingFS);
+  vtkShaderProgram* program = context->ReadyQuad(vtkDeferredEyeDomeLightingFS);
   if (!program)
   {
-    vtkErrorMacro("Could not build the eye-dome lighting shader.");
     return false;
   }
   depth->Activate();
@@ -98,8 +89,7 @@ bool vtkDeferredEyeDomeLighting::Render(vtkDeferredFrameContext* context)
   // The frame's colour times the shade, where the frame shows the
   // G-buffer's surface or background; alpha as black of coverage
   // 1 - shade laid over it (a transparent background gets the rim too).
-  vtkDeferredPassUtilities::RenderOverFrame(renWin, viewport, internals.Quad.get(), GL_ZERO,
-    GL_SRC_COLOR, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  context->RenderQuadOverFrame(GL_ZERO, GL_SRC_COLOR, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   viewDepth->Deactivate();
   depth->Deactivate();
   // One pass: the depths read, the target's colour and depth read (blend,
@@ -115,16 +105,6 @@ bool vtkDeferredEyeDomeLighting::Render(vtkDeferredFrameContext* context)
 void vtkDeferredEyeDomeLighting::GetStageCost(double cost[3])
 {
   vtkDeferredStageCost::Get(this->Internals->Cost, cost);
-}
-
-//------------------------------------------------------------------------------
-void vtkDeferredEyeDomeLighting::ReleaseGraphicsResources(vtkWindow* w)
-{
-  if (this->Internals->Quad)
-  {
-    this->Internals->Quad->ReleaseGraphicsResources(w);
-    this->Internals->Quad.reset();
-  }
 }
 
 //------------------------------------------------------------------------------

@@ -18,8 +18,9 @@
  * vtkDeferredCompositedEffects: it multiplies the frame's colour after the
  * lighting (and SSAO) and before the anti-aliasing and motion blur, only
  * where the frame shows the G-buffer's surface, so props drawn forward in
- * front of it and 2D overlays keep their colour. It holds no texture: only
- * its shader.
+ * front of it and 2D overlays keep their colour. It holds no texture: its
+ * shader is kept by the frame for each window and renderer
+ * (vtkDeferredFrameContext::ReadyQuad()).
  */
 
 #ifndef vtkDeferredEyeDomeLighting_h
@@ -59,10 +60,10 @@ public:
   ///@}
 
   /**
-   * Darken the colour of the framebuffer the frame context binds (its viewport)
-   * with the view depth of the G-buffer,
-   * filled this frame at the viewport's size with DEPTH. Returns false, drawing nothing, when the G-buffer
-   * does not match the viewport or the shader does not build.
+   * Darken the colour of the framebuffer the frame context binds (its
+   * viewport) with the view depth of the G-buffer, filled this frame at the
+   * viewport's size with DEPTH. Returns false, drawing nothing, when the
+   * G-buffer does not match the viewport or the shader does not build.
    */
   bool Render(vtkDeferredFrameContext* context) override;
 
@@ -76,16 +77,6 @@ public:
    * bytes written a pixel } (see vtkDeferredFrameReport).
    */
   void GetStageCost(double cost[3]) override;
-
-  /**
-   * Whether it holds its shader (it holds no texture: GetAllocatedBytes() is 0).
-   */
-  bool GetHoldsGraphicsResources() override;
-
-  /**
-   * Release the shader.
-   */
-  void ReleaseGraphicsResources(vtkWindow* w) override;
 
 protected:
   vtkDeferredEyeDomeLighting();

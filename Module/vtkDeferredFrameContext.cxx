@@ -2,6 +2,7 @@
 
 #include "vtkCamera.h"
 #include "vtkDeferredCompatibility.h" // GL loader
+#include "vtkDeferredPassUtilities.h"
 #include "vtkGBufferChannels.h"
 #include "vtkGBufferPass.h"
 #include "vtkMatrix4x4.h"
@@ -9,6 +10,8 @@
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkShaderProgram.h"
 #include "vtkOpenGLState.h"
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
@@ -230,7 +233,7 @@ vtkObject* vtkDeferredFrameContext::GetState()
     return nullptr;
   }
   const auto found = internals.States->find(internals.StateKey);
-  return found == internals.States->end() ? nullptr : found->second.GetPointer();
+  return found == internals.States->end() ? nullptr : found->second.Object.GetPointer();
 }
 
 //------------------------------------------------------------------------------
@@ -242,7 +245,7 @@ void vtkDeferredFrameContext::SetState(vtkObject* state)
     vtkErrorMacro("SetState() outside a stage's Render(): nothing to keep it for.");
     return;
   }
-  (*internals.States)[internals.StateKey] = state;
+  (*internals.States)[internals.StateKey].Object = state;
 }
 
 //------------------------------------------------------------------------------
@@ -304,12 +307,61 @@ void vtkDeferredFrameContext::BindTarget()
 }
 
 //------------------------------------------------------------------------------
-void vtkDeferredFrameContext::RenderQuad(vtkOpenGLQuadHelper* quad, unsigned int srcColor,
-  unsigned int dstColor, unsigned int srcAlpha, unsigned int dstAlpha)
+vtkShaderProgram* vtkDeferredFrameContext::ReadyQuad(const char* fragmentShader)
+{
+  vtkInternals& internals = *this->Internals;
+  vtkOpenGLRenderWindow* renWin = this->GetRenderWindow();
+  if (!renWin || !fragmentShader || !internals.States || !internals.StateKey)
+  {
+    vtkErrorMacro("ReadyQuad() outside a stage's Render(), or without a window.");
+    return nullptr;
+  }
+  StageState& state = (*internals.States)[internals.StateKey];
+  if (state.Quad && state.QuadSource != fragmentShader)
+  {
+    state.Quad->ReleaseGraphicsResources(renWin);
+    state.Quad.reset();
+  }
+  if (!state.Quad)
+  {
+    state.Quad = std::make_shared<vtkOpenGLQuadHelper>(renWin, nullptr, fragmentShader, "");
+    state.QuadSource = fragmentShader;
+  }
+  else
+  {
+    renWin->GetShaderCache()->ReadyShaderProgram(state.Quad->Program);
+  }
+  vtkShaderProgram* program = state.Quad->Program;
+  if (!program || !program->GetCompiled())
+  {
+    vtkErrorMacro("The full-screen program of the stage \"" << internals.Stage
+                                                              << "\" does not compile.");
+    return nullptr;
+  }
+  return program;
+}
+
+//------------------------------------------------------------------------------
+vtkOpenGLQuadHelper* vtkDeferredFrameContext::GetQuad()
+{
+  vtkInternals& internals = *this->Internals;
+  if (!internals.States || !internals.StateKey)
+  {
+    return nullptr;
+  }
+  const auto found = internals.States->find(internals.StateKey);
+  return found == internals.States->end() ? nullptr : found->second.Quad.get();
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredFrameContext::RenderQuad(
+  unsigned int srcColor, unsigned int dstColor, unsigned int srcAlpha, unsigned int dstAlpha)
 {
   vtkOpenGLRenderWindow* renWin = this->GetRenderWindow();
+  vtkOpenGLQuadHelper* quad = this->GetQuad();
   if (!quad || !renWin)
   {
+    vtkErrorMacro("RenderQuad() without a quad: call ReadyQuad() first.");
     return;
   }
   vtkOpenGLState* ostate = renWin->GetState();
@@ -325,6 +377,21 @@ void vtkDeferredFrameContext::RenderQuad(vtkOpenGLQuadHelper* quad, unsigned int
   ostate->vtkglEnable(GL_BLEND);
   ostate->vtkglBlendFuncSeparate(srcColor, dstColor, srcAlpha, dstAlpha);
   quad->Render();
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredFrameContext::RenderQuadOverFrame(
+  unsigned int srcColor, unsigned int dstColor, unsigned int srcAlpha, unsigned int dstAlpha)
+{
+  vtkOpenGLRenderWindow* renWin = this->GetRenderWindow();
+  vtkOpenGLQuadHelper* quad = this->GetQuad();
+  if (!quad || !renWin)
+  {
+    vtkErrorMacro("RenderQuadOverFrame() without a quad: call ReadyQuad() first.");
+    return;
+  }
+  vtkDeferredPassUtilities::RenderOverFrame(
+    renWin, this->Internals->Viewport, quad, srcColor, dstColor, srcAlpha, dstAlpha);
 }
 
 //------------------------------------------------------------------------------

@@ -44,6 +44,7 @@ class vtkOpenGLQuadHelper;
 class vtkOpenGLRenderWindow;
 class vtkRenderState;
 class vtkRenderer;
+class vtkShaderProgram;
 class vtkTextureObject;
 
 /**
@@ -157,16 +158,42 @@ public:
   void BindTarget();
 
   /**
-   * Draw a full-screen quad into the target's viewport, blended with the
-   * given factors (colour, then alpha; GL enums), depth test and scissor
-   * off; the GL state is restored after.
+   * The running stage's full-screen program for this window and renderer,
+   * made current: built from `fragmentShader` on first use (and again when
+   * the source changes), kept with the stage's state and released with it.
+   * Set its uniforms, then draw it with RenderQuad() or
+   * RenderQuadOverFrame(). nullptr (with an error) when it does not compile.
    */
-  void RenderQuad(vtkOpenGLQuadHelper* quad, unsigned int srcColor, unsigned int dstColor,
-    unsigned int srcAlpha, unsigned int dstAlpha);
+  vtkShaderProgram* ReadyQuad(const char* fragmentShader);
+
+  /**
+   * Draw the running stage's quad (ReadyQuad()) into the target's
+   * viewport, blended with the given factors (colour, then alpha; GL
+   * enums), depth test and scissor off. The GL state is restored after.
+   */
+  void RenderQuad(
+    unsigned int srcColor, unsigned int dstColor, unsigned int srcAlpha, unsigned int dstAlpha);
+
+  /**
+   * As RenderQuad(), depth tested (LEQUAL, no depth writes) against the
+   * frame's depth: for a fragment shader that writes gl_FragDepth from the
+   * G-buffer's depth, it lands only where the frame shows the G-buffer's
+   * surface (not on what was drawn in front of it).
+   */
+  void RenderQuadOverFrame(
+    unsigned int srcColor, unsigned int dstColor, unsigned int srcAlpha, unsigned int dstAlpha);
 
 #ifndef __VTK_WRAP__
-  /// What a stage keeps for one window and renderer, by stage.
-  using StateStore = std::map<const void*, vtkSmartPointer<vtkObject>>;
+  /// What a stage keeps for one window and renderer: its state object and
+  /// its full-screen quad.
+  struct StageState
+  {
+    vtkSmartPointer<vtkObject> Object;
+    std::shared_ptr<vtkOpenGLQuadHelper> Quad;
+    std::string QuadSource;
+  };
+  /// The stages' states of one renderer, by stage.
+  using StateStore = std::map<const void*, StageState>;
 
   ///@{
   /**
@@ -197,6 +224,7 @@ protected:
   ~vtkDeferredFrameContext() override;
 
   const void* Find(const char* name, const char* type);
+  vtkOpenGLQuadHelper* GetQuad(); // the running stage's (ReadyQuad())
   void Store(const char* name, const char* type, const void* value, vtkObject* object);
 
   const vtkRenderState* RenderState = nullptr;

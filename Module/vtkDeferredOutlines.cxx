@@ -24,7 +24,6 @@
 class vtkDeferredOutlines::vtkInternals
 {
 public:
-  std::unique_ptr<vtkOpenGLQuadHelper> Quad;
   vtkDeferredStageCost Cost; // of the last Render()
 };
 
@@ -66,12 +65,6 @@ std::string vtkDeferredOutlines::GetLeftOutReason(vtkDeferredFrameContext* conte
 }
 
 //------------------------------------------------------------------------------
-bool vtkDeferredOutlines::GetHoldsGraphicsResources()
-{
-  return this->Internals->Quad != nullptr;
-}
-
-//------------------------------------------------------------------------------
 bool vtkDeferredOutlines::Render(vtkDeferredFrameContext* context)
 {
   vtkOpenGLClearErrorMacro();
@@ -90,16 +83,15 @@ bool vtkDeferredOutlines::Render(vtkDeferredFrameContext* context)
   {
     return false;
   }
-  std::string fs; // the source is needed only to build the program
-  if (!internals.Quad)
+  static const std::string fs = []()
   {
-    fs = vtkDeferredOutlinesFS;
-    vtkShaderProgram::Substitute(fs, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
-  }
-  vtkShaderProgram* program = vtkDeferredPassUtilities::ReadyQuad(internals.Quad, renWin, fs);
+    std::string source = vtkDeferredOutlinesFS;
+    vtkShaderProgram::Substitute(source, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
+    return source;
+  }();
+  vtkShaderProgram* program = context->ReadyQuad(fs.c_str());
   if (!program)
   {
-    vtkErrorMacro("Could not build the outline shader.");
     return false;
   }
   for (vtkTextureObject* texture : { depth, viewDepth, normals, material })
@@ -124,8 +116,7 @@ bool vtkDeferredOutlines::Render(vtkDeferredFrameContext* context)
   program->SetUniformf("depthOffset", 2e-6f);
   // The lines replace the frame's colour (opaque), where it shows the
   // G-buffer's surface.
-  vtkDeferredPassUtilities::RenderOverFrame(
-    renWin, viewport, internals.Quad.get(), GL_ONE, GL_ZERO, GL_ONE, GL_ZERO);
+  context->RenderQuadOverFrame(GL_ONE, GL_ZERO, GL_ONE, GL_ZERO);
   for (vtkTextureObject* texture : { depth, viewDepth, normals, material })
   {
     texture->Deactivate();
@@ -144,16 +135,6 @@ bool vtkDeferredOutlines::Render(vtkDeferredFrameContext* context)
 void vtkDeferredOutlines::GetStageCost(double cost[3])
 {
   vtkDeferredStageCost::Get(this->Internals->Cost, cost);
-}
-
-//------------------------------------------------------------------------------
-void vtkDeferredOutlines::ReleaseGraphicsResources(vtkWindow* w)
-{
-  if (this->Internals->Quad)
-  {
-    this->Internals->Quad->ReleaseGraphicsResources(w);
-    this->Internals->Quad.reset();
-  }
 }
 
 //------------------------------------------------------------------------------

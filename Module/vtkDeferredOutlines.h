@@ -18,7 +18,8 @@
  *
  * A stage of vtkDeferredPipeline (SetOutlines()) and of
  * vtkDeferredCompositedEffects. It reads DEPTH, NORMAL and MATERIAL and holds no
- * texture: only its shader.
+ * texture: its shader is kept by the frame for each window and renderer
+ * (vtkDeferredFrameContext::ReadyQuad()).
  */
 
 #ifndef vtkDeferredOutlines_h
@@ -75,10 +76,10 @@ public:
   ///@}
 
   /**
-   * Draw the lines into the framebuffer the frame context binds (its viewport)
-   * from the G-buffer, filled this frame at the viewport's size with DEPTH,
-   * NORMAL and MATERIAL. Returns false, drawing nothing, when the G-buffer does not
-   * match the viewport or the shader does not build.
+   * Draw the lines into the framebuffer the frame context binds (its
+   * viewport) from the G-buffer, filled this frame at the viewport's size
+   * with DEPTH, NORMAL and MATERIAL. Returns false, drawing nothing, when
+   * the G-buffer does not match the viewport or the shader does not build.
    */
   bool Render(vtkDeferredFrameContext* context) override;
 
@@ -92,16 +93,6 @@ public:
    * bytes written a pixel } (see vtkDeferredFrameReport).
    */
   void GetStageCost(double cost[3]) override;
-
-  /**
-   * Whether it holds its shader (it holds no texture: GetAllocatedBytes() is 0).
-   */
-  bool GetHoldsGraphicsResources() override;
-
-  /**
-   * Release the shader.
-   */
-  void ReleaseGraphicsResources(vtkWindow* w) override;
 
 protected:
   vtkDeferredOutlines();

@@ -381,6 +381,17 @@ bool vtkDeferredPipeline::RemoveStage(vtkDeferredStage* stage)
 }
 
 //------------------------------------------------------------------------------
+int vtkDeferredPipeline::GetNumberOfStageStates()
+{
+  size_t count = 0;
+  for (const RendererState& state : this->Internals->Renderers)
+  {
+    count += state.StageStates.size();
+  }
+  return static_cast<int>(count);
+}
+
+//------------------------------------------------------------------------------
 int vtkDeferredPipeline::GetNumberOfStages()
 {
   return this->Internals->Stages.GetNumberOfStages();
@@ -585,6 +596,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   frame.State = s;
   frame.GBuffer = gbuffer;
   frame.Context = internals.Context;
+  frame.States = &state.StageStates;
   frame.HaveGBuffer = &haveGBuffer;
   // The registered stages at a point of the frame.
   const auto addStagesAt = [&](int point)

@@ -265,6 +265,13 @@ public:
   ///@}
 
   /**
+   * How many states the registered stages keep, one for each stage that
+   * ran in a window and renderer (its shader, its state object): a stage
+   * left out, a renderer deleted, a window released keep none.
+   */
+  int GetNumberOfStageStates();
+
+  /**
    * Draw the frame; see the class description.
    */
   void Render(const vtkRenderState* s) override;

@@ -2,6 +2,7 @@
 
 #include "vtkDeferredSSAOPass.h"
 #include "vtkDeferredStage.h"
+#include "vtkDeferredStageList.h"
 #include "vtkDeferredTemporalAntiAliasing.h"
 #include "vtkGBufferChannels.h"
 #include "vtkGBufferPass.h"
@@ -92,8 +93,14 @@ Stage vtkDeferredEffectStages::Registered(vtkDeferredStage* registered,
     Bind(frame);
     return std::string(registered->Render(frame.Context) ? "" : "it could not draw");
   };
-  stage.Skip = [registered, window]()
+  vtkDeferredFrameContext::StateStore* states = frame.States;
+  stage.Skip = [registered, window, states]()
   {
+    // What it keeps for this renderer, and what it holds itself.
+    if (states)
+    {
+      vtkDeferredStageList::ReleaseState(registered, *states, window);
+    }
     if (window && registered->GetHoldsGraphicsResources())
     {
       registered->ReleaseGraphicsResources(window);

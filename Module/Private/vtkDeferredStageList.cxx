@@ -2,6 +2,7 @@
 #include "vtkDeferredStageList.h"
 
 #include "vtkDeferredStage.h"
+#include "vtkOpenGLQuadHelper.h"
 #include "vtkWindow.h"
 
 #include <algorithm>
@@ -49,15 +50,7 @@ bool vtkDeferredStageList::Remove(vtkDeferredStage* stage, vtkWindow* window,
   }
   for (vtkDeferredFrameContext::StateStore* store : stores)
   {
-    const auto found = store->find(stage);
-    if (found != store->end())
-    {
-      if (found->second && window)
-      {
-        stage->ReleaseState(found->second, window);
-      }
-      store->erase(found);
-    }
+    ReleaseState(stage, *store, window);
   }
   if (window)
   {
@@ -114,13 +107,32 @@ void vtkDeferredStageList::ReleaseStates(
 {
   for (const Registration& registered : this->Stages)
   {
-    const auto found = store.find(registered.Stage.GetPointer());
-    if (found != store.end() && found->second && w)
-    {
-      registered.Stage->ReleaseState(found->second, w);
-    }
+    ReleaseState(registered.Stage, store, w);
   }
   store.clear();
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredStageList::ReleaseState(
+  vtkDeferredStage* stage, vtkDeferredFrameContext::StateStore& store, vtkWindow* w)
+{
+  const auto found = store.find(stage);
+  if (found == store.end())
+  {
+    return;
+  }
+  if (w)
+  {
+    if (found->second.Quad)
+    {
+      found->second.Quad->ReleaseGraphicsResources(w);
+    }
+    if (found->second.Object)
+    {
+      stage->ReleaseState(found->second.Object, w);
+    }
+  }
+  store.erase(found);
 }
 
 //------------------------------------------------------------------------------

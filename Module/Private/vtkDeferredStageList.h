@@ -44,6 +44,10 @@ public:
   void ReleaseGraphicsResources(vtkWindow* w) const;
   /// Release the states of one renderer's store in `w`, and clear it.
   void ReleaseStates(vtkDeferredFrameContext::StateStore& store, vtkWindow* w) const;
+  /// Release and drop what `stage` keeps in one renderer's store (its quad
+  /// and its state object) in `w`.
+  static void ReleaseState(
+    vtkDeferredStage* stage, vtkDeferredFrameContext::StateStore& store, vtkWindow* w);
 
   int GetNumberOfStages() const { return static_cast<int>(this->Stages.size()); }
   vtkDeferredStage* GetStage(int i) const;

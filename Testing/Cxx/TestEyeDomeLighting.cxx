@@ -253,7 +253,17 @@ int TestEyeDomeLighting(int, char*[])
     const std::string why = Reason(pipeline, "Eye-dome lighting");
     std::printf("empty scene: \"%s\"\n", why.c_str());
     check(!Ran(pipeline, "Eye-dome lighting") && !why.empty(), "nothing drawn: left out, and why");
-    check(pipeline->GetEyeDomeLightingPass()->GetAllocatedBytes() == 0, "it holds no memory");
+    check(pipeline->GetNumberOfStageStates() == 0, "it keeps nothing for the renderer");
+    // Drawn, it keeps its shader for this window and renderer; left out
+    // (switched off) it gives the shader back.
+    vtkGBufferTest::MakeSquare(0.0, 0.0, 0.0, 1.0, renderer);
+    renderer->ResetCamera();
+    window->Render();
+    check(pipeline->GetNumberOfStageStates() == 1, "drawn: its shader is kept for the renderer");
+    pipeline->SetEyeDomeLighting(false);
+    window->Render();
+    check(pipeline->GetNumberOfStageStates() == 0, "switched off: it keeps nothing");
+    pipeline->SetEyeDomeLighting(true);
     pipeline->ReleaseGraphicsResources(window);
   }
 

@@ -289,7 +289,17 @@ int TestOutlines(int, char*[])
     const std::string why = report->GetStageReason(report->FindStage("Outlines"));
     std::printf("empty scene: \"%s\"\n", why.c_str());
     check(!Ran(pipeline) && !why.empty(), "nothing drawn: left out, and why");
-    check(pipeline->GetOutlinesPass()->GetAllocatedBytes() == 0, "it holds no memory");
+    check(pipeline->GetNumberOfStageStates() == 0, "it keeps nothing for the renderer");
+    // Drawn, it keeps its shader for this window and renderer; left out
+    // (switched off) it gives the shader back.
+    vtkGBufferTest::MakeSquare(0.0, 0.0, 0.0, 1.0, renderer);
+    renderer->ResetCamera();
+    window->Render();
+    check(pipeline->GetNumberOfStageStates() == 1, "drawn: its shader is kept for the renderer");
+    pipeline->SetOutlines(false);
+    window->Render();
+    check(pipeline->GetNumberOfStageStates() == 0, "switched off: it keeps nothing");
+    pipeline->SetOutlines(true);
     pipeline->GetOutlinesPass()->SetDepthThreshold(std::nan(""));
     check(pipeline->GetOutlinesPass()->GetDepthThreshold() == 0.02, "a NaN threshold is refused");
     pipeline->ReleaseGraphicsResources(window);
