@@ -20,7 +20,7 @@ if (vtkdeferred_build_examples)
     VTK::FiltersGeneral VTK::FiltersSources VTK::IOChemistry VTK::IOGeometry VTK::IOImage VTK::IOLegacy VTK::IOPLY VTK::RenderingCore
     VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::TestingRendering VTK::InteractionStyle)
   foreach (example IN ITEMS QuickStart Turntable ManyLights DepthCues PointsAndLines
-      SceneRegressionTest)
+      CustomStage SceneRegressionTest)
     add_executable(vtkDeferred${example} ${example}.cxx)
     target_link_libraries(vtkDeferred${example} PRIVATE ${example_modules})
     vtk_module_autoinit(TARGETS vtkDeferred${example}

@@ -395,6 +395,33 @@ void vtkDeferredFrameContext::RenderQuadOverFrame(
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+// A Blend's factors: colour source and destination, alpha source and destination.
+void BlendFactors(int blend, unsigned int factors[4])
+{
+  const unsigned int table[3][4] = { { GL_ONE, GL_ZERO, GL_ONE, GL_ZERO },
+    { GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE }, { GL_ZERO, GL_SRC_COLOR, GL_ZERO, GL_ONE } };
+  const int row = blend >= 0 && blend <= 2 ? blend : 0;
+  std::copy(table[row], table[row] + 4, factors);
+}
+}
+
+void vtkDeferredFrameContext::RenderQuad(int blend)
+{
+  unsigned int f[4];
+  BlendFactors(blend, f);
+  this->RenderQuad(f[0], f[1], f[2], f[3]);
+}
+
+void vtkDeferredFrameContext::RenderQuadOverFrame(int blend)
+{
+  unsigned int f[4];
+  BlendFactors(blend, f);
+  this->RenderQuadOverFrame(f[0], f[1], f[2], f[3]);
+}
+
+//------------------------------------------------------------------------------
 void vtkDeferredFrameContext::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

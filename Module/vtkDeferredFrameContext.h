@@ -175,6 +175,23 @@ public:
     unsigned int srcColor, unsigned int dstColor, unsigned int srcAlpha, unsigned int dstAlpha);
 
   /**
+   * The blends of RenderQuad(int) and RenderQuadOverFrame(int), for stages
+   * that include no GL header:
+   * - REPLACE: the quad's colour and alpha replace the frame's;
+   * - OVER: the quad's premultiplied colour over the frame's
+   *   (ONE, ONE_MINUS_SRC_ALPHA), the frame's alpha kept;
+   * - MULTIPLY: the frame's colour times the quad's, the frame's alpha kept.
+   */
+  enum Blend
+  {
+    REPLACE = 0,
+    OVER = 1,
+    MULTIPLY = 2
+  };
+  void RenderQuad(int blend);
+  void RenderQuadOverFrame(int blend);
+
+  /**
    * As RenderQuad(), depth tested (LEQUAL, no depth writes) against the
    * frame's depth: for a fragment shader that writes gl_FragDepth from the
    * G-buffer's depth, it lands only where the frame shows the G-buffer's

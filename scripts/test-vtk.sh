@@ -109,9 +109,9 @@ minimal_status=0
     cmake --build "$minimal/build" -j"$jobs" > "$minimal/build.log" 2>&1 &&
     env -u DISPLAY VTK_DEFAULT_OPENGL_WINDOW=vtkOSOpenGLRenderWindow \
       cmake -DBUILD_TREE="$minimal/build" -DPROJECT_SOURCE="$root/Testing/Downstream/project" \
-        -DWORK="$minimal/downstream" -DVTK_DIR="$minimal_vtk_dir" \
+        -DWORK="$minimal/downstream" -DEXAMPLES_DIR="$root/Examples" -DVTK_DIR="$minimal_vtk_dir" \
         -P Testing/Downstream/RunDownstream.cmake > "$minimal/downstream.log" 2>&1 &&
-    grep -E 'downstream project|centre albedo' "$minimal/downstream.log"
+    grep -E 'downstream project|centre albedo|fog stage' "$minimal/downstream.log"
 } || minimal_status=$?
 if [ "$minimal_status" -ne 0 ]; then
   echo "test-vtk: FAILED: the module against a VTK with only its dependencies (logs in $minimal)"

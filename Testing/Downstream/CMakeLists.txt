@@ -5,6 +5,7 @@ add_test(NAME vtkDeferred-Downstream
     "-DBUILD_TREE=${CMAKE_BINARY_DIR}"
     "-DPROJECT_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/project"
     "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/work"
+    "-DEXAMPLES_DIR=${CMAKE_SOURCE_DIR}/Examples"
     "-DVTK_DIR=${VTK_DIR}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunDownstream.cmake")
 set_tests_properties(vtkDeferred-Downstream PROPERTIES TIMEOUT 600)

@@ -1,4 +1,5 @@
-# cmake -DBUILD_TREE=... -DPROJECT_SOURCE=... -DWORK=... [-DVTK_DIR=...] -P RunDownstream.cmake
+# cmake -DBUILD_TREE=... -DPROJECT_SOURCE=... -DWORK=... -DEXAMPLES_DIR=... [-DVTK_DIR=...]
+#   -P RunDownstream.cmake
 # The downstream project is configured with only the installed vtkDeferred on
 # CMAKE_PREFIX_PATH: its package finds the VTK it was built against by itself
 # (VTK_DIR, when given, is only checked against what it found).
@@ -14,7 +15,8 @@ endfunction ()
 
 run("${CMAKE_COMMAND}" --install "${BUILD_TREE}" --prefix "${prefix}")
 run("${CMAKE_COMMAND}" -S "${PROJECT_SOURCE}" -B "${WORK}/build"
-  "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_BUILD_TYPE=Release)
+  "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_BUILD_TYPE=Release
+  "-DVTKDEFERRED_EXAMPLES_DIR=${EXAMPLES_DIR}")
 run("${CMAKE_COMMAND}" --build "${WORK}/build")
 if (VTK_DIR)
   file(READ "${WORK}/build/vtk-dir.txt" found)

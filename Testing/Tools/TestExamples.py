@@ -1,6 +1,7 @@
 """The example programs run and write their pictures.
 
-Each C++ example (QuickStart, Turntable, ManyLights, DepthCues, PointsAndLines) and
+Each C++ example (QuickStart, Turntable, ManyLights, DepthCues, PointsAndLines,
+CustomStage) and
 each Python one (quick_start.py, depth_cues.py) runs on the repository's data and
 writes a PNG of the expected size that is not blank (more than 100 distinct colours);
 SceneRegressionTest is its own ctest (it compares with a baseline).
@@ -74,5 +75,8 @@ run("DepthCues", [exe("vtkDeferredDepthCues"), data, os.path.join(work, "depth_c
 run("PointsAndLines", [exe("vtkDeferredPointsAndLines"), data,
                        os.path.join(work, "points_and_lines.png")],
     [os.path.join(work, "points_and_lines.png")], (800, 600))
+run("CustomStage", [exe("vtkDeferredCustomStage"), os.path.join(data, "gears.stl"),
+                    os.path.join(work, "custom_stage.png")],
+    [os.path.join(work, "custom_stage.png")], (400, 300))
 print("%d failures" % len(failures))
 sys.exit(1 if failures else 0)
