@@ -519,3 +519,14 @@ void vtkDeferredLightingPass::GetStageCost(double cost[3]) const
 {
   vtkDeferredStageCost::Get(this->Internals->Cost, cost);
 }
+
+//------------------------------------------------------------------------------
+void vtkDeferredLightingPass::CopySettings(vtkDeferredLightingPass* other)
+{
+  if (!other || other == this)
+  {
+    return;
+  }
+  this->SetDrawNonOpaqueProps(other->DrawNonOpaqueProps);
+  this->SetTileSize(other->TileSize);
+}

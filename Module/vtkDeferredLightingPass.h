@@ -154,6 +154,13 @@ public:
   vtkGetMacro(NumberOfTileEntries, int);
   ///@}
 
+  /**
+   * Take the settings of `other`, not its state, results or GPU resources
+   * (vtkDeferredPipeline keeps an instance for each renderer, all with the
+   * settings last changed on any of them).
+   */
+  void CopySettings(vtkDeferredLightingPass* other);
+
 protected:
   vtkDeferredLightingPass();
   ~vtkDeferredLightingPass() override;

@@ -57,14 +57,49 @@ int Bit(int channel)
   return 1 << channel;
 }
 
+// The passes one renderer draws its frame with besides its G-buffer and
+// anti-aliasing: each renderer has its own, so that their histories (SSAO's
+// accumulation, the blur's subframes and held motion) and their GL objects
+// (made in that renderer's window) are its own, and windows that alternate
+// rebuild nothing. Their settings are kept alike (vtkInternals::Synchronize()).
+struct RendererPasses
+{
+  vtkNew<vtkDeferredLightingPass> Lighting;
+  vtkNew<vtkDeferredSSAOPass> SSAO;
+  vtkNew<vtkRadiusMotionBlurPass> Blur;
+  vtkNew<vtkGBufferVolumeFront> VolumeFront;
+  vtkNew<vtkDeferredPropCompositor> Compositor;
+  vtkSmartPointer<vtkSequencePass> ForwardOpaque = vtkDeferredPassUtilities::NewLightsAndOpaquePass();
+  vtkDeferredFrameGraph Graph; // its GPU timers
+
+  void Release(vtkWindow* w)
+  {
+    this->Graph.ReleaseGraphicsResources();
+    this->Lighting->ReleaseGraphicsResources(w);
+    this->SSAO->ReleaseGraphicsResources(w);
+    this->Blur->ReleaseGraphicsResources(w);
+    this->VolumeFront->ReleaseGraphicsResources(w);
+    this->Compositor->ReleaseGraphicsResources(w);
+    this->ForwardOpaque->ReleaseGraphicsResources(w);
+  }
+  vtkTypeInt64 GetAllocatedBytes()
+  {
+    return this->Lighting->GetAllocatedBytes() + this->SSAO->GetAllocatedBytes() +
+      this->Blur->GetAllocatedBytes() + this->VolumeFront->GetAllocatedBytes();
+  }
+};
+
 // What one renderer needs of its own: the G-buffer (with the motion
-// tracker, whose matrices belong to that renderer's camera and props) and
-// the anti-aliasing history (of its pixels).
+// tracker, whose matrices belong to that renderer's camera and props), the
+// anti-aliasing history (of its pixels), the passes of its frame and the
+// registered stages' states.
 struct RendererState
 {
   vtkWeakPointer<vtkRenderer> Renderer;
   vtkSmartPointer<vtkGBufferPass> GBuffer;
   vtkSmartPointer<vtkDeferredTemporalAntiAliasing> AntiAliasing;
+  std::shared_ptr<RendererPasses> Passes = std::make_shared<RendererPasses>();
+  vtkWeakPointer<vtkWindow> Window; // where its GL objects live (its last frame's)
   bool TrackedLastFrame = false;
   bool LastFrameBlurred = false; // for the blur's HoldMotion
   bool LastFrameAntiAliased = false;
@@ -106,40 +141,64 @@ class vtkDeferredPipeline::vtkInternals
 public:
   std::list<RendererState> Renderers; // stable addresses
   RendererState* Current = nullptr;
-  vtkNew<vtkDeferredLightingPass> LightingPass;
-  vtkNew<vtkDeferredSSAOPass> SSAOPass;
   vtkNew<vtkDeferredEyeDomeLighting> EyeDomeLighting;
   vtkNew<vtkDeferredOutlines> Outlines;
   vtkDeferredStageList Stages; // the registration list
   vtkNew<vtkDeferredFrameContext> Context;
-  vtkNew<vtkRadiusMotionBlurPass> BlurPass;
-  vtkNew<vtkGBufferVolumeFront> VolumeFront;
-  vtkNew<vtkDeferredPropCompositor> Compositor;
   vtkNew<vtkDeferredFrameReport> Report;
-  vtkSmartPointer<vtkSequencePass> ForwardOpaquePass;
-  vtkDeferredFrameGraph Graph;
   std::set<std::string> WarnedForward;   // props described once
   std::set<std::string> WarnedUnblurred; // moving props not blurred, once each
-  // The window whose context holds the GL objects of the stages the
-  // renderers share (lighting, SSAO, blur, volume front, compositor, timers).
+  // The window where the registered stages' own GL objects live (a stage
+  // that keeps its resources in its per-renderer state has none).
   vtkWeakPointer<vtkWindow> StageWindow;
 
-  void ReleaseSharedStages(vtkWindow* w)
+  // What a renderer's state holds in `w` (its window's context) is given
+  // back: its G-buffer, history, passes and stage states.
+  void Release(RendererState& state, vtkWindow* w)
   {
-    this->Graph.ReleaseGraphicsResources();
-    this->LightingPass->ReleaseGraphicsResources(w);
-    this->SSAOPass->ReleaseGraphicsResources(w);
-    this->Stages.ReleaseGraphicsResources(w);
-    this->BlurPass->ReleaseGraphicsResources(w);
-    this->VolumeFront->ReleaseGraphicsResources(w);
-    this->Compositor->ReleaseGraphicsResources(w);
-    this->ForwardOpaquePass->ReleaseGraphicsResources(w);
-    this->StageWindow = nullptr;
+    state.GBuffer->ReleaseGraphicsResources(w);
+    state.AntiAliasing->ReleaseGraphicsResources(w);
+    state.Passes->Release(w);
+    this->Stages.ReleaseStates(state.StageStates, w);
+    state.TrackedLastFrame = false;
+  }
+
+  // The settings of each renderer's passes are those last changed on any
+  // renderer's (what GetSSAOPass() and the like return is the current
+  // renderer's): `state`'s take the newest.
+  // A new state's passes (made later than the others, with VTK's
+  // defaults) take the newest of the others' first (`others`).
+  template <typename Get>
+  void SynchronizeOne(RendererState& state, Get get, bool others)
+  {
+    auto* mine = get(state);
+    decltype(mine) newest = others ? nullptr : mine;
+    for (RendererState& other : this->Renderers)
+    {
+      auto* theirs = get(other);
+      if (theirs != mine && (!newest || theirs->GetMTime() > newest->GetMTime()))
+      {
+        newest = theirs;
+      }
+    }
+    if (newest && newest != mine)
+    {
+      mine->CopySettings(newest);
+    }
+  }
+  void Synchronize(RendererState& state, bool others = false)
+  {
+    this->SynchronizeOne(
+      state, [](RendererState& r) { return r.Passes->Lighting.GetPointer(); }, others);
+    this->SynchronizeOne(state, [](RendererState& r) { return r.Passes->SSAO.GetPointer(); }, others);
+    this->SynchronizeOne(state, [](RendererState& r) { return r.Passes->Blur.GetPointer(); }, others);
+    this->SynchronizeOne(
+      state, [](RendererState& r) { return r.Passes->VolumeFront.GetPointer(); }, others);
+    this->SynchronizeOne(state, [](RendererState& r) { return r.AntiAliasing.GetPointer(); }, others);
   }
 
   vtkInternals()
   {
-    this->ForwardOpaquePass = vtkDeferredPassUtilities::NewLightsAndOpaquePass();
     this->EyeDomeLighting->EnabledOff(); // the pipeline's effects are off until asked for
     this->Outlines->EnabledOff();
     this->Stages.AddBuiltIn(this->EyeDomeLighting, vtkDeferredStage::AFTER_LIGHTING);
@@ -173,7 +232,9 @@ public:
     {
       if (!state->Renderer && state->StartObserver != 0 && &*state != this->Current)
       {
-        this->Stages.ReleaseStates(state->StageStates, w); // (its G-buffer and history release themselves)
+        vtkWindow* window = state->Window ? state->Window.GetPointer() : w;
+        window->MakeCurrent();
+        this->Release(*state, window);
         state = this->Renderers.erase(state);
       }
       else
@@ -196,7 +257,7 @@ public:
     {
       if (!state.Renderer && state.GBuffer->GetAllocatedBytes() == 0)
       {
-        state = RendererState{ ren, state.GBuffer, state.AntiAliasing, false };
+        state = RendererState{ ren, state.GBuffer, state.AntiAliasing, state.Passes };
         state.GBuffer->GetMotion()->Reset();
         state.AntiAliasing->ResetHistory();
         state.Observe(ren);
@@ -204,8 +265,9 @@ public:
       }
     }
     this->Renderers.push_back(RendererState{ ren, vtkSmartPointer<vtkGBufferPass>::New(),
-      vtkSmartPointer<vtkDeferredTemporalAntiAliasing>::New(), false });
+      vtkSmartPointer<vtkDeferredTemporalAntiAliasing>::New() });
     this->Renderers.back().Observe(ren);
+    this->Synchronize(this->Renderers.back(), true);
     return this->Renderers.back();
   }
 };
@@ -269,17 +331,21 @@ vtkDeferredPipeline::~vtkDeferredPipeline()
   {
     state.StopObserving();
   }
-  // Destroyed while the window of the shared stages lives: they give back
-  // what they hold there (the renderers' G-buffers and histories do so in
-  // their own destructors; a window already gone took its context along).
+  // Destroyed while the renderers' windows live: each renderer's state
+  // gives back what it holds there (a window already gone took its context
+  // along).
+  for (RendererState& state : this->Internals->Renderers)
+  {
+    if (vtkWindow* window = state.Window)
+    {
+      window->MakeCurrent();
+      this->Internals->Release(state, window);
+    }
+  }
   if (vtkWindow* window = this->Internals->StageWindow)
   {
     window->MakeCurrent();
-    for (RendererState& state : this->Internals->Renderers)
-    {
-      this->Internals->Stages.ReleaseStates(state.StageStates, window);
-    }
-    this->Internals->ReleaseSharedStages(window);
+    this->Internals->Stages.ReleaseGraphicsResources(window);
   }
 }
 
@@ -291,12 +357,12 @@ vtkGBufferPass* vtkDeferredPipeline::GetGBufferPass()
 
 vtkDeferredLightingPass* vtkDeferredPipeline::GetLightingPass()
 {
-  return this->Internals->LightingPass;
+  return this->Internals->Current->Passes->Lighting;
 }
 
 vtkDeferredSSAOPass* vtkDeferredPipeline::GetSSAOPass()
 {
-  return this->Internals->SSAOPass;
+  return this->Internals->Current->Passes->SSAO;
 }
 
 vtkDeferredEyeDomeLighting* vtkDeferredPipeline::GetEyeDomeLightingPass()
@@ -311,12 +377,12 @@ vtkDeferredOutlines* vtkDeferredPipeline::GetOutlinesPass()
 
 vtkRadiusMotionBlurPass* vtkDeferredPipeline::GetMotionBlurPass()
 {
-  return this->Internals->BlurPass;
+  return this->Internals->Current->Passes->Blur;
 }
 
 vtkGBufferVolumeFront* vtkDeferredPipeline::GetVolumeFront()
 {
-  return this->Internals->VolumeFront;
+  return this->Internals->Current->Passes->VolumeFront;
 }
 
 vtkDeferredTemporalAntiAliasing* vtkDeferredPipeline::GetTemporalAntiAliasing()
@@ -327,7 +393,7 @@ vtkDeferredTemporalAntiAliasing* vtkDeferredPipeline::GetTemporalAntiAliasing()
 //------------------------------------------------------------------------------
 vtkDeferredFrameReport* vtkDeferredPipeline::GetFrameReport()
 {
-  this->Internals->Graph.ResolveTimes(this->Internals->Report);
+  this->Internals->Current->Passes->Graph.ResolveTimes(this->Internals->Report);
   return this->Internals->Report;
 }
 
@@ -378,6 +444,20 @@ bool vtkDeferredPipeline::RemoveStage(vtkDeferredStage* stage)
     this->Modified();
   }
   return removed;
+}
+
+//------------------------------------------------------------------------------
+vtkTypeInt64 vtkDeferredPipeline::GetAllocatedBytes(vtkRenderer* renderer)
+{
+  for (RendererState& state : this->Internals->Renderers)
+  {
+    if (renderer && state.Renderer == renderer)
+    {
+      return state.GBuffer->GetAllocatedBytes() + state.AntiAliasing->GetAllocatedBytes() +
+        state.Passes->GetAllocatedBytes();
+    }
+  }
+  return 0;
 }
 
 //------------------------------------------------------------------------------
@@ -434,7 +514,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   vtkOpenGLClearErrorMacro();
   this->NumberOfRenderedProps = 0;
   vtkInternals& internals = *this->Internals;
-  internals.Graph.ResolveTimes(internals.Report);
+  internals.Current->Passes->Graph.ResolveTimes(internals.Report);
   vtkDeferredFrameReport* report = internals.Report;
   report->Clear();
 
@@ -451,16 +531,26 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   }
 
   internals.Current = &state;
-  // Renderers in another window than the last frame's: the shared stages
-  // give back their GL objects in the last one's context, then make new
-  // ones in this one (their histories start again).
+  // Each renderer's passes live in its window; a registered stage that holds
+  // GL objects of its own (not in its per-renderer state) gives them back
+  // in the last window's context when the frame moves to another window.
   if (internals.StageWindow && internals.StageWindow != renWin)
   {
     internals.StageWindow->MakeCurrent();
-    internals.ReleaseSharedStages(internals.StageWindow);
+    internals.Stages.ReleaseGraphicsResources(internals.StageWindow);
     renWin->MakeCurrent();
   }
   internals.StageWindow = renWin;
+  if (state.Window && state.Window != renWin)
+  {
+    // The renderer moved to another window: what it held stays in the old one.
+    state.Window->MakeCurrent();
+    internals.Release(state, state.Window);
+    renWin->MakeCurrent();
+  }
+  state.Window = renWin;
+  internals.Synchronize(state);
+  RendererPasses& passes = *state.Passes;
   internals.Prune(renWin);
   // Frames the renderer drew without this pipeline (another pass meanwhile):
   // what moved then is no motion of this frame. (A caller that renders the
@@ -505,7 +595,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     }
     motion = gbuffer->GetMotion()->PredictMotion(s);
     moved = motion;
-    if (!motion && this->MotionBlur && internals.BlurPass->GetHoldMotion() &&
+    if (!motion && this->MotionBlur && passes.Blur->GetHoldMotion() &&
       state.LastFrameBlurred)
     {
       gbuffer->GetMotion()->RepeatLastMotion(); // a still re-render shows the last blur again
@@ -522,10 +612,10 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   {
     antiAliasingOn = false;
   }
-  vtkRadiusMotionBlurPass* blur = internals.BlurPass;
-  vtkDeferredSSAOPass* ssao = internals.SSAOPass;
-  vtkGBufferVolumeFront* volumeFront = internals.VolumeFront;
-  vtkDeferredPropCompositor* compositor = internals.Compositor;
+  vtkRadiusMotionBlurPass* blur = passes.Blur;
+  vtkDeferredSSAOPass* ssao = passes.SSAO;
+  vtkGBufferVolumeFront* volumeFront = passes.VolumeFront;
+  vtkDeferredPropCompositor* compositor = passes.Compositor;
   bool haveGBuffer = false;
   bool blurred = false;
   int channels = 0; // what the G-buffer holds: set once the list is compiled
@@ -536,7 +626,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   // reads; the G-buffer holds the channels the running ones read.
   using Graph = vtkDeferredFrameGraph;
   using Stage = vtkDeferredFrameGraph::Stage;
-  Graph& graph = internals.Graph;
+  Graph& graph = passes.Graph;
   graph.Clear();
   const int motionChannels = Bit(vtkGBufferPass::DEPTH) | Bit(vtkGBufferPass::VELOCITY);
   const bool blurRuns = this->MotionBlur && motion;
@@ -609,7 +699,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   // Deferred, the lighting reads its occlusion; forward, it darkens the frame.
   Stage ssaoStage = vtkDeferredEffectStages::SSAO(
     ssao, frame, this->SSAO ? "" : "disabled", !deferred, [&]() { release(ssao); });
-  vtkDeferredLightingPass* lighting = internals.LightingPass;
+  vtkDeferredLightingPass* lighting = passes.Lighting;
   Stage deferredStage = vtkDeferredPipelineStages::DeferredLighting(lighting, frame,
     deferred ? std::string()
              : (!this->Lighting ? std::string("disabled: VTK's forward lighting")
@@ -630,8 +720,8 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     forwardStage.Execute = [&]()
     {
       vtkDeferredPassUtilities::BeginViewport(renWin, ren, viewport);
-      internals.ForwardOpaquePass->Render(s);
-      this->NumberOfRenderedProps += internals.ForwardOpaquePass->GetNumberOfRenderedProps();
+      passes.ForwardOpaque->Render(s);
+      this->NumberOfRenderedProps += passes.ForwardOpaque->GetNumberOfRenderedProps();
       return std::string();
     };
     graph.Add(std::move(deferredStage));
@@ -810,13 +900,11 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
         : "nothing it holds moved on screen");
   }
 
-  vtkTypeInt64 bytes = internals.LightingPass->GetAllocatedBytes() +
-    internals.SSAOPass->GetAllocatedBytes() + blur->GetAllocatedBytes() +
-    volumeFront->GetAllocatedBytes();
-  bytes += internals.Stages.GetAllocatedBytes();
+  vtkTypeInt64 bytes = internals.Stages.GetAllocatedBytes();
   for (const RendererState& other : internals.Renderers)
   {
-    bytes += other.GBuffer->GetAllocatedBytes() + other.AntiAliasing->GetAllocatedBytes();
+    bytes += other.GBuffer->GetAllocatedBytes() + other.AntiAliasing->GetAllocatedBytes() +
+      other.Passes->GetAllocatedBytes();
   }
   report->SetAllocatedBytes(bytes);
   report->SetChannels(gbuffer->GetAllocatedChannels());
@@ -830,19 +918,21 @@ void vtkDeferredPipeline::ReleaseGraphicsResources(vtkWindow* w)
   vtkInternals& internals = *this->Internals;
   for (RendererState& state : internals.Renderers)
   {
-    // Only what lives in this window (or whose renderer is gone).
-    if (!state.Renderer || state.Renderer->GetRenderWindow() == w)
+    // Only what lives in this window (or, never drawn, whose renderer is
+    // gone or in it).
+    const bool here = state.Window
+      ? state.Window == w
+      : (!state.Renderer || state.Renderer->GetRenderWindow() == w);
+    if (here)
     {
-      state.GBuffer->ReleaseGraphicsResources(w);
-      state.AntiAliasing->ReleaseGraphicsResources(w);
-      internals.Stages.ReleaseStates(state.StageStates, w);
-      state.TrackedLastFrame = false;
+      internals.Release(state, w);
     }
   }
-  // The shared stages, if they live in this window (or have drawn nowhere).
+  // The registered stages' own, if they live in this window (or have drawn nowhere).
   if (!internals.StageWindow || internals.StageWindow == w)
   {
-    internals.ReleaseSharedStages(w);
+    internals.Stages.ReleaseGraphicsResources(w);
+    internals.StageWindow = nullptr;
   }
 }
 

@@ -272,6 +272,13 @@ public:
   int GetNumberOfStageStates();
 
   /**
+   * GPU memory the frame of one renderer holds (its G-buffer, histories and
+   * the targets of its passes), in bytes; 0 for a renderer it has not drawn.
+   * Each renderer sharing the pipeline has its own, kept in its window.
+   */
+  vtkTypeInt64 GetAllocatedBytes(vtkRenderer* renderer);
+
+  /**
    * Draw the frame; see the class description.
    */
   void Render(const vtkRenderState* s) override;

@@ -773,3 +773,32 @@ void vtkDeferredSSAOPass::GetStageCost(double cost[3]) const
 {
   vtkDeferredStageCost::Get(this->Internals->Cost, cost);
 }
+
+//------------------------------------------------------------------------------
+void vtkDeferredSSAOPass::CopySettings(vtkDeferredSSAOPass* other)
+{
+  if (!other || other == this)
+  {
+    return;
+  }
+  this->SetRadius(other->Radius);
+  this->SetRadiusRelativeToScene(other->RadiusRelativeToScene);
+  if (other->HasReferenceBounds)
+  {
+    this->SetReferenceBounds(other->ReferenceBounds);
+  }
+  else if (this->HasReferenceBounds)
+  {
+    this->UnsetReferenceBounds();
+  }
+  this->SetIntensity(other->Intensity);
+  this->SetNumberOfDirections(other->NumberOfDirections);
+  this->SetNumberOfSteps(other->NumberOfSteps);
+  this->SetBlurRadius(other->BlurRadius);
+  this->SetHalfResolution(other->HalfResolution);
+  this->SetTemporalAccumulation(other->TemporalAccumulation);
+  this->SetMaximumAccumulatedFrames(other->MaximumAccumulatedFrames);
+  this->SetDarkenWholeColor(other->DarkenWholeColor);
+  this->SetMaximumPixelRadius(other->MaximumPixelRadius);
+  this->SetOccludeUnlitProps(other->OccludeUnlitProps);
+}

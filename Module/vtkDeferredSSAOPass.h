@@ -249,6 +249,13 @@ public:
    */
   bool ReadAmbientOcclusion(vtkImageData* output);
 
+  /**
+   * Take the settings of `other`, not its state, results or GPU resources
+   * (vtkDeferredPipeline keeps an instance for each renderer, all with the
+   * settings last changed on any of them).
+   */
+  void CopySettings(vtkDeferredSSAOPass* other);
+
 protected:
   vtkDeferredSSAOPass();
   ~vtkDeferredSSAOPass() override;

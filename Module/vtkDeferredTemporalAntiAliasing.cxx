@@ -401,3 +401,19 @@ void vtkDeferredTemporalAntiAliasing::GetStageCost(double cost[3]) const
 {
   vtkDeferredStageCost::Get(this->Internals->Cost, cost);
 }
+
+//------------------------------------------------------------------------------
+void vtkDeferredTemporalAntiAliasing::CopySettings(vtkDeferredTemporalAntiAliasing* other)
+{
+  if (!other || other == this)
+  {
+    return;
+  }
+  this->SetMaximumHistoryFrames(other->MaximumHistoryFrames);
+  this->SetMaximumMovingHistoryFrames(other->MaximumMovingHistoryFrames);
+  this->SetJitterSequenceLength(other->JitterSequenceLength);
+  this->SetVelocityTolerance(other->VelocityTolerance);
+  this->SetDepthTolerance(other->DepthTolerance);
+  this->SetNeighborhoodClamping(other->NeighborhoodClamping);
+  this->SetCameraCutAngle(other->CameraCutAngle);
+}

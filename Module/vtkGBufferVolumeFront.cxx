@@ -427,3 +427,13 @@ void vtkGBufferVolumeFront::GetStageCost(double cost[3]) const
 {
   vtkDeferredStageCost::Get(this->Internals->Cost, cost);
 }
+
+//------------------------------------------------------------------------------
+void vtkGBufferVolumeFront::CopySettings(vtkGBufferVolumeFront* other)
+{
+  if (!other || other == this)
+  {
+    return;
+  }
+  this->SetOpacityThreshold(other->OpacityThreshold);
+}

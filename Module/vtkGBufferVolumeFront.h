@@ -112,6 +112,13 @@ public:
    */
   void ReleaseGraphicsResources(vtkWindow* w);
 
+  /**
+   * Take the settings of `other`, not its state, results or GPU resources
+   * (vtkDeferredPipeline keeps an instance for each renderer, all with the
+   * settings last changed on any of them).
+   */
+  void CopySettings(vtkGBufferVolumeFront* other);
+
 protected:
   vtkGBufferVolumeFront();
   ~vtkGBufferVolumeFront() override;

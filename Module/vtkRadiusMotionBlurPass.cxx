@@ -556,3 +556,19 @@ void vtkRadiusMotionBlurPass::GetStageCost(double cost[3]) const
 {
   vtkDeferredStageCost::Get(this->Internals->Cost, cost);
 }
+
+//------------------------------------------------------------------------------
+void vtkRadiusMotionBlurPass::CopySettings(vtkRadiusMotionBlurPass* other)
+{
+  if (!other || other == this)
+  {
+    return;
+  }
+  this->SetMethod(other->Method);
+  this->SetShutter(other->Shutter);
+  this->SetMaximumRadius(other->MaximumRadius);
+  this->SetNumberOfSamples(other->NumberOfSamples);
+  this->SetBlurNonOpaqueProps(other->BlurNonOpaqueProps);
+  this->SetHoldMotion(other->HoldMotion);
+  this->SetSubFrames(other->SubFrames);
+}

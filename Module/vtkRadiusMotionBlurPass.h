@@ -221,6 +221,13 @@ public:
    */
   void ReleaseGraphicsResources(vtkWindow* w) override;
 
+  /**
+   * Take the settings of `other`, not its state, results or GPU resources
+   * (vtkDeferredPipeline keeps an instance for each renderer, all with the
+   * settings last changed on any of them).
+   */
+  void CopySettings(vtkRadiusMotionBlurPass* other);
+
 protected:
   vtkRadiusMotionBlurPass();
   ~vtkRadiusMotionBlurPass() override;

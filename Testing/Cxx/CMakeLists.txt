@@ -33,6 +33,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestDeferredPipelineAssembly.cxx,NO_VALID
   TestDeferredPipelineReport.cxx,NO_VALID
   TestDeferredStage.cxx,NO_VALID
+  TestPipelineSharing.cxx,NO_VALID
   TestGBufferShaderInjection.cxx,NO_VALID
   TestGBufferGlyphs.cxx,NO_VALID
   TestGBufferPointGaussian.cxx,NO_VALID
