@@ -2,8 +2,11 @@
 // with inverse-square fall-off, just above the demo scene's ground, go
 // through the per-tile culling; the
 // tiled picture matches the untiled one (every light at every pixel) within
-// the 1/512 range cut, and VTK's forward picture (same lights) likewise.
+// the 1/512 range cut, and VTK's forward picture (same lights) likewise,
+// through vtkDeferredLightingPass and through vtkDeferredPipeline.
 #include "vtkDeferredLightingTestUtilities.h"
+
+#include "vtkDeferredPipeline.h"
 
 
 int TestDeferredLightingManyLights(int argc, char* argv[])
@@ -44,5 +47,18 @@ int TestDeferredLightingManyLights(int argc, char* argv[])
   const int result = vtkRegressionTestImage(window);
   check(result != vtkRegressionTester::FAILED, "regression image");
   lighting->ReleaseGraphicsResources(window);
+
+  // The same bounds on vtkDeferredPipeline's deferred path (the pipeline
+  // lights deferred past one light).
+  vtkNew<vtkDeferredPipeline> pipeline;
+  const vtkDeferredLightingTest::Difference viaPipeline =
+    vtkDeferredLightingTest::CompareWithForward(
+      window, renderer, pipeline, pipeline->GetGBufferPass(), "64 lights, pipeline");
+  check(pipeline->GetLightingPass()->GetNumberOfTiledLights() == 64,
+    "the pipeline's lighting bins the point lights");
+  check(viaPipeline.Covered == forward.Covered && viaPipeline.Mean <= 0.5 && viaPipeline.Max <= 3.0,
+    "the pipeline's deferred lighting matches VTK's forward");
+  renderer->SetPass(nullptr);
+  pipeline->ReleaseGraphicsResources(window);
   return check.ExitCode();
 }

@@ -5,7 +5,9 @@
 // colours and textures (the demo scene has scalar colouring, a texture, a
 // two-sided surface, lines and an unlit cube): the README's bounds. Then
 // the forward shortcut (one light, no effect: VTK's own shaders) against
-// SetPass(nullptr): 0/255 apart.
+// SetPass(nullptr): 0/255 apart. Each scene is checked to the same bounds
+// twice: through vtkDeferredLightingPass and through vtkDeferredPipeline's
+// deferred path (SetMaximumForwardLights(0): deferred with every light).
 //
 // In VTK's default window (ctest's -DefaultWindow run) VTK's frame is
 // multisampled, which the G-buffer is not: the pipeline, lit deferred, then
@@ -90,6 +92,21 @@ int TestDeferredLightingParity(int, char*[])
       (std::string(label) + ": props drawn into the G-buffer").c_str());
     check(lighting->GetForwardProps()->GetNumberOfItems() == 0,
       (std::string(label) + ": no forward props").c_str());
+    // The same bounds on the pipeline's deferred path, with every light.
+    vtkNew<vtkDeferredPipeline> pipeline;
+    pipeline->SetMaximumForwardLights(0); // lit deferred whatever the lights
+    const std::string name = std::string(label) + " (pipeline)";
+    const vtkDeferredLightingTest::Difference p = vtkDeferredLightingTest::CompareWithForward(
+      window, renderer, pipeline, pipeline->GetGBufferPass(), name.c_str());
+    vtkDeferredFrameReport* report = pipeline->GetFrameReport();
+    check(report->GetStageRan(report->FindStage("Deferred lighting")),
+      (name + ": lit deferred").c_str());
+    check(p.Covered == d.Covered, (name + ": the same pixels covered").c_str());
+    check(p.Mean <= 0.05, (name + ": mean difference <= 0.05/255").c_str());
+    check(p.Max <= 1.0, (name + ": max difference <= 1/255").c_str());
+    check(p.FrameMax <= 1.0, (name + ": whole frame within 1/255").c_str());
+    renderer->SetPass(nullptr);
+    pipeline->ReleaseGraphicsResources(window);
   };
 
   // VTK's automatic headlight (light complexity 1).

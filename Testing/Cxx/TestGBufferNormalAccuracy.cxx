@@ -1,6 +1,6 @@
 // The normal channel against the analytic view-space normal of squares in
 // many orientations, front and back facing (two-sided flip included):
-// angular error at most 0.05 degree everywhere.
+// angular error at most 0.005 degree everywhere (the README's bound).
 #include "vtkGBufferTestUtilities.h"
 
 #include "vtkMatrix4x4.h"
@@ -86,7 +86,7 @@ int TestGBufferNormalAccuracy(int, char*[])
   }
   std::printf("normal channel: max angular error %.5f degree over %d samples\n", worst, tested);
   check(tested >= 20 * 400, "enough orientations tested");
-  check(worst <= 0.05, "normal angular error at most 0.05 degree");
+  check(worst <= 0.005, "normal angular error at most 0.005 degree");
 
   gbuffer->ReleaseGraphicsResources(window);
   return check.ExitCode();

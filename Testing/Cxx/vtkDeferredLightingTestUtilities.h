@@ -40,19 +40,20 @@ inline std::vector<unsigned char> Capture(vtkRenderWindow* window)
 }
 
 /// Forward picture, then the deferred one, of the renderer's scene as it is.
+/// As above, for any pass that fills `gbuffer` (vtkDeferredPipeline lit deferred).
 inline Difference CompareWithForward(vtkRenderWindow* window, vtkRenderer* renderer,
-  vtkDeferredLightingPass* lighting, const char* label)
+  vtkRenderPass* pass, vtkGBufferPass* gbuffer, const char* label)
 {
   renderer->SetPass(nullptr);
   window->Render();
   const std::vector<unsigned char> forward = Capture(window);
-  renderer->SetPass(lighting);
+  renderer->SetPass(pass);
   window->Render();
   const std::vector<unsigned char> deferred = Capture(window);
 
   Difference d;
   double sum = 0.0;
-  vtkGBufferTest::ForEachCovered(lighting->GetGBufferPass(),
+  vtkGBufferTest::ForEachCovered(gbuffer,
     [&](int, int, vtkIdType k)
     {
       for (int c = 0; c < 3; ++c)
@@ -71,6 +72,12 @@ inline Difference CompareWithForward(vtkRenderWindow* window, vtkRenderer* rende
   std::printf("%-28s covered %6d  mean |diff| %.3f/255  max %.0f/255  frame max %.0f/255\n", label,
     d.Covered, d.Mean, d.Max, d.FrameMax);
   return d;
+}
+
+inline Difference CompareWithForward(vtkRenderWindow* window, vtkRenderer* renderer,
+  vtkDeferredLightingPass* lighting, const char* label)
+{
+  return CompareWithForward(window, renderer, lighting, lighting->GetGBufferPass(), label);
 }
 /// Set the pass (nullptr: VTK's own), render and capture.
 inline std::vector<unsigned char> RenderWith(
