@@ -291,7 +291,6 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   // The stages after compositing, in the order they run (the runner culls
   // the G-buffer when no effect is on).
-  using Stage = vtkDeferredFrameGraph::Stage;
   vtkDeferredFrameGraph& graph = internals.Graph;
   graph.Clear();
   vtkGBufferPass* gbuffer = internals.GBuffer;
@@ -315,23 +314,18 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
   };
   const auto depth = vtkGBufferPass::GetChannelBit(vtkGBufferPass::DEPTH);
   const auto velocity = vtkGBufferPass::GetChannelBit(vtkGBufferPass::VELOCITY);
-  {
-    // A G-buffer from the depth of the delegate's frame.
-    Stage stage;
-    stage.Name = "Composited G-buffer";
-    stage.WritesChannels = true;
-    stage.Cost = vtkDeferredFrameGraph::CountsOf(gbuffer);
-    stage.Execute = [&]()
+  // A G-buffer from the depth of the delegate's frame.
+  graph.Add(vtkDeferredEffectStages::CompositedGBuffer(
+    gbuffer,
+    [&]()
     {
       gbuffer->SetChannels(channels);
       gbuffer->SetJitter(jitter);
       gbuffer->DisplayEnabledOff();
       haveGBuffer = gbuffer->FillFromDepth(&own, internals.Depth);
       return std::string(haveGBuffer ? "" : "could not be made");
-    };
-    stage.Skip = [&]() { release(gbuffer); };
-    graph.Add(std::move(stage));
-  }
+    },
+    [&]() { release(gbuffer); }));
   // The effects' stages (shared with vtkDeferredPipeline), on the frame's
   // own framebuffer; no volume front here ("volumeFront" stays empty).
   vtkDeferredStageFrame frame;
@@ -380,7 +374,7 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
   int viewport[4];
   if (!vtkDeferredPassUtilities::BeginFrame(this, s, viewport, internals.WarnedEmptyViewport))
   {
-    report->AddStage("Composited G-buffer", false, "nothing to draw into (see the warning)");
+    vtkDeferredEffectStages::ReportNothingToDraw(report, true);
     this->DelegatePass->Render(s);
     this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
     return;

@@ -197,6 +197,60 @@ public:
     this->SynchronizeOne(state, [](RendererState& r) { return r.AntiAliasing.GetPointer(); }, others);
   }
 
+  // One frame of one renderer: what its stages share, set by Begin() and
+  // Decide(), and what they found.
+  struct Frame
+  {
+    vtkDeferredPipeline* Pipeline = nullptr;
+    const vtkRenderState* S = nullptr;
+    vtkRenderer* Ren = nullptr;
+    vtkOpenGLRenderWindow* Window = nullptr;
+    int Viewport[4] = { 0, 0, 0, 0 };
+    RendererState* State = nullptr;
+    RendererPasses* Passes = nullptr;
+    vtkGBufferPass* GBuffer = nullptr;
+    vtkDeferredTemporalAntiAliasing* AntiAliasing = nullptr;
+    // The decisions.
+    int Lights = 0;
+    int Samples = 0;
+    bool Deferred = false;
+    bool AutomaticAntiAliasing = false;
+    bool AntiAliasingOn = false;
+    bool AutomaticYields = false;
+    bool AntiAliasingRuns = false;
+    bool Tracking = false;
+    bool Motion = false;       // velocity is written: what moved, or the blur's held motion
+    bool Moved = false;        // something really moved (anti-aliasing reprojects by it)
+    bool KeepVelocity = false; // velocity stays over a few still frames
+    bool BlurRuns = false;
+    bool BlurLast = false;
+    bool SubFrames = false;
+    double Jitter[2] = { 0.0, 0.0 };
+    std::string FrontAvailable; // why volumes get no front ("" they do)
+    // What the stages share and found.
+    vtkDeferredStageFrame Shared;
+    int Channels = 0; // what the G-buffer holds: set once the list is compiled
+    bool HaveGBuffer = false;
+    bool HaveFront = false;
+    bool Blurred = false;
+    int BlurPosition = -1;
+  };
+  using Stage = vtkDeferredFrameGraph::Stage;
+  bool Begin(vtkDeferredPipeline* pipeline, const vtkRenderState* s, Frame& f);
+  void Decide(Frame& f);
+  void AddLightingStages(Frame& f);
+  void AddFrameStages(Frame& f);
+  void ReportUnreached(Frame& f);
+  // What a stage that does not run holds is given back.
+  template <typename Holder>
+  static void Release(const Frame& f, Holder* holder)
+  {
+    if (holder->GetAllocatedBytes() > 0)
+    {
+      holder->ReleaseGraphicsResources(f.Window);
+    }
+  }
+
   vtkInternals()
   {
     this->EyeDomeLighting->EnabledOff(); // the pipeline's effects are off until asked for
@@ -509,49 +563,44 @@ bool vtkDeferredPipeline::GetAntiAliasingApplied(vtkRenderer* renderer) const
 }
 
 //------------------------------------------------------------------------------
-void vtkDeferredPipeline::Render(const vtkRenderState* s)
+// The start of a renderer's frame: its state, its window (what it held in
+// another one is given back there), its passes' settings. False when there
+// is nothing to draw into.
+bool vtkDeferredPipeline::vtkInternals::Begin(
+  vtkDeferredPipeline* pipeline, const vtkRenderState* s, Frame& f)
 {
-  vtkOpenGLClearErrorMacro();
-  this->NumberOfRenderedProps = 0;
-  vtkInternals& internals = *this->Internals;
-  internals.Current->Passes->Graph.ResolveTimes(internals.Report);
-  vtkDeferredFrameReport* report = internals.Report;
-  report->Clear();
-
-  vtkRenderer* ren = s->GetRenderer();
-  int viewport[4];
-  RendererState& state = internals.StateOf(ren);
-  vtkOpenGLRenderWindow* renWin =
-    vtkDeferredPassUtilities::BeginFrame(this, s, viewport, state.WarnedEmptyViewport);
-  if (!renWin)
+  f.Pipeline = pipeline;
+  f.S = s;
+  f.Ren = s->GetRenderer();
+  RendererState& state = this->StateOf(f.Ren);
+  f.Window = vtkDeferredPassUtilities::BeginFrame(pipeline, s, f.Viewport, state.WarnedEmptyViewport);
+  if (!f.Window)
   {
-    report->AddStage("G-buffer", false, "nothing to draw into (see the warning)");
+    vtkDeferredEffectStages::ReportNothingToDraw(this->Report, false);
     state.TrackedLastFrame = false; // the next frame starts afresh
-    return;
+    return false;
   }
-
-  internals.Current = &state;
+  this->Current = &state;
   // Each renderer's passes live in its window; a registered stage that holds
   // GL objects of its own (not in its per-renderer state) gives them back
   // in the last window's context when the frame moves to another window.
-  if (internals.StageWindow && internals.StageWindow != renWin)
+  if (this->StageWindow && this->StageWindow != f.Window)
   {
-    internals.StageWindow->MakeCurrent();
-    internals.Stages.ReleaseGraphicsResources(internals.StageWindow);
-    renWin->MakeCurrent();
+    this->StageWindow->MakeCurrent();
+    this->Stages.ReleaseGraphicsResources(this->StageWindow);
+    f.Window->MakeCurrent();
   }
-  internals.StageWindow = renWin;
-  if (state.Window && state.Window != renWin)
+  this->StageWindow = f.Window;
+  if (state.Window && state.Window != f.Window)
   {
     // The renderer moved to another window: what it held stays in the old one.
     state.Window->MakeCurrent();
-    internals.Release(state, state.Window);
-    renWin->MakeCurrent();
+    this->Release(state, state.Window);
+    f.Window->MakeCurrent();
   }
-  state.Window = renWin;
-  internals.Synchronize(state);
-  RendererPasses& passes = *state.Passes;
-  internals.Prune(renWin);
+  state.Window = f.Window;
+  this->Synchronize(state);
+  this->Prune(f.Window);
   // Frames the renderer drew without this pipeline (another pass meanwhile):
   // what moved then is no motion of this frame. (A caller that renders the
   // pipeline itself, or several times a frame, starts no renderer frame.)
@@ -560,345 +609,350 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
     state.TrackedLastFrame = false;
   }
   state.RenderStartsAtLastFrame = state.RenderStarts;
-  vtkGBufferPass* gbuffer = state.GBuffer;
-  vtkDeferredMotionTracker* tracker = gbuffer->GetMotionTracker();
+  f.State = &state;
+  f.Passes = state.Passes.get();
+  f.GBuffer = state.GBuffer;
+  f.AntiAliasing = state.AntiAliasing;
+  return true;
+}
 
-  // ---- Decisions that several stages share. ----
-  bool motion = false;       // velocity is written: what moved, or the blur's held motion
-  bool moved = false;        // something really moved (anti-aliasing reprojects by it)
-  bool keepVelocity = false; // velocity stays over a few still frames
-  const int lights = NumberOfLightsOn(ren);
+//------------------------------------------------------------------------------
+// The decisions that several stages share: lit deferred or forward, the
+// anti-aliasing (asked for, or automatic in a multisampled window), the
+// motion (the one policy, vtkGBufferMotion::Decide()).
+void vtkDeferredPipeline::vtkInternals::Decide(Frame& f)
+{
+  vtkDeferredPipeline* p = f.Pipeline;
+  f.Lights = NumberOfLightsOn(f.Ren);
   // Forward only when no effect needs a G-buffer either: drawing the held
   // props into it and again forward would make VTK rebuild their shaders
   // twice a frame (a change in the number of render passes on a prop).
-  const bool forwardCheaper = this->Lighting && !this->SSAO && !internals.Stages.ReadGBuffer() &&
-    !this->MotionBlur && !this->AntiAliasing && this->MaximumForwardLights > 0 &&
-    lights <= this->MaximumForwardLights;
-  const bool deferred = this->Lighting && !forwardCheaper;
+  const bool forwardCheaper = p->Lighting && !p->SSAO && !this->Stages.ReadGBuffer() &&
+    !p->MotionBlur && !p->AntiAliasing && p->MaximumForwardLights > 0 &&
+    f.Lights <= p->MaximumForwardLights;
+  f.Deferred = p->Lighting && !forwardCheaper;
   // A multisampled window's samples do not reach a deferred frame: its
   // edges are smoothed over frames instead (AutomaticAntiAliasing).
-  const int samples = renWin->GetMultiSamples();
-  const bool automaticAntiAliasing =
-    !this->AntiAliasing && this->AutomaticAntiAliasing && deferred && samples > 0;
-  bool antiAliasingOn = this->AntiAliasing || automaticAntiAliasing;
+  f.Samples = f.Window->GetMultiSamples();
+  f.AutomaticAntiAliasing =
+    !p->AntiAliasing && p->AutomaticAntiAliasing && f.Deferred && f.Samples > 0;
+  f.AntiAliasingOn = p->AntiAliasing || f.AutomaticAntiAliasing;
   // Motion blur and anti-aliasing's reprojection read velocity (the latter
   // runs with deferred lighting only).
-  const bool tracking = this->MotionBlur || (antiAliasingOn && this->Lighting);
-  gbuffer->SetFollowDeformation(tracking); // moving points are motion too
-  vtkDeferredTemporalAntiAliasing* antiAliasing = state.AntiAliasing;
-  if (tracking)
+  f.Tracking = p->MotionBlur || (f.AntiAliasingOn && p->Lighting);
+  f.GBuffer->SetFollowDeformation(f.Tracking); // moving points are motion too
+  if (f.Tracking)
   {
-    if (!state.TrackedLastFrame)
+    if (!f.State->TrackedLastFrame)
     {
-      gbuffer->GetMotion()->Reset(); // a gap in the tracking: start again with zero velocity
-      antiAliasing->ResetHistory();
+      f.GBuffer->GetMotion()->Reset(); // a gap in the tracking: start again with zero velocity
+      f.AntiAliasing->ResetHistory();
     }
-    motion = gbuffer->GetMotion()->PredictMotion(s);
-    moved = motion;
-    if (!motion && this->MotionBlur && passes.Blur->GetHoldMotion() &&
-      state.LastFrameBlurred)
-    {
-      gbuffer->GetMotion()->RepeatLastMotion(); // a still re-render shows the last blur again
-      motion = true;
-    }
-    keepVelocity = gbuffer->GetMotion()->KeepVelocity(motion);
+    const vtkGBufferMotion::Decision decision = f.GBuffer->GetMotion()->Decide(
+      f.S, p->MotionBlur && f.Passes->Blur->GetHoldMotion() && f.State->LastFrameBlurred);
+    f.Motion = decision.Motion;
+    f.Moved = decision.Moved;
+    f.KeepVelocity = decision.KeepVelocity;
   }
   // Automatic anti-aliasing yields to the motion blur on the frames it
   // blurs: the blur integrates the motion, and the history of a fast-moving
   // frame only adds its ghosts (TestMotionBlurReference in a default window:
   // farther from the accumulated subframes than the sharp frame, with both).
-  const bool automaticYields = automaticAntiAliasing && this->MotionBlur && motion;
-  if (automaticYields)
-  {
-    antiAliasingOn = false;
-  }
-  vtkRadiusMotionBlurPass* blur = passes.Blur;
-  vtkDeferredSSAOPass* ssao = passes.SSAO;
-  vtkGBufferVolumeFront* volumeFront = passes.VolumeFront;
-  vtkDeferredPropCompositor* compositor = passes.Compositor;
-  bool haveGBuffer = false;
-  bool blurred = false;
-  int channels = 0; // what the G-buffer holds: set once the list is compiled
-
-  // ---- The stages, in the order they run: what each reads and writes,
-  // why it is left out ("" when it runs), what it does, and what it gives
-  // back when it does not run. The runner culls what no running stage
-  // reads; the G-buffer holds the channels the running ones read.
-  using Graph = vtkDeferredFrameGraph;
-  using Stage = vtkDeferredFrameGraph::Stage;
-  Graph& graph = passes.Graph;
-  graph.Clear();
-  const int motionChannels = Bit(vtkGBufferPass::DEPTH) | Bit(vtkGBufferPass::VELOCITY);
-  const bool blurRuns = this->MotionBlur && motion;
+  f.AutomaticYields = f.AutomaticAntiAliasing && p->MotionBlur && f.Motion;
+  f.AntiAliasingOn = f.AntiAliasingOn && !f.AutomaticYields;
+  f.BlurRuns = p->MotionBlur && f.Motion;
   // Anti-aliasing: after the opaque frame, before the blur smears it and
   // before what has no jitter (translucent props, volumes, overlays).
-  const bool antiAliasingRuns = antiAliasingOn && deferred;
+  f.AntiAliasingRuns = f.AntiAliasingOn && f.Deferred;
   // (With subframes, the blur's accumulator sums the still frames too.)
-  const bool subFrames = this->MotionBlur && blur->GetSubFrames() >= 2;
-  double jitter[2] = { 0.0, 0.0 };
-  if (antiAliasingRuns)
+  f.SubFrames = p->MotionBlur && f.Passes->Blur->GetSubFrames() >= 2;
+  if (f.AntiAliasingRuns)
   {
-    antiAliasing->GetJitter(jitter);
+    f.AntiAliasing->GetJitter(f.Jitter);
   }
-  // What a stage that does not run holds is given back.
-  const auto release = [renWin](auto* holder)
-  {
-    if (holder->GetAllocatedBytes() > 0)
-    {
-      holder->ReleaseGraphicsResources(renWin);
-    }
-  };
-  {
-    Stage stage;
-    stage.Name = "G-buffer";
-    stage.WritesChannels = true;
-    stage.Cost = Graph::CountsOf(gbuffer);
-    stage.Execute = [&]()
-    {
-      gbuffer->SetJitter(jitter);
-      gbuffer->SetChannels(channels);
-      gbuffer->DisplayEnabledOff();
-      gbuffer->Render(s);
-      if (deferred)
-      {
-        this->NumberOfRenderedProps += gbuffer->GetNumberOfRenderedProps(); // (else drawn again)
-      }
-      haveGBuffer = gbuffer->GetWidth() == viewport[2] && gbuffer->GetHeight() == viewport[3];
-      state.TrackedLastFrame = true;
-      return std::string();
-    };
-    stage.Skip = [&]()
-    {
-      if (tracking)
-      {
-        gbuffer->GetMotion()->TrackFrame(s); // no drawing: the matrices for the next moving frame
-      }
-      state.TrackedLastFrame = tracking;
-      if (!keepVelocity)
-      {
-        release(gbuffer);
-      }
-    };
-    graph.Add(std::move(stage));
-  }
-  // What the stages below share (the effects' with vtkDeferredCompositedEffects).
-  vtkDeferredStageFrame frame;
-  frame.State = s;
-  frame.GBuffer = gbuffer;
-  frame.Context = internals.Context;
-  frame.States = &state.StageStates;
-  frame.HaveGBuffer = &haveGBuffer;
-  // The registered stages at a point of the frame.
-  const auto addStagesAt = [&](int point)
-  { internals.Stages.AddTo(graph, point, frame, "disabled", renWin); };
-  int* rendered = &this->NumberOfRenderedProps;
-  // Volumes' fronts, for the effects: SSAO's occluders, blur's motion.
-  const std::string frontAvailable = vtkGBufferVolumeFront::WhyNot(s);
-  graph.Add(vtkDeferredPipelineStages::VolumeFront(
-    volumeFront, frame, frontAvailable, blurRuns, [&]() { release(volumeFront); }));
-  // Deferred, the lighting reads its occlusion; forward, it darkens the frame.
-  Stage ssaoStage = vtkDeferredEffectStages::SSAO(
-    ssao, frame, this->SSAO ? "" : "disabled", !deferred, [&]() { release(ssao); });
-  vtkDeferredLightingPass* lighting = passes.Lighting;
-  Stage deferredStage = vtkDeferredPipelineStages::DeferredLighting(lighting, frame,
-    deferred ? std::string()
-             : (!this->Lighting ? std::string("disabled: VTK's forward lighting")
-                                : std::to_string(lights) + (lights == 1 ? " light" : " lights") +
-                     ": forward shading is cheaper"),
-    [&]() { release(lighting); });
-  Stage forwardStage;
-  forwardStage.Name = "Forward lighting";
-  if (deferred)
-  {
-    forwardStage.LeftOut = "deferred lighting draws the opaque props";
-    graph.Add(std::move(ssaoStage)); // while lighting: it darkens ambient and diffuse light
-    graph.Add(std::move(deferredStage));
-    graph.Add(std::move(forwardStage));
-  }
-  else
-  {
-    forwardStage.Execute = [&]()
-    {
-      vtkDeferredPassUtilities::BeginViewport(renWin, ren, viewport);
-      passes.ForwardOpaque->Render(s);
-      this->NumberOfRenderedProps += passes.ForwardOpaque->GetNumberOfRenderedProps();
-      return std::string();
-    };
-    graph.Add(std::move(deferredStage));
-    graph.Add(std::move(forwardStage));
-    graph.Add(std::move(ssaoStage)); // after the opaque frame: it darkens the colour
-  }
-  // Eye-dome lighting and outlines darken the lit frame, before the
-  // anti-aliasing (the jittered depth is smoothed with the colour) and the blur.
-  addStagesAt(vtkDeferredStage::AFTER_LIGHTING);
-  {
-    std::string leftOut;
-    if (automaticYields)
-    {
-      leftOut = "automatic anti-aliasing yields to the motion blur on moving frames";
-    }
-    else if (!antiAliasingOn)
-    {
-      leftOut = !this->AutomaticAntiAliasing
-        ? "disabled"
-        : (samples > 0 ? "disabled (the frame is lit forward: the window's samples)"
-                       : "disabled (the window is single-sampled)");
-    }
-    else if (!deferred)
-    {
-      leftOut = "needs deferred lighting (the jitter)";
-    }
-    // (A held blur is a still frame: the history is not reprojected.)
-    graph.Add(vtkDeferredEffectStages::AntiAliasing(
-      antiAliasing, frame, leftOut,
-      Bit(vtkGBufferPass::DEPTH) | (moved ? Bit(vtkGBufferPass::VELOCITY) : 0),
-      [moved]() { return moved; }, [&]() { release(antiAliasing); }));
-  }
-  addStagesAt(vtkDeferredStage::AFTER_ANTI_ALIASING);
-  // (Not blurred: the pipeline says why below, from the props that moved.)
-  Stage blurStage = vtkDeferredEffectStages::MotionBlur(blur, frame,
-    blurRuns ? std::string()
-             : (!this->MotionBlur ? std::string("disabled")
-                                  : (tracker->GetFrameCount() == 0
-                                        ? std::string("first frame: nothing to compare with")
-                                        : std::string("nothing moved since the last frame"))),
-    &blurred, std::string(),
-    [&]()
-    {
-      if (!keepVelocity && !subFrames)
-      {
-        release(blur);
-      }
-    });
+  f.FrontAvailable = vtkGBufferVolumeFront::WhyNot(f.S);
   // After the composite when asked, and when volumes have a front: the
   // blur then moves them with their own motion.
-  const bool blurLast = blur->GetBlurNonOpaqueProps() || frontAvailable.empty();
-  if (!blurLast)
+  f.BlurLast = f.Passes->Blur->GetBlurNonOpaqueProps() || f.FrontAvailable.empty();
+}
+
+//------------------------------------------------------------------------------
+// The G-buffer, the volumes' front, SSAO and the lighting (deferred, or
+// VTK's forward with SSAO over it).
+void vtkDeferredPipeline::vtkInternals::AddLightingStages(Frame& f)
+{
+  vtkDeferredFrameGraph& graph = f.Passes->Graph;
+  vtkGBufferPass* gbuffer = f.GBuffer;
+  vtkDeferredPipeline* p = f.Pipeline;
+  graph.Add(vtkDeferredPipelineStages::GBuffer(
+    gbuffer,
+    [&f, p, gbuffer]()
+    {
+      gbuffer->SetJitter(f.Jitter);
+      gbuffer->SetChannels(f.Channels);
+      gbuffer->DisplayEnabledOff();
+      gbuffer->Render(f.S);
+      if (f.Deferred)
+      {
+        p->NumberOfRenderedProps += gbuffer->GetNumberOfRenderedProps(); // (else drawn again)
+      }
+      f.HaveGBuffer = gbuffer->GetWidth() == f.Viewport[2] && gbuffer->GetHeight() == f.Viewport[3];
+      f.State->TrackedLastFrame = true;
+    },
+    [&f, gbuffer]()
+    {
+      if (f.Tracking)
+      {
+        gbuffer->GetMotion()->TrackFrame(f.S); // no drawing: the matrices for the next moving frame
+      }
+      f.State->TrackedLastFrame = f.Tracking;
+      if (!f.KeepVelocity)
+      {
+        Release(f, gbuffer);
+      }
+    },
+    [&f, gbuffer]()
+    {
+      return std::string(f.HaveGBuffer && gbuffer->GetAmbientLeftOut()
+          ? "ambient colour left out: no prop has an ambient term"
+          : "");
+    }));
+  // What the stages below share (the effects' with vtkDeferredCompositedEffects).
+  f.Shared.State = f.S;
+  f.Shared.GBuffer = gbuffer;
+  f.Shared.Context = this->Context;
+  f.Shared.States = &f.State->StageStates;
+  f.Shared.HaveGBuffer = &f.HaveGBuffer;
+  // Volumes' fronts, for the effects: SSAO's occluders, blur's motion.
+  vtkGBufferVolumeFront* front = f.Passes->VolumeFront;
+  graph.Add(vtkDeferredPipelineStages::VolumeFront(
+    front, f.Shared, f.FrontAvailable, f.BlurRuns, [&f, front]() { Release(f, front); }));
+  // Deferred, the lighting reads its occlusion; forward, it darkens the frame.
+  vtkDeferredSSAOPass* ssao = f.Passes->SSAO;
+  Stage ssaoStage = vtkDeferredEffectStages::SSAO(ssao, f.Shared, p->SSAO ? "" : "disabled",
+    !f.Deferred, [&f, ssao]() { Release(f, ssao); });
+  vtkDeferredLightingPass* lighting = f.Passes->Lighting;
+  const std::string lights =
+    std::to_string(f.Lights) + (f.Lights == 1 ? " light" : " lights") + ": forward shading is cheaper";
+  Stage deferredStage = vtkDeferredPipelineStages::DeferredLighting(lighting, f.Shared,
+    f.Deferred ? "" : (!p->Lighting ? "disabled: VTK's forward lighting" : lights),
+    [&f, lighting]() { Release(f, lighting); });
+  Stage forwardStage = vtkDeferredPipelineStages::ForwardLighting(
+    f.Deferred ? "deferred lighting draws the opaque props" : "",
+    [&f]()
+    {
+      vtkDeferredPassUtilities::BeginViewport(f.Window, f.Ren, f.Viewport);
+      f.Passes->ForwardOpaque->Render(f.S);
+      return f.Passes->ForwardOpaque->GetNumberOfRenderedProps();
+    },
+    &p->NumberOfRenderedProps);
+  if (f.Deferred)
   {
-    graph.Add(std::move(blurStage)); // after the opaque frame
+    graph.Add(std::move(ssaoStage)); // while lighting: it darkens ambient and diffuse light
   }
+  graph.Add(std::move(deferredStage));
+  graph.Add(std::move(forwardStage));
+  if (!f.Deferred)
   {
-    // The opaque props the G-buffer does not hold (3D annotation such as
-    // cube axes, reslice slices): drawn by VTK after the anti-aliasing and
-    // the blur of the opaque frame, depth tested against it, so that they
-    // stay sharp (labels readable) when the camera moves; in the forward-lit
-    // frame VTK draws them with the rest. (When the blur runs after the
-    // translucent props and volumes, they are drawn before it, to stay
-    // behind those.)
-    // The pipeline's compositor sorts the props as the G-buffer does.
-    compositor->Split(s, gbuffer->GetDelegatePass() != nullptr);
-    graph.Add(vtkDeferredPipelineStages::ForwardProps(compositor, frame,
-      !deferred ? "forward lighting draws every prop"
+    graph.Add(std::move(ssaoStage)); // after the opaque frame: it darkens the colour
+  }
+}
+
+//------------------------------------------------------------------------------
+// After the lit frame: the registered stages (eye-dome lighting, outlines,
+// a user's) at their points, the anti-aliasing, the blur, and what VTK
+// draws around the deferred frame.
+void vtkDeferredPipeline::vtkInternals::AddFrameStages(Frame& f)
+{
+  vtkDeferredFrameGraph& graph = f.Passes->Graph;
+  vtkDeferredPipeline* p = f.Pipeline;
+  const auto addStagesAt = [this, &f, &graph](int point)
+  { this->Stages.AddTo(graph, point, f.Shared, "disabled", f.Window); };
+  // Before the anti-aliasing: the jittered depth is smoothed with the colour.
+  addStagesAt(vtkDeferredStage::AFTER_LIGHTING);
+  std::string leftOut;
+  if (f.AutomaticYields)
+  {
+    leftOut = "automatic anti-aliasing yields to the motion blur on moving frames";
+  }
+  else if (!f.AntiAliasingOn)
+  {
+    leftOut = !p->AutomaticAntiAliasing
+      ? "disabled"
+      : (f.Samples > 0 ? "disabled (the frame is lit forward: the window's samples)"
+                       : "disabled (the window is single-sampled)");
+  }
+  else if (!f.Deferred)
+  {
+    leftOut = "needs deferred lighting (the jitter)";
+  }
+  const bool moved = f.Moved; // (a held blur is a still frame: the history is not reprojected)
+  vtkDeferredTemporalAntiAliasing* antiAliasing = f.AntiAliasing;
+  graph.Add(vtkDeferredEffectStages::AntiAliasing(antiAliasing, f.Shared, leftOut,
+    Bit(vtkGBufferPass::DEPTH) | (moved ? Bit(vtkGBufferPass::VELOCITY) : 0),
+    [moved]() { return moved; }, [&f, antiAliasing]() { Release(f, antiAliasing); },
+    f.AutomaticAntiAliasing ? "automatic: the window asks for " + std::to_string(f.Samples) +
+        " samples, which a deferred frame does not have"
+                            : ""));
+  addStagesAt(vtkDeferredStage::AFTER_ANTI_ALIASING);
+  // (Not blurred: the pipeline says why after the frame, from the props that moved.)
+  vtkRadiusMotionBlurPass* blur = f.Passes->Blur;
+  Stage blurStage = vtkDeferredEffectStages::MotionBlur(blur, f.Shared,
+    f.BlurRuns ? ""
+               : (!p->MotionBlur ? "disabled"
+                                 : (f.GBuffer->GetMotionTracker()->GetFrameCount() == 0
+                                       ? "first frame: nothing to compare with"
+                                       : "nothing moved since the last frame")),
+    &f.Blurred, std::string(),
+    [&f, blur]()
+    {
+      if (!f.KeepVelocity && !f.SubFrames)
+      {
+        Release(f, blur);
+      }
+    });
+  if (!f.BlurLast)
+  {
+    f.BlurPosition = graph.Add(std::move(blurStage)); // after the opaque frame
+  }
+  // The opaque props the G-buffer does not hold (3D annotation such as cube
+  // axes, reslice slices): drawn by VTK after the anti-aliasing and the blur
+  // of the opaque frame, depth tested against it, so that they stay sharp
+  // (labels readable) when the camera moves; in the forward-lit frame VTK
+  // draws them with the rest. (When the blur runs after the translucent
+  // props and volumes, they are drawn before it, to stay behind those.) The
+  // compositor sorts the props as the G-buffer does.
+  vtkDeferredPropCompositor* compositor = f.Passes->Compositor;
+  compositor->Split(f.S, f.GBuffer->GetDelegatePass() != nullptr);
+  int* rendered = &p->NumberOfRenderedProps;
+  graph.Add(vtkDeferredPipelineStages::ForwardProps(compositor, f.Shared,
+    !f.Deferred ? "forward lighting draws every prop"
                 : (compositor->GetForwardOpaqueProps()->GetNumberOfItems() > 0
                       ? ""
                       : "every opaque prop is in the G-buffer"),
-      rendered));
-  }
+    rendered));
   addStagesAt(vtkDeferredStage::AFTER_OPAQUE);
-  graph.Add(vtkDeferredPipelineStages::Translucent(compositor, frame, renWin, rendered));
-  graph.Add(vtkDeferredPipelineStages::Volumes(compositor, frame, rendered));
-  if (blurLast)
+  graph.Add(vtkDeferredPipelineStages::Translucent(compositor, f.Shared, f.Window, rendered));
+  graph.Add(vtkDeferredPipelineStages::Volumes(compositor, f.Shared, rendered));
+  if (f.BlurLast)
   {
-    graph.Add(std::move(blurStage)); // after the composite: smears translucent props and volumes
+    f.BlurPosition = graph.Add(std::move(blurStage)); // smears translucent props and volumes
   }
   addStagesAt(vtkDeferredStage::BEFORE_OVERLAYS);
-  graph.Add(vtkDeferredPipelineStages::Overlays(compositor, frame, rendered));
-  graph.Add(vtkDeferredPipelineStages::SubFrames(blur, frame,
-    !this->MotionBlur ? "motion blur disabled"
-                      : (blur->GetSubFrames() < 2 ? "one subframe a frame" : "")));
+  graph.Add(vtkDeferredPipelineStages::Overlays(compositor, f.Shared, rendered));
+  graph.Add(vtkDeferredPipelineStages::SubFrames(blur, f.Shared,
+    !p->MotionBlur ? "motion blur disabled"
+                   : (blur->GetSubFrames() < 2 ? "one subframe a frame" : "")));
+}
 
-  // ---- The frame: the G-buffer holds what the running stages read (and
-  // velocity over a few still frames). ----
-  channels = graph.Compile();
-  if (keepVelocity && (channels != 0 || gbuffer->GetAllocatedChannels() != 0))
-  {
-    channels |= motionChannels;
-  }
-  internals.Context->BeginFrame(s, gbuffer, viewport, jitter, nullptr, &state.StageStates);
-  graph.Execute(report, renWin, this->StageTiming, internals.Context);
-  const bool haveFront = internals.Context->Get(Graph::VolumeFront()) != nullptr;
-  internals.Context->BeginFrame(nullptr, nullptr, viewport, jitter, nullptr, nullptr); // held by none
-  state.LastFrameBlurred = blurred;
-  state.LastFrameAntiAliased = antiAliasingRuns && haveGBuffer;
-  if (haveGBuffer && gbuffer->GetAmbientLeftOut())
-  {
-    report->SetStageNote(report->FindStage("G-buffer"),
-      "ambient colour left out: no prop has an ambient term");
-  }
-  if (automaticAntiAliasing && !automaticYields)
-  {
-    report->SetStageNote(report->FindStage("Anti-aliasing"),
-      ("automatic: the window asks for " + std::to_string(samples) +
-        " samples, which a deferred frame does not have")
-        .c_str());
-  }
-
-  // What the effects cannot reach: said in the report, and warned about
-  // once for each kind of prop; with the blur on, those that moved on screen
-  // (their own motion or the camera's) are named as not blurred.
+//------------------------------------------------------------------------------
+// What the effects cannot reach: said in the report, and warned about once
+// for each kind of prop; with the blur on, those that moved on screen (their
+// own motion or the camera's) are named as not blurred.
+void vtkDeferredPipeline::vtkInternals::ReportUnreached(Frame& f)
+{
+  vtkDeferredPipeline* p = f.Pipeline;
+  vtkDeferredFrameReport* report = this->Report;
   std::vector<std::pair<vtkWeakPointer<vtkProp>, std::array<double, 16>>> unblurred;
-  const bool cameraMoved = tracking && tracker->GetCameraMoved();
-  if (this->SSAO || this->MotionBlur)
+  const bool cameraMoved = f.Tracking && f.GBuffer->GetMotionTracker()->GetCameraMoved();
+  for (int i = 0; (p->SSAO || p->MotionBlur) && i < f.S->GetPropArrayCount(); ++i)
   {
-    for (int i = 0; i < s->GetPropArrayCount(); ++i)
+    vtkProp* prop = f.S->GetPropArray()[i];
+    vtkProp3D* prop3D = vtkProp3D::SafeDownCast(prop);
+    const bool volume = vtkGBufferVolumeFront::HasFront(prop);
+    if (!prop3D || vtkDeferredPropCompositor::CanHold(prop) || (f.HaveFront && volume))
     {
-      vtkProp* prop = s->GetPropArray()[i];
-      vtkProp3D* prop3D = vtkProp3D::SafeDownCast(prop);
-      const bool volume = vtkGBufferVolumeFront::HasFront(prop);
-      if (!prop3D || vtkDeferredPropCompositor::CanHold(prop) || (haveFront && volume))
+      continue; // 2D props are overlays, drawn after the effects anyway
+    }
+    const std::string description = Describe(prop);
+    if (!volume)
+    {
+      report->AddForwardProp(description.c_str());
+      if (this->WarnedForward.insert(description).second)
       {
-        continue; // 2D props are overlays, drawn after the effects anyway
+        vtkWarningWithObjectMacro(p,
+          "A " << description
+               << " is drawn forward: the G-buffer cannot hold it, so it gets no "
+                  "SSAO or motion blur.");
       }
-      const std::string description = Describe(prop);
-      if (!volume)
+    }
+    if (!p->MotionBlur || !prop->GetVisibility())
+    {
+      continue;
+    }
+    std::array<double, 16> matrix;
+    std::copy(prop3D->GetMatrix()->GetData(), prop3D->GetMatrix()->GetData() + 16, matrix.begin());
+    bool moved = cameraMoved;
+    for (const auto& last : f.State->UnblurredMatrices)
+    {
+      moved = moved || (last.first == prop && last.second != matrix);
+    }
+    unblurred.emplace_back(prop, matrix);
+    if (moved)
+    {
+      const std::string reason = volume
+        ? "its front cannot be cast: " +
+          (f.FrontAvailable.empty() ? std::string("it could not be drawn") : f.FrontAvailable)
+        : std::string("drawn forward: the G-buffer cannot hold it");
+      const std::string line = description + ": moving, not blurred (" + reason + ")";
+      report->AddUnblurredProp(line.c_str());
+      if (this->WarnedUnblurred.insert(line).second)
       {
-        report->AddForwardProp(description.c_str());
-        if (internals.WarnedForward.insert(description).second)
-        {
-          vtkWarningMacro("A " << description
-                               << " is drawn forward: the G-buffer cannot hold it, so it gets no "
-                                  "SSAO or motion blur.");
-        }
-      }
-      if (!this->MotionBlur || !prop->GetVisibility())
-      {
-        continue;
-      }
-      std::array<double, 16> matrix;
-      std::copy(
-        prop3D->GetMatrix()->GetData(), prop3D->GetMatrix()->GetData() + 16, matrix.begin());
-      bool moved = cameraMoved;
-      for (const auto& last : state.UnblurredMatrices)
-      {
-        moved = moved || (last.first == prop && last.second != matrix);
-      }
-      unblurred.emplace_back(prop, matrix);
-      if (moved)
-      {
-        const std::string reason = volume
-          ? "its front cannot be cast: " +
-            (frontAvailable.empty() ? std::string("it could not be drawn") : frontAvailable)
-          : std::string("drawn forward: the G-buffer cannot hold it");
-        const std::string line = description + ": moving, not blurred (" + reason + ")";
-        report->AddUnblurredProp(line.c_str());
-        if (internals.WarnedUnblurred.insert(line).second)
-        {
-          vtkWarningMacro("A " << line << ".");
-        }
+        vtkWarningWithObjectMacro(p, "A " << line << ".");
       }
     }
   }
-  state.UnblurredMatrices.swap(unblurred);
+  f.State->UnblurredMatrices.swap(unblurred);
   // The blur ran on a frame with motion, but nothing it holds moved on
   // screen (only props drawn forward did): the frame is as it was.
-  const int blurIndex = report->FindStage("Motion blur");
-  if (!blurred && report->GetStageRan(blurIndex))
+  const int blurIndex = f.Passes->Graph.GetReportIndex(f.BlurPosition);
+  if (!f.Blurred && report->GetStageRan(blurIndex))
   {
     report->SetStageLeftOut(blurIndex,
       report->GetNumberOfUnblurredProps() > 0
         ? "what moved is drawn forward, beyond its reach (see the unblurred props)"
         : "nothing it holds moved on screen");
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredPipeline::Render(const vtkRenderState* s)
+{
+  vtkOpenGLClearErrorMacro();
+  this->NumberOfRenderedProps = 0;
+  vtkInternals& internals = *this->Internals;
+  internals.Current->Passes->Graph.ResolveTimes(internals.Report);
+  vtkDeferredFrameReport* report = internals.Report;
+  report->Clear();
+  vtkInternals::Frame f;
+  if (!internals.Begin(this, s, f))
+  {
+    return;
+  }
+  internals.Decide(f);
+
+  // ---- The stages, in the order they run: what each reads and writes,
+  // why it is left out ("" when it runs), what it does, and what it gives
+  // back when it does not run. The runner culls what no running stage
+  // reads; the G-buffer holds the channels the running ones read (and
+  // velocity over a few still frames).
+  vtkDeferredFrameGraph& graph = f.Passes->Graph;
+  graph.Clear();
+  internals.AddLightingStages(f);
+  internals.AddFrameStages(f);
+  f.Channels = graph.Compile();
+  if (f.KeepVelocity && (f.Channels != 0 || f.GBuffer->GetAllocatedChannels() != 0))
+  {
+    f.Channels |= Bit(vtkGBufferPass::DEPTH) | Bit(vtkGBufferPass::VELOCITY);
+  }
+  vtkDeferredFrameContext* context = internals.Context;
+  context->BeginFrame(s, f.GBuffer, f.Viewport, f.Jitter, nullptr, &f.State->StageStates);
+  graph.Execute(report, f.Window, this->StageTiming, context);
+  f.HaveFront = context->Get(vtkDeferredFrameGraph::VolumeFront()) != nullptr;
+  context->BeginFrame(nullptr, nullptr, f.Viewport, f.Jitter, nullptr, nullptr); // held by none
+  f.State->LastFrameBlurred = f.Blurred;
+  f.State->LastFrameAntiAliased = f.AntiAliasingRuns && f.HaveGBuffer;
+  internals.ReportUnreached(f);
 
   vtkTypeInt64 bytes = internals.Stages.GetAllocatedBytes();
   for (const RendererState& other : internals.Renderers)
@@ -907,7 +961,7 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
       other.Passes->GetAllocatedBytes();
   }
   report->SetAllocatedBytes(bytes);
-  report->SetChannels(gbuffer->GetAllocatedChannels());
+  report->SetChannels(f.GBuffer->GetAllocatedChannels());
   report->SetTimingAvailable(this->StageTiming && vtkOpenGLRenderTimer::IsSupported());
   vtkOpenGLCheckErrorMacro("failed after vtkDeferredPipeline::Render");
 }

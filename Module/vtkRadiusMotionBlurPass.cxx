@@ -170,14 +170,12 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   // still scene allocates and writes no velocity (the G-buffer tracks props
   // without it).
   gbuffer->FollowDeformationOn(); // points that move are motion too
-  bool motion = renWin && w > 0 && h > 0 && gbuffer->GetMotion()->PredictMotion(s);
-  if (!motion && renWin && w > 0 && h > 0 && this->HoldMotion && internals.LastFrameBlurred)
-  {
-    gbuffer->GetMotion()->RepeatLastMotion(); // a still re-render shows the last blur again
-    motion = true;
-  }
-  const bool velocity =
-    gbuffer->GetMotion()->KeepVelocity(motion); // (dropped after a few still frames)
+  const bool drawable = renWin && w > 0 && h > 0;
+  const vtkGBufferMotion::Decision decision = drawable
+    ? gbuffer->GetMotion()->Decide(s, this->HoldMotion && internals.LastFrameBlurred)
+    : vtkGBufferMotion::Decision{ false, false, gbuffer->GetMotion()->KeepVelocity(false) };
+  const bool motion = decision.Motion;
+  const bool velocity = decision.KeepVelocity; // (dropped after a few still frames)
   gbuffer->SetChannels(vtkGBufferPass::GetChannelBit(vtkGBufferPass::DEPTH) |
     (velocity ? vtkGBufferPass::GetChannelBit(vtkGBufferPass::VELOCITY) : 0));
   if (motion || gbuffer->GetFrameCount() == 0)

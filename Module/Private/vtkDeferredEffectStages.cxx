@@ -1,5 +1,6 @@
 #include "vtkDeferredEffectStages.h"
 
+#include "vtkDeferredFrameReport.h"
 #include "vtkDeferredSSAOPass.h"
 #include "vtkDeferredStage.h"
 #include "vtkDeferredStageList.h"
@@ -71,6 +72,26 @@ Stage vtkDeferredEffectStages::SSAO(vtkDeferredSSAOPass* ssao, const vtkDeferred
 }
 
 //------------------------------------------------------------------------------
+Stage vtkDeferredEffectStages::CompositedGBuffer(
+  vtkGBufferPass* gbuffer, std::function<std::string()> fill, std::function<void()> skip)
+{
+  Stage stage;
+  stage.Name = "Composited G-buffer";
+  stage.WritesChannels = true;
+  stage.Cost = Graph::CountsOf(gbuffer);
+  stage.Execute = std::move(fill);
+  stage.Skip = std::move(skip);
+  return stage;
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredEffectStages::ReportNothingToDraw(vtkDeferredFrameReport* report, bool composited)
+{
+  report->AddStage(composited ? "Composited G-buffer" : "G-buffer", false,
+    "nothing to draw into (see the warning)");
+}
+
+//------------------------------------------------------------------------------
 Stage vtkDeferredEffectStages::Registered(vtkDeferredStage* registered,
   const vtkDeferredStageFrame& frame, const std::string& disabled, vtkWindow* window)
 {
@@ -113,7 +134,7 @@ Stage vtkDeferredEffectStages::Registered(vtkDeferredStage* registered,
 //------------------------------------------------------------------------------
 Stage vtkDeferredEffectStages::AntiAliasing(vtkDeferredTemporalAntiAliasing* antiAliasing,
   const vtkDeferredStageFrame& frame, const std::string& leftOut, int channels,
-  std::function<bool()> moving, std::function<void()> skip)
+  std::function<bool()> moving, std::function<void()> skip, const std::string& note)
 {
   Stage stage;
   stage.Name = "Anti-aliasing";
@@ -130,6 +151,10 @@ Stage vtkDeferredEffectStages::AntiAliasing(vtkDeferredTemporalAntiAliasing* ant
   };
   stage.Skip = std::move(skip);
   stage.Cost = Graph::CountsOf(antiAliasing);
+  if (!note.empty())
+  {
+    stage.Note = [note]() { return note; };
+  }
   return stage;
 }
 

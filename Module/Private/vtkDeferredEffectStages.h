@@ -17,6 +17,7 @@
 #include <functional>
 #include <string>
 
+class vtkDeferredFrameReport;
 class vtkDeferredSSAOPass;
 class vtkDeferredStage;
 class vtkDeferredTemporalAntiAliasing;
@@ -46,6 +47,16 @@ VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage SSAO(vtkDeferredSSAO
   const vtkDeferredStageFrame& frame, const std::string& leftOut, bool overFrame,
   std::function<void()> skip);
 
+/// A G-buffer made from a composited depth (`fill` makes it: "" when made,
+/// else why not); culled when no running stage reads it, then `skip`.
+VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage CompositedGBuffer(
+  vtkGBufferPass* gbuffer, std::function<std::string()> fill, std::function<void()> skip);
+
+/// The report of a frame with nothing to draw into: its G-buffer stage
+/// (composited or not) left out, and why.
+VTKRENDERINGDEFERRED_NO_EXPORT void ReportNothingToDraw(
+  vtkDeferredFrameReport* report, bool composited);
+
 /// A registered stage (vtkDeferredStage: a built-in effect such as eye-dome
 /// lighting or outlines, or a user's): left out when disabled (`disabled`
 /// says so), late when there is no G-buffer or the stage says why
@@ -55,11 +66,11 @@ VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage Registered(vtkDeferr
   const vtkDeferredStageFrame& frame, const std::string& disabled, vtkWindow* window);
 
 /// Temporal anti-aliasing of the frame; `moving()` says whether velocity
-/// reprojects the history this frame.
+/// reprojects the history this frame; `note`, if any, is the report's.
 VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage AntiAliasing(
   vtkDeferredTemporalAntiAliasing* antiAliasing, const vtkDeferredStageFrame& frame,
   const std::string& leftOut, int channels, std::function<bool()> moving,
-  std::function<void()> skip);
+  std::function<void()> skip, const std::string& note = std::string());
 
 /// Motion blur of the frame (volumes moved by their front's velocity);
 /// `blurred` is set to whether it changed the frame. When it did not, the

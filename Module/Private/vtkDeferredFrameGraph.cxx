@@ -25,12 +25,22 @@ vtkDeferredFrameGraph::~vtkDeferredFrameGraph() = default;
 void vtkDeferredFrameGraph::Clear()
 {
   this->Stages.clear();
+  this->ReportIndices.clear();
 }
 
 //------------------------------------------------------------------------------
-void vtkDeferredFrameGraph::Add(Stage stage)
+int vtkDeferredFrameGraph::Add(Stage stage)
 {
   this->Stages.push_back(std::move(stage));
+  return static_cast<int>(this->Stages.size()) - 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkDeferredFrameGraph::GetReportIndex(int position) const
+{
+  return position >= 0 && position < static_cast<int>(this->ReportIndices.size())
+    ? this->ReportIndices[position]
+    : -1;
 }
 
 //------------------------------------------------------------------------------
@@ -85,6 +95,7 @@ void vtkDeferredFrameGraph::Execute(vtkDeferredFrameReport* report,
       stage.Skip();
     }
   }
+  this->ReportIndices.clear();
   for (const Stage& stage : this->Stages)
   {
     // What the stage declared is all it reaches (and writes) through the context.
@@ -95,6 +106,7 @@ void vtkDeferredFrameGraph::Execute(vtkDeferredFrameReport* report,
       stage.LeftOut.empty() && stage.LateLeftOut ? stage.LateLeftOut() : stage.LeftOut;
     const bool runs = reason.empty();
     const int index = report->AddStage(stage.Name.c_str(), runs, reason.c_str());
+    this->ReportIndices.push_back(index);
     if (!runs)
     {
       if (stage.LeftOut.empty() && stage.Skip)
@@ -140,6 +152,11 @@ void vtkDeferredFrameGraph::Execute(vtkDeferredFrameReport* report,
     {
       const Counts counts = stage.Cost();
       report->SetStageCost(index, counts.FullScreenPasses, counts.BytesRead, counts.BytesWritten);
+    }
+    const std::string note = stage.Note ? stage.Note() : std::string();
+    if (!note.empty())
+    {
+      report->SetStageNote(index, note.c_str());
     }
   }
   this->TimesPending = timing;

@@ -92,6 +92,8 @@ public:
     std::function<void()> Skip;
     /// After it ran: what it drew (none: not counted, VTK's own drawing).
     std::function<Counts()> Cost;
+    /// After it ran: a note for the report ("" none).
+    std::function<std::string()> Note;
   };
 
   vtkDeferredFrameGraph();
@@ -101,7 +103,11 @@ public:
 
   /// Start a frame's list: no stages.
   void Clear();
-  void Add(Stage stage);
+  /// Add a stage; returns its position in the list.
+  int Add(Stage stage);
+
+  /// After Execute(): the report's index of the stage at `position`.
+  int GetReportIndex(int position) const;
 
   /// Cull the stages whose products no running stage after them reads, and
   /// return the channels the running stages read.
@@ -124,6 +130,7 @@ public:
 
 private:
   std::vector<Stage> Stages;
+  std::vector<int> ReportIndices; // by position, of the last Execute()
 
   struct Timer;
   std::vector<std::unique_ptr<Timer>> Timers; // by report index

@@ -3,6 +3,7 @@
 #include "vtkDeferredLightingPass.h"
 #include "vtkDeferredPropCompositor.h"
 #include "vtkGBufferChannels.h"
+#include "vtkGBufferPass.h"
 #include "vtkGBufferVolumeFront.h"
 #include "vtkRadiusMotionBlurPass.h"
 
@@ -35,6 +36,31 @@ Stage DrawStage(
   };
   return stage;
 }
+}
+
+//------------------------------------------------------------------------------
+Stage vtkDeferredPipelineStages::GBuffer(vtkGBufferPass* gbuffer, std::function<void()> fill,
+  std::function<void()> skip, std::function<std::string()> note)
+{
+  Stage stage;
+  stage.Name = "G-buffer";
+  stage.WritesChannels = true;
+  stage.Cost = Graph::CountsOf(gbuffer);
+  stage.Execute = [fill]()
+  {
+    fill();
+    return std::string();
+  };
+  stage.Skip = std::move(skip);
+  stage.Note = std::move(note);
+  return stage;
+}
+
+//------------------------------------------------------------------------------
+Stage vtkDeferredPipelineStages::ForwardLighting(
+  const std::string& leftOut, std::function<int()> draw, int* rendered)
+{
+  return DrawStage("Forward lighting", leftOut, std::move(draw), rendered);
 }
 
 //------------------------------------------------------------------------------

@@ -18,12 +18,24 @@
 
 class vtkDeferredLightingPass;
 class vtkDeferredPropCompositor;
+class vtkGBufferPass;
 class vtkGBufferVolumeFront;
 class vtkRadiusMotionBlurPass;
 class vtkWindow;
 
 namespace vtkDeferredPipelineStages
 {
+/// The G-buffer's fill (`fill`, which draws it with the frame's jitter and
+/// channels); culled when no running stage reads a channel, then `skip`.
+/// `note`: what the report says of it after it ran.
+VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage GBuffer(vtkGBufferPass* gbuffer,
+  std::function<void()> fill, std::function<void()> skip, std::function<std::string()> note);
+
+/// VTK's forward lighting of the opaque props (`draw`: the props drawn),
+/// left out with `leftOut`.
+VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage ForwardLighting(
+  const std::string& leftOut, std::function<int()> draw, int* rendered);
+
 /// The volumes' front ("volumeFront": SSAO's occluders, the blur's
 /// motion), with velocity when `velocity`.
 VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage VolumeFront(

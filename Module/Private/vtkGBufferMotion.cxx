@@ -349,3 +349,18 @@ void vtkGBufferMotion::ReleaseGraphicsResources(vtkWindow* w)
 {
   this->Deformation->ReleaseGraphicsResources(w);
 }
+
+//------------------------------------------------------------------------------
+vtkGBufferMotion::Decision vtkGBufferMotion::Decide(const vtkRenderState* s, bool holdLastBlur)
+{
+  Decision decision;
+  decision.Moved = this->PredictMotion(s);
+  decision.Motion = decision.Moved;
+  if (!decision.Moved && holdLastBlur)
+  {
+    this->RepeatLastMotion(); // a still re-render shows the last blur again
+    decision.Motion = true;
+  }
+  decision.KeepVelocity = this->KeepVelocity(decision.Motion);
+  return decision;
+}

@@ -111,6 +111,19 @@ public:
   /// its shader). The one hysteresis the pipeline and the blur pass share.
   bool KeepVelocity(bool moving);
 
+  /// The motion policy of a frame, the one the pipeline and the blur pass
+  /// share: whether something moved (PredictMotion()), whether the frame
+  /// writes velocity as if it did (`holdLastBlur`: a still re-render after a
+  /// blurred frame repeats the last motion, RepeatLastMotion()), and whether
+  /// velocity stays allocated (KeepVelocity()). Once a frame.
+  struct Decision
+  {
+    bool Moved = false;        ///< something really moved
+    bool Motion = false;       ///< velocity is written: what moved, or the held blur's
+    bool KeepVelocity = false; ///< velocity stays over a few still frames
+  };
+  Decision Decide(const vtkRenderState* s, bool holdLastBlur);
+
   /// Count a frame in which nothing moved (PredictMotion() false) without
   /// drawing it: the camera and the props keep their matrices, so the next
   /// frame's velocities are as if this one had been drawn.
