@@ -1,4 +1,6 @@
 #include "vtkDeferredLightingPass.h"
+
+#include "vtkDeferredFrameGraph.h"
 #include "vtkDeferredPropCompositor.h"
 
 #include "vtkDeferredPassUtilities.h"
@@ -65,6 +67,7 @@ void Upload(vtkTextureObject* texture, int width, int height, int components, fl
 class vtkDeferredLightingPass::vtkInternals
 {
 public:
+  vtkNew<vtkDeferredFrameContext> Context; // the standalone frame's (SSAO's "ao")
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
   vtkWeakPointer<vtkWindow> LastWindow; // the window it last drew in
   vtkSmartPointer<vtkTextureObject> LightTexture;
@@ -308,26 +311,36 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
   gbuffer->DisplayEnabledOff();
   gbuffer->Render(s);
   this->NumberOfRenderedProps += gbuffer->GetNumberOfRenderedProps();
+  // SSAO's occlusion reaches the lighting as in the pipeline: a product of
+  // the frame's context.
   vtkDeferredSSAOPass* ssao = this->AmbientOcclusionPass;
-  const vtkDeferredAmbientOcclusion* ao = ssao && ssao->ComputeAmbientOcclusion(s, gbuffer)
-    ? ssao->GetAmbientOcclusion(gbuffer)
-    : nullptr;
-  if (!this->RenderLighting(s, gbuffer, ao))
+  vtkDeferredFrameContext* context = this->Internals->Context;
+  const double noJitter[2] = { 0.0, 0.0 };
+  context->BeginFrame(s, gbuffer, viewport, noJitter, nullptr, nullptr);
+  if (ssao && ssao->ComputeAmbientOcclusion(s, gbuffer))
+  {
+    ssao->WriteAmbientOcclusion(context, gbuffer);
+  }
+  const bool lit = this->RenderLighting(s, gbuffer, context);
+  context->BeginFrame(nullptr, nullptr, viewport, noJitter, nullptr, nullptr);
+  if (!lit)
   {
     return;
   }
-  this->NumberOfRenderedProps += gbuffer->GetCompositor()->RenderForwardOpaque(s);
+  this->NumberOfRenderedProps += gbuffer->RenderForwardOpaqueProps(s);
   if (this->DrawNonOpaqueProps)
   {
-    this->NumberOfRenderedProps += gbuffer->GetCompositor()->RenderNonOpaque(s);
+    this->NumberOfRenderedProps += gbuffer->RenderNonOpaqueProps(s);
   }
   vtkOpenGLCheckErrorMacro("failed after vtkDeferredLightingPass::Render");
 }
 
 //------------------------------------------------------------------------------
 bool vtkDeferredLightingPass::RenderLighting(
-  const vtkRenderState* s, vtkGBufferPass* gbuffer, const vtkDeferredAmbientOcclusion* ao)
+  const vtkRenderState* s, vtkGBufferPass* gbuffer, vtkDeferredFrameContext* context)
 {
+  const vtkDeferredAmbientOcclusion* ao =
+    context ? context->Get(vtkDeferredFrameGraph::AmbientOcclusion()) : nullptr;
   vtkInternals& internals = *this->Internals;
   internals.Cost.Clear();
   vtkRenderer* ren = s->GetRenderer();

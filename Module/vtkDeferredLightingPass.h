@@ -35,7 +35,7 @@
 #include <memory> // for std::unique_ptr
 
 class vtkDeferredSSAOPass;
-struct vtkDeferredAmbientOcclusion;
+class vtkDeferredFrameContext;
 class vtkGBufferPass;
 class vtkLight;
 class vtkPropCollection;
@@ -99,15 +99,16 @@ public:
    * Light the frame from a G-buffer its owner filled (with ALBEDO, NORMAL,
    * DEPTH and MATERIAL at the state's viewport size), into the framebuffer
    * bound now: clears the viewport as the renderer would, then writes the
-   * lit colour and the G-buffer's depth. `occlusion` (may be nullptr), the
-   * SSAO stage's product for the same G-buffer
-   * (vtkDeferredSSAOPass::GetAmbientOcclusion()), darkens the light. Draws no other props (see
-   * vtkDeferredPropCompositor::RenderForwardOpaque()). This is the stage
-   * vtkDeferredPipeline runs; Render() is it plus its own G-buffer. Returns
-   * false (drawing nothing) if the G-buffer lacks a channel or the size.
+   * lit colour and the G-buffer's depth. The product "ao" of `context`
+   * (may be nullptr: none), SSAO's occlusion of the same G-buffer
+   * (vtkDeferredSSAOPass::WriteAmbientOcclusion()), darkens the light.
+   * Draws no other props (see vtkGBufferPass::RenderForwardOpaqueProps()).
+   * This is the stage vtkDeferredPipeline runs; Render() is it plus its own
+   * G-buffer. Returns false (drawing nothing) if the G-buffer lacks a
+   * channel or the size.
    */
   bool RenderLighting(
-    const vtkRenderState* s, vtkGBufferPass* gbuffer, const vtkDeferredAmbientOcclusion* occlusion);
+    const vtkRenderState* s, vtkGBufferPass* gbuffer, vtkDeferredFrameContext* context);
 
   /**
    * GPU memory held by the light and tile textures, in bytes (the

@@ -1,5 +1,4 @@
 #include "vtkDeferredPipeline.h"
-#include "vtkGBufferMotion.h"
 
 #include "vtkAbstractVolumeMapper.h"
 #include "vtkActor.h"
@@ -312,7 +311,7 @@ public:
       if (!state.Renderer && state.GBuffer->GetAllocatedBytes() == 0)
       {
         state = RendererState{ ren, state.GBuffer, state.AntiAliasing, state.Passes };
-        state.GBuffer->GetMotion()->Reset();
+        state.GBuffer->ResetMotion();
         state.AntiAliasing->ResetHistory();
         state.Observe(ren);
         return state;
@@ -645,14 +644,14 @@ void vtkDeferredPipeline::vtkInternals::Decide(Frame& f)
   {
     if (!f.State->TrackedLastFrame)
     {
-      f.GBuffer->GetMotion()->Reset(); // a gap in the tracking: start again with zero velocity
+      f.GBuffer->ResetMotion(); // a gap in the tracking: start again with zero velocity
       f.AntiAliasing->ResetHistory();
     }
-    const vtkGBufferMotion::Decision decision = f.GBuffer->GetMotion()->Decide(
+    const int decision = f.GBuffer->DecideMotion(
       f.S, p->MotionBlur && f.Passes->Blur->GetHoldMotion() && f.State->LastFrameBlurred);
-    f.Motion = decision.Motion;
-    f.Moved = decision.Moved;
-    f.KeepVelocity = decision.KeepVelocity;
+    f.Motion = (decision & vtkGBufferPass::MOTION) != 0;
+    f.Moved = (decision & vtkGBufferPass::MOVED) != 0;
+    f.KeepVelocity = (decision & vtkGBufferPass::KEEP_VELOCITY) != 0;
   }
   // Automatic anti-aliasing yields to the motion blur on the frames it
   // blurs: the blur integrates the motion, and the history of a fast-moving
@@ -703,7 +702,7 @@ void vtkDeferredPipeline::vtkInternals::AddLightingStages(Frame& f)
     {
       if (f.Tracking)
       {
-        gbuffer->GetMotion()->TrackFrame(f.S); // no drawing: the matrices for the next moving frame
+        gbuffer->TrackFrame(f.S); // no drawing: the matrices for the next moving frame
       }
       f.State->TrackedLastFrame = f.Tracking;
       if (!f.KeepVelocity)

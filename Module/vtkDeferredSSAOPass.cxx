@@ -1,4 +1,6 @@
 #include "vtkDeferredSSAOPass.h"
+
+#include "vtkDeferredFrameGraph.h"
 #include "vtkDeferredPropCompositor.h"
 
 #include "vtkDeferredAmbientOcclusion.h"
@@ -47,6 +49,11 @@ using vtkDeferredPassUtilities::SetProjectionRows;
 class vtkDeferredSSAOPass::vtkInternals
 {
 public:
+  // The occlusion of the last ComputeAmbientOcclusion() with `gbuffer`, as a
+  // later stage samples it (the "ao" product), or nullptr when none was
+  // computed for that G-buffer at its size.
+  const vtkDeferredAmbientOcclusion* Occlusion(vtkDeferredSSAOPass* self, vtkGBufferPass* gbuffer);
+
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   vtkSmartPointer<vtkTextureObject> Targets[2]; // (visibility, view depth); result in 0
   std::unique_ptr<vtkOpenGLQuadHelper> OcclusionQuad;
@@ -214,7 +221,7 @@ bool vtkDeferredSSAOPass::ComputeAmbientOcclusion(
     // The opaque props the G-buffer holds: an unrelated volume or overlay
     // does not change the occlusion of a surface.
     double bounds[6];
-    if (!this->GetReferenceBounds(bounds) && !gbuffer->GetCompositor()->GetHeldPropBounds(bounds))
+    if (!this->GetReferenceBounds(bounds) && !gbuffer->GetHeldPropBounds(bounds))
     {
       ren->ComputeVisiblePropBounds(bounds);
     }
@@ -424,23 +431,40 @@ void vtkDeferredSSAOPass::Accumulate(
 }
 
 //------------------------------------------------------------------------------
-const vtkDeferredAmbientOcclusion* vtkDeferredSSAOPass::GetAmbientOcclusion(vtkGBufferPass* gbuffer)
+const vtkDeferredAmbientOcclusion* vtkDeferredSSAOPass::vtkInternals::Occlusion(
+  vtkDeferredSSAOPass* self, vtkGBufferPass* gbuffer)
 {
-  vtkInternals& internals = *this->Internals;
-  if (!internals.Result || !gbuffer || internals.LastGBuffer != gbuffer ||
-    gbuffer->GetWidth() != internals.GBufferSize[0] ||
-    gbuffer->GetHeight() != internals.GBufferSize[1])
+  if (!this->Result || !gbuffer || this->LastGBuffer != gbuffer ||
+    gbuffer->GetWidth() != this->GBufferSize[0] || gbuffer->GetHeight() != this->GBufferSize[1])
   {
     return nullptr;
   }
-  vtkDeferredAmbientOcclusion& ao = internals.Product;
-  ao.Texture = internals.Result;
-  ao.Scale[0] = static_cast<float>(internals.Size[0]) / std::max(internals.GBufferSize[0], 1);
-  ao.Scale[1] = static_cast<float>(internals.Size[1]) / std::max(internals.GBufferSize[1], 1);
-  ao.Intensity = static_cast<float>(this->Intensity);
-  ao.DarkenWholeColor = this->DarkenWholeColor;
-  ao.OccludeUnlitProps = this->OccludeUnlitProps;
+  vtkDeferredAmbientOcclusion& ao = this->Product;
+  ao.Texture = this->Result;
+  ao.Scale[0] = static_cast<float>(this->Size[0]) / std::max(this->GBufferSize[0], 1);
+  ao.Scale[1] = static_cast<float>(this->Size[1]) / std::max(this->GBufferSize[1], 1);
+  ao.Intensity = static_cast<float>(self->Intensity);
+  ao.DarkenWholeColor = self->DarkenWholeColor;
+  ao.OccludeUnlitProps = self->OccludeUnlitProps;
   return &ao;
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredSSAOPass::HasAmbientOcclusion(vtkGBufferPass* gbuffer)
+{
+  return this->Internals->Occlusion(this, gbuffer) != nullptr;
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredSSAOPass::WriteAmbientOcclusion(
+  vtkDeferredFrameContext* context, vtkGBufferPass* gbuffer)
+{
+  const vtkDeferredAmbientOcclusion* ao = this->Internals->Occlusion(this, gbuffer);
+  if (context)
+  {
+    context->Set(vtkDeferredFrameGraph::AmbientOcclusion(), ao);
+  }
+  return ao != nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -479,8 +503,8 @@ void vtkDeferredSSAOPass::Render(const vtkRenderState* s)
     return;
   }
   // Like the G-buffer's own display: what it does not hold still appears.
-  this->NumberOfRenderedProps += gbuffer->GetCompositor()->RenderForwardOpaque(s);
-  this->NumberOfRenderedProps += gbuffer->GetCompositor()->RenderNonOpaque(s);
+  this->NumberOfRenderedProps += gbuffer->RenderForwardOpaqueProps(s);
+  this->NumberOfRenderedProps += gbuffer->RenderNonOpaqueProps(s);
   vtkOpenGLCheckErrorMacro("failed after vtkDeferredSSAOPass::Render");
 }
 
@@ -494,7 +518,7 @@ bool vtkDeferredSSAOPass::DrawOcclusion(
   vtkTextureObject* depth = gbuffer->GetDepthTexture();
   vtkTextureObject* viewDepth = gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH);
   vtkTextureObject* normals = gbuffer->GetChannelTexture(vtkGBufferPass::NORMAL);
-  const vtkDeferredAmbientOcclusion* ao = this->GetAmbientOcclusion(gbuffer);
+  const vtkDeferredAmbientOcclusion* ao = internals.Occlusion(this, gbuffer);
   if (!renWin || !depth || !viewDepth || !normals || !ao)
   {
     return false;

@@ -43,7 +43,7 @@ class vtkGBufferPass;
 class vtkGBufferVolumeFront;
 class vtkImageData;
 class vtkOpenGLRenderWindow;
-struct vtkDeferredAmbientOcclusion;
+class vtkDeferredFrameContext;
 
 class VTKRENDERINGDEFERRED_EXPORT vtkDeferredSSAOPass : public vtkRenderPass
 {
@@ -234,12 +234,17 @@ public:
    */
   void GetStageCost(double cost[3]) const;
 
+  ///@{
   /**
-   * The occlusion of the last ComputeAmbientOcclusion() with `gbuffer`, as
-   * a later stage samples it (the frame graph's "ao" product), or nullptr
-   * when none was computed for that G-buffer at its size.
+   * Whether the last ComputeAmbientOcclusion() computed the occlusion of
+   * `gbuffer` at its size; WriteAmbientOcclusion() hands it to the frame's
+   * later stages as the product "ao" of `context` (what
+   * vtkDeferredLightingPass::RenderLighting() reads), nullptr when there is
+   * none. Both return whether there is one.
    */
-  const vtkDeferredAmbientOcclusion* GetAmbientOcclusion(vtkGBufferPass* gbuffer);
+  bool HasAmbientOcclusion(vtkGBufferPass* gbuffer);
+  bool WriteAmbientOcclusion(vtkDeferredFrameContext* context, vtkGBufferPass* gbuffer);
+  ///@}
 
   /**
    * Read the occlusion (visibility, 1 = open) of the last frame at the

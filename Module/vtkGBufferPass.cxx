@@ -167,9 +167,30 @@ vtkDeferredMotionTracker* vtkGBufferPass::GetMotionTracker()
 }
 
 //------------------------------------------------------------------------------
-vtkGBufferMotion* vtkGBufferPass::GetMotion()
+int vtkGBufferPass::DecideMotion(const vtkRenderState* s, bool holdLastBlur)
 {
-  return &this->Internals->Motion;
+  const vtkGBufferMotion::Decision d = this->Internals->Motion.Decide(s, holdLastBlur);
+  return (d.Moved ? MOVED : 0) | (d.Motion ? MOTION : 0) | (d.KeepVelocity ? KEEP_VELOCITY : 0);
+}
+
+bool vtkGBufferPass::KeepVelocity(bool moving)
+{
+  return this->Internals->Motion.KeepVelocity(moving);
+}
+
+void vtkGBufferPass::ResetMotion()
+{
+  this->Internals->Motion.Reset();
+}
+
+void vtkGBufferPass::TrackFrame(const vtkRenderState* s)
+{
+  this->Internals->Motion.TrackFrame(s);
+}
+
+void vtkGBufferPass::MarkStaticFrame()
+{
+  this->Internals->Motion.MarkStaticFrame();
 }
 
 //------------------------------------------------------------------------------
@@ -382,9 +403,19 @@ bool vtkGBufferPass::CanHold(vtkProp* prop)
 }
 
 //------------------------------------------------------------------------------
-vtkDeferredPropCompositor* vtkGBufferPass::GetCompositor()
+bool vtkGBufferPass::GetHeldPropBounds(double bounds[6])
 {
-  return this->Internals->Compositor;
+  return this->Internals->Compositor->GetHeldPropBounds(bounds);
+}
+
+int vtkGBufferPass::RenderForwardOpaqueProps(const vtkRenderState* s)
+{
+  return this->Internals->Compositor->RenderForwardOpaque(s);
+}
+
+int vtkGBufferPass::RenderNonOpaqueProps(const vtkRenderState* s)
+{
+  return this->Internals->Compositor->RenderNonOpaque(s);
 }
 
 //------------------------------------------------------------------------------

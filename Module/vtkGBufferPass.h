@@ -72,8 +72,6 @@
 #include <memory> // for std::unique_ptr
 
 class vtkDeferredMotionTracker;
-class vtkDeferredPropCompositor;
-class vtkGBufferMotion;
 class vtkImageData;
 class vtkMatrix4x4;
 class vtkOpenGLFramebufferObject;
@@ -207,12 +205,17 @@ public:
    */
   vtkPropCollection* GetForwardProps();
 
+  ///@{
   /**
-   * The module's stages: the compositor that split the last frame's props
-   * into held and forward ones, and draws the latter (forward opaque,
-   * translucent, volumes, overlays) over a frame made from the G-buffer.
+   * For the passes that read the G-buffer: the bounds of the props the
+   * last frame held (false when it held none); and the props it did not
+   * hold drawn over a frame made from it, forward opaque ones, and the
+   * translucent ones, volumes and overlays (each returns the props drawn).
    */
-  VTK_WRAPEXCLUDE vtkDeferredPropCompositor* GetCompositor();
+  bool GetHeldPropBounds(double bounds[6]);
+  int RenderForwardOpaqueProps(const vtkRenderState* s);
+  int RenderNonOpaqueProps(const vtkRenderState* s);
+  ///@}
 
   /**
    * Read a channel of the last frame back into `output` as float point data,
@@ -340,12 +343,29 @@ public:
    */
   vtkDeferredMotionTracker* GetMotionTracker();
 
+  ///@{
   /**
-   * The module's stages: the motion front end of this G-buffer (one a
-   * renderer): what moved before a frame is drawn, the frames drawn without
-   * the G-buffer, the velocity hysteresis, deforming points.
+   * For the passes that read velocity, the motion of the next frame, asked
+   * once a frame before it is drawn: DecideMotion() returns MOVED when the
+   * camera or a prop moved, MOTION when the frame writes velocity (what
+   * moved, or with `holdLastBlur` the last frame's motion again) and
+   * KEEP_VELOCITY while velocity stays allocated (over a few still frames).
+   * ResetMotion() makes the next frame a first one; TrackFrame() counts a
+   * frame not drawn into the G-buffer (its matrices for the next one);
+   * MarkStaticFrame() a still frame not drawn.
    */
-  VTK_WRAPEXCLUDE vtkGBufferMotion* GetMotion();
+  enum MotionFlags
+  {
+    MOVED = 1,
+    MOTION = 2,
+    KEEP_VELOCITY = 4
+  };
+  int DecideMotion(const vtkRenderState* s, bool holdLastBlur);
+  bool KeepVelocity(bool moving);
+  void ResetMotion();
+  void TrackFrame(const vtkRenderState* s);
+  void MarkStaticFrame();
+  ///@}
 
   /**
    * GPU memory the G-buffer holds now, in bytes: its targets, the forward

@@ -1,6 +1,5 @@
 #include "vtkRadiusMotionBlurPass.h"
 #include "vtkDeferredMotionTracker.h"
-#include "vtkGBufferMotion.h"
 
 #include "vtkDeferredPassUtilities.h"
 #include "vtkDeferredStageCost.h"
@@ -171,11 +170,11 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   // without it).
   gbuffer->FollowDeformationOn(); // points that move are motion too
   const bool drawable = renWin && w > 0 && h > 0;
-  const vtkGBufferMotion::Decision decision = drawable
-    ? gbuffer->GetMotion()->Decide(s, this->HoldMotion && internals.LastFrameBlurred)
-    : vtkGBufferMotion::Decision{ false, false, gbuffer->GetMotion()->KeepVelocity(false) };
-  const bool motion = decision.Motion;
-  const bool velocity = decision.KeepVelocity; // (dropped after a few still frames)
+  const int decision = drawable
+    ? gbuffer->DecideMotion(s, this->HoldMotion && internals.LastFrameBlurred)
+    : (gbuffer->KeepVelocity(false) ? vtkGBufferPass::KEEP_VELOCITY : 0);
+  const bool motion = (decision & vtkGBufferPass::MOTION) != 0;
+  const bool velocity = (decision & vtkGBufferPass::KEEP_VELOCITY) != 0; // (a few still frames)
   gbuffer->SetChannels(vtkGBufferPass::GetChannelBit(vtkGBufferPass::DEPTH) |
     (velocity ? vtkGBufferPass::GetChannelBit(vtkGBufferPass::VELOCITY) : 0));
   if (motion || gbuffer->GetFrameCount() == 0)
@@ -185,7 +184,7 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   }
   else
   {
-    gbuffer->GetMotion()->MarkStaticFrame();
+    gbuffer->MarkStaticFrame();
     if (renWin && !velocity && gbuffer->GetChannelTexture(vtkGBufferPass::VELOCITY))
     {
       // Still for long enough: the velocity target and the blur's own go

@@ -54,7 +54,7 @@ Stage vtkDeferredEffectStages::SSAO(vtkDeferredSSAOPass* ssao, const vtkDeferred
     }
     if (!overFrame)
     {
-      frame.Context->Set(Graph::AmbientOcclusion(), ssao->GetAmbientOcclusion(frame.GBuffer));
+      ssao->WriteAmbientOcclusion(frame.Context, frame.GBuffer);
     }
     if (overFrame)
     {

@@ -103,7 +103,7 @@ Stage vtkDeferredPipelineStages::DeferredLighting(vtkDeferredLightingPass* light
   {
     if (HaveGBuffer(frame))
     {
-      lighting->RenderLighting(frame.State, frame.GBuffer, frame.Context->Get(Graph::AmbientOcclusion()));
+      lighting->RenderLighting(frame.State, frame.GBuffer, frame.Context);
     }
     return std::string();
   };

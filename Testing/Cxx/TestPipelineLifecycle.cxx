@@ -90,18 +90,18 @@ int TestPipelineLifecycle(int, char*[])
 
     // 3. SSAO's product before any occlusion: none.
     vtkNew<vtkDeferredSSAOPass> fresh;
-    check(fresh->GetAmbientOcclusion(pipeline->GetGBufferPass()) == nullptr &&
-        fresh->GetAmbientOcclusion(nullptr) == nullptr,
+    check(!fresh->HasAmbientOcclusion(pipeline->GetGBufferPass()) &&
+        !fresh->HasAmbientOcclusion(nullptr),
       "no occlusion computed: no ao product");
     window->Render();
     vtkDeferredSSAOPass* ssao = pipeline->GetSSAOPass();
-    check(ssao->GetAmbientOcclusion(pipeline->GetGBufferPass()) != nullptr,
+    check(ssao->HasAmbientOcclusion(pipeline->GetGBufferPass()),
       "a frame with SSAO: its G-buffer's ao product");
-    check(ssao->GetAmbientOcclusion(fresh->GetGBufferPass()) == nullptr,
+    check(!ssao->HasAmbientOcclusion(fresh->GetGBufferPass()),
       "and none for another G-buffer");
     pipeline->ReleaseGraphicsResources(window);
     check(
-      ssao->GetAmbientOcclusion(pipeline->GetGBufferPass()) == nullptr, "released: no ao product");
+      !ssao->HasAmbientOcclusion(pipeline->GetGBufferPass()), "released: no ao product");
     check(vtkDeferredTest::GLErrors(window) == 0, "no GL error");
   }
 
@@ -116,11 +116,11 @@ int TestPipelineLifecycle(int, char*[])
     renderer->SetPass(gbuffer);
     window->Render();
     double bounds[6];
-    check(gbuffer->GetCompositor()->GetHeldPropBounds(bounds) && bounds[1] > 2.0,
+    check(gbuffer->GetHeldPropBounds(bounds) && bounds[1] > 2.0,
       "both squares in the bounds");
     renderer->RemoveActor(gone);
     gone = nullptr; // deleted between frames
-    const bool found = gbuffer->GetCompositor()->GetHeldPropBounds(bounds);
+    const bool found = gbuffer->GetHeldPropBounds(bounds);
     std::printf("held bounds after a deletion: x from %g to %g\n", bounds[0], bounds[1]);
     check(found && bounds[1] < 0.0, "the deleted square is skipped, the kept one counted");
     gbuffer->ReleaseGraphicsResources(window);
