@@ -32,8 +32,6 @@ class vtkDeferredCompositedEffects::vtkInternals
 public:
   vtkNew<vtkGBufferPass> GBuffer;
   vtkNew<vtkDeferredSSAOPass> SSAO;
-  vtkNew<vtkDeferredEyeDomeLighting> EyeDomeLighting;
-  vtkNew<vtkDeferredOutlines> Outlines;
   vtkNew<vtkRadiusMotionBlurPass> Blur;
   vtkNew<vtkDeferredTemporalAntiAliasing> AntiAliasing;
   vtkNew<vtkDeferredFrameReport> Report;
@@ -160,32 +158,28 @@ vtkDeferredCompositedEffects::vtkDeferredCompositedEffects()
   // The SSAO pass's own setting that unlit props stay unoccluded cannot
   // apply: a depth image does not say which props were lit.
   this->Internals->SSAO->SetOccludeUnlitProps(true);
-  this->Internals->EyeDomeLighting->EnabledOff();
-  this->Internals->Outlines->EnabledOff();
-  this->Internals->Stages.AddBuiltIn(
-    this->Internals->EyeDomeLighting, vtkDeferredStage::AFTER_LIGHTING);
-  this->Internals->Stages.AddBuiltIn(this->Internals->Outlines, vtkDeferredStage::AFTER_LIGHTING);
+  this->Internals->Stages.AddBuiltIns();
 }
 
 //------------------------------------------------------------------------------
 void vtkDeferredCompositedEffects::SetEyeDomeLighting(bool on)
 {
-  this->Internals->EyeDomeLighting->SetEnabled(on);
+  this->Internals->Stages.GetBuiltIn<vtkDeferredEyeDomeLighting>()->SetEnabled(on);
 }
 
 bool vtkDeferredCompositedEffects::GetEyeDomeLighting()
 {
-  return this->Internals->EyeDomeLighting->GetEnabled();
+  return this->Internals->Stages.GetBuiltIn<vtkDeferredEyeDomeLighting>()->GetEnabled();
 }
 
 void vtkDeferredCompositedEffects::SetOutlines(bool on)
 {
-  this->Internals->Outlines->SetEnabled(on);
+  this->Internals->Stages.GetBuiltIn<vtkDeferredOutlines>()->SetEnabled(on);
 }
 
 bool vtkDeferredCompositedEffects::GetOutlines()
 {
-  return this->Internals->Outlines->GetEnabled();
+  return this->Internals->Stages.GetBuiltIn<vtkDeferredOutlines>()->GetEnabled();
 }
 
 //------------------------------------------------------------------------------
@@ -230,12 +224,12 @@ vtkDeferredSSAOPass* vtkDeferredCompositedEffects::GetSSAOPass()
 
 vtkDeferredEyeDomeLighting* vtkDeferredCompositedEffects::GetEyeDomeLightingPass()
 {
-  return this->Internals->EyeDomeLighting;
+  return this->Internals->Stages.GetBuiltIn<vtkDeferredEyeDomeLighting>();
 }
 
 vtkDeferredOutlines* vtkDeferredCompositedEffects::GetOutlinesPass()
 {
-  return this->Internals->Outlines;
+  return this->Internals->Stages.GetBuiltIn<vtkDeferredOutlines>();
 }
 
 vtkRadiusMotionBlurPass* vtkDeferredCompositedEffects::GetMotionBlurPass()

@@ -140,8 +140,6 @@ class vtkDeferredPipeline::vtkInternals
 public:
   std::list<RendererState> Renderers; // stable addresses
   RendererState* Current = nullptr;
-  vtkNew<vtkDeferredEyeDomeLighting> EyeDomeLighting;
-  vtkNew<vtkDeferredOutlines> Outlines;
   vtkDeferredStageList Stages; // the registration list
   vtkNew<vtkDeferredFrameContext> Context;
   vtkNew<vtkDeferredFrameReport> Report;
@@ -252,10 +250,7 @@ public:
 
   vtkInternals()
   {
-    this->EyeDomeLighting->EnabledOff(); // the pipeline's effects are off until asked for
-    this->Outlines->EnabledOff();
-    this->Stages.AddBuiltIn(this->EyeDomeLighting, vtkDeferredStage::AFTER_LIGHTING);
-    this->Stages.AddBuiltIn(this->Outlines, vtkDeferredStage::AFTER_LIGHTING);
+    this->Stages.AddBuiltIns();
     this->Renderers.emplace_back();
     this->Renderers.back().GBuffer = vtkSmartPointer<vtkGBufferPass>::New();
     this->Renderers.back().AntiAliasing = vtkSmartPointer<vtkDeferredTemporalAntiAliasing>::New();
@@ -420,12 +415,12 @@ vtkDeferredSSAOPass* vtkDeferredPipeline::GetSSAOPass()
 
 vtkDeferredEyeDomeLighting* vtkDeferredPipeline::GetEyeDomeLightingPass()
 {
-  return this->Internals->EyeDomeLighting;
+  return this->Internals->Stages.GetBuiltIn<vtkDeferredEyeDomeLighting>();
 }
 
 vtkDeferredOutlines* vtkDeferredPipeline::GetOutlinesPass()
 {
-  return this->Internals->Outlines;
+  return this->Internals->Stages.GetBuiltIn<vtkDeferredOutlines>();
 }
 
 vtkRadiusMotionBlurPass* vtkDeferredPipeline::GetMotionBlurPass()
@@ -453,22 +448,22 @@ vtkDeferredFrameReport* vtkDeferredPipeline::GetFrameReport()
 //------------------------------------------------------------------------------
 void vtkDeferredPipeline::SetEyeDomeLighting(bool on)
 {
-  this->Internals->EyeDomeLighting->SetEnabled(on);
+  this->Internals->Stages.GetBuiltIn<vtkDeferredEyeDomeLighting>()->SetEnabled(on);
 }
 
 bool vtkDeferredPipeline::GetEyeDomeLighting()
 {
-  return this->Internals->EyeDomeLighting->GetEnabled();
+  return this->Internals->Stages.GetBuiltIn<vtkDeferredEyeDomeLighting>()->GetEnabled();
 }
 
 void vtkDeferredPipeline::SetOutlines(bool on)
 {
-  this->Internals->Outlines->SetEnabled(on);
+  this->Internals->Stages.GetBuiltIn<vtkDeferredOutlines>()->SetEnabled(on);
 }
 
 bool vtkDeferredPipeline::GetOutlines()
 {
-  return this->Internals->Outlines->GetEnabled();
+  return this->Internals->Stages.GetBuiltIn<vtkDeferredOutlines>()->GetEnabled();
 }
 
 //------------------------------------------------------------------------------

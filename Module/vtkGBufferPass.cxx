@@ -160,7 +160,6 @@ void vtkGBufferPass::SetDelegatePass(vtkRenderPass* delegatePass)
   vtkSetObjectBodyMacro(DelegatePass, vtkRenderPass, delegatePass);
 }
 
-//------------------------------------------------------------------------------
 vtkDeferredMotionTracker* vtkGBufferPass::GetMotionTracker()
 {
   return this->Internals->Motion.GetTracker();
@@ -203,25 +202,21 @@ void vtkGBufferPass::SetFollowDeformation(bool follow)
   }
 }
 
-//------------------------------------------------------------------------------
 bool vtkGBufferPass::GetFollowDeformation()
 {
   return this->Internals->Motion.GetFollowDeformation();
 }
 
-//------------------------------------------------------------------------------
 int vtkGBufferPass::GetNumberOfFollowedMappers()
 {
   return this->Internals->Motion.GetNumberOfFollowedMappers();
 }
 
-//------------------------------------------------------------------------------
 bool vtkGBufferPass::GetMotionDetected()
 {
   return this->Internals->Motion.GetTracker()->GetMotionDetected();
 }
 
-//------------------------------------------------------------------------------
 vtkTypeInt64 vtkGBufferPass::GetAllocatedBytes() const
 {
   return this->Internals->Targets->GetAllocatedBytes() +
@@ -229,13 +224,11 @@ vtkTypeInt64 vtkGBufferPass::GetAllocatedBytes() const
     this->Internals->Motion.GetAllocatedBytes();
 }
 
-//------------------------------------------------------------------------------
 void vtkGBufferPass::GetStageCost(double cost[3]) const
 {
   vtkDeferredStageCost::Get(this->Internals->Targets->GetCost(), cost);
 }
 
-//------------------------------------------------------------------------------
 int vtkGBufferPass::GetAllocatedChannels() const
 {
   return this->Internals->Targets->GetAllocatedChannels();
@@ -559,19 +552,16 @@ vtkTextureObject* vtkGBufferPass::GetChannelTexture(int channel, int index)
   return this->Internals->Targets->GetChannelTexture(channel, index);
 }
 
-//------------------------------------------------------------------------------
 vtkTextureObject* vtkGBufferPass::GetDepthTexture()
 {
   return this->Internals->Targets->GetDepthTexture();
 }
 
-//------------------------------------------------------------------------------
 vtkOpenGLFramebufferObject* vtkGBufferPass::GetFramebuffer()
 {
   return this->Internals->Targets->GetFramebuffer();
 }
 
-//------------------------------------------------------------------------------
 void vtkGBufferPass::ReconstructViewPosition(
   double x, double y, double depth, double position[3]) const
 {
@@ -631,7 +621,6 @@ void vtkGBufferPass::SetVelocityDisplayScale(double value)
     this, "VelocityDisplayScale", this->VelocityDisplayScale, value, 1e-6, 1e6);
 }
 
-//------------------------------------------------------------------------------
 void vtkGBufferPass::SetJitter(double x, double y)
 {
   // A shift of up to a pixel either way (a jitter); anything else is not one.

@@ -1,6 +1,8 @@
 // VTK-HeaderTest-Exclude: vtkDeferredStageList.h
 #include "vtkDeferredStageList.h"
 
+#include "vtkDeferredEyeDomeLighting.h"
+#include "vtkDeferredOutlines.h"
 #include "vtkDeferredStage.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkWindow.h"
@@ -8,8 +10,16 @@
 #include <algorithm>
 
 //------------------------------------------------------------------------------
+void vtkDeferredStageList::AddBuiltIns()
+{
+  this->AddBuiltIn(vtkSmartPointer<vtkDeferredEyeDomeLighting>::New(), vtkDeferredStage::AFTER_LIGHTING);
+  this->AddBuiltIn(vtkSmartPointer<vtkDeferredOutlines>::New(), vtkDeferredStage::AFTER_LIGHTING);
+}
+
+//------------------------------------------------------------------------------
 void vtkDeferredStageList::AddBuiltIn(vtkDeferredStage* stage, int point)
 {
+  stage->EnabledOff(); // the orchestrators' effects are off until asked for
   this->Stages.push_back({ stage, point, true });
 }
 

@@ -10,19 +10,36 @@
 
 #include "vtkDeferredEffectStages.h"
 #include "vtkDeferredFrameContext.h" // for StateStore
+#include "vtkDeferredStage.h"
 #include "vtkSmartPointer.h"
 
 #include <string>
 #include <vector>
 
-class vtkDeferredStage;
 class vtkWindow;
 
 class VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredStageList
 {
 public:
-  /// A built-in stage: registered at construction, never removed.
-  void AddBuiltIn(vtkDeferredStage* stage, int point);
+  /// The built-in stages (eye-dome lighting, outlines), made and registered
+  /// switched off, each at its point: one line each, the one place a
+  /// built-in effect is registered for both orchestrators.
+  void AddBuiltIns();
+
+  /// The built-in stage of a class (for the orchestrators' getters).
+  template <typename T>
+  T* GetBuiltIn() const
+  {
+    for (const Registration& registered : this->Stages)
+    {
+      T* stage = registered.BuiltIn ? T::SafeDownCast(registered.Stage) : nullptr;
+      if (stage)
+      {
+        return stage;
+      }
+    }
+    return nullptr;
+  }
 
   /// An application's stage at `where` (warned about by `owner` and
   /// refused: none, no such point, already there).
@@ -54,6 +71,8 @@ public:
   void Print(ostream& os) const;
 
 private:
+  void AddBuiltIn(vtkDeferredStage* stage, int point);
+
   struct Registration
   {
     vtkSmartPointer<vtkDeferredStage> Stage;

@@ -112,3 +112,11 @@ file(CHMOD "${bench_bin}/vtkdeferred-bench" PERMISSIONS
   OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 install(PROGRAMS vtkdeferred-bench.py DESTINATION "${CMAKE_INSTALL_BINDIR}" RENAME vtkdeferred-bench)
 install(FILES MotionBlurSpeedup.py DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
+# Two windows alternating against one window alone (shuffled rounds).
+add_executable(BenchmarkWindows BenchmarkWindows.cxx)
+target_link_libraries(BenchmarkWindows PRIVATE
+  vtkDeferred::RenderingDeferred
+  VTK::FiltersSources VTK::IOImage VTK::RenderingCore VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS BenchmarkWindows
+  MODULES vtkDeferred::RenderingDeferred VTK::RenderingOpenGL2)
