@@ -61,7 +61,7 @@ int main(int argc, char* argv[])
   window->SetSize(400, 300);
   window->AddRenderer(renderer);
   renderer->ResetCamera();
-  renderer->GetActiveCamera()->Elevation(-70);
+  renderer->GetActiveCamera()->Elevation(55);
   renderer->GetActiveCamera()->Dolly(1.3);
   renderer->ResetCameraClippingRange();
 
@@ -77,7 +77,7 @@ int main(int argc, char* argv[])
   const double distance = renderer->GetActiveCamera()->GetDistance();
   vtkNew<vtkDepthFogStage> fog;
   fog->SetStart(distance - radius);
-  fog->SetDensity(2.5 / radius);
+  fog->SetDensity(1.5 / radius);
   fog->SetColor(renderer->GetBackground());
   pipeline->AddStage(fog, vtkDeferredStage::AFTER_LIGHTING);
 
