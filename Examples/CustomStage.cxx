@@ -32,10 +32,10 @@ void PrintStage(vtkDeferredPipeline* pipeline, const char* name)
 {
   vtkDeferredFrameReport* report = pipeline->GetFrameReport();
   const int stage = report->FindStage(name);
-  std::cout << name << ": "
-            << (report->GetStageRan(stage) ? "ran" : "left out: ")
-            << report->GetStageReason(stage) << "; G-buffer channels:"
-            << vtkGBufferChannels::GetNames(report->GetChannels()) << "\n";
+  std::cout << name << ": " << (report->GetStageRan(stage) ? "ran" : "left out: ")
+            << report->GetStageReason(stage)
+            << "; G-buffer channels:" << vtkGBufferChannels::GetNames(report->GetChannels())
+            << "\n";
 }
 }
 

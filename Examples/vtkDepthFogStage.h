@@ -60,8 +60,8 @@ public:
     program->SetUniformi("viewDepthTexture", viewDepth->GetTextureUnit());
     program->SetUniformf("density", static_cast<float>(this->Density));
     program->SetUniformf("start", static_cast<float>(this->Start));
-    const float color[3] = { static_cast<float>(this->Color[0]),
-      static_cast<float>(this->Color[1]), static_cast<float>(this->Color[2]) };
+    const float color[3] = { static_cast<float>(this->Color[0]), static_cast<float>(this->Color[1]),
+      static_cast<float>(this->Color[2]) };
     program->SetUniform3f("fogColor", color);
     // Premultiplied fog over the frame; the frame's alpha is kept.
     context->RenderQuad(vtkDeferredFrameContext::OVER);

@@ -11,10 +11,10 @@
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
-#include "vtkShaderProgram.h"
 #include "vtkOpenGLState.h"
 #include "vtkRenderState.h"
 #include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
 
 #include <algorithm>
 
@@ -125,9 +125,10 @@ vtkTextureObject* vtkDeferredFrameContext::GetChannelTexture(int channel)
   const int bit = vtkGBufferChannels::GetBit(channel);
   if (internals.InStage && (bit == 0 || !(internals.Channels & bit)))
   {
-    vtkErrorMacro("The stage \"" << internals.Stage << "\" reads the G-buffer channel "
-                                 << vtkGBufferChannels::GetName(channel)
-                                 << ", which it did not declare (vtkDeferredStage::ReadChannel()).");
+    vtkErrorMacro(
+      "The stage \"" << internals.Stage << "\" reads the G-buffer channel "
+                     << vtkGBufferChannels::GetName(channel)
+                     << ", which it did not declare (vtkDeferredStage::ReadChannel()).");
     return nullptr;
   }
   return internals.GBuffer && bit ? internals.GBuffer->GetChannelTexture(channel) : nullptr;
@@ -334,8 +335,8 @@ vtkShaderProgram* vtkDeferredFrameContext::ReadyQuad(const char* fragmentShader)
   vtkShaderProgram* program = state.Quad->Program;
   if (!program || !program->GetCompiled())
   {
-    vtkErrorMacro("The full-screen program of the stage \"" << internals.Stage
-                                                              << "\" does not compile.");
+    vtkErrorMacro(
+      "The full-screen program of the stage \"" << internals.Stage << "\" does not compile.");
     return nullptr;
   }
   return program;
@@ -364,19 +365,8 @@ void vtkDeferredFrameContext::RenderQuad(
     vtkErrorMacro("RenderQuad() without a quad: call ReadyQuad() first.");
     return;
   }
-  vtkOpenGLState* ostate = renWin->GetState();
-  const int* viewport = this->Internals->Viewport;
-  vtkOpenGLState::ScopedglViewport savedViewport(ostate);
-  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable savedScissor(ostate, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
-  vtkOpenGLState::ScopedglBlendFuncSeparate savedBlendFunc(ostate);
-  ostate->vtkglViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-  ostate->vtkglDisable(GL_DEPTH_TEST);
-  ostate->vtkglDisable(GL_SCISSOR_TEST);
-  ostate->vtkglEnable(GL_BLEND);
-  ostate->vtkglBlendFuncSeparate(srcColor, dstColor, srcAlpha, dstAlpha);
-  quad->Render();
+  vtkDeferredPassUtilities::RenderBlended(
+    renWin, this->Internals->Viewport, quad, srcColor, dstColor, srcAlpha, dstAlpha);
 }
 
 //------------------------------------------------------------------------------
@@ -401,7 +391,8 @@ namespace
 void BlendFactors(int blend, unsigned int factors[4])
 {
   const unsigned int table[3][4] = { { GL_ONE, GL_ZERO, GL_ONE, GL_ZERO },
-    { GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE }, { GL_ZERO, GL_SRC_COLOR, GL_ZERO, GL_ONE } };
+    { GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE },
+    { GL_ZERO, GL_SRC_COLOR, GL_ZERO, GL_ONE } };
   const int row = blend >= 0 && blend <= 2 ? blend : 0;
   std::copy(table[row], table[row] + 4, factors);
 }

@@ -129,7 +129,10 @@ public:
   vtkRenderer* GetRenderer();
   vtkOpenGLRenderWindow* GetRenderWindow();
   vtkCamera* GetCamera();
-  const vtkRenderState* GetRenderState() { return this->RenderState; }
+  const vtkRenderState* GetRenderState()
+  {
+    return this->RenderState;
+  }
 
   ///@{
   /**

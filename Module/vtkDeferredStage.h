@@ -119,8 +119,14 @@ public:
   ///@}
 
 #ifndef __VTK_WRAP__
-  const std::vector<std::string>& GetReadProducts() const { return this->Reads; }
-  const std::vector<std::string>& GetWrittenProducts() const { return this->Writes; }
+  const std::vector<std::string>& GetReadProducts() const
+  {
+    return this->Reads;
+  }
+  const std::vector<std::string>& GetWrittenProducts() const
+  {
+    return this->Writes;
+  }
 #endif
 
   /**

@@ -278,6 +278,27 @@ inline void RenderOverFrame(vtkOpenGLRenderWindow* renWin, const int viewport[4]
   quad->Render();
 }
 
+/// Draw a full-screen quad into `viewport`, blended with the given factors
+/// (colour, then alpha), depth test and scissor off. The previous state is
+/// restored.
+inline void RenderBlended(vtkOpenGLRenderWindow* renWin, const int viewport[4],
+  vtkOpenGLQuadHelper* quad, unsigned int srcColor, unsigned int dstColor, unsigned int srcAlpha,
+  unsigned int dstAlpha)
+{
+  vtkOpenGLState* ostate = renWin->GetState();
+  vtkOpenGLState::ScopedglViewport savedViewport(ostate);
+  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable savedScissor(ostate, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglBlendFuncSeparate savedBlendFunc(ostate);
+  ostate->vtkglViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  ostate->vtkglEnable(GL_BLEND);
+  ostate->vtkglBlendFuncSeparate(srcColor, dstColor, srcAlpha, dstAlpha);
+  quad->Render();
+}
+
 /// Set the viewport and scissor to a pass's pixel rectangle and clear it as
 /// the renderer would (background, or depth only for a layered renderer).
 inline void BeginViewport(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, const int viewport[4])

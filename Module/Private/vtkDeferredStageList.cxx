@@ -12,7 +12,8 @@
 //------------------------------------------------------------------------------
 void vtkDeferredStageList::AddBuiltIns()
 {
-  this->AddBuiltIn(vtkSmartPointer<vtkDeferredEyeDomeLighting>::New(), vtkDeferredStage::AFTER_LIGHTING);
+  this->AddBuiltIn(
+    vtkSmartPointer<vtkDeferredEyeDomeLighting>::New(), vtkDeferredStage::AFTER_LIGHTING);
   this->AddBuiltIn(vtkSmartPointer<vtkDeferredOutlines>::New(), vtkDeferredStage::AFTER_LIGHTING);
 }
 
@@ -29,8 +30,8 @@ bool vtkDeferredStageList::Add(vtkObject* owner, vtkDeferredStage* stage, int wh
   if (!stage || where < 0 || where >= vtkDeferredStage::NUMBER_OF_POINTS)
   {
     vtkWarningWithObjectMacro(owner,
-      "AddStage(" << stage << ", " << where << ") refused: "
-                  << (stage ? "no such point of the frame" : "no stage") << ".");
+      "AddStage(" << stage << ", " << where
+                  << ") refused: " << (stage ? "no such point of the frame" : "no stage") << ".");
     return false;
   }
   if (std::any_of(this->Stages.begin(), this->Stages.end(),

@@ -119,7 +119,8 @@ int main(int argc, char* argv[])
   const double ratio = spread[1].Median / spread[0].Median;
   std::printf("two windows alternating / one window alone: %.3fx (goal <= 1.1x: %s)\n", ratio,
     ratio <= 1.1 ? "met" : "missed");
-  csv << "ratio,," << "," << ratio << ",\n";
+  csv << "ratio,,"
+      << "," << ratio << ",\n";
   for (View* view : { &single, &pair[0], &pair[1] })
   {
     view->Renderer->SetPass(nullptr);

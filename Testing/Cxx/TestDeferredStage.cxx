@@ -12,13 +12,13 @@
 //   keeps nothing.
 #include "vtkGBufferTestUtilities.h"
 
+#include "vtkCommand.h"
 #include "vtkDeferredFrameContext.h"
 #include "vtkDeferredFrameReport.h"
 #include "vtkDeferredPipeline.h"
 #include "vtkDeferredStage.h"
 #include "vtkDeferredTestOutput.h"
 #include "vtkGBufferChannels.h"
-#include "vtkCommand.h"
 #include "vtkIntArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkRenderWindow.h"

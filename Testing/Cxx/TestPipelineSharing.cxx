@@ -69,8 +69,8 @@ std::vector<unsigned char> Half(const std::vector<unsigned char>& rgb, int width
   std::vector<unsigned char> half;
   for (int y = 0; y < Side; ++y)
   {
-    half.insert(half.end(), rgb.begin() + 3 * (y * width + x0),
-      rgb.begin() + 3 * (y * width + x0 + Side));
+    half.insert(
+      half.end(), rgb.begin() + 3 * (y * width + x0), rgb.begin() + 3 * (y * width + x0 + Side));
   }
   return half;
 }
@@ -166,7 +166,8 @@ int TestPipelineSharing(int, char*[])
       total += mean / (2 * frames);
     }
   }
-  std::printf("shared against alone: mean per channel %.3f/255 over the frames, worst frame %.3f/255\n",
+  std::printf(
+    "shared against alone: mean per channel %.3f/255 over the frames, worst frame %.3f/255\n",
     total, worst);
   check(worst <= 1.0, "each renderer sharing the pipeline equals the scene alone (mean <= 1/255)");
   one->ReleaseGraphicsResources(shared);

@@ -146,7 +146,8 @@ bool FogStage()
   fog->EnabledOff();
   window->Render();
   const int stage = report->FindStage("Depth fog");
-  const bool leftOut = !report->GetStageRan(stage) && std::string(report->GetStageReason(stage)) == "disabled";
+  const bool leftOut =
+    !report->GetStageRan(stage) && std::string(report->GetStageReason(stage)) == "disabled";
   pipeline->ReleaseGraphicsResources(window);
   // Three 8-bit roundings lie between the two: the fog-free frame read
   // back, the fog's colour and weight as the blend takes them, and the
