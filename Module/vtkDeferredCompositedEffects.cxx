@@ -3,13 +3,13 @@
 #include "vtkCamera.h"
 #include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkDeferredEffectStages.h"
+#include "vtkDeferredEyeDomeLighting.h"
 #include "vtkDeferredFrameGraph.h"
 #include "vtkDeferredFrameReport.h"
-#include "vtkDeferredPassUtilities.h"
-#include "vtkDeferredEyeDomeLighting.h"
 #include "vtkDeferredOutlines.h"
-#include "vtkDeferredStageList.h"
+#include "vtkDeferredPassUtilities.h"
 #include "vtkDeferredSSAOPass.h"
+#include "vtkDeferredStageList.h"
 #include "vtkDeferredTemporalAntiAliasing.h"
 #include "vtkGBufferPass.h"
 #include "vtkObjectFactory.h"
@@ -197,8 +197,7 @@ bool vtkDeferredCompositedEffects::AddStage(vtkDeferredStage* stage, int where)
 bool vtkDeferredCompositedEffects::RemoveStage(vtkDeferredStage* stage)
 {
   vtkInternals& internals = *this->Internals;
-  const bool removed =
-    internals.Stages.Remove(stage, internals.LastWindow, { &internals.States });
+  const bool removed = internals.Stages.Remove(stage, internals.LastWindow, { &internals.States });
   if (removed)
   {
     this->Modified();
@@ -348,8 +347,7 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
     [&]() { release(internals.Blur.GetPointer()); }));
   // After compositing, the frame is whole: the later points come last.
   internals.Stages.AddTo(graph, vtkDeferredStage::AFTER_OPAQUE, frame, "switched off", renWin);
-  internals.Stages.AddTo(
-    graph, vtkDeferredStage::BEFORE_OVERLAYS, frame, "switched off", renWin);
+  internals.Stages.AddTo(graph, vtkDeferredStage::BEFORE_OVERLAYS, frame, "switched off", renWin);
   channels = graph.Compile();
   if (channels == 0)
   {

@@ -1,9 +1,9 @@
 #include "vtkDeferredEyeDomeLighting.h"
 
 #include "vtkDeferredCompatibility.h" // GL loader
+#include "vtkDeferredFrameContext.h"
 #include "vtkDeferredPassUtilities.h"
 #include "vtkDeferredStageCost.h"
-#include "vtkDeferredFrameContext.h"
 #include "vtkGBufferChannels.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
@@ -53,7 +53,8 @@ void vtkDeferredEyeDomeLighting::SetRadius(double value)
 //------------------------------------------------------------------------------
 std::string vtkDeferredEyeDomeLighting::GetLeftOutReason(vtkDeferredFrameContext* context)
 {
-  return context->GetNumberOfGBufferDraws() > 0 ? std::string() : "nothing drawn into the G-buffer to shade";
+  return context->GetNumberOfGBufferDraws() > 0 ? std::string()
+                                                : "nothing drawn into the G-buffer to shade";
 }
 
 //------------------------------------------------------------------------------

@@ -31,7 +31,6 @@
 
 #include <memory> // for std::unique_ptr
 
-
 class VTKRENDERINGDEFERRED_EXPORT vtkDeferredEyeDomeLighting : public vtkDeferredStage
 {
 public:

@@ -2,9 +2,9 @@
 
 #include "vtkCamera.h"
 #include "vtkDeferredCompatibility.h" // GL loader
+#include "vtkDeferredFrameContext.h"
 #include "vtkDeferredPassUtilities.h"
 #include "vtkDeferredStageCost.h"
-#include "vtkDeferredFrameContext.h"
 #include "vtkGBufferChannels.h"
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
@@ -61,7 +61,8 @@ void vtkDeferredOutlines::SetCreaseAngle(double value)
 //------------------------------------------------------------------------------
 std::string vtkDeferredOutlines::GetLeftOutReason(vtkDeferredFrameContext* context)
 {
-  return context->GetNumberOfGBufferDraws() > 0 ? std::string() : "nothing drawn into the G-buffer to outline";
+  return context->GetNumberOfGBufferDraws() > 0 ? std::string()
+                                                : "nothing drawn into the G-buffer to outline";
 }
 
 //------------------------------------------------------------------------------

@@ -30,7 +30,6 @@
 
 #include <memory> // for std::unique_ptr
 
-
 class VTKRENDERINGDEFERRED_EXPORT vtkDeferredOutlines : public vtkDeferredStage
 {
 public:

@@ -68,7 +68,8 @@ struct RendererPasses
   vtkNew<vtkRadiusMotionBlurPass> Blur;
   vtkNew<vtkGBufferVolumeFront> VolumeFront;
   vtkNew<vtkDeferredPropCompositor> Compositor;
-  vtkSmartPointer<vtkSequencePass> ForwardOpaque = vtkDeferredPassUtilities::NewLightsAndOpaquePass();
+  vtkSmartPointer<vtkSequencePass> ForwardOpaque =
+    vtkDeferredPassUtilities::NewLightsAndOpaquePass();
   vtkDeferredFrameGraph Graph; // its GPU timers
 
   void Release(vtkWindow* w)
@@ -187,11 +188,14 @@ public:
   {
     this->SynchronizeOne(
       state, [](RendererState& r) { return r.Passes->Lighting.GetPointer(); }, others);
-    this->SynchronizeOne(state, [](RendererState& r) { return r.Passes->SSAO.GetPointer(); }, others);
-    this->SynchronizeOne(state, [](RendererState& r) { return r.Passes->Blur.GetPointer(); }, others);
+    this->SynchronizeOne(
+      state, [](RendererState& r) { return r.Passes->SSAO.GetPointer(); }, others);
+    this->SynchronizeOne(
+      state, [](RendererState& r) { return r.Passes->Blur.GetPointer(); }, others);
     this->SynchronizeOne(
       state, [](RendererState& r) { return r.Passes->VolumeFront.GetPointer(); }, others);
-    this->SynchronizeOne(state, [](RendererState& r) { return r.AntiAliasing.GetPointer(); }, others);
+    this->SynchronizeOne(
+      state, [](RendererState& r) { return r.AntiAliasing.GetPointer(); }, others);
   }
 
   // One frame of one renderer: what its stages share, set by Begin() and
@@ -567,7 +571,8 @@ bool vtkDeferredPipeline::vtkInternals::Begin(
   f.S = s;
   f.Ren = s->GetRenderer();
   RendererState& state = this->StateOf(f.Ren);
-  f.Window = vtkDeferredPassUtilities::BeginFrame(pipeline, s, f.Viewport, state.WarnedEmptyViewport);
+  f.Window =
+    vtkDeferredPassUtilities::BeginFrame(pipeline, s, f.Viewport, state.WarnedEmptyViewport);
   if (!f.Window)
   {
     vtkDeferredEffectStages::ReportNothingToDraw(this->Report, false);
@@ -723,11 +728,11 @@ void vtkDeferredPipeline::vtkInternals::AddLightingStages(Frame& f)
     front, f.Shared, f.FrontAvailable, f.BlurRuns, [&f, front]() { Release(f, front); }));
   // Deferred, the lighting reads its occlusion; forward, it darkens the frame.
   vtkDeferredSSAOPass* ssao = f.Passes->SSAO;
-  Stage ssaoStage = vtkDeferredEffectStages::SSAO(ssao, f.Shared, p->SSAO ? "" : "disabled",
-    !f.Deferred, [&f, ssao]() { Release(f, ssao); });
+  Stage ssaoStage = vtkDeferredEffectStages::SSAO(
+    ssao, f.Shared, p->SSAO ? "" : "disabled", !f.Deferred, [&f, ssao]() { Release(f, ssao); });
   vtkDeferredLightingPass* lighting = f.Passes->Lighting;
-  const std::string lights =
-    std::to_string(f.Lights) + (f.Lights == 1 ? " light" : " lights") + ": forward shading is cheaper";
+  const std::string lights = std::to_string(f.Lights) + (f.Lights == 1 ? " light" : " lights") +
+    ": forward shading is cheaper";
   Stage deferredStage = vtkDeferredPipelineStages::DeferredLighting(lighting, f.Shared,
     f.Deferred ? "" : (!p->Lighting ? "disabled: VTK's forward lighting" : lights),
     [&f, lighting]() { Release(f, lighting); });
@@ -782,7 +787,8 @@ void vtkDeferredPipeline::vtkInternals::AddFrameStages(Frame& f)
   }
   const bool moved = f.Moved; // (a held blur is a still frame: the history is not reprojected)
   vtkDeferredTemporalAntiAliasing* antiAliasing = f.AntiAliasing;
-  graph.Add(vtkDeferredEffectStages::AntiAliasing(antiAliasing, f.Shared, leftOut,
+  graph.Add(vtkDeferredEffectStages::AntiAliasing(
+    antiAliasing, f.Shared, leftOut,
     Bit(vtkGBufferPass::DEPTH) | (moved ? Bit(vtkGBufferPass::VELOCITY) : 0),
     [moved]() { return moved; }, [&f, antiAliasing]() { Release(f, antiAliasing); },
     f.AutomaticAntiAliasing ? "automatic: the window asks for " + std::to_string(f.Samples) +
@@ -884,10 +890,9 @@ void vtkDeferredPipeline::vtkInternals::ReportUnreached(Frame& f)
     unblurred.emplace_back(prop, matrix);
     if (moved)
     {
-      const std::string reason = volume
-        ? "its front cannot be cast: " +
+      const std::string reason = volume ? "its front cannot be cast: " +
           (f.FrontAvailable.empty() ? std::string("it could not be drawn") : f.FrontAvailable)
-        : std::string("drawn forward: the G-buffer cannot hold it");
+                                        : std::string("drawn forward: the G-buffer cannot hold it");
       const std::string line = description + ": moving, not blurred (" + reason + ")";
       report->AddUnblurredProp(line.c_str());
       if (this->WarnedUnblurred.insert(line).second)
@@ -968,9 +973,8 @@ void vtkDeferredPipeline::ReleaseGraphicsResources(vtkWindow* w)
   {
     // Only what lives in this window (or, never drawn, whose renderer is
     // gone or in it).
-    const bool here = state.Window
-      ? state.Window == w
-      : (!state.Renderer || state.Renderer->GetRenderWindow() == w);
+    const bool here = state.Window ? state.Window == w
+                                   : (!state.Renderer || state.Renderer->GetRenderWindow() == w);
     if (here)
     {
       internals.Release(state, w);

@@ -66,9 +66,9 @@
 #include "vtkRenderingDeferredModule.h" // for export macro
 
 // The stages and the report, so that their settings are at hand.
+#include "vtkDeferredEyeDomeLighting.h"      // for GetEyeDomeLightingPass()
 #include "vtkDeferredFrameReport.h"          // for GetFrameReport()
 #include "vtkDeferredLightingPass.h"         // for GetLightingPass()
-#include "vtkDeferredEyeDomeLighting.h"      // for GetEyeDomeLightingPass()
 #include "vtkDeferredOutlines.h"             // for GetOutlinesPass()
 #include "vtkDeferredSSAOPass.h"             // for GetSSAOPass()
 #include "vtkDeferredStage.h"                // for AddStage()

@@ -48,7 +48,8 @@ Stage vtkDeferredEffectStages::SSAO(vtkDeferredSSAOPass* ssao, const vtkDeferred
   stage.Execute = [ssao, frame, overFrame]()
   {
     Bind(frame);
-    if (!ssao->ComputeAmbientOcclusion(frame.State, frame.GBuffer, frame.Context->Get(Graph::VolumeFront())))
+    if (!ssao->ComputeAmbientOcclusion(
+          frame.State, frame.GBuffer, frame.Context->Get(Graph::VolumeFront())))
     {
       return std::string("the occlusion could not be computed");
     }

@@ -31,7 +31,7 @@ struct VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredStageFrame
 {
   const vtkRenderState* State = nullptr; ///< what the effects draw into
   vtkGBufferPass* GBuffer = nullptr;
-  vtkDeferredFrameContext* Context = nullptr; ///< the products ("ao", "volumeFront")
+  vtkDeferredFrameContext* Context = nullptr;            ///< the products ("ao", "volumeFront")
   vtkDeferredFrameContext::StateStore* States = nullptr; ///< the renderer's stage states
   const bool* HaveGBuffer = nullptr;      ///< set once the G-buffer stage ran
   std::function<void()> BindTarget;       ///< before an effect draws (none: the bound one)

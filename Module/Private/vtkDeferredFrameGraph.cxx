@@ -80,8 +80,8 @@ int vtkDeferredFrameGraph::Compile()
 }
 
 //------------------------------------------------------------------------------
-void vtkDeferredFrameGraph::Execute(vtkDeferredFrameReport* report,
-  vtkOpenGLRenderWindow* window, bool timing, vtkDeferredFrameContext* context)
+void vtkDeferredFrameGraph::Execute(vtkDeferredFrameReport* report, vtkOpenGLRenderWindow* window,
+  bool timing, vtkDeferredFrameContext* context)
 {
   timing = timing && window && vtkOpenGLRenderTimer::IsSupported();
   this->TimerWindow = window;

@@ -80,10 +80,11 @@ public:
     int Channels = 0;                ///< G-buffer channels it reads (bits)
     std::vector<std::string> Reads;  ///< products it reads; it runs without them too
     std::vector<std::string> Writes; ///< products it writes; none: it draws into the frame
-    std::vector<std::string> Offers; ///< products it writes as well as drawing (never culled for them)
-    bool WritesChannels = false;     ///< it fills the G-buffer: culled when no one reads a channel
-    std::string LeftOut;             ///< why it does not run this frame; "" when it runs
-    const void* StateKey = nullptr;  ///< the key of its per-renderer state in the context
+    std::vector<std::string>
+      Offers;                    ///< products it writes as well as drawing (never culled for them)
+    bool WritesChannels = false; ///< it fills the G-buffer: culled when no one reads a channel
+    std::string LeftOut;         ///< why it does not run this frame; "" when it runs
+    const void* StateKey = nullptr; ///< the key of its per-renderer state in the context
     /// A reason to leave it out known only once the stages before it ran.
     std::function<std::string()> LateLeftOut;
     /// Its work: "" when done, else why it ran and found nothing to do.

@@ -8,7 +8,6 @@
 
 #include "vtkDeferredPipeline.h"
 
-
 int TestDeferredLightingManyLights(int argc, char* argv[])
 {
   vtkGBufferTest::Checker check;

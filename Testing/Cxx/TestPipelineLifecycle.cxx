@@ -97,11 +97,9 @@ int TestPipelineLifecycle(int, char*[])
     vtkDeferredSSAOPass* ssao = pipeline->GetSSAOPass();
     check(ssao->HasAmbientOcclusion(pipeline->GetGBufferPass()),
       "a frame with SSAO: its G-buffer's ao product");
-    check(!ssao->HasAmbientOcclusion(fresh->GetGBufferPass()),
-      "and none for another G-buffer");
+    check(!ssao->HasAmbientOcclusion(fresh->GetGBufferPass()), "and none for another G-buffer");
     pipeline->ReleaseGraphicsResources(window);
-    check(
-      !ssao->HasAmbientOcclusion(pipeline->GetGBufferPass()), "released: no ao product");
+    check(!ssao->HasAmbientOcclusion(pipeline->GetGBufferPass()), "released: no ao product");
     check(vtkDeferredTest::GLErrors(window) == 0, "no GL error");
   }
 
@@ -116,8 +114,7 @@ int TestPipelineLifecycle(int, char*[])
     renderer->SetPass(gbuffer);
     window->Render();
     double bounds[6];
-    check(gbuffer->GetHeldPropBounds(bounds) && bounds[1] > 2.0,
-      "both squares in the bounds");
+    check(gbuffer->GetHeldPropBounds(bounds) && bounds[1] > 2.0, "both squares in the bounds");
     renderer->RemoveActor(gone);
     gone = nullptr; // deleted between frames
     const bool found = gbuffer->GetHeldPropBounds(bounds);
