@@ -32,7 +32,7 @@
 class vtkDepthFogStage : public vtkDeferredStage
 {
 public:
-  static vtkDepthFogStage* New();
+  static vtkDepthFogStage* New() { VTK_STANDARD_NEW_BODY(vtkDepthFogStage); }
   vtkTypeMacro(vtkDepthFogStage, vtkDeferredStage);
 
   ///@{
@@ -108,6 +108,5 @@ private:
   void operator=(const vtkDepthFogStage&) = delete;
 };
 
-vtkStandardNewMacro(vtkDepthFogStage);
 
 #endif

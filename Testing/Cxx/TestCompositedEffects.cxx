@@ -7,6 +7,8 @@
 // with a jittered camera converges as the pipeline's own does. Switched off, the pass
 // draws its delegate's picture unchanged and holds nothing; a still camera
 // leaves the blur out and says so; 1x1 and empty views draw without error.
+// A user's stage (Examples/vtkDepthFogStage.h) runs after compositing and
+// matches the CPU's fog from the composited depth.
 #include "vtkMotionBlurTestUtilities.h"
 
 #include "vtkAmbientOcclusionScenes.h"
@@ -15,6 +17,9 @@
 #include "vtkDeferredPipeline.h"
 #include "vtkDeferredTemporalAntiAliasing.h"
 #include "vtkDeferredTestOutput.h"
+#include "vtkDepthFogStage.h"
+#include "vtkImageData.h"
+#include "vtkPointData.h"
 #include "vtkReferenceAntiAliasing.h"
 
 #include <string>
@@ -194,6 +199,59 @@ int TestCompositedEffects(int, char*[])
     aa->ReleaseGraphicsResources(aaWindow);
     own->ReleaseGraphicsResources(aaWindow);
     lit->ReleaseGraphicsResources(aaWindow);
+  }
+
+  // A user's stage after compositing: the depth fog of Examples/ on the
+  // composited frame, from the G-buffer made from its depth; checked
+  // against the fog computed on the CPU from the read-back DEPTH (three
+  // 8-bit roundings apart at most, as in the downstream project).
+  {
+    effects->MotionBlurOff();
+    renderer->SetPass(effects);
+    window->Render();
+    const std::vector<unsigned char> before = vtkDeferredLightingTest::Capture(window);
+    // The composited frame with the stage running and no fog, then the fog.
+    vtkNew<vtkDepthFogStage> fog;
+    fog->SetColor(0.6, 0.7, 0.8);
+    fog->SetDensity(0.0);
+    check(effects->AddStage(fog, vtkDeferredStage::AFTER_LIGHTING), "a stage is added");
+    window->Render();
+    const std::vector<unsigned char> clear = vtkDeferredLightingTest::Capture(window);
+    fog->SetStart(renderer->GetActiveCamera()->GetDistance() - 1.0);
+    fog->SetDensity(0.5);
+    window->Render();
+    const std::vector<unsigned char> fogged = vtkDeferredLightingTest::Capture(window);
+    vtkDeferredFrameReport* report = effects->GetFrameReport();
+    check(report->GetStageRan(report->FindStage("Depth fog")), "it runs after compositing");
+    vtkNew<vtkImageData> depth;
+    check(effects->GetGBufferPass()->ReadChannel(vtkGBufferPass::DEPTH, depth), "depth read back");
+    vtkDataArray* z = depth->GetPointData()->GetScalars();
+    const double colour[3] = { 0.6, 0.7, 0.8 };
+    double worst = 0.0, sum = 0.0, fogSum = 0.0;
+    int covered = 0;
+    for (vtkIdType i = 0; z && i < z->GetNumberOfTuples(); ++i)
+    {
+      const double f = fog->FogAt(z->GetComponent(i, 0));
+      fogSum += f;
+      covered += z->GetComponent(i, 0) > 0.0 ? 1 : 0;
+      for (int c = 0; c < 3; ++c)
+      {
+        const double expected = clear[3 * i + c] * (1.0 - f) + 255.0 * colour[c] * f;
+        const double error = std::abs(fogged[3 * i + c] - expected);
+        worst = std::max(worst, error);
+        sum += error;
+      }
+    }
+    const double mean = z ? sum / (3.0 * z->GetNumberOfTuples()) : 0.0;
+    std::printf("fog after compositing: %d pixels covered, mean fog %.3f there; against the "
+                "CPU's: max %.2f/255, mean %.3f/255\n",
+      covered, fogSum / std::max(covered, 1), worst, mean);
+    check(covered > 2000 && fogSum / std::max(covered, 1) > 0.1, "the fog is seen");
+    check(worst <= 1.5 && mean <= 0.5, "the composited fog is the CPU's (max 1.5/255, mean 0.5/255)");
+    check(effects->RemoveStage(fog), "removed");
+    window->Render();
+    check(vtkMotionBlurTest::MaxDifference(before, vtkDeferredLightingTest::Capture(window)) == 0,
+      "removed: the frame is as before");
   }
 
   // Off: the delegate's picture, nothing held.

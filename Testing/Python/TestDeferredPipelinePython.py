@@ -85,6 +85,22 @@ window.Render()
 check(report.GetStageRan(report.FindStage("Outlines")), "outlines ran")
 pipeline.SetOutlines(False)
 
+# The stage API from Python: a built-in stage class added as one's own stage
+# (here a second eye-dome lighting, at a later point), its declarations
+# read back, listed in the report, removed.
+import vtkdeferred
+extra = vtkdeferred.vtkDeferredEyeDomeLighting()
+extra.SetStageName("Second eye-dome lighting")
+check(extra.GetReadChannels() == vtkGBufferPass.GetChannelBit(vtkGBufferPass.DEPTH),
+      "a stage's declared channels are readable")
+check(pipeline.AddStage(extra, vtkdeferred.vtkDeferredStage.BEFORE_OVERLAYS), "a stage is added")
+check(pipeline.GetNumberOfStages() == 3 and pipeline.GetStage(2) is extra, "and listed")
+window.Render()
+check(report.GetStageRan(report.FindStage("Second eye-dome lighting")), "it runs")
+check(pipeline.RemoveStage(extra), "and is removed")
+window.Render()
+check(report.FindStage("Second eye-dome lighting") < 0, "removed: not in the report")
+
 # Settings of the stages are reachable.
 pipeline.GetMotionBlurPass().SetMethod(pipeline.GetMotionBlurPass().COVERAGE)
 pipeline.GetSSAOPass().SetRadius(0.1)
