@@ -1,6 +1,9 @@
 #include "vtkDeferredLightingPass.h"
 
+#include "vtkDeferredEffectStages.h"
 #include "vtkDeferredFrameGraph.h"
+#include "vtkDeferredFrameReport.h"
+#include "vtkDeferredPipelineStages.h"
 #include "vtkDeferredPropCompositor.h"
 
 #include "vtkDeferredPassUtilities.h"
@@ -67,7 +70,10 @@ void Upload(vtkTextureObject* texture, int width, int height, int components, fl
 class vtkDeferredLightingPass::vtkInternals
 {
 public:
-  vtkNew<vtkDeferredFrameContext> Context; // the standalone frame's (SSAO's "ao")
+  // On its own: the frame graph it runs, its report and context.
+  vtkDeferredFrameGraph Graph;
+  vtkNew<vtkDeferredFrameReport> Report;
+  vtkNew<vtkDeferredFrameContext> Context;
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
   vtkWeakPointer<vtkWindow> LastWindow; // the window it last drew in
   vtkSmartPointer<vtkTextureObject> LightTexture;
@@ -298,40 +304,61 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
   this->NumberOfRenderedProps = 0;
   vtkInternals& internals = *this->Internals;
   int viewport[4];
-  if (!vtkDeferredPassUtilities::BeginFrame(this, s, viewport, internals.WarnedEmptyViewport))
+  vtkOpenGLRenderWindow* renWin =
+    vtkDeferredPassUtilities::BeginFrame(this, s, viewport, internals.WarnedEmptyViewport);
+  if (!renWin)
   {
     return;
   }
-
+  // On its own, the pass is a front of the frame graph, with the records
+  // the pipeline runs: its G-buffer (the channels the stages read, added to
+  // those the G-buffer was asked for), SSAO's occlusion when it has an SSAO
+  // pass, the lighting, then what the G-buffer does not hold.
   vtkGBufferPass* gbuffer = this->GBufferPass;
-  gbuffer->RequestChannel(vtkGBufferPass::ALBEDO);
-  gbuffer->RequestChannel(vtkGBufferPass::NORMAL);
-  gbuffer->RequestChannel(vtkGBufferPass::DEPTH);
-  gbuffer->RequestChannel(vtkGBufferPass::MATERIAL);
-  gbuffer->DisplayEnabledOff();
-  gbuffer->Render(s);
-  this->NumberOfRenderedProps += gbuffer->GetNumberOfRenderedProps();
-  // SSAO's occlusion reaches the lighting as in the pipeline: a product of
-  // the frame's context.
   vtkDeferredSSAOPass* ssao = this->AmbientOcclusionPass;
-  vtkDeferredFrameContext* context = this->Internals->Context;
+  int* rendered = &this->NumberOfRenderedProps;
+  bool haveGBuffer = false;
+  int channels = 0;
+  vtkDeferredFrameGraph& graph = internals.Graph;
+  graph.Clear();
+  graph.Add(vtkDeferredPipelineStages::GBuffer(
+    gbuffer,
+    [&]()
+    {
+      for (int channel = 0; channel < vtkGBufferPass::NUMBER_OF_CHANNELS; ++channel)
+      {
+        if (channels & vtkGBufferChannels::GetBit(channel))
+        {
+          gbuffer->RequestChannel(channel);
+        }
+      }
+      gbuffer->DisplayEnabledOff();
+      gbuffer->Render(s);
+      *rendered += gbuffer->GetNumberOfRenderedProps();
+      haveGBuffer = gbuffer->GetWidth() == viewport[2] && gbuffer->GetHeight() == viewport[3];
+    },
+    nullptr, nullptr));
+  vtkDeferredStageFrame frame;
+  frame.State = s;
+  frame.GBuffer = gbuffer;
+  frame.Context = internals.Context;
+  frame.HaveGBuffer = &haveGBuffer;
+  if (ssao)
+  {
+    graph.Add(vtkDeferredEffectStages::SSAO(ssao, frame, "", false, nullptr));
+  }
+  graph.Add(vtkDeferredPipelineStages::DeferredLighting(this, frame, "", nullptr));
+  graph.Add(vtkDeferredPipelineStages::Draw(
+    "Forward props", "", [gbuffer, s]() { return gbuffer->RenderForwardOpaqueProps(s); },
+    rendered));
+  graph.Add(vtkDeferredPipelineStages::Draw("Translucent, volumes and overlays",
+    this->DrawNonOpaqueProps ? "" : "DrawNonOpaqueProps is off",
+    [gbuffer, s]() { return gbuffer->RenderNonOpaqueProps(s); }, rendered));
+  channels = graph.Compile();
   const double noJitter[2] = { 0.0, 0.0 };
-  context->BeginFrame(s, gbuffer, viewport, noJitter, nullptr, nullptr);
-  if (ssao && ssao->ComputeAmbientOcclusion(s, gbuffer))
-  {
-    ssao->WriteAmbientOcclusion(context, gbuffer);
-  }
-  const bool lit = this->RenderLighting(s, gbuffer, context);
-  context->BeginFrame(nullptr, nullptr, viewport, noJitter, nullptr, nullptr);
-  if (!lit)
-  {
-    return;
-  }
-  this->NumberOfRenderedProps += gbuffer->RenderForwardOpaqueProps(s);
-  if (this->DrawNonOpaqueProps)
-  {
-    this->NumberOfRenderedProps += gbuffer->RenderNonOpaqueProps(s);
-  }
+  internals.Context->BeginFrame(s, gbuffer, viewport, noJitter, nullptr, nullptr);
+  graph.Execute(internals.Report, renWin, false, internals.Context);
+  internals.Context->BeginFrame(nullptr, nullptr, viewport, noJitter, nullptr, nullptr);
   vtkOpenGLCheckErrorMacro("failed after vtkDeferredLightingPass::Render");
 }
 
@@ -493,6 +520,7 @@ vtkTypeInt64 vtkDeferredLightingPass::GetAllocatedBytes()
 void vtkDeferredLightingPass::ReleaseGraphicsResources(vtkWindow* w)
 {
   vtkInternals& internals = *this->Internals;
+  internals.Graph.ReleaseGraphicsResources();
   if (internals.Quad)
   {
     internals.Quad->ReleaseGraphicsResources(w);

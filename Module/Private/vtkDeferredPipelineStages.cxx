@@ -57,6 +57,13 @@ Stage vtkDeferredPipelineStages::GBuffer(vtkGBufferPass* gbuffer, std::function<
 }
 
 //------------------------------------------------------------------------------
+Stage vtkDeferredPipelineStages::Draw(
+  const char* name, const std::string& leftOut, std::function<int()> draw, int* rendered)
+{
+  return DrawStage(name, leftOut, std::move(draw), rendered);
+}
+
+//------------------------------------------------------------------------------
 Stage vtkDeferredPipelineStages::ForwardLighting(
   const std::string& leftOut, std::function<int()> draw, int* rendered)
 {

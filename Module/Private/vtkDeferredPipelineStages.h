@@ -31,6 +31,11 @@ namespace vtkDeferredPipelineStages
 VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage GBuffer(vtkGBufferPass* gbuffer,
   std::function<void()> fill, std::function<void()> skip, std::function<std::string()> note);
 
+/// A stage that draws props with `draw` (it returns how many), added to
+/// `*rendered`; left out with `leftOut`.
+VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage Draw(
+  const char* name, const std::string& leftOut, std::function<int()> draw, int* rendered);
+
 /// VTK's forward lighting of the opaque props (`draw`: the props drawn),
 /// left out with `leftOut`.
 VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage ForwardLighting(
