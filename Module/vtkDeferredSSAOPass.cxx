@@ -1,6 +1,9 @@
 #include "vtkDeferredSSAOPass.h"
 
+#include "vtkDeferredEffectStages.h"
 #include "vtkDeferredFrameGraph.h"
+#include "vtkDeferredFrameReport.h"
+#include "vtkDeferredPipelineStages.h"
 #include "vtkDeferredPropCompositor.h"
 
 #include "vtkDeferredAmbientOcclusion.h"
@@ -49,6 +52,11 @@ using vtkDeferredPassUtilities::SetProjectionRows;
 class vtkDeferredSSAOPass::vtkInternals
 {
 public:
+  // On its own: the frame graph it runs, its report and context.
+  vtkDeferredFrameGraph Graph;
+  vtkNew<vtkDeferredFrameReport> Report;
+  vtkNew<vtkDeferredFrameContext> Context;
+
   // The occlusion of the last ComputeAmbientOcclusion() with `gbuffer`, as a
   // later stage samples it (the "ao" product), or nullptr when none was
   // computed for that G-buffer at its size.
@@ -473,7 +481,6 @@ void vtkDeferredSSAOPass::Render(const vtkRenderState* s)
   vtkOpenGLClearErrorMacro();
   this->NumberOfRenderedProps = 0;
   vtkInternals& internals = *this->Internals;
-  vtkRenderer* ren = s->GetRenderer();
   int viewport[4];
   vtkOpenGLRenderWindow* renWin =
     vtkDeferredPassUtilities::BeginFrame(this, s, viewport, internals.WarnedEmptyViewport);
@@ -481,31 +488,65 @@ void vtkDeferredSSAOPass::Render(const vtkRenderState* s)
   {
     return;
   }
-
+  // On its own, the pass is a front of the frame graph, with the records
+  // the pipeline runs: its G-buffer (the channels the stages read, added to
+  // those the G-buffer was asked for), the occlusion ("ao"), its display,
+  // then, like the G-buffer's own display, what the G-buffer does not hold.
   vtkGBufferPass* gbuffer = this->GBufferPass;
-  gbuffer->RequestChannel(vtkGBufferPass::NORMAL);
-  gbuffer->RequestChannel(vtkGBufferPass::DEPTH);
-  if (!this->OccludeUnlitProps)
-  {
-    gbuffer->RequestChannel(vtkGBufferPass::MATERIAL); // marks unlit fragments
-  }
-  gbuffer->DisplayEnabledOff();
-  gbuffer->Render(s);
-  this->NumberOfRenderedProps = gbuffer->GetNumberOfRenderedProps();
-  if (!this->ComputeAmbientOcclusion(s, gbuffer))
-  {
-    return;
-  }
-
-  vtkDeferredPassUtilities::BeginViewport(renWin, ren, viewport);
-  if (!this->DrawOcclusion(s, gbuffer, false))
-  {
-    return;
-  }
-  // Like the G-buffer's own display: what it does not hold still appears.
-  this->NumberOfRenderedProps += gbuffer->RenderForwardOpaqueProps(s);
-  this->NumberOfRenderedProps += gbuffer->RenderNonOpaqueProps(s);
+  int* rendered = &this->NumberOfRenderedProps;
+  bool haveGBuffer = false;
+  int channels = 0;
+  vtkDeferredFrameGraph& graph = internals.Graph;
+  graph.Clear();
+  graph.Add(vtkDeferredPipelineStages::GBuffer(
+    gbuffer,
+    [&]()
+    {
+      for (int channel = 0; channel < vtkGBufferPass::NUMBER_OF_CHANNELS; ++channel)
+      {
+        if (channels & vtkGBufferChannels::GetBit(channel))
+        {
+          gbuffer->RequestChannel(channel);
+        }
+      }
+      gbuffer->DisplayEnabledOff();
+      gbuffer->Render(s);
+      *rendered += gbuffer->GetNumberOfRenderedProps();
+      haveGBuffer = gbuffer->GetWidth() == viewport[2] && gbuffer->GetHeight() == viewport[3];
+    },
+    nullptr, nullptr));
+  vtkDeferredStageFrame frame;
+  frame.State = s;
+  frame.GBuffer = gbuffer;
+  frame.Context = internals.Context;
+  frame.HaveGBuffer = &haveGBuffer;
+  graph.Add(vtkDeferredEffectStages::SSAO(this, frame, "", false, nullptr));
+  graph.Add(vtkDeferredEffectStages::SSAODisplay(this, frame));
+  graph.Add(vtkDeferredPipelineStages::Draw("Props the G-buffer does not hold", "",
+    [gbuffer, s]()
+    { return gbuffer->RenderForwardOpaqueProps(s) + gbuffer->RenderNonOpaqueProps(s); },
+    rendered));
+  channels = graph.Compile();
+  const double noJitter[2] = { 0.0, 0.0 };
+  internals.Context->BeginFrame(s, gbuffer, viewport, noJitter, nullptr, nullptr);
+  graph.Execute(internals.Report, renWin, false, internals.Context);
+  internals.Context->BeginFrame(nullptr, nullptr, viewport, noJitter, nullptr, nullptr);
   vtkOpenGLCheckErrorMacro("failed after vtkDeferredSSAOPass::Render");
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredSSAOPass::DisplayAmbientOcclusion(const vtkRenderState* s, vtkGBufferPass* gbuffer)
+{
+  vtkOpenGLRenderWindow* renWin =
+    vtkOpenGLRenderWindow::SafeDownCast(s->GetRenderer()->GetRenderWindow());
+  if (!renWin || !this->HasAmbientOcclusion(gbuffer))
+  {
+    return false;
+  }
+  int viewport[4];
+  vtkDeferredPassUtilities::GetRenderViewport(s, viewport);
+  vtkDeferredPassUtilities::BeginViewport(renWin, s->GetRenderer(), viewport);
+  return this->DrawOcclusion(s, gbuffer, false);
 }
 
 //------------------------------------------------------------------------------
@@ -729,6 +770,7 @@ bool vtkDeferredSSAOPass::ReadAmbientOcclusion(vtkImageData* output)
 void vtkDeferredSSAOPass::ReleaseGraphicsResources(vtkWindow* w)
 {
   vtkInternals& internals = *this->Internals;
+  internals.Graph.ReleaseGraphicsResources();
   for (auto* quad : { &internals.OcclusionQuad, &internals.BlurQuad, &internals.DisplayQuad,
          &internals.AccumulateQuad })
   {

@@ -261,6 +261,14 @@ public:
    */
   void CopySettings(vtkDeferredSSAOPass* other);
 
+  /**
+   * Clear the state's viewport as the renderer would and show the occlusion
+   * of the last ComputeAmbientOcclusion() with `gbuffer` as grey, with the
+   * G-buffer's depth: what Render() shows on its own. Returns false
+   * (drawing nothing) when there is none for that G-buffer.
+   */
+  bool DisplayAmbientOcclusion(const vtkRenderState* s, vtkGBufferPass* gbuffer);
+
 protected:
   vtkDeferredSSAOPass();
   ~vtkDeferredSSAOPass() override;

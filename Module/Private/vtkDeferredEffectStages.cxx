@@ -73,6 +73,22 @@ Stage vtkDeferredEffectStages::SSAO(vtkDeferredSSAOPass* ssao, const vtkDeferred
 }
 
 //------------------------------------------------------------------------------
+Stage vtkDeferredEffectStages::SSAODisplay(vtkDeferredSSAOPass* ssao, const vtkDeferredStageFrame& frame)
+{
+  Stage stage;
+  stage.Name = "SSAO display";
+  stage.Reads = { Graph::AmbientOcclusion().Name };
+  stage.LateLeftOut = NeedsGBuffer(frame);
+  stage.Execute = [ssao, frame]()
+  {
+    return std::string(ssao->DisplayAmbientOcclusion(frame.State, frame.GBuffer)
+        ? ""
+        : "no occlusion to show");
+  };
+  return stage;
+}
+
+//------------------------------------------------------------------------------
 Stage vtkDeferredEffectStages::CompositedGBuffer(
   vtkGBufferPass* gbuffer, std::function<std::string()> fill, std::function<void()> skip)
 {

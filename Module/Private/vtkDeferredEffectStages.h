@@ -47,6 +47,10 @@ VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage SSAO(vtkDeferredSSAO
   const vtkDeferredStageFrame& frame, const std::string& leftOut, bool overFrame,
   std::function<void()> skip);
 
+/// The display of SSAO's occlusion (reads "ao"): the pass on its own shows it.
+VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage SSAODisplay(
+  vtkDeferredSSAOPass* ssao, const vtkDeferredStageFrame& frame);
+
 /// A G-buffer made from a composited depth (`fill` makes it: "" when made,
 /// else why not); culled when no running stage reads it, then `skip`.
 VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage CompositedGBuffer(
