@@ -1,4 +1,8 @@
 #include "vtkRadiusMotionBlurPass.h"
+#include "vtkDeferredEffectStages.h"
+#include "vtkDeferredFrameGraph.h"
+#include "vtkDeferredFrameReport.h"
+#include "vtkDeferredPipelineStages.h"
 #include "vtkDeferredMotionTracker.h"
 
 #include "vtkDeferredPassUtilities.h"
@@ -40,6 +44,11 @@ using vtkDeferredPassUtilities::ReadyQuad;
 class vtkRadiusMotionBlurPass::vtkInternals
 {
 public:
+  // On its own: the frame graph it runs, its report and context.
+  vtkDeferredFrameGraph Graph;
+  vtkNew<vtkDeferredFrameReport> Report;
+  vtkNew<vtkDeferredFrameContext> Context;
+
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   vtkWeakPointer<vtkWindow> LastWindow; // the window it last drew in
   vtkSmartPointer<vtkTextureObject> Color;
@@ -163,11 +172,13 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   const int h = viewport[3];
   vtkGBufferPass* gbuffer = this->GBufferPass;
 
-  // On a static frame the G-buffer is not drawn at all (its tracker just
-  // counts the frame), and the delegate's frame is left untouched. Velocity
-  // is written on moving frames, and dropped after a few still ones, so a
-  // still scene allocates and writes no velocity (the G-buffer tracks props
-  // without it).
+  // On its own, the pass is a front of the frame graph, with the records
+  // the pipeline runs. On a static frame the G-buffer is not drawn at all
+  // (its tracker just counts the frame), and the delegate's frame is left
+  // untouched. Velocity is written on moving frames, and dropped after a
+  // few still ones, so a still scene allocates and writes no velocity (the
+  // G-buffer tracks props without it). The motion policy is the pipeline's
+  // (vtkGBufferPass::DecideMotion()).
   gbuffer->FollowDeformationOn(); // points that move are motion too
   const bool drawable = renWin && w > 0 && h > 0;
   const int decision = drawable
@@ -175,35 +186,58 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
     : (gbuffer->KeepVelocity(false) ? vtkGBufferPass::KEEP_VELOCITY : 0);
   const bool motion = (decision & vtkGBufferPass::MOTION) != 0;
   const bool velocity = (decision & vtkGBufferPass::KEEP_VELOCITY) != 0; // (a few still frames)
-  gbuffer->SetChannels(vtkGBufferPass::GetChannelBit(vtkGBufferPass::DEPTH) |
-    (velocity ? vtkGBufferPass::GetChannelBit(vtkGBufferPass::VELOCITY) : 0));
-  if (motion || gbuffer->GetFrameCount() == 0)
-  {
-    gbuffer->DisplayEnabledOff();
-    gbuffer->Render(s);
-  }
-  else
-  {
-    gbuffer->MarkStaticFrame();
-    if (renWin && !velocity && gbuffer->GetChannelTexture(vtkGBufferPass::VELOCITY))
+  bool haveGBuffer = false;
+  bool blurred = false;
+  vtkDeferredFrameGraph& graph = internals.Graph;
+  graph.Clear();
+  graph.Add(vtkDeferredPipelineStages::GBuffer(
+    gbuffer,
+    [&]()
     {
-      // Still for long enough: the velocity target and the blur's own go
-      // (the G-buffer is drawn again, with depth only, on the next moving
-      // frame).
-      gbuffer->ReleaseGraphicsResources(renWin);
-      this->ReleaseOwnTargets(renWin);
-    }
-  }
-
+      gbuffer->SetChannels(vtkGBufferPass::GetChannelBit(vtkGBufferPass::DEPTH) |
+        (velocity ? vtkGBufferPass::GetChannelBit(vtkGBufferPass::VELOCITY) : 0));
+      gbuffer->DisplayEnabledOff();
+      gbuffer->Render(s);
+      haveGBuffer = true;
+    },
+    [&]()
+    {
+      gbuffer->MarkStaticFrame();
+      if (renWin && !velocity && gbuffer->GetChannelTexture(vtkGBufferPass::VELOCITY))
+      {
+        // Still for long enough: the velocity target and the blur's own go
+        // (the G-buffer is drawn again, with depth only, on the next moving
+        // frame).
+        gbuffer->ReleaseGraphicsResources(renWin);
+        this->ReleaseOwnTargets(renWin);
+      }
+    },
+    nullptr));
   // The delegate draws into the target, blurred or not.
-  this->DelegatePass->Render(s);
-  this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
-  if (motion)
-  {
-    this->BlurFrame(s, gbuffer);
-  }
+  graph.Add(vtkDeferredPipelineStages::Draw(
+    "Delegate", "",
+    [this, s]()
+    {
+      this->DelegatePass->Render(s);
+      return this->DelegatePass->GetNumberOfRenderedProps();
+    },
+    &this->NumberOfRenderedProps));
+  vtkDeferredStageFrame frame;
+  frame.State = s;
+  frame.GBuffer = gbuffer;
+  frame.Context = internals.Context;
+  frame.HaveGBuffer = &haveGBuffer;
+  // (The first frame is drawn into the G-buffer too: the tracking starts.)
+  graph.Add(vtkDeferredEffectStages::MotionBlur(this, frame,
+    motion || gbuffer->GetFrameCount() == 0 ? "" : "nothing moved since the last frame", &blurred,
+    "nothing moved on screen", nullptr));
+  graph.Add(vtkDeferredPipelineStages::SubFrames(this, frame, ""));
+  graph.Compile();
+  const double noJitter[2] = { 0.0, 0.0 };
+  internals.Context->BeginFrame(s, gbuffer, viewport, noJitter, nullptr, nullptr);
+  graph.Execute(internals.Report, renWin, false, internals.Context);
+  internals.Context->BeginFrame(nullptr, nullptr, viewport, noJitter, nullptr, nullptr);
   internals.LastFrameBlurred = this->BlurApplied;
-  this->AccumulateSubFrame(s);
 }
 
 //------------------------------------------------------------------------------
@@ -500,6 +534,7 @@ void vtkRadiusMotionBlurPass::ReleaseOwnTargets(vtkWindow* w)
 void vtkRadiusMotionBlurPass::ReleaseGraphicsResources(vtkWindow* w)
 {
   vtkInternals& internals = *this->Internals;
+  internals.Graph.ReleaseGraphicsResources();
   if (internals.TileQuad)
   {
     internals.TileQuad->ReleaseGraphicsResources(w);
