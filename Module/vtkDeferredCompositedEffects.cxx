@@ -371,7 +371,7 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
     this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
     return;
   }
-  internals.LastWindow = renWin;
+  vtkDeferredPassUtilities::MoveToWindow(this, internals.LastWindow, renWin);
   vtkOpenGLState* ostate = renWin->GetState();
   const int w = viewport[2];
   const int h = viewport[3];
@@ -479,6 +479,10 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
 //------------------------------------------------------------------------------
 void vtkDeferredCompositedEffects::ReleaseGraphicsResources(vtkWindow* w)
 {
+  if (this->Internals->LastWindow == w)
+  {
+    this->Internals->LastWindow = nullptr; // it holds nothing there any more
+  }
   this->Internals->ReleaseFrame(w);
   this->Superclass::ReleaseGraphicsResources(w);
 }

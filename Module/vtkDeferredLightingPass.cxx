@@ -310,6 +310,9 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
   {
     return;
   }
+  // Drawn in another window before: what it and its G-buffer hold there
+  // goes first, before its G-buffer draws here.
+  vtkDeferredPassUtilities::MoveToWindow(this, internals.LastWindow, renWin);
   // On its own, the pass is a front of the frame graph, with the records
   // the pipeline runs: its G-buffer (the channels the stages read, added to
   // those the G-buffer was asked for), SSAO's occlusion when it has an SSAO
@@ -372,7 +375,7 @@ bool vtkDeferredLightingPass::RenderLighting(
   internals.Cost.Clear();
   vtkRenderer* ren = s->GetRenderer();
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  this->Internals->LastWindow = renWin;
+  vtkDeferredPassUtilities::MoveToWindow(this, this->Internals->LastWindow, renWin);
   int viewport[4];
   vtkDeferredPassUtilities::GetRenderViewport(s, viewport);
   if (!renWin || !gbuffer || gbuffer->GetWidth() != viewport[2] ||
@@ -520,6 +523,10 @@ vtkTypeInt64 vtkDeferredLightingPass::GetAllocatedBytes()
 void vtkDeferredLightingPass::ReleaseGraphicsResources(vtkWindow* w)
 {
   vtkInternals& internals = *this->Internals;
+  if (internals.LastWindow == w)
+  {
+    internals.LastWindow = nullptr; // it holds nothing there any more
+  }
   internals.Graph.ReleaseGraphicsResources();
   if (internals.Quad)
   {

@@ -204,7 +204,7 @@ bool vtkDeferredSSAOPass::ComputeAmbientOcclusion(
   vtkInternals& internals = *this->Internals;
   vtkRenderer* ren = s->GetRenderer();
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  internals.LastWindow = renWin;
+  vtkDeferredPassUtilities::MoveToWindow(this, internals.LastWindow, renWin);
   vtkTextureObject* viewDepth = gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH);
   vtkTextureObject* normals = gbuffer->GetChannelTexture(vtkGBufferPass::NORMAL);
   const int width = gbuffer->GetWidth();
@@ -488,6 +488,9 @@ void vtkDeferredSSAOPass::Render(const vtkRenderState* s)
   {
     return;
   }
+  // Drawn in another window before: what it and its G-buffer hold there
+  // goes first, before its G-buffer draws here.
+  vtkDeferredPassUtilities::MoveToWindow(this, internals.LastWindow, renWin);
   // On its own, the pass is a front of the frame graph, with the records
   // the pipeline runs: its G-buffer (the channels the stages read, added to
   // those the G-buffer was asked for), the occlusion ("ao"), its display,
@@ -770,6 +773,10 @@ bool vtkDeferredSSAOPass::ReadAmbientOcclusion(vtkImageData* output)
 void vtkDeferredSSAOPass::ReleaseGraphicsResources(vtkWindow* w)
 {
   vtkInternals& internals = *this->Internals;
+  if (internals.LastWindow == w)
+  {
+    internals.LastWindow = nullptr; // it holds nothing there any more
+  }
   internals.Graph.ReleaseGraphicsResources();
   for (auto* quad : { &internals.OcclusionQuad, &internals.BlurQuad, &internals.DisplayQuad,
          &internals.AccumulateQuad })

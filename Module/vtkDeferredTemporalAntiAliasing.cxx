@@ -194,7 +194,7 @@ bool vtkDeferredTemporalAntiAliasing::Resolve(
     return false;
   }
 
-  internals.LastWindow = renWin;
+  vtkDeferredPassUtilities::MoveToWindow(this, internals.LastWindow, renWin);
   using vtkDeferredPassUtilities::ReserveTarget;
   const bool resized = internals.Current &&
     (static_cast<int>(internals.Current->GetWidth()) != w ||
@@ -332,6 +332,10 @@ vtkTypeInt64 vtkDeferredTemporalAntiAliasing::GetAllocatedBytes() const
 void vtkDeferredTemporalAntiAliasing::ReleaseGraphicsResources(vtkWindow* w)
 {
   vtkInternals& internals = *this->Internals;
+  if (internals.LastWindow == w)
+  {
+    internals.LastWindow = nullptr; // it holds nothing there any more
+  }
   for (auto* texture : { &internals.Current, &internals.Color[0], &internals.Color[1],
          &internals.Motion[0], &internals.Motion[1] })
   {

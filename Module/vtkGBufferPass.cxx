@@ -253,7 +253,7 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
   {
     return;
   }
-  internals.LastWindow = renWin;
+  vtkDeferredPassUtilities::MoveToWindow(this, internals.LastWindow, renWin);
   vtkOpenGLState* ostate = renWin->GetState();
   const int width = viewport[2];
   const int height = viewport[3];
@@ -367,7 +367,7 @@ bool vtkGBufferPass::FillFromDepth(const vtkRenderState* s, vtkTextureObject* wi
     this->Size[0] = this->Size[1] = 0;
     return false;
   }
-  internals.LastWindow = renWin;
+  vtkDeferredPassUtilities::MoveToWindow(this, internals.LastWindow, renWin);
   bool layoutChanged = false; // (a depth image has no ambient colour)
   if (!this->BeginTargets(
         renWin, this->Channels, width, height, layoutChanged, 1 << vtkGBufferTargets::AMBIENT))
@@ -532,6 +532,10 @@ vtkMTimeType vtkGBufferPass::GetShaderStageMTime()
 void vtkGBufferPass::ReleaseGraphicsResources(vtkWindow* w)
 {
   vtkInternals& internals = *this->Internals;
+  if (internals.LastWindow == w)
+  {
+    internals.LastWindow = nullptr; // it holds nothing there any more
+  }
   if (this->DelegatePass)
   {
     this->DelegatePass->ReleaseGraphicsResources(w);

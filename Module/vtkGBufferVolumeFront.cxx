@@ -215,7 +215,7 @@ bool vtkGBufferVolumeFront::RenderFront(const vtkRenderState* s, vtkGBufferPass*
   {
     return false;
   }
-  internals.LastWindow = renWin;
+  vtkDeferredPassUtilities::MoveToWindow(this, internals.LastWindow, renWin);
   vtkTextureObject* velocity = gbuffer->GetChannelTexture(vtkGBufferPass::VELOCITY);
   int width = 0, height = 0;
   gfbo->GetLastSize(width, height);
@@ -385,6 +385,10 @@ vtkTypeInt64 vtkGBufferVolumeFront::GetAllocatedBytes() const
 void vtkGBufferVolumeFront::ReleaseGraphicsResources(vtkWindow* w)
 {
   vtkInternals& internals = *this->Internals;
+  if (internals.LastWindow == w)
+  {
+    internals.LastWindow = nullptr; // it holds nothing there any more
+  }
   for (vtkSmartPointer<vtkTextureObject>* texture :
     { &internals.ViewDepth, &internals.Velocity, &internals.Depth })
   {

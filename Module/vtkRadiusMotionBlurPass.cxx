@@ -171,6 +171,12 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
   const int w = viewport[2];
   const int h = viewport[3];
   vtkGBufferPass* gbuffer = this->GBufferPass;
+  if (renWin)
+  {
+    // Drawn in another window before: what it and its G-buffer hold there
+    // goes first, before its G-buffer draws here.
+    vtkDeferredPassUtilities::MoveToWindow(this, internals.LastWindow, renWin);
+  }
 
   // On its own, the pass is a front of the frame graph, with the records
   // the pipeline runs. On a static frame the G-buffer is not drawn at all
@@ -278,7 +284,7 @@ bool vtkRadiusMotionBlurPass::BlurFrame(const vtkRenderState* s, vtkGBufferPass*
   internals.Cost.Clear();
   vtkRenderer* ren = s->GetRenderer();
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  this->Internals->LastWindow = renWin;
+  vtkDeferredPassUtilities::MoveToWindow(this, this->Internals->LastWindow, renWin);
   int viewport[4];
   vtkDeferredPassUtilities::GetRenderViewport(s, viewport);
   const int w = viewport[2];
@@ -534,6 +540,10 @@ void vtkRadiusMotionBlurPass::ReleaseOwnTargets(vtkWindow* w)
 void vtkRadiusMotionBlurPass::ReleaseGraphicsResources(vtkWindow* w)
 {
   vtkInternals& internals = *this->Internals;
+  if (internals.LastWindow == w)
+  {
+    internals.LastWindow = nullptr; // it holds nothing there any more
+  }
   internals.Graph.ReleaseGraphicsResources();
   if (internals.TileQuad)
   {

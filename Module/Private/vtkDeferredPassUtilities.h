@@ -21,6 +21,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 #include "vtkTextureUnitManager.h"
+#include "vtkWeakPointer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -391,11 +392,39 @@ inline vtkTypeInt64 TextureBytes(vtkTextureObject* texture)
     texture->GetComponents() * typeSize;
 }
 
-/// Allocate a colour target of the given formats, or resize it.
+/// A pass about to draw in `renWin`: when it last drew in another window,
+/// what it holds is given back there first (its textures and shaders belong
+/// to that window's context), and made anew in this one. `last` becomes
+/// `renWin`.
+template <typename Pass>
+inline void MoveToWindow(Pass* pass, vtkWeakPointer<vtkWindow>& last, vtkOpenGLRenderWindow* renWin)
+{
+  if (last && last != renWin)
+  {
+    vtkWindow* old = last;
+    old->MakeCurrent();
+    pass->ReleaseGraphicsResources(old);
+    renWin->MakeCurrent();
+  }
+  last = renWin;
+}
+
+/// Allocate a colour target of the given formats, or resize it. A texture
+/// of another window's context is given back there and made anew in this one.
 inline void ReserveTarget(vtkSmartPointer<vtkTextureObject>& texture, vtkOpenGLRenderWindow* renWin,
   int width, int height, unsigned int internalFormat, unsigned int format, unsigned int glType,
   int components, int vtkType)
 {
+  if (texture && texture->GetContext() != renWin)
+  {
+    if (vtkOpenGLRenderWindow* old = texture->GetContext())
+    {
+      old->MakeCurrent();
+      texture->ReleaseGraphicsResources(old);
+      renWin->MakeCurrent();
+    }
+    texture = nullptr;
+  }
   if (!texture)
   {
     texture = NewNearestTexture(renWin);

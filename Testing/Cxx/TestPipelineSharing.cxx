@@ -9,13 +9,17 @@
 //   from each window's third frame on, each renderer's G-buffer textures
 //   are the same objects and GL names, and the GPU memory of each
 //   renderer's frame stays as it was (none released or made again).
+// - A pass on its own (vtkDeferredSSAOPass) drawn in two windows in turn
+//   equals a pass of the window's own (0/255), with no GL error.
 #include "vtkGBufferTestUtilities.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkDeferredLightingTestUtilities.h"
 #include "vtkDeferredPipeline.h"
+#include "vtkDeferredSSAOPass.h"
 #include "vtkDeferredTestOutput.h"
+#include "vtkMotionBlurTestUtilities.h"
 #include "vtkNew.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
@@ -218,5 +222,43 @@ int TestPipelineSharing(int, char*[])
     "no GL error");
   pipeline->ReleaseGraphicsResources(firstWindow);
   pipeline->ReleaseGraphicsResources(secondWindow);
+  first->SetPass(nullptr);
+  second->SetPass(nullptr);
+
+  // ---- A pass on its own drawn in two windows in turn: it gives back in
+  // one window what it made there before it draws in the other (textures
+  // and shaders belong to a window's context), so each frame is that of a
+  // pass of the window's own, with no GL error. ----
+  vtkNew<vtkDeferredSSAOPass> wandering;
+  first->SetPass(wandering);
+  second->SetPass(wandering);
+  vtkNew<vtkRenderer> reference;
+  auto referenceWindow = vtkGBufferTest::MakeWindow(reference, Side, Side);
+  vtkSmartPointer<vtkActor> referenceMesh = AddMesh(reference);
+  vtkNew<vtkDeferredSSAOPass> settled;
+  reference->SetPass(settled);
+  int worstWandering = 0;
+  for (int frame = 0; frame < 6; ++frame)
+  {
+    const int w = frame % 2;
+    meshes[w]->SetOrientation(0.0, 10.0 * frame, 0.0);
+    referenceMesh->SetOrientation(0.0, 10.0 * frame, 0.0);
+    vtkRenderWindow* window = w == 0 ? firstWindow : secondWindow;
+    window->Render();
+    referenceWindow->Render();
+    const int d = vtkMotionBlurTest::MaxDifference(
+      vtkDeferredLightingTest::Capture(window), vtkDeferredLightingTest::Capture(referenceWindow));
+    worstWandering = std::max(worstWandering, d);
+  }
+  std::printf("a pass on its own in two windows in turn: %d/255 from a pass of the window's own\n",
+    worstWandering);
+  check(worstWandering == 0, "a pass moved between windows draws as one of the window's own");
+  check(vtkDeferredTest::GLErrors(firstWindow) == 0 && vtkDeferredTest::GLErrors(secondWindow) == 0,
+    "no GL error when a pass moves between windows");
+  wandering->ReleaseGraphicsResources(secondWindow);
+  settled->ReleaseGraphicsResources(referenceWindow);
+  first->SetPass(nullptr);
+  second->SetPass(nullptr);
+  reference->SetPass(nullptr);
   return check.ExitCode();
 }
