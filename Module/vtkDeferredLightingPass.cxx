@@ -324,23 +324,8 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
   int channels = 0;
   vtkDeferredFrameGraph& graph = internals.Graph;
   graph.Clear();
-  graph.Add(vtkDeferredPipelineStages::GBuffer(
-    gbuffer,
-    [&]()
-    {
-      for (int channel = 0; channel < vtkGBufferPass::NUMBER_OF_CHANNELS; ++channel)
-      {
-        if (channels & vtkGBufferChannels::GetBit(channel))
-        {
-          gbuffer->RequestChannel(channel);
-        }
-      }
-      gbuffer->DisplayEnabledOff();
-      gbuffer->Render(s);
-      *rendered += gbuffer->GetNumberOfRenderedProps();
-      haveGBuffer = gbuffer->GetWidth() == viewport[2] && gbuffer->GetHeight() == viewport[3];
-    },
-    nullptr, nullptr));
+  graph.Add(vtkDeferredPipelineStages::RequestedGBuffer(
+    gbuffer, s, viewport, &channels, &haveGBuffer, rendered));
   vtkDeferredStageFrame frame;
   frame.State = s;
   frame.GBuffer = gbuffer;
@@ -357,11 +342,8 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
   graph.Add(vtkDeferredPipelineStages::Draw("Translucent, volumes and overlays",
     this->DrawNonOpaqueProps ? "" : "DrawNonOpaqueProps is off",
     [gbuffer, s]() { return gbuffer->RenderNonOpaqueProps(s); }, rendered));
-  channels = graph.Compile();
-  const double noJitter[2] = { 0.0, 0.0 };
-  internals.Context->BeginFrame(s, gbuffer, viewport, noJitter, nullptr, nullptr);
-  graph.Execute(internals.Report, renWin, false, internals.Context);
-  internals.Context->BeginFrame(nullptr, nullptr, viewport, noJitter, nullptr, nullptr);
+  vtkDeferredPipelineStages::RunOnItsOwn(
+    graph, internals.Report, internals.Context, s, gbuffer, viewport, renWin, &channels);
   vtkOpenGLCheckErrorMacro("failed after vtkDeferredLightingPass::Render");
 }
 

@@ -238,11 +238,9 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
     motion || gbuffer->GetFrameCount() == 0 ? "" : "nothing moved since the last frame", &blurred,
     "nothing moved on screen", nullptr));
   graph.Add(vtkDeferredPipelineStages::SubFrames(this, frame, ""));
-  graph.Compile();
-  const double noJitter[2] = { 0.0, 0.0 };
-  internals.Context->BeginFrame(s, gbuffer, viewport, noJitter, nullptr, nullptr);
-  graph.Execute(internals.Report, renWin, false, internals.Context);
-  internals.Context->BeginFrame(nullptr, nullptr, viewport, noJitter, nullptr, nullptr);
+  int channels = 0; // (the G-buffer's own: depth, and velocity while it is kept)
+  vtkDeferredPipelineStages::RunOnItsOwn(
+    graph, internals.Report, internals.Context, s, gbuffer, viewport, renWin, &channels);
   internals.LastFrameBlurred = this->BlurApplied;
 }
 

@@ -57,6 +57,43 @@ Stage vtkDeferredPipelineStages::GBuffer(vtkGBufferPass* gbuffer, std::function<
 }
 
 //------------------------------------------------------------------------------
+Stage vtkDeferredPipelineStages::RequestedGBuffer(vtkGBufferPass* gbuffer, const vtkRenderState* s,
+  const int viewport[4], const int* channels, bool* have, int* rendered)
+{
+  const int width = viewport[2];
+  const int height = viewport[3];
+  return GBuffer(
+    gbuffer,
+    [=]()
+    {
+      for (int channel = 0; channel < vtkGBufferChannels::NUMBER_OF_CHANNELS; ++channel)
+      {
+        if (*channels & vtkGBufferChannels::GetBit(channel))
+        {
+          gbuffer->RequestChannel(channel);
+        }
+      }
+      gbuffer->DisplayEnabledOff();
+      gbuffer->Render(s);
+      *rendered += gbuffer->GetNumberOfRenderedProps();
+      *have = gbuffer->GetWidth() == width && gbuffer->GetHeight() == height;
+    },
+    nullptr, nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredPipelineStages::RunOnItsOwn(vtkDeferredFrameGraph& graph,
+  vtkDeferredFrameReport* report, vtkDeferredFrameContext* context, const vtkRenderState* s,
+  vtkGBufferPass* gbuffer, const int viewport[4], vtkOpenGLRenderWindow* renWin, int* channels)
+{
+  *channels = graph.Compile();
+  const double noJitter[2] = { 0.0, 0.0 };
+  context->BeginFrame(s, gbuffer, viewport, noJitter, nullptr, nullptr);
+  graph.Execute(report, renWin, false, context);
+  context->BeginFrame(nullptr, nullptr, viewport, noJitter, nullptr, nullptr); // held by none
+}
+
+//------------------------------------------------------------------------------
 Stage vtkDeferredPipelineStages::Draw(
   const char* name, const std::string& leftOut, std::function<int()> draw, int* rendered)
 {

@@ -18,7 +18,9 @@
 
 class vtkDeferredLightingPass;
 class vtkDeferredPropCompositor;
+class vtkDeferredFrameReport;
 class vtkGBufferPass;
+class vtkOpenGLRenderWindow;
 class vtkGBufferVolumeFront;
 class vtkRadiusMotionBlurPass;
 class vtkWindow;
@@ -30,6 +32,19 @@ namespace vtkDeferredPipelineStages
 /// `note`: what the report says of it after it ran.
 VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage GBuffer(vtkGBufferPass* gbuffer,
   std::function<void()> fill, std::function<void()> skip, std::function<std::string()> note);
+
+/// The G-buffer of a pass on its own: asked for the channels `*channels`
+/// holds when it runs (added to those it was asked for), drawn, its props
+/// added to `*rendered`; `*have` is set when it matches `viewport`.
+VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage RequestedGBuffer(
+  vtkGBufferPass* gbuffer, const vtkRenderState* s, const int viewport[4], const int* channels,
+  bool* have, int* rendered);
+
+/// Compile a pass's own list into `*channels` and run it in `context` (no
+/// jitter, no stage states), into the pass's own `report`.
+VTKRENDERINGDEFERRED_NO_EXPORT void RunOnItsOwn(vtkDeferredFrameGraph& graph,
+  vtkDeferredFrameReport* report, vtkDeferredFrameContext* context, const vtkRenderState* s,
+  vtkGBufferPass* gbuffer, const int viewport[4], vtkOpenGLRenderWindow* renWin, int* channels);
 
 /// A stage that draws props with `draw` (it returns how many), added to
 /// `*rendered`; left out with `leftOut`.
