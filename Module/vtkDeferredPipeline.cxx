@@ -284,9 +284,15 @@ public:
     {
       if (!state->Renderer && state->StartObserver != 0 && &*state != this->Current)
       {
-        vtkWindow* window = state->Window ? state->Window.GetPointer() : w;
-        window->MakeCurrent();
-        this->Release(*state, window);
+        // What it holds lives in its window's context: given back there,
+        // then this frame's window is current again. A window already gone
+        // took its GL objects along.
+        if (vtkWindow* window = state->Window)
+        {
+          window->MakeCurrent();
+          this->Release(*state, window);
+          w->MakeCurrent();
+        }
         state = this->Renderers.erase(state);
       }
       else
@@ -971,11 +977,9 @@ void vtkDeferredPipeline::ReleaseGraphicsResources(vtkWindow* w)
   vtkInternals& internals = *this->Internals;
   for (RendererState& state : internals.Renderers)
   {
-    // Only what lives in this window (or, never drawn, whose renderer is
-    // gone or in it).
-    const bool here = state.Window ? state.Window == w
-                                   : (!state.Renderer || state.Renderer->GetRenderWindow() == w);
-    if (here)
+    // Only what lives in this window (a renderer's state holds GL objects
+    // only in the window it drew in; one never drawn holds none).
+    if (state.Window == w)
     {
       internals.Release(state, w);
     }
