@@ -51,9 +51,11 @@
  * and why, the GPU time of each stage (with SetStageTiming()), the channels
  * and the GPU memory.
  *
- * The pipeline can be set on several renderers, effects can be toggled
- * between frames, and ReleaseGraphicsResources() may be followed by more
- * rendering.
+ * The pipeline can be set on several renderers, in one window or several:
+ * each renderer gets its own G-buffer, histories and passes, made in its
+ * window. Effects can be toggled between frames, stages of one's own added
+ * (AddStage(), vtkDeferredStage), and ReleaseGraphicsResources() may be
+ * followed by more rendering.
  *
  * @sa vtkDeferredFrameReport vtkGBufferPass vtkDeferredLightingPass
  * vtkDeferredSSAOPass vtkRadiusMotionBlurPass vtkGBufferVolumeFront
@@ -206,6 +208,10 @@ public:
   /**
    * The stages, for their settings (method, radius, tile size, ...).
    * The pipeline decides when they run and which G-buffer channels exist.
+   * Each renderer has its own (made in its window, with its own history);
+   * these are the current renderer's (the last one drawn, or the first's
+   * before any frame), and a setting changed on them reaches every
+   * renderer's at its next frame.
    */
   vtkGBufferPass* GetGBufferPass();
   vtkDeferredLightingPass* GetLightingPass();
