@@ -75,8 +75,20 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestEffectOptions.cxx,NO_VALID
   TestEyeDomeLighting.cxx,NO_VALID
   TestOutlines.cxx,NO_VALID
+  TestGLErrorWatch.cxx,NO_VALID
   )
 vtk_test_cxx_executable(vtkDeferredCxxTests tests RENDERING_FACTORY)
+
+# Every GL error fails these tests (vtkdeferred_fail_on_gl_errors, ../CMakeLists.txt),
+# but TestGLErrorWatch, which makes them on purpose, and TestReleaseWindow,
+# where VTK 9.1's own drawing errs after the window's
+# ReleaseGraphicsResources() (it checks the new window's errors itself).
+foreach (test_source IN LISTS tests)
+  get_filename_component(test_name "${test_source}" NAME_WE)
+  if (NOT test_name MATCHES "^(TestGLErrorWatch|TestReleaseWindow)$")
+    vtkdeferred_fail_on_gl_errors("vtkDeferred::RenderingDeferredCxx-${test_name}")
+  endif ()
+endforeach ()
 target_link_libraries(vtkDeferredCxxTests PRIVATE vtkDeferredReference)
 # Both are TEST_DEPENDS here (the ParaView plugin's build of
 # TestGBufferShaderInjection goes without them).
@@ -97,5 +109,6 @@ foreach (test_name IN ITEMS TestDeferredLightingParity TestSSAOReference TestMot
     ENVIRONMENT "VTKDEFERRED_TEST_WINDOW=default"
     FAIL_REGULAR_EXPRESSION "FAILED"
     LABELS "vtkDeferred::RenderingDeferred")
+  vtkdeferred_fail_on_gl_errors("vtkDeferred::RenderingDeferredCxx-${test_name}-DefaultWindow")
 endforeach ()
 

@@ -52,6 +52,7 @@ vtkSmartPointer<vtkRenderWindow> DefaultWindow(vtkRenderer* renderer, int w, int
   window->SetSize(w, h);
   window->OffScreenRenderingOn();
   window->AddRenderer(renderer);
+  vtkDeferredTest::WatchGLErrors(window); // every GL error, however VTK drains them
   return window;
 }
 

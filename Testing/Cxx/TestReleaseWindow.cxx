@@ -71,7 +71,7 @@ int TestReleaseWindow(int, char*[])
     ours == 2 || units >= 8, "a window without texture units is said to be so, once a renderer");
   check(output->Errors == 0, "no error printed");
   // (GL errors are left there by VTK's own use of texture unit -1.)
-  vtkDeferredTest::GLErrors(window);
+  std::printf("GL errors in the released window (VTK's own): %d\n", vtkDeferredTest::GLErrors(window));
   pipeline->ReleaseGraphicsResources(window);
 
   // The same pipeline in a new window draws normally.
@@ -80,6 +80,7 @@ int TestReleaseWindow(int, char*[])
   fresh->SetMultiSamples(0);
   fresh->OffScreenRenderingOn();
   fresh->SetSize(200, 120);
+  vtkDeferredTest::WatchGLErrors(fresh);
   window->RemoveRenderer(left);
   window->RemoveRenderer(right);
   fresh->AddRenderer(left);

@@ -83,11 +83,16 @@ int TestTemporalAntiAliasing(int, char*[])
     window->Render();
     const double plain =
       vtkReferenceMotionBlur::RMSE(vtkReferenceMotionBlur::Capture(window), reference);
-    renderer->UseFXAAOn();
-    window->Render();
-    const double fxaa =
-      vtkReferenceMotionBlur::RMSE(vtkReferenceMotionBlur::Capture(window), reference);
-    renderer->UseFXAAOff();
+    // VTK's FXAA over a multisampled frame is VTK 9.1's own trouble (a depth
+    // blit of mismatched formats, GL_INVALID_OPERATION): single-sampled only.
+    double fxaa = -1.0;
+    if (!vtkGBufferTest::InDefaultWindow())
+    {
+      renderer->UseFXAAOn();
+      window->Render();
+      fxaa = vtkReferenceMotionBlur::RMSE(vtkReferenceMotionBlur::Capture(window), reference);
+      renderer->UseFXAAOff();
+    }
     vtkNew<vtkDeferredPipeline> pipeline;
     pipeline->AntiAliasingOn();
     renderer->SetPass(pipeline);
@@ -105,8 +110,7 @@ int TestTemporalAntiAliasing(int, char*[])
     check(taa->GetConverged() && taa->GetStillFrames() == 16, "16 still frames: converged");
     if (vtkGBufferTest::InDefaultWindow())
     {
-      // VTK's frame is multisampled there (and its FXAA, over a multisampled
-      // frame, is VTK's own trouble): the goal is its error.
+      // VTK's frame is multisampled there: the goal is its error.
       check(errors[15] < plain, "converged: under the error of VTK's multisampled frame");
     }
     else

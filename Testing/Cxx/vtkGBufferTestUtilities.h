@@ -20,6 +20,7 @@
 #include "vtkSmartPointer.h"
 
 #include "vtkDeferredDemoScene.h"
+#include "vtkDeferredTestOutput.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -39,7 +40,8 @@ inline bool InDefaultWindow()
   return window && std::string(window) == "default";
 }
 
-/// An offscreen window: single-sampled, or VTK's default (InDefaultWindow()).
+/// An offscreen window: single-sampled, or VTK's default (InDefaultWindow()),
+/// whose GL errors are watched (vtkDeferredTest::GLErrors()).
 inline vtkSmartPointer<vtkRenderWindow> MakeWindow(vtkRenderer* renderer, int w = 400, int h = 300)
 {
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
@@ -49,6 +51,7 @@ inline vtkSmartPointer<vtkRenderWindow> MakeWindow(vtkRenderer* renderer, int w 
   window->SetSize(w, h);
   window->OffScreenRenderingOn();
   window->AddRenderer(renderer);
+  vtkDeferredTest::WatchGLErrors(window); // every GL error, however VTK drains them
   return window;
 }
 

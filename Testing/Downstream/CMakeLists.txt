@@ -9,3 +9,4 @@ add_test(NAME vtkDeferred-Downstream
     "-DVTK_DIR=${VTK_DIR}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunDownstream.cmake")
 set_tests_properties(vtkDeferred-Downstream PROPERTIES TIMEOUT 600)
+vtkdeferred_fail_on_gl_errors(vtkDeferred-Downstream)

@@ -7,4 +7,5 @@ foreach (test_name IN ITEMS TestGBufferPython TestDeferredLightingPython TestDef
   set_tests_properties("vtkDeferredPython-${test_name}" PROPERTIES
     ENVIRONMENT "PYTHONPATH=${python_path}:${CMAKE_CURRENT_SOURCE_DIR};LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
     FAIL_REGULAR_EXPRESSION "FAILED|Traceback")
+  vtkdeferred_fail_on_gl_errors("vtkDeferredPython-${test_name}")
 endforeach ()

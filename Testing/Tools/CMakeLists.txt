@@ -49,3 +49,9 @@ add_test(NAME vtkDeferredTools-TestBench
 set_tests_properties(vtkDeferredTools-TestBench PROPERTIES
   ENVIRONMENT "LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
   FAIL_REGULAR_EXPRESSION "FAILED|Traceback" TIMEOUT 900)
+
+# Every GL error fails them (vtkdeferred_fail_on_gl_errors, Testing/CMakeLists.txt).
+foreach (test_name IN ITEMS TestRenderCommand TestRenderFuzz TestExamples SceneRegressionTest
+    TestBench)
+  vtkdeferred_fail_on_gl_errors("vtkDeferredTools-${test_name}")
+endforeach ()
