@@ -22,6 +22,7 @@ set(private_classes
   Private/vtkDeferredFrameGraph
   Private/vtkDeferredLightBinning
   Private/vtkDeferredPropCompositor
+  Private/vtkDeferredSelectionRender
   Private/vtkDeferredStageList
   Private/vtkGBufferCodec
   Private/vtkGBufferDeformation

@@ -8,6 +8,7 @@
 #include "vtkDeferredFrameReport.h"
 #include "vtkDeferredOutlines.h"
 #include "vtkDeferredPassUtilities.h"
+#include "vtkDeferredSelectionRender.h"
 #include "vtkDeferredSSAOPass.h"
 #include "vtkDeferredStageList.h"
 #include "vtkDeferredTemporalAntiAliasing.h"
@@ -30,6 +31,7 @@
 class vtkDeferredCompositedEffects::vtkInternals
 {
 public:
+  vtkDeferredSelectionRender Selection; // its picks and selections, which are no frames
   vtkNew<vtkGBufferPass> GBuffer;
   vtkNew<vtkDeferredSSAOPass> SSAO;
   vtkNew<vtkRadiusMotionBlurPass> Blur;
@@ -280,6 +282,14 @@ void vtkDeferredCompositedEffects::Render(const vtkRenderState* s)
     return;
   }
   internals.WarnedNoDelegate = false;
+  if (internals.Selection.IsDelegated(s, report))
+  {
+    // A pick: the delegate draws the ids (VTK's selection render through
+    // vtkDeferredPipeline), and no effect runs over them or moves a history.
+    this->DelegatePass->Render(s);
+    this->NumberOfRenderedProps = this->DelegatePass->GetNumberOfRenderedProps();
+    return;
+  }
   vtkRenderer* ren = s->GetRenderer();
   vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   // The stages after compositing, in the order they run (the runner culls

@@ -5,6 +5,7 @@
 #include "vtkDeferredFrameReport.h"
 #include "vtkDeferredPipelineStages.h"
 #include "vtkDeferredPropCompositor.h"
+#include "vtkDeferredSelectionRender.h"
 
 #include "vtkDeferredPassUtilities.h"
 #include "vtkDeferredStageCost.h"
@@ -70,6 +71,7 @@ void Upload(vtkTextureObject* texture, int width, int height, int components, fl
 class vtkDeferredLightingPass::vtkInternals
 {
 public:
+  vtkDeferredSelectionRender Selection; // its picks and selections, which are no frames
   // On its own: the frame graph it runs, its report and context.
   vtkDeferredFrameGraph Graph;
   vtkNew<vtkDeferredFrameReport> Report;
@@ -302,6 +304,10 @@ void vtkDeferredLightingPass::Render(const vtkRenderState* s)
 {
   vtkOpenGLClearErrorMacro();
   this->NumberOfRenderedProps = 0;
+  if (this->Internals->Selection.Render(s, this->Internals->Report, &this->NumberOfRenderedProps))
+  {
+    return; // a pick: VTK's selection render, no frame
+  }
   vtkInternals& internals = *this->Internals;
   int viewport[4];
   vtkOpenGLRenderWindow* renWin =

@@ -16,6 +16,7 @@
 #include "vtkDeferredPropCompositor.h"
 #include "vtkDeferredSSAOPass.h"
 #include "vtkDeferredStage.h"
+#include "vtkDeferredSelectionRender.h"
 #include "vtkDeferredStageList.h"
 #include "vtkGBufferPass.h"
 #include "vtkGBufferVolumeFront.h"
@@ -114,6 +115,8 @@ struct RendererState
   unsigned long StartObserver = 0;
   // The registered stages' states for this renderer (vtkDeferredFrameContext::SetState()).
   vtkDeferredFrameContext::StateStore StageStates;
+  // Its picks and selections, which are no frames.
+  vtkDeferredSelectionRender Selection;
 
   void Observe(vtkRenderer* ren)
   {
@@ -926,6 +929,14 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   vtkOpenGLClearErrorMacro();
   this->NumberOfRenderedProps = 0;
   vtkInternals& internals = *this->Internals;
+  RendererState& state = internals.StateOf(s->GetRenderer());
+  if (state.Selection.Render(s, internals.Report, &this->NumberOfRenderedProps))
+  {
+    // A pick is not a frame: no stage runs, no history moves, and the
+    // renderer's next frame follows its last one.
+    ++state.RenderStartsAtLastFrame;
+    return;
+  }
   internals.Current->Passes->Graph.ResolveTimes(internals.Report);
   vtkDeferredFrameReport* report = internals.Report;
   report->Clear();

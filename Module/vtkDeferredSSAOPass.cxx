@@ -5,6 +5,7 @@
 #include "vtkDeferredFrameReport.h"
 #include "vtkDeferredPipelineStages.h"
 #include "vtkDeferredPropCompositor.h"
+#include "vtkDeferredSelectionRender.h"
 
 #include "vtkDeferredAmbientOcclusion.h"
 #include "vtkDeferredPassUtilities.h"
@@ -52,6 +53,7 @@ using vtkDeferredPassUtilities::SetProjectionRows;
 class vtkDeferredSSAOPass::vtkInternals
 {
 public:
+  vtkDeferredSelectionRender Selection; // its picks and selections, which are no frames
   // On its own: the frame graph it runs, its report and context.
   vtkDeferredFrameGraph Graph;
   vtkNew<vtkDeferredFrameReport> Report;
@@ -480,6 +482,10 @@ void vtkDeferredSSAOPass::Render(const vtkRenderState* s)
 {
   vtkOpenGLClearErrorMacro();
   this->NumberOfRenderedProps = 0;
+  if (this->Internals->Selection.Render(s, this->Internals->Report, &this->NumberOfRenderedProps))
+  {
+    return; // a pick: VTK's selection render, no frame
+  }
   vtkInternals& internals = *this->Internals;
   int viewport[4];
   vtkOpenGLRenderWindow* renWin =

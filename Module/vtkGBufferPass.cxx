@@ -3,6 +3,7 @@
 #include "vtkDeferredMotionTracker.h"
 #include "vtkDeferredPassUtilities.h"
 #include "vtkDeferredPropCompositor.h"
+#include "vtkDeferredSelectionRender.h"
 #include "vtkDeferredStageCost.h"
 #include "vtkGBufferCodec.h"
 #include "vtkGBufferDisplay.h"
@@ -36,6 +37,7 @@
 class vtkGBufferPass::vtkInternals
 {
 public:
+  vtkDeferredSelectionRender Selection; // its picks and selections, which are no frames
   vtkNew<vtkGBufferTargets> Targets;
   vtkNew<vtkDeferredPropCompositor> Compositor;
   vtkNew<vtkGBufferForwardDepth> ForwardDepth;
@@ -239,6 +241,10 @@ void vtkGBufferPass::Render(const vtkRenderState* s)
 {
   vtkOpenGLClearErrorMacro();
   this->NumberOfRenderedProps = 0;
+  if (this->Internals->Selection.Render(s, nullptr, &this->NumberOfRenderedProps))
+  {
+    return; // a pick: VTK's selection render, no frame
+  }
   this->NumberOfGBufferDraws = 0;
   this->NumberOfMovingDraws = 0;
   vtkInternals& internals = *this->Internals;

@@ -2,8 +2,9 @@
 #include "vtkDeferredEffectStages.h"
 #include "vtkDeferredFrameGraph.h"
 #include "vtkDeferredFrameReport.h"
-#include "vtkDeferredPipelineStages.h"
 #include "vtkDeferredMotionTracker.h"
+#include "vtkDeferredPipelineStages.h"
+#include "vtkDeferredSelectionRender.h"
 
 #include "vtkDeferredPassUtilities.h"
 #include "vtkDeferredStageCost.h"
@@ -44,6 +45,7 @@ using vtkDeferredPassUtilities::ReadyQuad;
 class vtkRadiusMotionBlurPass::vtkInternals
 {
 public:
+  vtkDeferredSelectionRender Selection; // its picks and selections, which are no frames
   // On its own: the frame graph it runs, its report and context.
   vtkDeferredFrameGraph Graph;
   vtkNew<vtkDeferredFrameReport> Report;
@@ -146,6 +148,10 @@ void vtkRadiusMotionBlurPass::Render(const vtkRenderState* s)
 {
   vtkOpenGLClearErrorMacro();
   this->NumberOfRenderedProps = 0;
+  if (this->Internals->Selection.Render(s, this->Internals->Report, &this->NumberOfRenderedProps))
+  {
+    return; // a pick: VTK's selection render, no frame
+  }
   this->BlurApplied = false;
   vtkInternals& internals = *this->Internals;
   if (!this->DelegatePass)

@@ -76,6 +76,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestEyeDomeLighting.cxx,NO_VALID
   TestOutlines.cxx,NO_VALID
   TestGLErrorWatch.cxx,NO_VALID
+  TestPipelineSelection.cxx,NO_VALID
   )
 vtk_test_cxx_executable(vtkDeferredCxxTests tests RENDERING_FACTORY)
 
