@@ -5,6 +5,7 @@
 
 #include <cstring>
 #include <iomanip>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -246,51 +247,54 @@ void vtkDeferredFrameReport::SetStageMilliseconds(int i, double ms)
 void vtkDeferredFrameReport::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Stages:\n";
-  const std::ios::fmtflags flags = os.flags();
+  // Formatted in a stream of its own: the caller's keeps its flags,
+  // precision and fill.
+  std::ostringstream out;
+  out << indent << "Stages:\n";
+  const std::ios::fmtflags flags = out.flags();
   for (const Stage& stage : this->Internals->Stages)
   {
-    os << indent.GetNextIndent() << std::left << std::setw(18) << stage.Name << " ";
-    os.flags(flags);
+    out << indent.GetNextIndent() << std::left << std::setw(18) << stage.Name << " ";
+    out.flags(flags);
     if (stage.Ran)
     {
-      os << "ran";
+      out << "ran";
       if (stage.Milliseconds >= 0.0)
       {
-        os << ", " << std::fixed << std::setprecision(2) << stage.Milliseconds << " ms";
-        os.flags(flags);
+        out << ", " << std::fixed << std::setprecision(2) << stage.Milliseconds << " ms";
+        out.flags(flags);
       }
       if (stage.FullScreenPasses >= 0)
       {
-        os << ", " << stage.FullScreenPasses
+        out << ", " << stage.FullScreenPasses
            << (stage.FullScreenPasses == 1 ? " pass, " : " passes, ") << std::fixed
            << std::setprecision(1) << stage.BytesRead << " B read, " << stage.BytesWritten
            << " B written a pixel";
-        os.flags(flags);
+        out.flags(flags);
       }
       if (!stage.Note.empty())
       {
-        os << " (" << stage.Note << ")";
+        out << " (" << stage.Note << ")";
       }
     }
     else
     {
-      os << "left out: " << stage.Reason;
+      out << "left out: " << stage.Reason;
     }
-    os << "\n";
+    out << "\n";
   }
-  os.flags(flags);
+  out.flags(flags);
   for (const std::string& prop : this->Internals->UnblurredProps)
   {
-    os << indent << "Unblurred: " << prop << "\n";
+    out << indent << "Unblurred: " << prop << "\n";
   }
   for (const std::string& prop : this->Internals->ForwardProps)
   {
-    os << indent << "Drawn forward, no SSAO or blur: " << prop << "\n";
+    out << indent << "Drawn forward, no SSAO or blur: " << prop << "\n";
   }
-  os << indent
-     << "Channels:" << (this->Channels ? vtkGBufferChannels::GetNames(this->Channels) : " (none)")
+  out << indent << "Channels:" << (this->Channels ? vtkGBufferChannels::GetNames(this->Channels) : " (none)")
      << "\n";
-  os << indent << "AllocatedBytes: " << this->AllocatedBytes << "\n";
-  os << indent << "TimingAvailable: " << this->TimingAvailable << "\n";
+  out << indent << "AllocatedBytes: " << this->AllocatedBytes << "\n";
+  out << indent << "TimingAvailable: " << this->TimingAvailable << "\n";
+  os << out.str();
 }

@@ -131,7 +131,7 @@ args = parser.parse_args()
 width, height = (int(v) for v in args.size.split("x"))
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
 
-LoadDistributedPlugin("vtkDeferred", remote=False, ns=globals())
+pvtesting.ensure_plugin(globals())  # loaded at start by the wrapper (PV_PLUGIN_PATH)
 logbase.maximize_logs()
 timer_log = servermanager.ProxyManager().NewProxy("misc", "TimerLog")
 

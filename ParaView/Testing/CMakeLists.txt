@@ -42,6 +42,18 @@ foreach (ranks IN ITEMS 1 2)
       "${pvbatch}" "${CMAKE_CURRENT_SOURCE_DIR}/TestDeferredViewProperties.py")
   set_tests_properties(vtkDeferredParaView.TestDeferredViewProperties-np${ranks} PROPERTIES
     ENVIRONMENT "VTKDEFERRED_PARAVIEW_BUILD=${CMAKE_BINARY_DIR};VTKDEFERRED_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary"
+    FAIL_REGULAR_EXPRESSION "FAILED|Traceback|Plugin load failed"
+    TIMEOUT 300)
+endforeach ()
+
+# Selection with every effect on, against ParaView's own view.
+foreach (ranks IN ITEMS 1 2)
+  add_test(NAME vtkDeferredParaView.TestDeferredViewSelection-np${ranks}
+    COMMAND ${xvfb} mpirun --allow-run-as-root --oversubscribe -np ${ranks}
+      "${pvbatch}" "${CMAKE_CURRENT_SOURCE_DIR}/TestDeferredViewSelection.py")
+  set_tests_properties(vtkDeferredParaView.TestDeferredViewSelection-np${ranks} PROPERTIES
+    ENVIRONMENT "VTKDEFERRED_PARAVIEW_BUILD=${CMAKE_BINARY_DIR};MESA_DEBUG=1"
+    FAIL_REGULAR_EXPRESSION "FAILED|Traceback|Too many props|Mesa: User error|Plugin load failed"
     TIMEOUT 300)
 endforeach ()
 

@@ -28,7 +28,7 @@ scenes = sys.argv[2:] or ["contour", "bunny"]
 here = os.path.dirname(os.path.abspath(__file__))
 data = os.path.join(here, "..", "..", "Testing", "Data")
 
-LoadDistributedPlugin("vtkDeferred", remote=False, ns=globals())
+pvtesting.ensure_plugin(globals())  # loaded at start by the wrapper (PV_PLUGIN_PATH)
 
 
 def source_of(scene):

@@ -6,8 +6,8 @@ switched on and off (pvbatch or pvpython, 1 or more MPI ranks).
       mpirun --allow-run-as-root --oversubscribe -np 2 \
       scripts/vtkdeferred-pvbatch ParaView/Testing/TestDeferredViewProperties.py
 
-Loads the plugin with LoadDistributedPlugin (the wrapper puts its folder on
-PV_PLUGIN_PATH), draws a contour of the Wavelet in a DeferredRenderView,
+Finds the plugin loaded at start (the wrapper puts its folder on
+PV_PLUGIN_PATH; pvtesting.ensure_plugin loads it otherwise), draws a contour of the Wavelet in a DeferredRenderView,
 switches DeferredLighting, SSAO, MotionBlur and AntiAliasing on and off with a
 render after each, checks in the root rank's frame report that the stage ran
 or was left out as asked (SSAO, anti-aliasing and motion blur run after compositing:
@@ -47,7 +47,7 @@ out_dir = os.path.abspath(out_dir)
 os.makedirs(out_dir, exist_ok=True)
 
 # --- the plugin ---------------------------------------------------------------
-LoadDistributedPlugin("vtkDeferred", remote=False, ns=globals())
+pvtesting.ensure_plugin(globals())  # loaded at start by the wrapper (PV_PLUGIN_PATH)
 
 wavelet = Wavelet()
 contour = Contour(Input=wavelet, ContourBy=["POINTS", "RTData"], Isosurfaces=[157.0])

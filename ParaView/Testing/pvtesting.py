@@ -34,3 +34,18 @@ def capture_window(view, path):
     writer.SetFileName(path)
     writer.SetInputConnection(w2i.GetOutputPort())
     writer.Write()
+
+
+def ensure_plugin(ns):
+    """Load the vtkDeferred plugin unless it is loaded already. The wrappers
+    (scripts/vtkdeferred-pvbatch, -pvpython) put it on PV_PLUGIN_PATH, where
+    ParaView loads it at start; loading it again through LoadDistributedPlugin
+    makes ParaView 5.11's pvbatch log "Plugin load failed: No plugin loaded
+    yet." although the plugin is loaded."""
+    from paraview import servermanager
+    from paraview.simple import LoadDistributedPlugin
+    info = servermanager.vtkSMProxyManager.GetProxyManager().GetPluginManager().GetLocalInformation()
+    for cc in range(info.GetNumberOfPlugins()):
+        if info.GetPluginName(cc) == "vtkDeferred" and info.GetPluginLoaded(cc):
+            return
+    LoadDistributedPlugin("vtkDeferred", remote=False, ns=ns)

@@ -20,6 +20,7 @@
 #include "vtkVolumeProperty.h"
 
 #include <iostream>
+#include <sstream>
 #include <string>
 
 namespace
@@ -67,6 +68,17 @@ int TestDeferredPipelineReport(int, char*[])
     vtkDeferredFrameReport* report = pipeline->GetFrameReport();
     report->Print(std::cout);
     check(report->GetNumberOfStages() == 14, "fourteen stages reported");
+    // Printing leaves the caller's stream as it was (its timings and costs
+    // are formatted apart): a number printed after it keeps its digits.
+    {
+      std::ostringstream stream;
+      stream << 875.16 << " ";
+      report->Print(stream);
+      stream << 875.16;
+      const std::string text = stream.str();
+      check(text.substr(text.size() - 6) == "875.16" && text.rfind("e+") == std::string::npos,
+        "Print() leaves the stream's flags and precision as they were");
+    }
     check(Reason(pipeline, "Anti-aliasing") == "disabled (the window is single-sampled)",
       "anti-aliasing off: left out, and why");
     check(Reason(pipeline, "Subframes") == "one subframe a frame", "one subframe: no accumulation");

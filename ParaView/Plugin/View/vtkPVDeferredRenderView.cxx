@@ -16,6 +16,7 @@
 #include "vtkSmartPointer.h"
 
 #include <sstream>
+#include <string>
 
 namespace
 {
@@ -337,7 +338,9 @@ const char* vtkPVDeferredRenderView::GetFrameReportText()
   for (int i = 0;
        this->SynchronizedRenderers->GetImageProcessingPass() && i < after->GetNumberOfStages(); ++i)
   {
-    text << "Composited " << after->GetStageName(i) << ": ";
+    // The effects' own G-buffer stage is named "Composited G-buffer" already.
+    const std::string name = after->GetStageName(i);
+    text << (name.rfind("Composited ", 0) == 0 ? "" : "Composited ") << name << ": ";
     if (after->GetStageRan(i))
     {
       text << "ran";
