@@ -5,6 +5,7 @@
 #include "vtkAssemblyPath.h"
 #include "vtkDataSetMapper.h"
 #include "vtkDeferredCompatibility.h" // the composite mapper
+#include "vtkDeferredRendererAccess.h"
 #include "vtkDualDepthPeelingPass.h"
 #include "vtkImageProperty.h"
 #include "vtkImageSlice.h"
@@ -245,6 +246,8 @@ int vtkDeferredPropCompositor::RenderTranslucent(const vtkRenderState* s)
     pass = blended;
   }
   pass->Render(s);
+  // As VTK's renderer says after its own translucent pass.
+  vtkDeferredRendererAccess::SetLastRenderingUsedDepthPeeling(ren, pass == internals.PeelingPass);
   internals.TranslucentUsed = true;
   return pass->GetNumberOfRenderedProps();
 }

@@ -3,6 +3,7 @@
 #include "vtkCamera.h"
 #include "vtkDeferredFrameReport.h"
 #include "vtkDeferredPassUtilities.h"
+#include "vtkDeferredRendererAccess.h"
 #include "vtkHardwareSelector.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -17,19 +18,6 @@
 
 namespace
 {
-/// The renderer's pick list (vtkPropPicker's PickFromList), which VTK keeps
-/// protected: read through a pointer to the member, named through a class
-/// derived from vtkRenderer (never made).
-class vtkDeferredPickList : public vtkRenderer
-{
-public:
-  static vtkPropCollection* Of(vtkRenderer* renderer)
-  {
-    vtkPropCollection* vtkRenderer::*list = &vtkDeferredPickList::PickFromProps;
-    return renderer->*list;
-  }
-};
-
 /// A pick frees and makes nothing: the report keeps what the last frame held.
 void ClearReport(vtkDeferredFrameReport* report)
 {
@@ -145,7 +133,7 @@ bool vtkDeferredSelectionRender::Render(
     // The selector draws the props with their ids: the renderer's pick
     // list when it has one, as vtkRenderer::UpdateGeometry() does.
     std::vector<vtkProp*> props;
-    if (vtkPropCollection* pickFrom = vtkDeferredPickList::Of(ren))
+    if (vtkPropCollection* pickFrom = vtkDeferredRendererAccess::GetPickFromProps(ren))
     {
       vtkCollectionSimpleIterator it;
       pickFrom->InitTraversal(it);

@@ -136,13 +136,15 @@ void EveryStage(vtkGBufferTest::Checker& check)
   pipeline->SetMaximumForwardLights(0);
   renderer->SetPass(pipeline);
   const char* names[] = { "deferred lighting", "SSAO", "motion blur", "anti-aliasing",
-    "forward lighting + SSAO + blur", "everything" };
-  for (int config = 0; config < 6; ++config)
+    "eye-dome lighting", "outlines", "forward lighting + SSAO + blur", "everything" };
+  for (int config = 0; config < 8; ++config)
   {
-    pipeline->SetSSAO(config == 1 || config >= 4);
-    pipeline->SetMotionBlur(config == 2 || config >= 4);
-    pipeline->SetAntiAliasing(config == 3 || config == 5);
-    pipeline->SetLighting(config != 4);
+    pipeline->SetSSAO(config == 1 || config >= 6);
+    pipeline->SetMotionBlur(config == 2 || config >= 6);
+    pipeline->SetAntiAliasing(config == 3 || config == 7);
+    pipeline->SetEyeDomeLighting(config == 4 || config == 7);
+    pipeline->SetOutlines(config == 5 || config == 7);
+    pipeline->SetLighting(config != 6);
     int errors = 0;
     bool blurred = true;
     for (int frame = 0; frame < 3; ++frame)
