@@ -22,7 +22,7 @@ option(VTKDEFERRED_BUILD_EXAMPLES "Build the example programs" ON)
 set(vtkdeferred_library_components
   CommonCore CommonDataModel CommonMath CommonTransforms RenderingCore RenderingOpenGL2)
 set(vtkdeferred_test_components # Module/vtk.module's TEST_DEPENDS (checked below)
-  TestingCore TestingRendering InteractionStyle RenderingFreeType
+  TestingCore TestingRendering InteractionStyle RenderingUI RenderingFreeType
   FiltersCore FiltersSources FiltersGeneral FiltersModeling FiltersGeometry
   ImagingCore ImagingSources IOImage IOXML IOGeometry IOChemistry IOLegacy IOPLY IOExodus
   DomainsChemistry DomainsChemistryOpenGL2

@@ -78,6 +78,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestGLErrorWatch.cxx,NO_VALID
   TestPipelineSelection.cxx,NO_VALID
   TestPipelineCompositions.cxx,NO_VALID
+  TestPipelineInteraction.cxx,NO_VALID
   )
 vtk_test_cxx_executable(vtkDeferredCxxTests tests RENDERING_FACTORY)
 
