@@ -114,6 +114,20 @@ install(PROGRAMS vtkdeferred-bench.py DESTINATION "${CMAKE_INSTALL_BINDIR}" RENA
 install(FILES MotionBlurSpeedup.py DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
 # Two windows alternating against one window alone (shuffled rounds).
+add_executable(BenchmarkPicking BenchmarkPicking.cxx)
+target_compile_definitions(BenchmarkPicking PRIVATE
+  VTKDEFERRED_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data")
+target_link_libraries(BenchmarkPicking PRIVATE
+  vtkDeferred::RenderingDeferred vtkDeferredReference
+  VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry
+  VTK::FiltersModeling VTK::FiltersSources VTK::IOExodus VTK::IOGeometry VTK::IOImage VTK::IOLegacy
+  VTK::IOPLY VTK::IOXML VTK::RenderingAnnotation VTK::RenderingCore VTK::RenderingFreeType
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::IOChemistry VTK::DomainsChemistry
+  VTK::DomainsChemistryOpenGL2)
+vtk_module_autoinit(TARGETS BenchmarkPicking
+  MODULES vtkDeferred::RenderingDeferred VTK::RenderingFreeType VTK::RenderingOpenGL2
+          VTK::RenderingVolumeOpenGL2 VTK::DomainsChemistryOpenGL2)
+
 add_executable(BenchmarkWindows BenchmarkWindows.cxx)
 target_link_libraries(BenchmarkWindows PRIVATE
   vtkDeferred::RenderingDeferred
