@@ -156,7 +156,7 @@ int main(int argc, char* argv[])
   csv << "query,configuration,count,q1_ms,median_ms,q3_ms\n";
   std::printf("%dx%d default window (%d samples), the bunny, %d rounds in shuffled order\n",
     width, height, window->GetMultiSamples(), rounds);
-  const char* queries[3] = { "vtkPropPicker, in a row", "vtkPropPicker, after a frame",
+  const char* queries[3] = { "vtkPropPicker in a row", "vtkPropPicker after a frame",
     "vtkHardwareSelector cells" };
   for (int q = 0; q < 3; ++q)
   {
