@@ -20,19 +20,10 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import pvtesting  # noqa: E402
 
 from paraview.simple import *
-from paraview import servermanager
 
-failures = []
-
-
-def check(ok, what):
-    print(("ok:     " if ok else "FAILED: ") + what)
-    if not ok:
-        failures.append(what)
-    return ok
-
-
-ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+check = pvtesting.check
+failures = pvtesting.failures
+ranks = pvtesting.ranks()
 print("ranks: %d" % ranks)
 pvtesting.ensure_plugin(globals())  # loaded at start by the wrapper (PV_PLUGIN_PATH)
 

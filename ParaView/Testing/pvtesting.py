@@ -49,3 +49,21 @@ def ensure_plugin(ns):
         if info.GetPluginName(cc) == "vtkDeferred" and info.GetPluginLoaded(cc):
             return
     LoadDistributedPlugin("vtkDeferred", remote=False, ns=ns)
+
+
+failures = []
+
+
+def check(ok, what):
+    """Print the check as ok or FAILED (which fails the ctest run) and keep
+    the failed ones in `failures`."""
+    print(("ok:     " if ok else "FAILED: ") + what)
+    if not ok:
+        failures.append(what)
+    return ok
+
+
+def ranks():
+    """The number of MPI ranks the script runs on."""
+    from paraview import servermanager
+    return servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()

@@ -49,23 +49,9 @@ int main(int argc, char* argv[])
 {
   int width = 640, height = 480, picks = 40, rounds = 5;
   std::string out = ".";
-  for (int i = 1; i < argc; ++i)
+  if (!vtkBenchmark::ParseTimingArguments(argc, argv, width, height, picks, rounds, out))
   {
-    if (vtkBenchmark::ParseTimingArgument(argc, argv, i, width, height, picks, rounds))
-    {
-      continue;
-    }
-    if (std::string(argv[i]) == "--out" && i + 1 < argc)
-    {
-      out = argv[++i];
-      continue;
-    }
-    std::fprintf(stderr, "usage: %s [--size W H] [--frames N] [--rounds R] [--out DIR]\n", argv[0]);
     return 2;
-  }
-  if (!vtkBenchmark::MakeOutputDirectory(out))
-  {
-    return 1;
   }
   vtkNew<vtkRenderer> renderer;
   auto window = vtkSmartPointer<vtkRenderWindow>::New();

@@ -184,6 +184,30 @@ inline bool MakeOutputDirectory(const std::string& dir)
   return true;
 }
 
+/// The command line of a benchmark that takes only --size W H, --frames N,
+/// --rounds R and --out DIR, the last made if it is not there. False (after
+/// the usage on stderr, or why the folder could not be made) when the
+/// benchmark should stop.
+inline bool ParseTimingArguments(int argc, char* argv[], int& width, int& height, int& frames,
+  int& rounds, std::string& out)
+{
+  for (int i = 1; i < argc; ++i)
+  {
+    if (ParseTimingArgument(argc, argv, i, width, height, frames, rounds))
+    {
+      continue;
+    }
+    if (std::string(argv[i]) == "--out" && i + 1 < argc)
+    {
+      out = argv[++i];
+      continue;
+    }
+    std::fprintf(stderr, "usage: %s [--size W H] [--frames N] [--rounds R] [--out DIR]\n", argv[0]);
+    return false;
+  }
+  return MakeOutputDirectory(out);
+}
+
 /// "a,b,c" as {"a", "b", "c"}.
 inline std::vector<std::string> SplitList(const std::string& text)
 {
