@@ -101,6 +101,9 @@ struct RendererState
   vtkSmartPointer<vtkDeferredTemporalAntiAliasing> AntiAliasing;
   std::shared_ptr<RendererPasses> Passes = std::make_shared<RendererPasses>();
   vtkWeakPointer<vtkWindow> Window; // where its GL objects live (its last frame's)
+  // That window's address, to know it when it releases what lives in it
+  // while it is deleted (Window is cleared then).
+  const vtkWindow* WindowAddress = nullptr;
   bool TrackedLastFrame = false;
   bool LastFrameBlurred = false; // for the blur's HoldMotion
   bool LastFrameAntiAliased = false;
@@ -607,6 +610,7 @@ bool vtkDeferredPipeline::vtkInternals::Begin(
     f.Window->MakeCurrent();
   }
   state.Window = f.Window;
+  state.WindowAddress = f.Window;
   this->Synchronize(state);
   this->Prune(f.Window);
   // Frames the renderer drew without this pipeline (another pass meanwhile):
@@ -989,8 +993,13 @@ void vtkDeferredPipeline::ReleaseGraphicsResources(vtkWindow* w)
   for (RendererState& state : internals.Renderers)
   {
     // Only what lives in this window (a renderer's state holds GL objects
-    // only in the window it drew in; one never drawn holds none).
-    if (state.Window == w)
+    // only in the window it drew in; one never drawn holds none). A window
+    // being deleted (no reference left, our weak pointer to it cleared)
+    // releases its renderers' resources in its own context: what VTK's
+    // passes hold is given back then (VTK 9.1's order-independent
+    // translucency pass leaks its quad when deleted unreleased).
+    const bool dying = w && !state.Window && state.WindowAddress == w && w->GetReferenceCount() == 0;
+    if (state.Window == w || dying)
     {
       internals.Release(state, w);
     }
