@@ -286,6 +286,12 @@ int vtkDeferredFrameContext::GetHeight()
 }
 
 //------------------------------------------------------------------------------
+void vtkDeferredFrameContext::SetJitter(const double jitter[2])
+{
+  std::copy(jitter, jitter + 2, this->Internals->Jitter);
+}
+
+//------------------------------------------------------------------------------
 void vtkDeferredFrameContext::GetJitter(double jitter[2])
 {
   std::copy(this->Internals->Jitter, this->Internals->Jitter + 2, jitter);

@@ -229,6 +229,8 @@ public:
   void BeginStage(const std::string& name, int channels, const std::vector<std::string>& reads,
     const std::vector<std::string>& writes, const void* stateKey);
   void EndStage();
+  /// Another jitter for the stages that follow (the first frame's subframes).
+  void SetJitter(const double jitter[2]);
   /// Forget the products (a new frame, or one left out late).
   void ClearProducts();
   /// Drop one product (FRAME_COLOR once a stage drew into the frame).

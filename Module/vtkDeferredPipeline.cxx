@@ -232,6 +232,9 @@ public:
     bool BlurRuns = false;
     bool BlurLast = false;
     bool SubFrames = false;
+    int FirstFrameSubFrames = 1; // jittered subframes of this Render() (a finished first frame)
+    int SubFramePass = 0;        // the one drawn now
+    int AntiAliasingPosition = -1;
     double Jitter[2] = { 0.0, 0.0 };
     std::string FrontAvailable; // why volumes get no front ("" they do)
     // What the stages share and found.
@@ -382,6 +385,7 @@ vtkDeferredPipeline::vtkDeferredPipeline()
   , MotionBlur(false)
   , AntiAliasing(false)
   , AutomaticAntiAliasing(true)
+  , FinishFirstFrame(false)
   , MaximumForwardLights(1)
   , StageTiming(false)
   , Internals(new vtkInternals)
@@ -681,6 +685,15 @@ void vtkDeferredPipeline::vtkInternals::Decide(Frame& f)
   if (f.AntiAliasingRuns)
   {
     f.AntiAliasing->GetJitter(f.Jitter);
+    // The first frame of a history is finished in this Render() (a
+    // multisampled window's is, as VTK's; others when asked): its jittered
+    // subframes are averaged before it is shown.
+    if ((f.Samples > 0 || p->FinishFirstFrame) &&
+      f.AntiAliasing->WillRestartHistory(f.S, f.GBuffer))
+    {
+      f.FirstFrameSubFrames = f.AntiAliasing->BeginFirstFrame(f.Window);
+      f.AntiAliasing->GetJitter(f.Jitter); // the first subframe's
+    }
   }
   f.FrontAvailable = vtkGBufferVolumeFront::WhyNot(f.S);
   // After the composite when asked, and when volumes have a front: the
@@ -704,7 +717,7 @@ void vtkDeferredPipeline::vtkInternals::AddLightingStages(Frame& f)
       gbuffer->SetChannels(f.Channels);
       gbuffer->DisplayEnabledOff();
       gbuffer->Render(f.S);
-      if (f.Deferred)
+      if (f.Deferred && f.SubFramePass == 0)
       {
         p->NumberOfRenderedProps += gbuffer->GetNumberOfRenderedProps(); // (else drawn again)
       }
@@ -800,13 +813,19 @@ void vtkDeferredPipeline::vtkInternals::AddFrameStages(Frame& f)
   }
   const bool moved = f.Moved; // (a held blur is a still frame: the history is not reprojected)
   vtkDeferredTemporalAntiAliasing* antiAliasing = f.AntiAliasing;
-  graph.Add(vtkDeferredEffectStages::AntiAliasing(
+  std::string note = f.AutomaticAntiAliasing ? "automatic: the window asks for " +
+      std::to_string(f.Samples) + " samples, which a deferred frame does not have"
+                                             : "";
+  if (f.FirstFrameSubFrames > 1)
+  {
+    note += (note.empty() ? "" : "; ") + std::string("first frame finished: ") +
+      std::to_string(f.FirstFrameSubFrames) + " jittered subframes in this Render()";
+  }
+  f.AntiAliasingPosition = graph.Add(vtkDeferredEffectStages::AntiAliasing(
     antiAliasing, f.Shared, leftOut,
     Bit(vtkGBufferPass::DEPTH) | (moved ? Bit(vtkGBufferPass::VELOCITY) : 0),
-    [moved]() { return moved; }, [&f, antiAliasing]() { Release(f, antiAliasing); },
-    f.AutomaticAntiAliasing ? "automatic: the window asks for " + std::to_string(f.Samples) +
-        " samples, which a deferred frame does not have"
-                            : ""));
+    [moved]() { return moved; }, [&f, antiAliasing]() { Release(f, antiAliasing); }, note,
+    [&f]() { return f.SubFramePass > 0; }));
   addStagesAt(vtkDeferredStage::AFTER_ANTI_ALIASING);
   // (Not blurred: the pipeline says why after the frame, from the props that moved.)
   vtkRadiusMotionBlurPass* blur = f.Passes->Blur;
@@ -967,6 +986,22 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
   }
   vtkDeferredFrameContext* context = internals.Context;
   context->BeginFrame(s, f.GBuffer, f.Viewport, f.Jitter, nullptr, &f.State->StageStates);
+  if (f.FirstFrameSubFrames > 1)
+  {
+    // From the G-buffer to the anti-aliasing, once a subframe: each with
+    // the next jitter, at the same instant (the G-buffer repeats its motion).
+    graph.SetSubFrames(0, f.AntiAliasingPosition, f.FirstFrameSubFrames,
+      [&f, context](int pass)
+      {
+        f.SubFramePass = pass;
+        if (pass > 0)
+        {
+          f.AntiAliasing->GetJitter(f.Jitter);
+          context->SetJitter(f.Jitter);
+          f.GBuffer->RepeatMotion();
+        }
+      });
+  }
   graph.Execute(report, f.Window, this->StageTiming, context);
   f.HaveFront = context->Get(vtkDeferredFrameGraph::VolumeFront()) != nullptr;
   context->BeginFrame(nullptr, nullptr, f.Viewport, f.Jitter, nullptr, nullptr); // held by none
@@ -1026,6 +1061,7 @@ void vtkDeferredPipeline::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MotionBlur: " << this->MotionBlur << "\n";
   os << indent << "AntiAliasing: " << this->AntiAliasing << "\n";
   os << indent << "AutomaticAntiAliasing: " << this->AutomaticAntiAliasing << "\n";
+  os << indent << "FinishFirstFrame: " << this->FinishFirstFrame << "\n";
   os << indent << "MaximumForwardLights: " << this->MaximumForwardLights << "\n";
   os << indent << "StageTiming: " << this->StageTiming << "\n";
   os << indent << "Renderers: " << this->Internals->Renderers.size() << "\n";

@@ -171,6 +171,23 @@ public:
 
   ///@{
   /**
+   * Finish the first frame of the anti-aliasing's history in one Render()
+   * in any window (default off): its jittered subframes
+   * (vtkDeferredTemporalAntiAliasing::SetFirstFrameSubFrames()) are drawn
+   * and averaged before the frame is shown, so that a screenshot after one
+   * Render() is smooth. A multisampled window always has its first frame
+   * finished (as VTK's multisampled frame is); a single-sampled one only
+   * when this is on. The first frame costs about one deferred frame a
+   * subframe; the frames after it one frame each. The report's
+   * anti-aliasing stage says how many subframes a frame drew.
+   */
+  vtkSetMacro(FinishFirstFrame, bool);
+  vtkGetMacro(FinishFirstFrame, bool);
+  vtkBooleanMacro(FinishFirstFrame, bool);
+  ///@}
+
+  ///@{
+  /**
    * Whether temporal anti-aliasing ran in the last frame (of `renderer`, or
    * of the renderer drawn last): asked for, or automatic in a multisampled
    * window.
@@ -303,6 +320,7 @@ protected:
   bool MotionBlur;
   bool AntiAliasing;
   bool AutomaticAntiAliasing;
+  bool FinishFirstFrame;
   int MaximumForwardLights;
   bool StageTiming;
 

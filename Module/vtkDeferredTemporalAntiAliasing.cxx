@@ -5,6 +5,7 @@
 #include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkDeferredPassUtilities.h"
 #include "vtkDeferredStageCost.h"
+#include "vtkGBufferMotion.h"
 #include "vtkGBufferPass.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
@@ -58,12 +59,14 @@ public:
   vtkSmartPointer<vtkTextureObject> Current;   // this frame, jittered
   vtkSmartPointer<vtkTextureObject> Color[2];  // history colours: last resolve, this one
   vtkSmartPointer<vtkTextureObject> Motion[2]; // velocity, view depth, frames of each
-  std::unique_ptr<vtkOpenGLQuadHelper> Resolve;
+  std::unique_ptr<vtkOpenGLQuadHelper> Resolve[3]; // by variant: subframe, still, moving
   std::unique_ptr<vtkOpenGLQuadHelper> Copy;
   int Newest = 0;            // index of the last resolve
   vtkDeferredStageCost Cost; // of the last Resolve()
   bool HaveHistory = false;
   unsigned long long FrameIndex = 0; // of the jitter sequence
+  std::vector<double> SampleJitters;  // a finished first frame's, at the window's samples
+  size_t NextSampleJitter = 0;        // the one the next resolve uses
 };
 
 vtkStandardNewMacro(vtkDeferredTemporalAntiAliasing);
@@ -77,6 +80,7 @@ vtkDeferredTemporalAntiAliasing::vtkDeferredTemporalAntiAliasing()
   , DepthTolerance(0.05)
   , NeighborhoodClamping(true)
   , CameraCutAngle(45.0)
+  , FirstFrameSubFrames(0)
   , StillFrames(0)
   , NumberOfHistoryResets(0)
   , CameraCut(false)
@@ -106,6 +110,13 @@ void vtkDeferredTemporalAntiAliasing::GetJitterOf(int k, double jitter[2])
 //------------------------------------------------------------------------------
 void vtkDeferredTemporalAntiAliasing::GetJitter(double jitter[2]) const
 {
+  const vtkInternals& internals = *this->Internals;
+  if (internals.NextSampleJitter < internals.SampleJitters.size() / 2)
+  {
+    jitter[0] = internals.SampleJitters[2 * internals.NextSampleJitter];
+    jitter[1] = internals.SampleJitters[2 * internals.NextSampleJitter + 1];
+    return;
+  }
   // The sequence's own mean is taken off, so that the jitters average to
   // the pixel's centre (and a sequence of one does not jitter).
   const int length = this->JitterSequenceLength;
@@ -121,6 +132,38 @@ void vtkDeferredTemporalAntiAliasing::GetJitter(double jitter[2]) const
     static_cast<int>(this->Internals->FrameIndex % static_cast<unsigned>(length)), jitter);
   jitter[0] -= mean[0];
   jitter[1] -= mean[1];
+}
+
+//------------------------------------------------------------------------------
+int vtkDeferredTemporalAntiAliasing::BeginFirstFrame(vtkOpenGLRenderWindow* window)
+{
+  vtkInternals& internals = *this->Internals;
+  internals.SampleJitters.clear();
+  internals.NextSampleJitter = 0;
+  if (this->FirstFrameSubFrames > 0 || !window)
+  {
+    return std::max(this->FirstFrameSubFrames, 1);
+  }
+  // The samples of the framebuffer drawn into (a multisampled window's
+  // own): their positions, from the pixel's centre, are the jitters.
+  int samples = 0;
+  window->GetState()->vtkglGetIntegerv(GL_SAMPLES, &samples);
+  if (samples < 2 || samples > 64)
+  {
+    return 4;
+  }
+  for (int k = 0; k < samples; ++k)
+  {
+    float position[2] = { 0.5f, 0.5f };
+    glGetMultisamplefv(GL_SAMPLE_POSITION, static_cast<unsigned int>(k), position);
+    internals.SampleJitters.push_back(position[0] - 0.5);
+    internals.SampleJitters.push_back(position[1] - 0.5);
+  }
+  // And the pixel's centre: the edges a little closer to supersampling
+  // than the window's own frame, for one subframe more.
+  internals.SampleJitters.push_back(0.0);
+  internals.SampleJitters.push_back(0.0);
+  return samples + 1;
 }
 
 //------------------------------------------------------------------------------
@@ -142,16 +185,12 @@ void vtkDeferredTemporalAntiAliasing::ResetHistory()
 }
 
 //------------------------------------------------------------------------------
-bool vtkDeferredTemporalAntiAliasing::IsCameraCut(
-  vtkGBufferPass* gbuffer, const vtkRenderState* s) const
+bool vtkDeferredTemporalAntiAliasing::IsCameraCut(vtkMatrix4x4* view, vtkMatrix4x4* previousView,
+  vtkMatrix4x4* previousProjection, double distance) const
 {
   // A turn of the view direction by more than CameraCutAngle, or the point
   // the camera looks at (at its distance on the view axis) off last
   // frame's screen: the history shows another view.
-  vtkNew<vtkMatrix4x4> view, previousView, previousProjection;
-  gbuffer->GetMotionTracker()->GetViewMatrix(view);
-  gbuffer->GetMotionTracker()->GetPreviousViewMatrix(previousView);
-  gbuffer->GetMotionTracker()->GetPreviousProjectionMatrix(previousProjection);
   // Row 2 of a view matrix is the world direction of view +z.
   const glm::dvec3 axis(view->GetElement(2, 0), view->GetElement(2, 1), view->GetElement(2, 2));
   const glm::dvec3 previousAxis(
@@ -162,7 +201,6 @@ bool vtkDeferredTemporalAntiAliasing::IsCameraCut(
   {
     return true;
   }
-  const double distance = s->GetRenderer()->GetActiveCamera()->GetDistance();
   const glm::dvec4 world = glm::inverse(FromVTK(view)) * glm::dvec4(0.0, 0.0, -distance, 1.0);
   const glm::dvec4 clip = FromVTK(previousProjection) * FromVTK(previousView) * world;
   if (!(clip.w > 0.0) || !std::isfinite(clip.x) || !std::isfinite(clip.y))
@@ -173,8 +211,44 @@ bool vtkDeferredTemporalAntiAliasing::IsCameraCut(
 }
 
 //------------------------------------------------------------------------------
+bool vtkDeferredTemporalAntiAliasing::WillRestartHistory(
+  const vtkRenderState* s, vtkGBufferPass* gbuffer)
+{
+  vtkInternals& internals = *this->Internals;
+  int viewport[4];
+  vtkDeferredPassUtilities::GetRenderViewport(s, viewport);
+  if (!internals.HaveHistory || !gbuffer || !internals.Current ||
+    static_cast<int>(internals.Current->GetWidth()) != viewport[2] ||
+    static_cast<int>(internals.Current->GetHeight()) != viewport[3])
+  {
+    return true;
+  }
+  // This frame's camera against the frame the tracker holds (the last one).
+  vtkNew<vtkMatrix4x4> view, projection, lastView, lastProjection;
+  vtkGBufferMotion::CameraMatrices(s->GetRenderer(), view, projection);
+  gbuffer->GetMotionTracker()->GetViewMatrix(lastView);
+  gbuffer->GetMotionTracker()->GetProjectionMatrix(lastProjection);
+  return this->IsCameraCut(
+    view, lastView, lastProjection, s->GetRenderer()->GetActiveCamera()->GetDistance());
+}
+
+//------------------------------------------------------------------------------
 bool vtkDeferredTemporalAntiAliasing::Resolve(
   const vtkRenderState* s, vtkGBufferPass* gbuffer, bool moving)
+{
+  return this->ResolveFrame(s, gbuffer, moving, false);
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredTemporalAntiAliasing::AccumulateSubFrame(
+  const vtkRenderState* s, vtkGBufferPass* gbuffer)
+{
+  return this->ResolveFrame(s, gbuffer, false, this->Internals->HaveHistory);
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredTemporalAntiAliasing::ResolveFrame(
+  const vtkRenderState* s, vtkGBufferPass* gbuffer, bool moving, bool accumulate)
 {
   vtkInternals& internals = *this->Internals;
   internals.Cost.Clear();
@@ -215,8 +289,17 @@ bool vtkDeferredTemporalAntiAliasing::Resolve(
     // Full floats: view depths in any unit (half floats end at 65504).
     ReserveTarget(internals.Motion[k], renWin, w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT);
   }
-  this->CameraCut = internals.HaveHistory && this->IsCameraCut(gbuffer, s);
-  if (resized || this->CameraCut)
+  if (!accumulate)
+  {
+    vtkNew<vtkMatrix4x4> view, previousView, previousProjection;
+    gbuffer->GetMotionTracker()->GetViewMatrix(view);
+    gbuffer->GetMotionTracker()->GetPreviousViewMatrix(previousView);
+    gbuffer->GetMotionTracker()->GetPreviousProjectionMatrix(previousProjection);
+    this->CameraCut = internals.HaveHistory &&
+      this->IsCameraCut(view, previousView, previousProjection,
+        s->GetRenderer()->GetActiveCamera()->GetDistance());
+  }
+  if (resized || (!accumulate && this->CameraCut))
   {
     this->ResetHistory(); // the history holds other pixels, or another view
   }
@@ -226,11 +309,20 @@ bool vtkDeferredTemporalAntiAliasing::Resolve(
     internals.Framebuffer->SetContext(renWin);
   }
   // Both are built here; each is made current again just before its draw
-  // (uniforms go to the program bound).
+  // (uniforms go to the program bound). The resolve's variant: what this
+  // frame needs, and no more (TAA_VARIANT in its shader).
+  const int variant = accumulate ? 0 : (velocity ? 2 : 1);
+  std::unique_ptr<vtkOpenGLQuadHelper>& resolveQuad = internals.Resolve[variant];
+  std::string resolveSource;
+  if (!resolveQuad)
+  {
+    resolveSource = vtkTemporalAntiAliasingFS;
+    vtkShaderProgram::Substitute(
+      resolveSource, "//VTK::Variant::Dec", "#define TAA_VARIANT " + std::to_string(variant));
+  }
   if (!vtkDeferredPassUtilities::ReadyQuad(
         internals.Copy, renWin, internals.Copy ? "" : vtkMotionBlurSubFramesFS) ||
-    !vtkDeferredPassUtilities::ReadyQuad(
-      internals.Resolve, renWin, internals.Resolve ? "" : vtkTemporalAntiAliasingFS))
+    !vtkDeferredPassUtilities::ReadyQuad(resolveQuad, renWin, resolveSource))
   {
     vtkErrorMacro("Could not build the anti-aliasing shaders.");
     return false;
@@ -257,7 +349,7 @@ bool vtkDeferredTemporalAntiAliasing::Resolve(
     fbo->AddColorAttachment(1, internals.Motion[next]);
     fbo->ActivateDrawBuffers(2);
     ostate->vtkglViewport(0, 0, w, h);
-    vtkShaderProgram* resolve = vtkDeferredPassUtilities::ReadyQuad(internals.Resolve, renWin, "");
+    vtkShaderProgram* resolve = vtkDeferredPassUtilities::ReadyQuad(resolveQuad, renWin, "");
     internals.Current->Activate();
     internals.Color[last]->Activate();
     internals.Motion[last]->Activate();
@@ -278,16 +370,16 @@ bool vtkDeferredTemporalAntiAliasing::Resolve(
     const float size[2] = { static_cast<float>(w), static_cast<float>(h) };
     resolve->SetUniform2f("size", size);
     resolve->SetUniformi("haveHistory", internals.HaveHistory ? 1 : 0);
-    resolve->SetUniformi("haveVelocity", velocity ? 1 : 0);
     resolve->SetUniformf("maximumFrames", static_cast<float>(this->MaximumHistoryFrames));
     resolve->SetUniformf(
       "maximumMovingFrames", static_cast<float>(this->MaximumMovingHistoryFrames));
     resolve->SetUniformf("velocityTolerance", static_cast<float>(this->VelocityTolerance));
     resolve->SetUniformf("depthTolerance", static_cast<float>(this->DepthTolerance));
     resolve->SetUniformi("clampHistory", this->NeighborhoodClamping ? 1 : 0);
-    internals.Resolve->Render();
+    resolveQuad->Render();
     internals.Cost.AddPass(pixels,
-      { internals.Current, internals.Color[last], internals.Motion[last], depth, velocity },
+      { internals.Current, internals.Color[last], internals.Motion[last], depth,
+        accumulate ? nullptr : velocity },
       { internals.Color[next], internals.Motion[next] });
     if (velocity)
     {
@@ -312,8 +404,19 @@ bool vtkDeferredTemporalAntiAliasing::Resolve(
   }
   internals.Newest = next;
   internals.HaveHistory = true;
-  this->StillFrames = moving ? 0 : this->StillFrames + 1;
-  ++internals.FrameIndex;
+  if (!accumulate)
+  {
+    this->StillFrames = moving ? 0 : this->StillFrames + 1; // (subframes are not frames)
+  }
+  const bool sampleJitter = internals.NextSampleJitter < internals.SampleJitters.size() / 2;
+  if (sampleJitter)
+  {
+    ++internals.NextSampleJitter;
+  }
+  if (!sampleJitter)
+  {
+    ++internals.FrameIndex; // (the jitter sequence starts after the samples)
+  }
   vtkOpenGLCheckErrorMacro("failed after vtkDeferredTemporalAntiAliasing::Resolve");
   return true;
 }
@@ -350,7 +453,8 @@ void vtkDeferredTemporalAntiAliasing::ReleaseGraphicsResources(vtkWindow* w)
     internals.Framebuffer->ReleaseGraphicsResources(w);
     internals.Framebuffer = nullptr;
   }
-  for (auto* quad : { &internals.Resolve, &internals.Copy })
+  for (auto* quad : { &internals.Resolve[0], &internals.Resolve[1], &internals.Resolve[2],
+         &internals.Copy })
   {
     if (*quad)
     {
@@ -372,6 +476,7 @@ void vtkDeferredTemporalAntiAliasing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DepthTolerance: " << this->DepthTolerance << "\n";
   os << indent << "NeighborhoodClamping: " << this->NeighborhoodClamping << "\n";
   os << indent << "CameraCutAngle: " << this->CameraCutAngle << "\n";
+  os << indent << "FirstFrameSubFrames: " << this->FirstFrameSubFrames << "\n";
   os << indent << "StillFrames: " << this->StillFrames << "\n";
   os << indent << "Converged: " << this->GetConverged() << "\n";
   os << indent << "CameraCut: " << this->CameraCut << "\n";
@@ -420,4 +525,5 @@ void vtkDeferredTemporalAntiAliasing::CopySettings(vtkDeferredTemporalAntiAliasi
   this->SetDepthTolerance(other->DepthTolerance);
   this->SetNeighborhoodClamping(other->NeighborhoodClamping);
   this->SetCameraCutAngle(other->CameraCutAngle);
+  this->SetFirstFrameSubFrames(other->FirstFrameSubFrames);
 }

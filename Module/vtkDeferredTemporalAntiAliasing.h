@@ -49,6 +49,8 @@
 #include <memory> // for std::unique_ptr
 
 class vtkGBufferPass;
+class vtkMatrix4x4;
+class vtkOpenGLRenderWindow;
 class vtkRenderState;
 class vtkTextureObject;
 class vtkWindow;
@@ -122,6 +124,36 @@ public:
   vtkGetMacro(CameraCutAngle, double);
   ///@}
 
+  ///@{
+  /**
+   * Jittered subframes the first frame of a history draws in one Render()
+   * when vtkDeferredPipeline finishes it (in a multisampled window, or when
+   * asked: vtkDeferredPipeline::SetFinishFirstFrame()), so that a picture
+   * read back after one Render() is already smooth. Default 0, automatic:
+   * in a multisampled window one at each of its sample positions (the
+   * edges are covered as the window's own samples cover them) and one at
+   * the pixel's centre, else 4 of the jitter sequence. N > 0: N of the
+   * jitter sequence. The jitter sequence starts after them.
+   */
+  vtkSetClampMacro(FirstFrameSubFrames, int, 0, 64);
+  vtkGetMacro(FirstFrameSubFrames, int);
+  ///@}
+
+  /**
+   * Start a finished first frame in the framebuffer bound now: returns the
+   * subframes to draw (see SetFirstFrameSubFrames()), and the next jitters
+   * (GetJitter()) are theirs: the framebuffer's sample positions and the
+   * pixel's centre, when automatic in a multisampled one.
+   */
+  int BeginFirstFrame(vtkOpenGLRenderWindow* window);
+
+  /**
+   * Whether the next Resolve() of renderer `s` starts a new history: none
+   * yet, a new viewport size, or a camera cut since the frame `gbuffer`
+   * tracked last. Draws nothing.
+   */
+  bool WillRestartHistory(const vtkRenderState* s, vtkGBufferPass* gbuffer);
+
   /**
    * The jitter of the next frame, in pixels: the sequence's point minus the
    * sequence's mean (the jitters average to the pixel's centre).
@@ -145,6 +177,14 @@ public:
   bool Resolve(const vtkRenderState* s, vtkGBufferPass* gbuffer, bool moving);
 
   /**
+   * As Resolve(), for another jittered subframe of the frame resolved last
+   * (the same instant and camera: vtkGBufferPass::RepeatMotion()): it is
+   * averaged into the history, with no reprojection and no clamp, and the
+   * result written back. Without a history it is Resolve() of a still frame.
+   */
+  bool AccumulateSubFrame(const vtkRenderState* s, vtkGBufferPass* gbuffer);
+
+  /**
    * The frame the last successful Resolve() wrote back (the viewport's
    * size, RGBA16F): a stage that reads the frame's colour right after it
    * (the motion blur) takes it instead of copying the framebuffer.
@@ -159,7 +199,8 @@ public:
 
   /**
    * Frames resolved since the history last restarted without anything
-   * moving (0 after a reset or a moving frame).
+   * moving (0 after a reset or a moving frame). A finished first frame
+   * counts once, with all its subframes.
    */
   vtkGetMacro(StillFrames, int);
 
@@ -215,6 +256,7 @@ protected:
   double DepthTolerance;
   bool NeighborhoodClamping;
   double CameraCutAngle;
+  int FirstFrameSubFrames;
   int StillFrames;
   int NumberOfHistoryResets;
   bool CameraCut;
@@ -223,7 +265,10 @@ private:
   vtkDeferredTemporalAntiAliasing(const vtkDeferredTemporalAntiAliasing&) = delete;
   void operator=(const vtkDeferredTemporalAntiAliasing&) = delete;
 
-  bool IsCameraCut(vtkGBufferPass* gbuffer, vtkRenderState const* s) const;
+  bool IsCameraCut(vtkMatrix4x4* view, vtkMatrix4x4* previousView,
+    vtkMatrix4x4* previousProjection, double distance) const;
+  bool ResolveFrame(
+    const vtkRenderState* s, vtkGBufferPass* gbuffer, bool moving, bool accumulate);
 
   class vtkInternals;
   std::unique_ptr<vtkInternals> Internals;

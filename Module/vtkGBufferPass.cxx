@@ -184,6 +184,11 @@ void vtkGBufferPass::ResetMotion()
   this->Internals->Motion.Reset();
 }
 
+void vtkGBufferPass::RepeatMotion()
+{
+  this->Internals->Motion.RepeatLastMotion();
+}
+
 void vtkGBufferPass::TrackFrame(const vtkRenderState* s)
 {
   this->Internals->Motion.TrackFrame(s);

@@ -352,7 +352,10 @@ public:
    * KEEP_VELOCITY while velocity stays allocated (over a few still frames).
    * ResetMotion() makes the next frame a first one; TrackFrame() counts a
    * frame not drawn into the G-buffer (its matrices for the next one);
-   * MarkStaticFrame() a still frame not drawn.
+   * MarkStaticFrame() a still frame not drawn. RepeatMotion() makes the
+   * next Render() another subframe of the frame drawn last (the same
+   * instant, another jitter): the tracker does not advance, and velocity is
+   * the last frame's again.
    */
   enum MotionFlags
   {
@@ -363,6 +366,7 @@ public:
   int DecideMotion(const vtkRenderState* s, bool holdLastBlur);
   bool KeepVelocity(bool moving);
   void ResetMotion();
+  void RepeatMotion();
   void TrackFrame(const vtkRenderState* s);
   void MarkStaticFrame();
   ///@}

@@ -151,7 +151,8 @@ Stage vtkDeferredEffectStages::Registered(vtkDeferredStage* registered,
 //------------------------------------------------------------------------------
 Stage vtkDeferredEffectStages::AntiAliasing(vtkDeferredTemporalAntiAliasing* antiAliasing,
   const vtkDeferredStageFrame& frame, const std::string& leftOut, int channels,
-  std::function<bool()> moving, std::function<void()> skip, const std::string& note)
+  std::function<bool()> moving, std::function<void()> skip, const std::string& note,
+  std::function<bool()> subFrame)
 {
   Stage stage;
   stage.Name = "Anti-aliasing";
@@ -159,10 +160,12 @@ Stage vtkDeferredEffectStages::AntiAliasing(vtkDeferredTemporalAntiAliasing* ant
   stage.LeftOut = leftOut;
   stage.Offers = { Graph::FrameColor().Name }; // the resolved frame, for the blur
   stage.LateLeftOut = NeedsGBuffer(frame);
-  stage.Execute = [antiAliasing, frame, moving]()
+  stage.Execute = [antiAliasing, frame, moving, subFrame]()
   {
     Bind(frame);
-    const bool resolved = antiAliasing->Resolve(frame.State, frame.GBuffer, moving());
+    const bool resolved = subFrame && subFrame()
+      ? antiAliasing->AccumulateSubFrame(frame.State, frame.GBuffer)
+      : antiAliasing->Resolve(frame.State, frame.GBuffer, moving());
     frame.Context->Set(Graph::FrameColor(), resolved ? antiAliasing->GetResolvedColor() : nullptr);
     return std::string(resolved ? "" : "the history could not be resolved");
   };

@@ -70,11 +70,14 @@ VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage Registered(vtkDeferr
   const vtkDeferredStageFrame& frame, const std::string& disabled, vtkWindow* window);
 
 /// Temporal anti-aliasing of the frame; `moving()` says whether velocity
-/// reprojects the history this frame; `note`, if any, is the report's.
+/// reprojects the history this frame, `subFrame()` (if given) whether this
+/// pass is another subframe of the same frame (averaged in); `note`, if
+/// any, is the report's.
 VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage AntiAliasing(
   vtkDeferredTemporalAntiAliasing* antiAliasing, const vtkDeferredStageFrame& frame,
   const std::string& leftOut, int channels, std::function<bool()> moving,
-  std::function<void()> skip, const std::string& note = std::string());
+  std::function<void()> skip, const std::string& note = std::string(),
+  std::function<bool()> subFrame = std::function<bool()>());
 
 /// Motion blur of the frame (volumes moved by their front's velocity);
 /// `blurred` is set to whether it changed the frame. When it did not, the

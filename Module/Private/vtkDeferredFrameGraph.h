@@ -110,6 +110,15 @@ public:
   /// After Execute(): the report's index of the stage at `position`.
   int GetReportIndex(int position) const;
 
+  /// Run the stages from `first` to `last` (positions) `count` times in
+  /// one Execute(): subframes of one frame (the first frame's jittered
+  /// samples). `begin(k)` is called before pass k (from 0); each stage is
+  /// one entry of the report, its time the sum of its passes, its cost that
+  /// of one pass. A count below 2 runs every stage once (the default, and
+  /// after Clear()).
+  void SetSubFrames(int first, int last, int count, std::function<void(int)> begin);
+  /// Subframes of the last Execute() (1 without).
+  int GetExecutedSubFrames() const { return this->ExecutedSubFrames; }
   /// Cull the stages whose products no running stage after them reads, and
   /// return the channels the running stages read.
   int Compile();
@@ -130,7 +139,16 @@ public:
   void ReleaseGraphicsResources();
 
 private:
+  // Run the stage at `position`, pass `pass` of its subframes (its report
+  // entry is made on pass 0).
+  void RunStage(size_t position, int pass, vtkDeferredFrameReport* report, bool timing,
+    vtkDeferredFrameContext* context);
   std::vector<Stage> Stages;
+  int SubFrameFirst = 0;
+  int SubFrameLast = -1;
+  int SubFrameCount = 1;
+  std::function<void(int)> SubFrameBegin;
+  int ExecutedSubFrames = 1;
   std::vector<int> ReportIndices; // by position, of the last Execute()
 
   struct Timer;

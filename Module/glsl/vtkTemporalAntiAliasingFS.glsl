@@ -8,8 +8,14 @@
 // clamped to the colours around the pixel, and blended with this frame by
 // 1 / (frames accumulated). Writes the new history (colour) and
 // what the next frame compares with (velocity, view depth, frames).
+// Three variants, chosen at build time (TAA_VARIANT, defined below by the
+// pass): a software rasterizer runs both sides of a branch, so what a
+// frame does not need is not in its shader. 0: another subframe of the
+// same instant (a plain average); 1: a still frame (the history at this
+// pixel); 2: a moving frame (reprojected by velocity, Catmull-Rom filtered).
 
 //VTK::Output::Dec
+//VTK::Variant::Dec
 
 in vec2 texCoord;
 
@@ -20,13 +26,13 @@ uniform sampler2D velocityTexture;
 uniform sampler2D depthTexture;
 uniform vec2 size;
 uniform int haveHistory;
-uniform int haveVelocity;
 uniform float maximumFrames;       // frames a still pixel accumulates
 uniform float maximumMovingFrames; // and a moving one (its history is resampled)
 uniform float velocityTolerance;   // pixels, plus 10 % of the speed
 uniform float depthTolerance;      // relative
 uniform int clampHistory;
 
+#if TAA_VARIANT == 2
 // The history at `position` (pixels), Catmull-Rom filtered: sharper than
 // bilinear, which blurs a moving picture a little more at every frame. The
 // 4x4 texel weights are folded into 3x3 bilinear fetches (the middle two
@@ -58,13 +64,22 @@ bool finite2(vec2 v)
   // NaN fails every comparison; infinity fails the bound.
   return abs(v.x) < 1e30 && abs(v.y) < 1e30;
 }
+#endif
 
 void main()
 {
   vec2 fragment = texCoord * size; // this pixel's centre, in pixels
   ivec2 pixel = ivec2(fragment);
-  ivec2 last = ivec2(size) - 1;
   vec4 current = texelFetch(currentColor, pixel, 0);
+#if TAA_VARIANT == 0
+  // Nothing moved and nothing is stale: the history is the average of
+  // this instant's subframes so far.
+  vec4 lastMotion = texelFetch(historyMotion, pixel, 0);
+  float n = haveHistory != 0 ? min(lastMotion.w + 1.0, maximumFrames) : 1.0;
+  gl_FragData[0] = mix(texelFetch(historyColor, pixel, 0), current, 1.0 / n);
+  gl_FragData[1] = vec4(0.0, 0.0, texelFetch(depthTexture, pixel, 0).r, n);
+#else
+  ivec2 last = ivec2(size) - 1;
   // The 3x3 neighbourhood: its colour range (for clamping), its view depth
   // range (the jitter moves edges across this pixel: either side's depth
   // belongs here), and the velocity of its nearest surface (edges
@@ -102,31 +117,43 @@ void main()
       }
     }
   }
-  vec2 own = haveVelocity != 0 ? texelFetch(velocityTexture, pixel, 0).xy : vec2(0.0);
-  vec2 velocity = haveVelocity != 0 ? texelFetch(velocityTexture, nearestPixel, 0).xy : vec2(0.0);
+#if TAA_VARIANT == 2
+  vec2 own = texelFetch(velocityTexture, pixel, 0).xy;
+  vec2 velocity = texelFetch(velocityTexture, nearestPixel, 0).xy;
   bool usable = finite2(velocity) && finite2(own);
   velocity = usable ? velocity : vec2(0.0);
   own = usable ? own : vec2(0.0);
   vec2 previous = fragment - velocity; // this surface's pixel last frame
+  bool inside = usable && all(greaterThanEqual(previous, vec2(0.0))) && all(lessThan(previous, size));
+#else
+  vec2 velocity = vec2(0.0);
+  vec2 previous = fragment;
+  bool inside = true;
+#endif
   float frames = 0.0;
   vec4 history = current;
-  if (haveHistory != 0 && usable && all(greaterThanEqual(previous, vec2(0.0))) &&
-    all(lessThan(previous, size)))
+  if (haveHistory != 0 && inside)
   {
     vec4 motion = texelFetch(historyMotion, ivec2(previous), 0);
+#if TAA_VARIANT == 2
     float tolerance = velocityTolerance + 0.1 * length(velocity);
+    bool sameMotion =
+      length(motion.xy - velocity) <= tolerance || length(motion.xy - own) <= tolerance;
+#else
     // (A still frame has no velocity to compare: the first one after motion
     // keeps what the depth test lets through.)
-    bool sameMotion = haveVelocity == 0 || length(motion.xy - velocity) <= tolerance ||
-      length(motion.xy - own) <= tolerance;
+    bool sameMotion = true;
+#endif
     // (Background, 0, only where the neighbourhood has some.)
     bool sameDepth = motion.z >= (1.0 - depthTolerance) * lowest &&
       motion.z <= (1.0 + depthTolerance) * highest;
     if (sameMotion && sameDepth)
     {
-      // (A still pixel reads its own texel: no filtering to pay for.)
-      history = dot(velocity, velocity) > 0.0 ? catmullRom(historyColor, previous)
-                                              : texelFetch(historyColor, pixel, 0);
+#if TAA_VARIANT == 2
+      history = catmullRom(historyColor, previous);
+#else
+      history = texelFetch(historyColor, pixel, 0); // no filtering to pay for
+#endif
       frames = motion.w;
     }
   }
@@ -143,4 +170,5 @@ void main()
   frames = min(frames + 1.0, moving ? maximumMovingFrames : maximumFrames);
   gl_FragData[0] = mix(history, current, 1.0 / frames);
   gl_FragData[1] = vec4(velocity, depth, frames);
+#endif
 }

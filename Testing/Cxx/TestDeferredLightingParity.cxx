@@ -10,15 +10,21 @@
 // deferred path (SetMaximumForwardLights(0): deferred with every light).
 //
 // In VTK's default window (ctest's -DefaultWindow run) VTK's frame is
-// multisampled, which the G-buffer is not: the pipeline, lit deferred, then
-// smooths the edges over still frames (automatic anti-aliasing). The goal
-// after 16 of them is a whole-frame mean within 0.5/255 of VTK's frame; it
-// is met on the gears (TestMultisampledWindow) and missed here, 0.8-1.2/255
-// (2026-12): the jitter averages the textured floor and the lines over the
-// pixel, VTK's 4 samples do not (the pipeline's frame is the closer to 64x
-// supersampling, TestTemporalAntiAliasing-DefaultWindow). This run guards
-// what it reaches, a mean of at most 1.5/255 (edges included, so no
-// maximum), and prints the figures.
+// multisampled, which the G-buffer is not: the pipeline, lit deferred,
+// finishes its first frame with one jittered subframe at each of the
+// window's sample positions and one at the pixel's centre (automatic
+// anti-aliasing). The goal for one Render() is a whole-frame mean within
+// 0.5/255 of VTK's frame (edges included, so no maximum); it is met on the
+// gears (TestMultisampledWindow) and missed on this scene, 0.70-1.02/255
+// (2026-12; 0.60-0.94/255 without the centre's subframe): VTK's samples share one texture fetch and one shading per
+// pixel, where each subframe samples the checkered floor's texture anew
+// (its squares' edges are smooth, VTK's are not), and multisampling draws
+// lines as rectangles, where single-sampled subframes draw them with the
+// diamond rule. This run guards what it reaches, 1.1/255 on the first frame.
+// The still frames after it go on with the jitter sequence, which
+// averages the whole pixel (closer to 64x supersampling:
+// TestTemporalAntiAliasing-DefaultWindow): after 16 frames the mean is
+// guarded at 1.5/255 (0.81-1.21/255 measured).
 #include "vtkDeferredLightingTestUtilities.h"
 
 #include "vtkDeferredFrameReport.h"
@@ -58,23 +64,31 @@ int TestDeferredLightingParity(int, char*[])
       vtkNew<vtkDeferredPipeline> pipeline;
       pipeline->SetMaximumForwardLights(0); // lit deferred
       renderer->SetPass(pipeline);
-      for (int frame = 0; frame < 16; ++frame)
+      auto meanFromForward = [&]()
+      {
+        const std::vector<unsigned char> deferred = vtkDeferredLightingTest::Capture(window);
+        double sum = 0.0;
+        for (size_t k = 0; k < forward.size(); ++k)
+        {
+          sum += std::abs(int(forward[k]) - int(deferred[k]));
+        }
+        return sum / forward.size();
+      };
+      window->Render();
+      const double first = meanFromForward();
+      for (int frame = 1; frame < 16; ++frame)
       {
         window->Render();
       }
-      const std::vector<unsigned char> deferred = vtkDeferredLightingTest::Capture(window);
-      double sum = 0.0;
-      for (size_t k = 0; k < forward.size(); ++k)
-      {
-        sum += std::abs(int(forward[k]) - int(deferred[k]));
-      }
-      const double mean = sum / forward.size();
-      std::printf("%-28s default window (%d samples), after 16 frames: frame mean %.3f/255\n",
-        label, window->GetMultiSamples(), mean);
+      const double mean = meanFromForward();
+      std::printf("%-28s default window (%d samples), frame mean: first frame %.3f/255, after "
+                  "16 frames %.3f/255\n",
+        label, window->GetMultiSamples(), first, mean);
       check(pipeline->GetAntiAliasingApplied(), (std::string(label) + ": anti-aliased").c_str());
-      check(mean <= 1.5,
-        (std::string(label) + ": frame mean <= 1.5/255 (the goal, 0.5/255, is missed here)")
+      check(first <= 1.1,
+        (std::string(label) + ": first frame mean <= 1.1/255 (the goal, 0.5/255, is missed here)")
           .c_str());
+      check(mean <= 1.5, (std::string(label) + ": after 16 frames, mean <= 1.5/255").c_str());
       check(pipeline->GetGBufferPass()->GetNumberOfGBufferDraws() >= 5,
         (std::string(label) + ": props drawn into the G-buffer").c_str());
       renderer->SetPass(nullptr);

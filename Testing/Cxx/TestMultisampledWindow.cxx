@@ -200,6 +200,8 @@ void Edges(vtkGBufferTest::Checker& check)
     "anti-aliasing runs by itself in a multisampled window");
   check(std::string(report->GetStageNote(aa)).find("automatic") == 0,
     "the report says it is automatic");
+  check(std::string(report->GetStageNote(aa)).find("first frame finished") != std::string::npos,
+    "the report says the first frame was finished");
   for (int frame = 1; frame < 16; ++frame)
   {
     window->Render();
@@ -211,13 +213,18 @@ void Edges(vtkGBufferTest::Checker& check)
   const double firstEdge = EdgeRMSE(first, truth, aliased);
   const double convergedEdge = EdgeRMSE(converged, truth, aliased);
   std::printf("edge error against 64x supersampling over %d edge pixels (RMSE): VTK's %d-sample "
-              "frame %.4f, one sample %.4f, the pipeline's first frame %.4f, after 16 still "
-              "frames %.4f\n",
+              "frame %.5f, one sample %.5f, the pipeline's first frame %.5f, after 16 still "
+              "frames %.5f\n",
     edges, window->GetMultiSamples(), vtkEdge, EdgeRMSE(aliased, truth, aliased), firstEdge,
     convergedEdge);
   std::printf("whole frame (RMSE): VTK's %.4f, the pipeline's after 16 frames %.4f\n",
     vtkReferenceMotionBlur::RMSE(vtkFrame, truth), vtkReferenceMotionBlur::RMSE(converged, truth));
   check(edges > 500, "the gears have edges");
+  check(firstEdge <= vtkEdge,
+    "one Render(): the edges are as close to supersampling as VTK's multisampled frame");
+  const double firstMean = MeanDifference255(first, vtkFrame);
+  std::printf("one Render() against VTK's multisampled frame: mean %.3f/255\n", firstMean);
+  check(firstMean <= 0.5, "one Render() is within a mean of 0.5/255 of VTK's multisampled frame");
   check(convergedEdge <= vtkEdge,
     "after 16 still frames the edges are as close to supersampling as VTK's multisampled frame");
   const double mean = MeanDifference255(converged, vtkFrame);
