@@ -4,6 +4,7 @@
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkDeferredAppearance.h"
 #include "vtkDeferredCompatibility.h" // GL loader
 #include "vtkDeferredEffectStages.h"
 #include "vtkDeferredFrameContext.h"
@@ -18,6 +19,7 @@
 #include "vtkDeferredStage.h"
 #include "vtkDeferredSelectionRender.h"
 #include "vtkDeferredStageList.h"
+#include "vtkGBufferMotion.h"
 #include "vtkGBufferPass.h"
 #include "vtkGBufferVolumeFront.h"
 #include "vtkLight.h"
@@ -120,6 +122,8 @@ struct RendererState
   vtkDeferredFrameContext::StateStore StageStates;
   // Its picks and selections, which are no frames.
   vtkDeferredSelectionRender Selection;
+  // How the props the G-buffer holds looked at the last frame.
+  vtkDeferredAppearance Appearance;
 
   void Observe(vtkRenderer* ren)
   {
@@ -224,6 +228,8 @@ public:
     bool AutomaticAntiAliasing = false;
     bool AntiAliasingOn = false;
     bool AutomaticYields = false;
+    bool LooksChanged = false;     // colours or data changed, nothing moved: the history restarts
+    double FreshSpeed = 1e30;      // pixels faster than this skip the history (the blur smears them)
     bool AntiAliasingRuns = false;
     bool Tracking = false;
     bool Motion = false;       // velocity is written: what moved, or the blur's held motion
@@ -670,12 +676,41 @@ void vtkDeferredPipeline::vtkInternals::Decide(Frame& f)
     f.Moved = (decision & vtkGBufferPass::MOVED) != 0;
     f.KeepVelocity = (decision & vtkGBufferPass::KEEP_VELOCITY) != 0;
   }
-  // Automatic anti-aliasing yields to the motion blur on the frames it
-  // blurs: the blur integrates the motion, and the history of a fast-moving
-  // frame only adds its ghosts (TestMotionBlurReference in a default window:
-  // farther from the accumulated subframes than the sharp frame, with both).
-  f.AutomaticYields = f.AutomaticAntiAliasing && p->MotionBlur && f.Motion;
-  f.AntiAliasingOn = f.AntiAliasingOn && !f.AutomaticYields;
+  // Automatic anti-aliasing and the motion blur: while the camera moves,
+  // every pixel moves and the anti-aliasing yields (the history of a moving
+  // frame only adds its ghosts: TestMotionBlurReference in a default window
+  // is farther from the accumulated subframes with it); while only props
+  // move, the pixels faster than a pixel a frame are left to the blur and
+  // the still props keep their smoothing.
+  if (f.AutomaticAntiAliasing && p->MotionBlur && f.Motion)
+  {
+    vtkNew<vtkMatrix4x4> view, projection;
+    vtkGBufferMotion::CameraMatrices(f.Ren, view, projection);
+    if (f.GBuffer->GetMotionTracker()->PredictMotion(view, projection, nullptr, 0))
+    {
+      f.AutomaticYields = true;
+      f.AntiAliasingOn = false;
+    }
+    else
+    {
+      f.FreshSpeed = 1.0;
+    }
+  }
+  // A change of colours or data that moves nothing is no motion: the
+  // history restarts (the old colours would linger), and the frame is
+  // finished again below.
+  if (f.AntiAliasingOn)
+  {
+    f.LooksChanged = f.State->Appearance.Changed(f.S) && !f.Moved;
+    if (f.LooksChanged)
+    {
+      f.AntiAliasing->ResetHistory();
+    }
+  }
+  else
+  {
+    f.State->Appearance.Clear();
+  }
   f.BlurRuns = p->MotionBlur && f.Motion;
   // Anti-aliasing: after the opaque frame, before the blur smears it and
   // before what has no jitter (translucent props, volumes, overlays).
@@ -798,7 +833,7 @@ void vtkDeferredPipeline::vtkInternals::AddFrameStages(Frame& f)
   std::string leftOut;
   if (f.AutomaticYields)
   {
-    leftOut = "automatic anti-aliasing yields to the motion blur on moving frames";
+    leftOut = "automatic anti-aliasing yields to the motion blur while the camera moves";
   }
   else if (!f.AntiAliasingOn)
   {
@@ -816,6 +851,16 @@ void vtkDeferredPipeline::vtkInternals::AddFrameStages(Frame& f)
   std::string note = f.AutomaticAntiAliasing ? "automatic: the window asks for " +
       std::to_string(f.Samples) + " samples, which a deferred frame does not have"
                                              : "";
+  if (f.LooksChanged)
+  {
+    note += (note.empty() ? "" : "; ") + std::string("colours or data changed, nothing moved: ") +
+      "the history restarts";
+  }
+  if (f.FreshSpeed < 1e30)
+  {
+    note += (note.empty() ? "" : "; ") + std::string("pixels faster than ") +
+      std::to_string(static_cast<int>(f.FreshSpeed)) + " pixel a frame are left to the motion blur";
+  }
   if (f.FirstFrameSubFrames > 1)
   {
     note += (note.empty() ? "" : "; ") + std::string("first frame finished: ") +
@@ -825,7 +870,7 @@ void vtkDeferredPipeline::vtkInternals::AddFrameStages(Frame& f)
     antiAliasing, f.Shared, leftOut,
     Bit(vtkGBufferPass::DEPTH) | (moved ? Bit(vtkGBufferPass::VELOCITY) : 0),
     [moved]() { return moved; }, [&f, antiAliasing]() { Release(f, antiAliasing); }, note,
-    [&f]() { return f.SubFramePass > 0; }));
+    [&f]() { return f.SubFramePass > 0; }, f.FreshSpeed));
   addStagesAt(vtkDeferredStage::AFTER_ANTI_ALIASING);
   // (Not blurred: the pipeline says why after the frame, from the props that moved.)
   vtkRadiusMotionBlurPass* blur = f.Passes->Blur;
@@ -1003,6 +1048,10 @@ void vtkDeferredPipeline::Render(const vtkRenderState* s)
       });
   }
   graph.Execute(report, f.Window, this->StageTiming, context);
+  if (f.AntiAliasingOn)
+  {
+    f.State->Appearance.Record(s);
+  }
   f.HaveFront = context->Get(vtkDeferredFrameGraph::VolumeFront()) != nullptr;
   context->BeginFrame(nullptr, nullptr, f.Viewport, f.Jitter, nullptr, nullptr); // held by none
   f.State->LastFrameBlurred = f.Blurred;

@@ -236,19 +236,28 @@ bool vtkDeferredTemporalAntiAliasing::WillRestartHistory(
 bool vtkDeferredTemporalAntiAliasing::Resolve(
   const vtkRenderState* s, vtkGBufferPass* gbuffer, bool moving)
 {
-  return this->ResolveFrame(s, gbuffer, moving, false);
+  return this->ResolveFrame(s, gbuffer, moving, false, VTK_FLOAT_MAX);
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredTemporalAntiAliasing::Resolve(
+  const vtkRenderState* s, vtkGBufferPass* gbuffer, bool moving, double freshSpeed)
+{
+  return this->ResolveFrame(s, gbuffer, moving, false,
+    std::isfinite(freshSpeed) ? std::min(std::max(freshSpeed, 0.0), double(VTK_FLOAT_MAX))
+                              : VTK_FLOAT_MAX);
 }
 
 //------------------------------------------------------------------------------
 bool vtkDeferredTemporalAntiAliasing::AccumulateSubFrame(
   const vtkRenderState* s, vtkGBufferPass* gbuffer)
 {
-  return this->ResolveFrame(s, gbuffer, false, this->Internals->HaveHistory);
+  return this->ResolveFrame(s, gbuffer, false, this->Internals->HaveHistory, VTK_FLOAT_MAX);
 }
 
 //------------------------------------------------------------------------------
-bool vtkDeferredTemporalAntiAliasing::ResolveFrame(
-  const vtkRenderState* s, vtkGBufferPass* gbuffer, bool moving, bool accumulate)
+bool vtkDeferredTemporalAntiAliasing::ResolveFrame(const vtkRenderState* s,
+  vtkGBufferPass* gbuffer, bool moving, bool accumulate, double freshSpeed)
 {
   vtkInternals& internals = *this->Internals;
   internals.Cost.Clear();
@@ -376,6 +385,7 @@ bool vtkDeferredTemporalAntiAliasing::ResolveFrame(
     resolve->SetUniformf("velocityTolerance", static_cast<float>(this->VelocityTolerance));
     resolve->SetUniformf("depthTolerance", static_cast<float>(this->DepthTolerance));
     resolve->SetUniformi("clampHistory", this->NeighborhoodClamping ? 1 : 0);
+    resolve->SetUniformf("freshSpeed", static_cast<float>(freshSpeed));
     resolveQuad->Render();
     internals.Cost.AddPass(pixels,
       { internals.Current, internals.Color[last], internals.Motion[last], depth,

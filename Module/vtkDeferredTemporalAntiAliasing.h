@@ -177,6 +177,15 @@ public:
   bool Resolve(const vtkRenderState* s, vtkGBufferPass* gbuffer, bool moving);
 
   /**
+   * As Resolve(), where pixels moving faster than `freshSpeed` (pixels a
+   * frame) take this frame alone, with no history: a motion blur after the
+   * resolve smears them, and their history would only add its ghosts, while
+   * still props keep their smoothing.
+   */
+  bool Resolve(
+    const vtkRenderState* s, vtkGBufferPass* gbuffer, bool moving, double freshSpeed);
+
+  /**
    * As Resolve(), for another jittered subframe of the frame resolved last
    * (the same instant and camera: vtkGBufferPass::RepeatMotion()): it is
    * averaged into the history, with no reprojection and no clamp, and the
@@ -267,8 +276,8 @@ private:
 
   bool IsCameraCut(vtkMatrix4x4* view, vtkMatrix4x4* previousView,
     vtkMatrix4x4* previousProjection, double distance) const;
-  bool ResolveFrame(
-    const vtkRenderState* s, vtkGBufferPass* gbuffer, bool moving, bool accumulate);
+  bool ResolveFrame(const vtkRenderState* s, vtkGBufferPass* gbuffer, bool moving,
+    bool accumulate, double freshSpeed);
 
   class vtkInternals;
   std::unique_ptr<vtkInternals> Internals;

@@ -152,7 +152,7 @@ Stage vtkDeferredEffectStages::Registered(vtkDeferredStage* registered,
 Stage vtkDeferredEffectStages::AntiAliasing(vtkDeferredTemporalAntiAliasing* antiAliasing,
   const vtkDeferredStageFrame& frame, const std::string& leftOut, int channels,
   std::function<bool()> moving, std::function<void()> skip, const std::string& note,
-  std::function<bool()> subFrame)
+  std::function<bool()> subFrame, double freshSpeed)
 {
   Stage stage;
   stage.Name = "Anti-aliasing";
@@ -160,12 +160,12 @@ Stage vtkDeferredEffectStages::AntiAliasing(vtkDeferredTemporalAntiAliasing* ant
   stage.LeftOut = leftOut;
   stage.Offers = { Graph::FrameColor().Name }; // the resolved frame, for the blur
   stage.LateLeftOut = NeedsGBuffer(frame);
-  stage.Execute = [antiAliasing, frame, moving, subFrame]()
+  stage.Execute = [antiAliasing, frame, moving, subFrame, freshSpeed]()
   {
     Bind(frame);
     const bool resolved = subFrame && subFrame()
       ? antiAliasing->AccumulateSubFrame(frame.State, frame.GBuffer)
-      : antiAliasing->Resolve(frame.State, frame.GBuffer, moving());
+      : antiAliasing->Resolve(frame.State, frame.GBuffer, moving(), freshSpeed);
     frame.Context->Set(Graph::FrameColor(), resolved ? antiAliasing->GetResolvedColor() : nullptr);
     return std::string(resolved ? "" : "the history could not be resolved");
   };

@@ -71,13 +71,14 @@ VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage Registered(vtkDeferr
 
 /// Temporal anti-aliasing of the frame; `moving()` says whether velocity
 /// reprojects the history this frame, `subFrame()` (if given) whether this
-/// pass is another subframe of the same frame (averaged in); `note`, if
-/// any, is the report's.
+/// pass is another subframe of the same frame (averaged in); pixels faster
+/// than `freshSpeed` (pixels a frame) take the frame alone; `note`, if any,
+/// is the report's.
 VTKRENDERINGDEFERRED_NO_EXPORT vtkDeferredFrameGraph::Stage AntiAliasing(
   vtkDeferredTemporalAntiAliasing* antiAliasing, const vtkDeferredStageFrame& frame,
   const std::string& leftOut, int channels, std::function<bool()> moving,
   std::function<void()> skip, const std::string& note = std::string(),
-  std::function<bool()> subFrame = std::function<bool()>());
+  std::function<bool()> subFrame = std::function<bool()>(), double freshSpeed = 1e30);
 
 /// Motion blur of the frame (volumes moved by their front's velocity);
 /// `blurred` is set to whether it changed the frame. When it did not, the

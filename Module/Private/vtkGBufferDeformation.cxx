@@ -1,5 +1,7 @@
 #include "vtkGBufferDeformation.h"
 
+#include <cstring>
+
 #include "vtkDataArray.h"
 #include "vtkDeferredPassUtilities.h"
 #include "vtkFloatArray.h"
@@ -15,6 +17,8 @@
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkWeakPointer.h"
+
+#include <cstring>
 
 #include <cmath>
 #include <unordered_map>
@@ -55,6 +59,33 @@ vtkGBufferDeformation::vtkGBufferDeformation()
 vtkGBufferDeformation::~vtkGBufferDeformation() = default;
 
 //------------------------------------------------------------------------------
+namespace
+{
+// Whether `points` hold the values copied in `copy` (a reader's new step
+// of the same geometry has new points of the same values: no motion).
+bool SameValues(const std::vector<double>& copy, vtkPoints* points)
+{
+  const vtkIdType n = points->GetNumberOfPoints();
+  if (static_cast<vtkIdType>(copy.size()) != 3 * n)
+  {
+    return false;
+  }
+  double p[3];
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    points->GetPoint(i, p);
+    const double* c = copy.data() + 3 * i;
+    // (Bitwise: NaN points that stay NaN are unchanged too.)
+    if (std::memcmp(p, c, sizeof(p)) != 0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+}
+
+//------------------------------------------------------------------------------
 int vtkGBufferDeformation::Update(vtkMapper* mapper, vtkPolyData* input, vtkTypeUInt64 frame)
 {
   vtkPoints* points = input ? input->GetPoints() : nullptr;
@@ -72,8 +103,9 @@ int vtkGBufferDeformation::Update(vtkMapper* mapper, vtkPolyData* input, vtkType
   const vtkMTimeType time = points->GetMTime();
   record.Mapper = mapper;
   record.Frame = frame;
-  if (known && time == record.PointsTime)
+  if (known && (time == record.PointsTime || SameValues(record.Points, points)))
   {
+    record.PointsTime = time;
     record.State = STILL;
     return record.State;
   }
@@ -160,7 +192,7 @@ bool vtkGBufferDeformation::Changed(vtkMapper* mapper, vtkPolyData* input) const
   auto it = this->Internals->Records.find(mapper);
   vtkPoints* points = input ? input->GetPoints() : nullptr;
   return it != this->Internals->Records.end() && it->second.Mapper == mapper && points &&
-    points->GetMTime() != it->second.PointsTime;
+    points->GetMTime() != it->second.PointsTime && !SameValues(it->second.Points, points);
 }
 
 //------------------------------------------------------------------------------

@@ -31,6 +31,7 @@ uniform float maximumMovingFrames; // and a moving one (its history is resampled
 uniform float velocityTolerance;   // pixels, plus 10 % of the speed
 uniform float depthTolerance;      // relative
 uniform int clampHistory;
+uniform float freshSpeed; // pixels a frame: faster ones take this frame alone
 
 #if TAA_VARIANT == 2
 // The history at `position` (pixels), Catmull-Rom filtered: sharper than
@@ -124,7 +125,8 @@ void main()
   velocity = usable ? velocity : vec2(0.0);
   own = usable ? own : vec2(0.0);
   vec2 previous = fragment - velocity; // this surface's pixel last frame
-  bool inside = usable && all(greaterThanEqual(previous, vec2(0.0))) && all(lessThan(previous, size));
+  bool inside = usable && all(greaterThanEqual(previous, vec2(0.0))) &&
+    all(lessThan(previous, size)) && length(velocity) <= freshSpeed;
 #else
   vec2 velocity = vec2(0.0);
   vec2 previous = fragment;
