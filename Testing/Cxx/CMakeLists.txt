@@ -69,6 +69,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestGLFreeUnits.cxx,NO_VALID
   TestRenderWindowSystem.cxx,NO_VALID
   TestMultisampledWindow.cxx,NO_VALID
+  TestFirstFrame.cxx,NO_VALID
   TestMotionBlurEveryProp.cxx,NO_VALID
   TestMotionBlurStillProps.cxx,NO_VALID
   TestPipelineLifecycle.cxx,NO_VALID

@@ -17,6 +17,7 @@
 //    still frames, its edge error against 64x supersampling is at most that
 //    of VTK's own multisampled frame, and the lighting-only picture is
 //    within a mean of 0.5/255 of VTK's multisampled frame.
+#include "vtkDefaultWindowTestUtilities.h"
 #include "vtkDeferredTestOutput.h"
 #include "vtkDeferredTestWavelet.h"
 #include "vtkMotionBlurTestUtilities.h"
@@ -42,60 +43,9 @@
 
 namespace
 {
-// A window as VTK makes it for an application: its default samples (VTK
-// 9.7 makes them 0 under VTK_TESTING, which ctest sets, so they are set
-// here as VTK sets them otherwise).
-vtkSmartPointer<vtkRenderWindow> DefaultWindow(vtkRenderer* renderer, int w, int h)
-{
-  auto window = vtkSmartPointer<vtkRenderWindow>::New();
-  window->SetMultiSamples(vtkOpenGLRenderWindow::GetGlobalMaximumNumberOfMultiSamples());
-  window->SetSize(w, h);
-  window->OffScreenRenderingOn();
-  window->AddRenderer(renderer);
-  vtkDeferredTest::WatchGLErrors(window); // every GL error, however VTK drains them
-  return window;
-}
-
-// RMSE of `picture` against `reference` over the pixels where `aliased`
-// (one sample a pixel) is more than 4/255 away from it: the edges.
-double EdgeRMSE(const std::vector<float>& picture, const std::vector<float>& reference,
-  const std::vector<float>& aliased, int* edges = nullptr)
-{
-  double sum = 0.0;
-  int n = 0;
-  for (size_t p = 0; p + 2 < reference.size(); p += 3)
-  {
-    bool edge = false;
-    for (int c = 0; c < 3; ++c)
-    {
-      edge = edge || std::abs(aliased[p + c] - reference[p + c]) > 4.f / 255.f;
-    }
-    if (edge)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        const double d = picture[p + c] - reference[p + c];
-        sum += d * d;
-      }
-      ++n;
-    }
-  }
-  if (edges)
-  {
-    *edges = n;
-  }
-  return n ? std::sqrt(sum / (3.0 * n)) : 0.0;
-}
-
-double MeanDifference255(const std::vector<float>& a, const std::vector<float>& b)
-{
-  double sum = 0.0;
-  for (size_t k = 0; k < a.size(); ++k)
-  {
-    sum += std::abs(a[k] - b[k]);
-  }
-  return 255.0 * sum / static_cast<double>(a.size());
-}
+using vtkDefaultWindowTest::DefaultWindow;
+using vtkDefaultWindowTest::EdgeRMSE;
+using vtkDefaultWindowTest::MeanDifference255;
 
 void EveryStage(vtkGBufferTest::Checker& check)
 {
