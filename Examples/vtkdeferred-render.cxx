@@ -1285,14 +1285,11 @@ int Run(const Options& options)
   }
   Progress("while drawing " + all);
   // Anti-aliasing (asked for, or the pipeline's own in a multisampled window
-  // for a frame lit deferred) converges over still frames; a turntable's
-  // first frame is drawn once still so that the blur has a previous frame.
+  // for a frame lit deferred) finishes its first frame in this one Render()
+  // (jittered subframes, in any window); a turntable's first frame is drawn
+  // once still so that the blur has a previous frame.
+  pipeline->FinishFirstFrameOn();
   window->Render();
-  const int stillFrames = pipeline->GetAntiAliasingApplied() ? 16 : 1;
-  for (int frame = 1; frame < stillFrames; ++frame)
-  {
-    window->Render();
-  }
   if (options.Turntable == 0)
   {
     WritePNG(window, options.Output);

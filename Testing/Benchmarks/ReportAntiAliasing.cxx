@@ -1,5 +1,6 @@
 // ReportAntiAliasing: anti-aliasing error against run time, for the
-// pipeline's temporal anti-aliasing (after 1, 4 and 16 frames), VTK's
+// pipeline's temporal anti-aliasing (after 1, 4 and 16 frames), its first
+// frame finished in one Render() in the multisampled window, VTK's
 // forward rendering without anti-aliasing, with FXAA and on a multisampled
 // window (8 samples asked; the CSV says how many the driver gave), and the
 // deferred frame without anti-aliasing; against 64x supersampling of the
@@ -181,6 +182,7 @@ int main(int argc, char* argv[])
       vtkRenderWindow* Window;
       std::function<void()> Set;
       bool Moves; // the timed frames keep the scene moving (temporal AA)
+      std::function<void()> BeforeFrame = nullptr; // before each frame (a history reset)
     };
     std::vector<Configuration> configurations;
     std::vector<size_t> rowConfiguration; // the configuration whose time each row gets
@@ -231,8 +233,18 @@ int main(int argc, char* argv[])
     copy.SetTime(0.0);
     msaa->Render();
     samplesGiven = msaa->GetMultiSamples();
-    configurations.push_back({ msaa, []() {}, false });
+    configurations.push_back({ msaa, [&]() { msaaRenderer->SetPass(nullptr); }, false });
     still(2, "forward MSAA " + std::to_string(samplesGiven) + "x", "msaa");
+    // The pipeline's first frame in that multisampled window: every timed
+    // frame is a first one (the history reset before it), finished in one
+    // Render() (the window's sample positions and the pixel's centre).
+    vtkNew<vtkDeferredPipeline> firstFrame;
+    firstFrame->SetMaximumForwardLights(0);
+    configurations.push_back({ msaa, [&]() { msaaRenderer->SetPass(firstFrame); }, false,
+      [&]() { firstFrame->GetTemporalAntiAliasing()->ResetHistory(); } });
+    configurations.back().Set();
+    msaa->Render();
+    capture(configurations.size() - 1, "first frame, MSAA window", 1, "first_frame");
 
     vtkNew<vtkDeferredPipeline> deferred;
     deferred->SetMaximumForwardLights(0); // deferred, as with anti-aliasing
@@ -243,7 +255,7 @@ int main(int argc, char* argv[])
         renderer->SetPass(deferred);
       },
       false });
-    still(3, "deferred", "deferred");
+    still(configurations.size() - 1, "deferred", "deferred");
 
     // Temporal anti-aliasing: 16 frames up to the measured one (moving
     // scenes move through them); moving scenes are measured at their last
@@ -258,14 +270,15 @@ int main(int argc, char* argv[])
         renderer->SetPass(temporal);
       },
       moving });
-    configurations[4].Set();
+    const size_t temporalIndex = configurations.size() - 1;
+    configurations[temporalIndex].Set();
     for (int frame = 1; frame <= 16; ++frame)
     {
       scene.SetTime(frame - 16.0);
       window->Render();
       if (frame == 16 || (!moving && (frame == 1 || frame == 4)))
       {
-        capture(4, "temporal AA", frame, frame == 16 ? "temporal_16" : "");
+        capture(temporalIndex, "temporal AA", frame, frame == 16 ? "temporal_16" : "");
       }
     }
     scene.SetTime(0.0);
@@ -282,6 +295,10 @@ int main(int argc, char* argv[])
         for (int frame = -2; frame < frames; ++frame)
         {
           scene.SetTime(configurations[c].Moves ? frame + 3.0 : 0.0);
+          if (configurations[c].BeforeFrame)
+          {
+            configurations[c].BeforeFrame();
+          }
           const double ms = vtkBenchmark::TimedRender(configurations[c].Window);
           if (frame >= 0)
           {
@@ -300,6 +317,8 @@ int main(int argc, char* argv[])
     renderer->UseFXAAOff();
     deferred->ReleaseGraphicsResources(window);
     temporal->ReleaseGraphicsResources(window);
+    msaaRenderer->SetPass(nullptr);
+    firstFrame->ReleaseGraphicsResources(msaa);
     window->RemoveRenderer(renderer);
   }
 
