@@ -136,6 +136,17 @@ void vtkGBufferShaderInjection::Fill(std::string& vertexShader, std::string& geo
     vtkShaderProgram::Substitute(vertexShader, "//VTK::GBuffer::Impl",
       "gl_Position.xy += gbJitterClip * gl_Position.w;\n  //VTK::GBuffer::Impl", false);
   }
+  else if (Contains(geometryShader, "EmitVertex();"))
+  {
+    // Imposters and splats (VTK 9.1's sphere, stick and point-Gaussian
+    // mappers) place their corners in a geometry shader without the
+    // position tag: each emitted corner is shifted there, and the surface
+    // the fragment shader computes from the interpolated view position
+    // moves with it.
+    InsertBeforeMain(geometryShader, "uniform vec2 gbJitterClip;\n");
+    vtkShaderProgram::Substitute(geometryShader, "EmitVertex();",
+      "gl_Position.xy += gbJitterClip * gl_Position.w;\n  EmitVertex();", true);
+  }
   const bool deforming = wantVelocity && deformable && vertexTagged;
   if (deforming)
   {

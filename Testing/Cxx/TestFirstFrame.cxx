@@ -3,10 +3,8 @@
 // 1. On the demo scene and the real-data scenes (240 x 160, lit deferred),
 //    the edge error of one Render() against 64x supersampling is at most
 //    that of VTK's own multisampled frame, and the report says the first
-//    frame was finished. Missed on the molecule (caffeine): its atoms and
-//    bonds are imposters, which compute their surface in the fragment
-//    shader from the unjittered projection, so no subframe moves them; the
-//    molecule's frame is the one-sample frame, and is checked as that.
+//    frame was finished. (The molecule's atoms and bonds are imposters,
+//    placed by VTK's geometry shader: the jitter is added there.)
 // 2. Stiff cases on the gears: a camera jump (a cut: the next frame is
 //    finished again, and as smooth as VTK's at the new view), a resize
 //    (finished again), a 1x1 window and a 1e7 offset (finite, anti-aliased),
@@ -113,17 +111,8 @@ void Scenes(vtkGBufferTest::Checker& check)
       vtkEdge > 0 ? firstEdge / vtkEdge : 0.0);
     check(edges > 100, (scene.first + ": the scene has edges").c_str());
     check(Finished(pipeline), (scene.first + ": the report says the first frame is finished").c_str());
-    if (scene.first == "caffeine")
-    {
-      check(firstEdge <= EdgeRMSE(truth.Aliased, truth.Supersampled, truth.Aliased) * 1.001,
-        "caffeine (imposters, not jittered): one Render() is the one-sample frame (the goal, "
-        "VTK's multisampled frame's error, is missed)");
-    }
-    else
-    {
-      check(firstEdge <= vtkEdge,
-        (scene.first + ": one Render() is as smooth as VTK's multisampled frame").c_str());
-    }
+    check(firstEdge <= vtkEdge,
+      (scene.first + ": one Render() is as smooth as VTK's multisampled frame").c_str());
     check(vtkDeferredTest::GLErrors(window) == 0, (scene.first + ": no GL error").c_str());
     renderer->SetPass(nullptr);
     pipeline->ReleaseGraphicsResources(window);
