@@ -36,8 +36,9 @@ uniform float freshSpeed; // pixels a frame: faster ones take this frame alone
 #if TAA_VARIANT == 2
 // The history at `position` (pixels), Catmull-Rom filtered: sharper than
 // bilinear, which blurs a moving picture a little more at every frame. The
-// 4x4 texel weights are folded into 3x3 bilinear fetches (the middle two
-// taps of each axis share one fetch between them).
+// 4x4 texel weights are folded into bilinear fetches (the middle two taps
+// of each axis share one fetch), and the four corners, whose weights are
+// the smallest, are left out (5 fetches, the weights renormalized).
 vec4 catmullRom(sampler2D image, vec2 position)
 {
   vec2 centre = floor(position - 0.5) + 0.5;
@@ -47,17 +48,16 @@ vec4 catmullRom(sampler2D image, vec2 position)
   vec2 w2 = f * (0.5 + f * (2.0 - 1.5 * f));
   vec2 w3 = f * f * (-0.5 + 0.5 * f);
   vec2 w12 = w1 + w2;
-  vec2 at[3] = vec2[3]((centre - 1.0) / size, (centre + w2 / w12) / size, (centre + 2.0) / size);
-  vec2 weight[3] = vec2[3](w0, w12, w3);
-  vec4 sum = vec4(0.0);
-  for (int j = 0; j < 3; ++j)
-  {
-    for (int i = 0; i < 3; ++i)
-    {
-      sum += texture(image, vec2(at[i].x, at[j].y)) * (weight[i].x * weight[j].y);
-    }
-  }
-  return max(sum, vec4(0.0));
+  vec2 at0 = (centre - 1.0) / size;
+  vec2 at12 = (centre + w2 / w12) / size;
+  vec2 at3 = (centre + 2.0) / size;
+  vec4 sum = texture(image, at12) * (w12.x * w12.y);
+  sum += texture(image, vec2(at0.x, at12.y)) * (w0.x * w12.y);
+  sum += texture(image, vec2(at3.x, at12.y)) * (w3.x * w12.y);
+  sum += texture(image, vec2(at12.x, at0.y)) * (w12.x * w0.y);
+  sum += texture(image, vec2(at12.x, at3.y)) * (w12.x * w3.y);
+  float weight = w12.x * w12.y + w0.x * w12.y + w3.x * w12.y + w12.x * w0.y + w12.x * w3.y;
+  return max(sum / weight, vec4(0.0));
 }
 
 bool finite2(vec2 v)
