@@ -17,6 +17,12 @@
 //    or data changed"), and each step's edge error is at most VTK's.
 // 4. SetFinishFirstFrame() in a single-sampled window: one Render() is
 //    closer to supersampling than the one-sample frame, and says so.
+// 5. Still props keep their smoothing while another moves (motion blur on,
+//    camera still): after 4 moving frames the still sphere's half of the
+//    frame has an edge error at most that of VTK's multisampled frame, the
+//    moving ball is blurred, and the report says the fast pixels are left
+//    to the blur. (Before, the anti-aliasing yielded on every moving frame:
+//    the still half went back to one sample a pixel.)
 #include "vtkDefaultWindowTestUtilities.h"
 #include "vtkDeferredTestOutput.h"
 #include "vtkMotionBlurTestUtilities.h"
@@ -29,7 +35,9 @@
 #include "vtkFloatArray.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
+#include "vtkSphereSource.h"
 
 #include <cmath>
 #include <cstdio>
@@ -381,6 +389,84 @@ void SingleSampled(vtkGBufferTest::Checker& check)
   renderer->SetPass(nullptr);
   pipeline->ReleaseGraphicsResources(window);
 }
+
+void StillPropsWhileOthersMove(vtkGBufferTest::Checker& check)
+{
+  vtkNew<vtkSphereSource> source;
+  source->SetThetaResolution(48);
+  source->SetPhiResolution(24);
+  vtkNew<vtkActor> ball; // moves, in the main window
+  auto addScene = [&source](vtkRenderer* r, vtkActor* moving, double y)
+  {
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(source->GetOutputPort());
+    vtkNew<vtkActor> still;
+    still->SetMapper(mapper);
+    still->SetPosition(-1.2, 0, 0);
+    moving->SetMapper(mapper);
+    moving->SetScale(0.5);
+    moving->SetPosition(1.0, y, 0);
+    moving->GetProperty()->SetColor(1.0, 0.55, 0.2);
+    r->AddActor(still);
+    r->AddActor(moving);
+    r->SetBackground(0.2, 0.22, 0.3);
+    r->ResetCamera();
+    r->GetActiveCamera()->SetPosition(0, 0, 7);
+    r->GetActiveCamera()->SetFocalPoint(0, 0, 0);
+    r->ResetCameraClippingRange();
+  };
+  vtkNew<vtkRenderer> renderer;
+  auto window = DefaultWindow(renderer, W, H);
+  addScene(renderer, ball, 0.0);
+  vtkNew<vtkDeferredPipeline> pipeline;
+  pipeline->SetMaximumForwardLights(0);
+  pipeline->MotionBlurOn();
+  renderer->SetPass(pipeline);
+  window->Render();
+  int blurred = 0, leftToBlur = 0;
+  const int frames = 4;
+  for (int frame = 1; frame <= frames; ++frame)
+  {
+    ball->SetPosition(1.0, 0.15 * frame, 0); // about 8 pixels a frame
+    window->Render();
+    vtkDeferredFrameReport* report = pipeline->GetFrameReport();
+    blurred += report->GetStageRan(report->FindStage("Motion blur")) ? 1 : 0;
+    leftToBlur += Note(pipeline).find("left to the motion blur") != std::string::npos ? 1 : 0;
+  }
+  // The still half (left of the middle, away from the ball and its blur)
+  // against the truth and VTK's multisampled frame of the last frame.
+  const std::vector<float> last = vtkReferenceMotionBlur::Capture(window);
+  vtkNew<vtkActor> twinBall;
+  const Truth truth = MakeTruth([&](vtkRenderer* r) { addScene(r, twinBall, 0.15 * frames); }, W, H);
+  vtkNew<vtkRenderer> twin;
+  vtkNew<vtkActor> twinBall2;
+  auto twinWindow = DefaultWindow(twin, W, H);
+  addScene(twin, twinBall2, 0.15 * frames);
+  twinWindow->Render();
+  const std::vector<float> vtkFrame = vtkReferenceMotionBlur::Capture(twinWindow);
+  auto left = [](const std::vector<float>& picture)
+  {
+    std::vector<float> half;
+    for (int y = 0; y < H; ++y)
+    {
+      half.insert(half.end(), picture.begin() + 3 * y * W, picture.begin() + 3 * (y * W + W / 2));
+    }
+    return half;
+  };
+  const double stillEdge = EdgeRMSE(left(last), left(truth.Supersampled), left(truth.Aliased));
+  const double vtkEdge = EdgeRMSE(left(vtkFrame), left(truth.Supersampled), left(truth.Aliased));
+  std::printf("still props while another moves: the still half's edge RMSE %.5f after %d moving "
+              "frames, VTK's multisampled frame's %.5f, one sample %.5f; %d of %d frames blurred, "
+              "%d with the fast pixels left to the blur\n",
+    stillEdge, frames, vtkEdge,
+    EdgeRMSE(left(truth.Aliased), left(truth.Supersampled), left(truth.Aliased)), blurred, frames,
+    leftToBlur);
+  check(stillEdge <= vtkEdge, "still props keep their smoothing while another moves");
+  check(blurred == frames, "the moving ball is blurred");
+  check(leftToBlur == frames, "the report says the fast pixels are left to the blur");
+  renderer->SetPass(nullptr);
+  pipeline->ReleaseGraphicsResources(window);
+}
 }
 
 int TestFirstFrame(int, char*[])
@@ -390,5 +476,6 @@ int TestFirstFrame(int, char*[])
   StiffCases(check);
   ScalarSteps(check);
   SingleSampled(check);
+  StillPropsWhileOthersMove(check);
   return check.ExitCode();
 }
