@@ -228,8 +228,8 @@ public:
     bool AutomaticAntiAliasing = false;
     bool AntiAliasingOn = false;
     bool AutomaticYields = false;
-    bool LooksChanged = false;     // colours or data changed, nothing moved: the history restarts
-    double FreshSpeed = 1e30;      // pixels faster than this skip the history (the blur smears them)
+    bool LooksChanged = false; // colours or data changed, nothing moved: the history restarts
+    double FreshSpeed = 1e30;  // pixels faster skip the history (the blur smears them)
     bool AntiAliasingRuns = false;
     bool Tracking = false;
     bool Motion = false;       // velocity is written: what moved, or the blur's held motion

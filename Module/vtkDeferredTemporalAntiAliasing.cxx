@@ -418,12 +418,11 @@ bool vtkDeferredTemporalAntiAliasing::ResolveFrame(const vtkRenderState* s,
   {
     this->StillFrames = moving ? 0 : this->StillFrames + 1; // (subframes are not frames)
   }
-  const bool sampleJitter = internals.NextSampleJitter < internals.SampleJitters.size() / 2;
-  if (sampleJitter)
+  if (internals.NextSampleJitter < internals.SampleJitters.size() / 2)
   {
     ++internals.NextSampleJitter;
   }
-  if (!sampleJitter)
+  else
   {
     ++internals.FrameIndex; // (the jitter sequence starts after the samples)
   }

@@ -35,8 +35,9 @@
  * when they move their history trails (the colour clamp bounds it);
  * translucent props and volumes are drawn after the resolve against the
  * jittered depth, so where they meet opaque surfaces their edges move by up
- * to half a pixel from frame to frame; a renderer in a layer above others, or one that does not erase,
- * gets its whole viewport resolved (lower layers included).
+ * to half a pixel from frame to frame; a renderer in a layer above others,
+ * or one that does not erase, gets its whole viewport resolved (lower
+ * layers included).
  */
 
 #ifndef vtkDeferredTemporalAntiAliasing_h

@@ -61,10 +61,11 @@ public:
         time = std::max(time, object->GetMTime());
       }
     };
-    auto addMapper = [&time, &add](vtkAbstractMapper* mapper)
+    auto addMapper = [&add](vtkAbstractMapper* mapper)
     {
       add(mapper);
-      if (mapper && mapper->GetNumberOfInputPorts() > 0 && mapper->GetNumberOfInputConnections(0) > 0)
+      if (mapper && mapper->GetNumberOfInputPorts() > 0 &&
+        mapper->GetNumberOfInputConnections(0) > 0)
       {
         add(mapper->GetInputDataObject(0, 0));
       }

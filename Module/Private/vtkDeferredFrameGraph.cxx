@@ -133,7 +133,6 @@ void vtkDeferredFrameGraph::Execute(vtkDeferredFrameReport* report, vtkOpenGLRen
   {
     this->RunStage(position, 0, report, timing, context);
   }
-  this->ExecutedSubFrames = count;
   this->TimesPending = timing;
 }
 

@@ -117,8 +117,6 @@ public:
   /// of one pass. A count below 2 runs every stage once (the default, and
   /// after Clear()).
   void SetSubFrames(int first, int last, int count, std::function<void(int)> begin);
-  /// Subframes of the last Execute() (1 without).
-  int GetExecutedSubFrames() const { return this->ExecutedSubFrames; }
   /// Cull the stages whose products no running stage after them reads, and
   /// return the channels the running stages read.
   int Compile();
@@ -148,7 +146,6 @@ private:
   int SubFrameLast = -1;
   int SubFrameCount = 1;
   std::function<void(int)> SubFrameBegin;
-  int ExecutedSubFrames = 1;
   std::vector<int> ReportIndices; // by position, of the last Execute()
 
   struct Timer;

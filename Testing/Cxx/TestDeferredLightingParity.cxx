@@ -16,8 +16,8 @@
 // anti-aliasing). The goal for one Render() is a whole-frame mean within
 // 0.5/255 of VTK's frame (edges included, so no maximum); it is met on the
 // gears (TestMultisampledWindow) and missed on this scene, 0.70-1.02/255
-// (2026-12; 0.60-0.94/255 without the centre's subframe): VTK's samples share one texture fetch and one shading per
-// pixel, where each subframe samples the checkered floor's texture anew
+// (2026-12; 0.60-0.94/255 without the centre's subframe): VTK's samples
+// share one texture fetch and one shading per pixel, where each subframe samples the checkered floor's texture anew
 // (its squares' edges are smooth, VTK's are not), and multisampling draws
 // lines as rectangles, where single-sampled subframes draw them with the
 // diamond rule. This run guards what it reaches, 1.1/255 on the first frame.

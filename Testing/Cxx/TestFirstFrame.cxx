@@ -118,7 +118,8 @@ void Scenes(vtkGBufferTest::Checker& check)
       EdgeRMSE(truth.Aliased, truth.Supersampled, truth.Aliased), firstEdge,
       vtkEdge > 0 ? firstEdge / vtkEdge : 0.0);
     check(edges > 100, (scene.first + ": the scene has edges").c_str());
-    check(Finished(pipeline), (scene.first + ": the report says the first frame is finished").c_str());
+    check(Finished(pipeline),
+      (scene.first + ": the report says the first frame is finished").c_str());
     check(firstEdge <= vtkEdge,
       (scene.first + ": one Render() is as smooth as VTK's multisampled frame").c_str());
     check(vtkDeferredTest::GLErrors(window) == 0, (scene.first + ": no GL error").c_str());
@@ -437,7 +438,8 @@ void StillPropsWhileOthersMove(vtkGBufferTest::Checker& check)
   // against the truth and VTK's multisampled frame of the last frame.
   const std::vector<float> last = vtkReferenceMotionBlur::Capture(window);
   vtkNew<vtkActor> twinBall;
-  const Truth truth = MakeTruth([&](vtkRenderer* r) { addScene(r, twinBall, 0.15 * frames); }, W, H);
+  const Truth truth =
+    MakeTruth([&](vtkRenderer* r) { addScene(r, twinBall, 0.15 * frames); }, W, H);
   vtkNew<vtkRenderer> twin;
   vtkNew<vtkActor> twinBall2;
   auto twinWindow = DefaultWindow(twin, W, H);

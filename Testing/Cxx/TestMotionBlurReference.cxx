@@ -87,7 +87,8 @@ int TestMotionBlurReference(int, char*[])
         const int k = (subframe++ * 97) % 256;
         const int* size = window->GetSize();
         renderer->GetActiveCamera()->SetWindowCenter(
-          2.0 * ((k % 16 + 0.5) / 16.0 - 0.5) / size[0], 2.0 * ((k / 16 + 0.5) / 16.0 - 0.5) / size[1]);
+          2.0 * ((k % 16 + 0.5) / 16.0 - 0.5) / size[0],
+          2.0 * ((k / 16 + 0.5) / 16.0 - 0.5) / size[1]);
       }
     };
     const std::vector<float> reference =
