@@ -26,6 +26,197 @@
 #include <random>
 #include <string>
 
+
+namespace
+{
+// Depth culling of the light binning against a brute force over pixels:
+// a synthetic view-depth image (a slanted floor, a step, background and
+// non-finite pixels), reduced per tile as the lighting's depth reduction
+// does (in single precision), then every light that reaches a covered
+// pixel must be in the list that pixel reads, for each culling; the lights
+// a pixel must be the brute-force mean and maximum; depth culling lists
+// fewer lights than screen tiles. Returns the lists' misses.
+int CheckDepthCulling(vtkGBufferTest::Checker& check, bool parallel, double offset)
+{
+  vtkNew<vtkCamera> cam;
+  cam->SetParallelProjection(parallel);
+  cam->SetParallelScale(8.0);
+  cam->SetClippingRange(offset + 1.0, offset + 80.0);
+  const int width = 150;
+  const int height = 100;
+  const int tile = 8;
+  const int tilesX = (width + tile - 1) / tile;
+  const int tilesY = (height + tile - 1) / tile;
+  vtkMatrix4x4* m = cam->GetProjectionTransformMatrix(static_cast<double>(width) / height, -1, 1);
+  const double* p = m->GetData();
+  // The view depth image, as the G-buffer holds it (float; 0: background).
+  std::vector<float> depth(static_cast<size_t>(width) * height);
+  for (int j = 0; j < height; ++j)
+  {
+    for (int i = 0; i < width; ++i)
+    {
+      const double x = (i + 0.5) / width * 2.0 - 1.0;
+      const double y = (j + 0.5) / height * 2.0 - 1.0;
+      double d = offset + 12.0 + 10.0 * (1.0 - y) + (x > 0.3 ? 15.0 : 0.0);
+      if (x < -0.8)
+      {
+        d = 0.0; // background
+      }
+      float value = static_cast<float>(d);
+      if (i == 5 && j == 50)
+      {
+        value = std::numeric_limits<float>::quiet_NaN();
+      }
+      if (i == 6 && j == 50)
+      {
+        value = std::numeric_limits<float>::infinity();
+      }
+      depth[static_cast<size_t>(j) * width + i] = value;
+    }
+  }
+  auto covered = [](float d) { return d > 0.f && d < 3.0e38f; };
+  // The cell of vtkGBufferCommon.glsl's gbLightCell().
+  auto cellOf = [](float d, float nearest, float farthest)
+  {
+    const int c = static_cast<int>(
+      std::floor((d - nearest) / std::max(farthest - nearest, 1e-30f) * 32.0f));
+    return std::min(std::max(c, 0), 31);
+  };
+  std::vector<float> records(static_cast<size_t>(tilesX) * tilesY * 8, 0.f);
+  for (int ty = 0; ty < tilesY; ++ty)
+  {
+    for (int tx = 0; tx < tilesX; ++tx)
+    {
+      float nearest = 3.0e38f;
+      float farthest = -3.0e38f;
+      for (int j = ty * tile; j < std::min((ty + 1) * tile, height); ++j)
+      {
+        for (int i = tx * tile; i < std::min((tx + 1) * tile, width); ++i)
+        {
+          const float d = depth[static_cast<size_t>(j) * width + i];
+          nearest = covered(d) ? std::min(nearest, d) : nearest;
+          farthest = covered(d) ? std::max(farthest, d) : farthest;
+        }
+      }
+      unsigned int mask = 0;
+      float* record = &records[(static_cast<size_t>(ty) * tilesX + tx) * 8];
+      for (int j = ty * tile; j < std::min((ty + 1) * tile, height); ++j)
+      {
+        for (int i = tx * tile; i < std::min((tx + 1) * tile, width); ++i)
+        {
+          const float d = depth[static_cast<size_t>(j) * width + i];
+          if (covered(d))
+          {
+            const int c = cellOf(d, nearest, farthest);
+            mask |= 1u << c;
+            record[4 + c / 8] += 1.f;
+          }
+        }
+      }
+      record[0] = nearest;
+      record[1] = farthest;
+      record[2] = static_cast<float>(mask & 0xFFFFu);
+      record[3] = static_cast<float>(mask >> 16);
+    }
+  }
+  // Lights: random spheres about the floor, and the stiff ones.
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::vector<std::array<double, 4>> lights;
+  for (int k = 0; k < 400; ++k)
+  {
+    const double d = offset + 8.0 + 40.0 * uniform(random);
+    const double half = parallel ? 8.0 : 0.45 * (d - offset + 10.0);
+    lights.push_back({ (2.0 * uniform(random) - 1.0) * 1.6 * half,
+      (2.0 * uniform(random) - 1.0) * half, -d, 0.3 + 5.0 * uniform(random) });
+  }
+  lights.push_back({ 0.0, 0.0, -offset, 1e4 });             // covers the scene and the eye
+  lights.push_back({ 0.0, 0.0, -offset - 20.0, 0.0 });      // zero range
+  lights.push_back({ 0.0, 0.0, -offset + 30.0, 5.0 });      // behind the camera
+  lights.push_back({ 0.0, -2.0, -offset - 22.0, 0.5 });     // on the floor
+  const int cullings[4] = { vtkDeferredLightBinning::SCREEN, vtkDeferredLightBinning::DEPTH_BOUNDS,
+    vtkDeferredLightBinning::DEPTH_MASK, vtkDeferredLightBinning::CLUSTERS };
+  const char* names[4] = { "screen", "bounds", "mask", "clusters" };
+  int misses = 0;
+  int entries[4] = { 0, 0, 0, 0 };
+  double means[4] = { 0, 0, 0, 0 };
+  double clipping[2];
+  cam->GetClippingRange(clipping);
+  for (int mode = 0; mode < 4; ++mode)
+  {
+    vtkNew<vtkDeferredLightBinning> binning;
+    for (size_t k = 0; k < lights.size(); ++k)
+    {
+      binning->AddLight(lights[k].data(), lights[k][3], static_cast<int>(k));
+    }
+    binning->SetTileDepths(records.data(), tilesX, tilesY);
+    binning->Bin(p, clipping, width, height, tile, cullings[mode]);
+    check(binning->GetCulling() == cullings[mode], "the culling asked for, with depths");
+    double loops = 0.0;
+    double pixels = 0.0;
+    int most = 0;
+    for (int j = 0; j < height; ++j)
+    {
+      for (int i = 0; i < width; ++i)
+      {
+        const float d = depth[static_cast<size_t>(j) * width + i];
+        if (!covered(d))
+        {
+          continue;
+        }
+        const int tx = i / tile;
+        const int ty = j / tile;
+        const float* record = &records[(static_cast<size_t>(ty) * tilesX + tx) * 8];
+        const int slice = binning->GetNumberOfTileSlices() > 1
+          ? cellOf(d, record[0], record[1]) / 8
+          : 0;
+        const int n = binning->GetNumberOfClusterLights(tx, ty, slice);
+        loops += n;
+        pixels += 1.0;
+        most = std::max(most, n);
+        // The lighting shader's position of the pixel.
+        const double x = (i + 0.5) / width * 2.0 - 1.0;
+        const double y = (j + 0.5) / height * 2.0 - 1.0;
+        const double z = -static_cast<double>(d);
+        const double w = p[14] * z + p[15];
+        const double vy = (y * w - p[6] * z - p[7]) / p[5];
+        const double vx = (x * w - p[1] * vy - p[2] * z - p[3]) / p[0];
+        for (size_t k = 0; k < lights.size(); ++k)
+        {
+          const double dx = vx - lights[k][0];
+          const double dy = vy - lights[k][1];
+          const double dz = z - lights[k][2];
+          if (lights[k][3] > 0.0 && dx * dx + dy * dy + dz * dz < lights[k][3] * lights[k][3] &&
+            -lights[k][2] - lights[k][3] < clipping[1])
+          {
+            bool listed = false;
+            for (int l = 0; l < n && !listed; ++l)
+            {
+              listed = binning->GetClusterLight(tx, ty, slice, l) == static_cast<int>(k);
+            }
+            misses += listed ? 0 : 1;
+          }
+        }
+      }
+    }
+    entries[mode] = binning->GetNumberOfEntries();
+    means[mode] = binning->GetMeanLightsPerPixel();
+    std::cout << (parallel ? "parallel" : "perspective") << ", offset " << offset << ", "
+              << names[mode] << ": entries " << entries[mode] << ", lights a pixel "
+              << means[mode] << " (max " << binning->GetMaximumLightsPerPixel() << ")\n";
+    check(std::abs(means[mode] - loops / pixels) < 1e-9 * std::max(1.0, loops / pixels) &&
+        binning->GetMaximumLightsPerPixel() == most,
+      "lights a pixel: the mean and maximum over covered pixels");
+    // A background column lists nothing.
+    check(binning->GetNumberOfTileLights(0, tilesY / 2) == 0, "a background tile lists no light");
+  }
+  check(means[1] < means[0] && means[2] <= means[1] && means[3] <= means[1],
+    "depth culling: fewer lights a pixel than screen tiles (mask, clusters: no more than "
+    "bounds)");
+  return misses;
+}
+}
+
 int TestGLFreeUnits(int, char*[])
 {
   vtkGBufferTest::Checker check;
@@ -341,5 +532,31 @@ int TestGLFreeUnits(int, char*[])
   odd->Bin(identity, range, 1, 1, 0);
   check(odd->GetNumberOfTilesX() == 1 && odd->GetNumberOfBinnedLights() == 0,
     "a NaN light and one behind the eye are left out; a 1x1 image has one tile");
+
+  // Depth culling: conservative for every culling, projection and offset.
+  int depthMisses = 0;
+  for (const bool parallel : { false, true })
+  {
+    for (const double offset : { 0.0, 1e7 })
+    {
+      depthMisses += CheckDepthCulling(check, parallel, offset);
+    }
+  }
+  check(depthMisses == 0, "depth culling is conservative: a light that reaches a pixel is listed");
+  // Depths of another grid are ignored (screen culling), and a 1x1 image
+  // with its one record works.
+  vtkNew<vtkDeferredLightBinning> one;
+  const double lightCenter[3] = { 0, 0, -5 };
+  one->AddLight(lightCenter, 1.0, 0);
+  const float wrongGrid[16] = { 4.f, 6.f, 65535.f, 65535.f, 1.f, 0.f, 0.f, 0.f };
+  one->SetTileDepths(wrongGrid, 2, 1);
+  one->Bin(identity, range, 1, 1, 8, vtkDeferredLightBinning::DEPTH_BOUNDS);
+  check(one->GetCulling() == vtkDeferredLightBinning::SCREEN,
+    "depths of another tile grid: screen culling");
+  one->SetTileDepths(wrongGrid, 1, 1);
+  one->Bin(identity, range, 1, 1, 8, vtkDeferredLightBinning::DEPTH_BOUNDS);
+  check(one->GetCulling() == vtkDeferredLightBinning::DEPTH_BOUNDS &&
+      one->GetNumberOfTileLights(0, 0) == 1 && one->GetMeanLightsPerPixel() == 1.0,
+    "a 1x1 image: its pixel at depth 4..6 lists the light at depth 5");
   return check.ExitCode();
 }
