@@ -38,6 +38,7 @@ set(private_classes
 set(shader_files
   glsl/vtkDeferredCopyFS.glsl
   glsl/vtkDeferredEyeDomeLightingFS.glsl
+  glsl/vtkDeferredLightDepthFS.glsl
   glsl/vtkDeferredLightingFS.glsl
   glsl/vtkDeferredOutlinesFS.glsl
   glsl/vtkGBufferCommon.glsl

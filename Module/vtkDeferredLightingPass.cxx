@@ -22,6 +22,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
+#include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
@@ -35,12 +36,14 @@
 #include "vtkTransform.h"
 #include "vtkWeakPointer.h"
 
+#include "vtkDeferredLightDepthFS.h"
 #include "vtkDeferredLightingFS.h"
 #include "vtkGBufferCommon.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -48,7 +51,8 @@ namespace
 {
 // Light data are four RGBA32F texels per light (one row each).
 constexpr int TexelsPerLight = 4;
-// Row length of the tile index texture.
+// Row length of the tile index texture (the shader's 4095 and 12 bits), and
+// of the point texture (2048 entries of two texels: its 2047 and 11 bits).
 constexpr int TileIndexWidth = 4096;
 // A light's contribution is negligible below this fraction of full scale.
 constexpr double NegligibleContribution = 1.0 / 512.0;
@@ -58,6 +62,9 @@ struct LightRecord
   std::array<float, 16> Texels;
   double Range; // < 0: everywhere
   double PositionVC[3];
+  // Binned with the general code: a cone narrower than 90 degrees, or no
+  // quadratic fall-off (the point lights' code needs a2 > 0).
+  bool General;
 };
 
 void Upload(vtkTextureObject* texture, int width, int height, int components, float* data)
@@ -81,16 +88,29 @@ public:
   vtkSmartPointer<vtkTextureObject> LightTexture;
   vtkSmartPointer<vtkTextureObject> TileTexture;
   vtkSmartPointer<vtkTextureObject> TileIndexTexture;
+  vtkSmartPointer<vtkTextureObject> TilePointTexture;
   std::vector<LightRecord> Lights;
   std::vector<float> LightTexels;
   vtkNew<vtkDeferredLightBinning> Binning;
   std::vector<float> TileRanges;
   std::vector<float> TileIndices;
+  std::vector<float> TilePoints; // the lists' point lights' two texels, by entry
+  // The depth reduction: a record a tile (two RGBA32F targets), read back.
+  std::unique_ptr<vtkOpenGLQuadHelper> DepthQuad;
+  bool DepthQuadCells = false; // its variant: with the mask and slices
+  vtkSmartPointer<vtkOpenGLFramebufferObject> DepthFramebuffer;
+  vtkSmartPointer<vtkTextureObject> TileDepth;
+  vtkSmartPointer<vtkTextureObject> TileSlices;
+  std::vector<float> TileDepthRecords;
+  std::vector<float> ReadBack;
   int Complexity = 0;
-  int QuadVariant = -1;
+  int NumberOfDirectionalLights = 0; // the first global lights
+  int FirstTiledSpot = 0; // binned lights from here on take the general code (spots, ...)
+  std::string QuadVariant;           // the lighting shader's configuration
   int TilesX = 0;
   int TilesY = 0;
   bool WarnedEmptyViewport = false;
+  bool Lit = false; // a frame was lit
   vtkDeferredStageCost Cost; // of the last RenderLighting()
 };
 
@@ -102,11 +122,14 @@ vtkDeferredLightingPass::vtkDeferredLightingPass()
   : GBufferPass(nullptr)
   , AmbientOcclusionPass(nullptr)
   , DrawNonOpaqueProps(true)
-  , TileSize(16)
+  , TileSize(8)
+  , LightCulling(TILE_DEPTH_BOUNDS)
   , NumberOfLights(0)
   , NumberOfGlobalLights(0)
   , NumberOfTiledLights(0)
   , NumberOfTileEntries(0)
+  , MeanLightsPerPixel(0.0)
+  , MaximumLightsPerPixel(0)
   , Internals(new vtkInternals)
 {
   this->GBufferPass = vtkGBufferPass::New();
@@ -180,8 +203,7 @@ double vtkDeferredLightingPass::GetLightRange(vtkLight* light)
 }
 
 //------------------------------------------------------------------------------
-void vtkDeferredLightingPass::UpdateLights(
-  vtkRenderer* ren, vtkGBufferPass* gbuffer, int width, int height)
+void vtkDeferredLightingPass::UpdateLights(vtkRenderer* ren)
 {
   vtkInternals& internals = *this->Internals;
   vtkOpenGLRenderer* glRen = vtkOpenGLRenderer::SafeDownCast(ren);
@@ -231,34 +253,159 @@ void vtkDeferredLightingPass::UpdateLights(
       static_cast<float>(light->GetExponent()), static_cast<float>(attenuation[0]),
       static_cast<float>(attenuation[1]), static_cast<float>(attenuation[2]), 0.f };
     record.Range = positional ? vtkDeferredLightingPass::GetLightRange(light) : -1.0;
+    record.General = light->GetConeAngle() < 90.0 || !(attenuation[2] > 0.0);
     std::copy(positionVC, positionVC + 3, record.PositionVC);
     internals.Lights.push_back(record);
   }
   this->NumberOfLights = static_cast<int>(internals.Lights.size());
 
-  // Global lights first (the shader loops over 0 .. n-1), then the binned
-  // ones; negligible lights are dropped. The headlight shortcut
-  // (complexity 1) reads light 0.
+  // Global lights first (the shader loops over 0 .. n-1), directional ones
+  // before the others, then the binned ones, point lights before spot
+  // lights (so is every list). The shader loops over each kind with its own
+  // code. Negligible lights are dropped. The headlight shortcut (complexity
+  // 1) reads light 0.
   const bool tiling = this->TileSize > 0 && internals.Complexity >= 3;
-  std::stable_partition(internals.Lights.begin(), internals.Lights.end(),
-    [&](const LightRecord& l) { return !tiling || l.Range < 0.0; });
-  this->NumberOfGlobalLights = 0;
-  while (this->NumberOfGlobalLights < this->NumberOfLights &&
-    (!tiling || internals.Lights[this->NumberOfGlobalLights].Range < 0.0))
+  auto rank = [tiling](const LightRecord& l)
   {
-    ++this->NumberOfGlobalLights;
+    const bool positional = l.Texels[3] != 0.f;
+    if (!tiling || l.Range < 0.0)
+    {
+      return positional ? 1 : 0;
+    }
+    return l.General ? 3 : 2;
+  };
+  std::stable_sort(internals.Lights.begin(), internals.Lights.end(),
+    [&rank](const LightRecord& a, const LightRecord& b) { return rank(a) < rank(b); });
+  this->NumberOfGlobalLights = 0;
+  internals.NumberOfDirectionalLights = 0;
+  internals.FirstTiledSpot = this->NumberOfLights;
+  for (int i = this->NumberOfLights - 1; i >= 0; --i)
+  {
+    const int r = rank(internals.Lights[i]);
+    internals.NumberOfDirectionalLights += r == 0 ? 1 : 0;
+    this->NumberOfGlobalLights += r <= 1 ? 1 : 0;
+    internals.FirstTiledSpot = r == 3 ? i : internals.FirstTiledSpot;
   }
 
   internals.LightTexels.assign(
     static_cast<size_t>(std::max<size_t>(internals.Lights.size(), 1)) * 4 * TexelsPerLight, 0.f);
   for (size_t i = 0; i < internals.Lights.size(); ++i)
   {
-    std::copy(internals.Lights[i].Texels.begin(), internals.Lights[i].Texels.end(),
-      internals.LightTexels.begin() + i * 4 * TexelsPerLight);
+    float* texels = &internals.LightTexels[i * 4 * TexelsPerLight];
+    std::copy(internals.Lights[i].Texels.begin(), internals.Lights[i].Texels.end(), texels);
+    if (static_cast<int>(i) >= this->NumberOfGlobalLights &&
+      static_cast<int>(i) < internals.FirstTiledSpot)
+    {
+      // A binned point light, in two texels for gbAddPointLight():
+      // (colour / a2, a0 / a2), (position, a1 / a2).
+      const std::array<float, 16>& t = internals.Lights[i].Texels;
+      const float a2 = t[14];
+      const float packed[8] = { t[0] / a2, t[1] / a2, t[2] / a2, t[12] / a2, t[8], t[9], t[10],
+        t[13] / a2 };
+      std::copy(packed, packed + 8, texels);
+    }
   }
 
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeferredLightingPass::ReduceTileDepths(vtkOpenGLRenderWindow* renWin,
+  vtkGBufferPass* gbuffer, int tilesX, int tilesY, int width, int height)
+{
+  vtkInternals& internals = *this->Internals;
+  vtkTextureObject* viewDepth = gbuffer->GetChannelTexture(vtkGBufferPass::DEPTH);
+  // The mask and the slices' counts take a second loop over the tile:
+  // only for the cullings that read them.
+  const bool cells = this->LightCulling == TILE_DEPTH_MASK || this->LightCulling == CLUSTERS;
+  if (internals.DepthQuad && internals.DepthQuadCells != cells)
+  {
+    internals.DepthQuad->ReleaseGraphicsResources(renWin);
+    internals.DepthQuad.reset();
+  }
+  std::string fs; // the source is needed only to build the program
+  if (!internals.DepthQuad)
+  {
+    fs = vtkDeferredLightDepthFS;
+    vtkShaderProgram::Substitute(fs, "//VTK::LightDepthConfig::Dec",
+      std::string("#define GB_LIGHT_CELLS ") + (cells ? "1" : "0") + "\n");
+    vtkShaderProgram::Substitute(fs, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
+    internals.DepthQuadCells = cells;
+  }
+  vtkShaderProgram* program = vtkDeferredPassUtilities::ReadyQuad(internals.DepthQuad, renWin, fs);
+  if (!program || !viewDepth)
+  {
+    vtkErrorMacro("Could not build the lighting's depth reduction; lights are culled by "
+                  "screen tiles only.");
+    return false;
+  }
+  for (auto* target : { &internals.TileDepth, &internals.TileSlices })
+  {
+    vtkDeferredPassUtilities::ReserveTarget(
+      *target, renWin, tilesX, tilesY, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT);
+  }
+  if (!internals.DepthFramebuffer)
+  {
+    internals.DepthFramebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    internals.DepthFramebuffer->SetContext(renWin);
+  }
+  vtkOpenGLFramebufferObject* fbo = internals.DepthFramebuffer;
+  vtkOpenGLState* ostate = renWin->GetState();
+  const size_t tiles = static_cast<size_t>(tilesX) * tilesY;
+  internals.ReadBack.resize(tiles * 8);
+  internals.TileDepthRecords.resize(tiles * vtkDeferredLightBinning::RecordSize);
+  {
+    vtkDeferredPassUtilities::ScopedOwnTargetState savedState(ostate);
+    ostate->PushFramebufferBindings();
+    fbo->Bind(GL_FRAMEBUFFER);
+    fbo->AddColorAttachment(0, internals.TileDepth);
+    fbo->AddColorAttachment(1, internals.TileSlices);
+    fbo->ActivateDrawBuffers(2);
+    ostate->vtkglViewport(0, 0, tilesX, tilesY);
+    viewDepth->Activate();
+    program->SetUniformi("viewDepthTexture", viewDepth->GetTextureUnit());
+    const int sourceSize[2] = { width, height };
+    const int targetSize[2] = { tilesX, tilesY };
+    program->SetUniform2i("sourceSize", sourceSize);
+    program->SetUniform2i("targetSize", targetSize);
+    program->SetUniformi("tileSize", std::max(this->TileSize, 1));
+    internals.DepthQuad->Render();
+    viewDepth->Deactivate();
+    // Read back: the binning is on the CPU (a few bytes a tile).
+    fbo->Bind(GL_READ_FRAMEBUFFER);
+    for (int k = 0; k < 2; ++k)
+    {
+      fbo->ActivateReadBuffer(k);
+      glReadPixels(
+        0, 0, tilesX, tilesY, GL_RGBA, GL_FLOAT, internals.ReadBack.data() + k * tiles * 4);
+    }
+    fbo->RemoveColorAttachments(2);
+    ostate->PopFramebufferBindings();
+  }
+  const double pixels = static_cast<double>(width) * height;
+  // One loop over the tile reads the view depth, or two.
+  internals.Cost.AddPass(pixels, { viewDepth },
+    { internals.TileDepth, internals.TileSlices });
+  if (cells)
+  {
+    internals.Cost.AddBytes(vtkDeferredStageCost::PerPixel(viewDepth, pixels), 0.0);
+  }
+  for (size_t t = 0; t < tiles; ++t)
+  {
+    float* record = &internals.TileDepthRecords[t * vtkDeferredLightBinning::RecordSize];
+    std::copy_n(&internals.ReadBack[4 * t], 4, record);
+    std::copy_n(&internals.ReadBack[4 * (tiles + t)], 4, record + 4);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkDeferredLightingPass::BinLights(
+  vtkRenderer* ren, vtkGBufferPass* gbuffer, int width, int height, bool depths)
+{
   // Bin ranged lights into screen tiles by the projected bounds of their
-  // sphere of influence.
+  // sphere of influence, and by the depths of what the tiles hold.
+  vtkInternals& internals = *this->Internals;
+  const bool tiling = this->TileSize > 0 && internals.Complexity >= 3;
   vtkDeferredLightBinning* binning = internals.Binning;
   binning->RemoveAllLights();
   if (tiling)
@@ -268,35 +415,60 @@ void vtkDeferredLightingPass::UpdateLights(
       binning->AddLight(internals.Lights[i].PositionVC, internals.Lights[i].Range, i);
     }
   }
+  const int tile = tiling ? this->TileSize : 1;
+  const int tilesX = tiling ? (width + tile - 1) / tile : 1;
+  const int tilesY = tiling ? (height + tile - 1) / tile : 1;
+  binning->SetTileDepths(depths ? internals.TileDepthRecords.data() : nullptr, tilesX, tilesY);
   vtkNew<vtkMatrix4x4> projectionMatrix;
   gbuffer->GetProjectionMatrix(projectionMatrix);
   double clipping[2];
-  camera->GetClippingRange(clipping);
+  ren->GetActiveCamera()->GetClippingRange(clipping);
   binning->Bin(projectionMatrix->GetData(), clipping, tiling ? width : 1, tiling ? height : 1,
-    tiling ? this->TileSize : 1);
+    tile, this->LightCulling);
+  const int slices = binning->GetNumberOfTileSlices();
   internals.TilesX = binning->GetNumberOfTilesX();
   internals.TilesY = binning->GetNumberOfTilesY();
   this->NumberOfTiledLights = binning->GetNumberOfBinnedLights();
-  internals.TileRanges.assign(static_cast<size_t>(internals.TilesX) * internals.TilesY * 2, 0.f);
-  internals.TileIndices.clear();
-  for (int ty = 0; ty < internals.TilesY; ++ty)
+  this->MeanLightsPerPixel = this->NumberOfGlobalLights + binning->GetMeanLightsPerPixel();
+  this->MaximumLightsPerPixel = this->NumberOfGlobalLights + binning->GetMaximumLightsPerPixel();
+  internals.TileRanges.assign(
+    static_cast<size_t>(internals.TilesX) * slices * internals.TilesY * 3, 0.f);
+  // The lists in the binning's order: row ty, column tx * slices + slice.
+  const int firstGeneral = internals.FirstTiledSpot;
+  const int* offsets = binning->GetListOffsets();
+  const int* entries = binning->GetListEntries();
+  const size_t lists = static_cast<size_t>(internals.TilesX) * slices * internals.TilesY;
+  internals.TileIndices.assign(entries, entries + (lists > 0 ? offsets[lists] : 0));
+  for (size_t t = 0; t < lists; ++t)
   {
-    for (int tx = 0; tx < internals.TilesX; ++tx)
+    int points = 0; // (a list is in light order: its point lights first)
+    while (offsets[t] + points < offsets[t + 1] && entries[offsets[t] + points] < firstGeneral)
     {
-      const size_t t = static_cast<size_t>(ty) * internals.TilesX + tx;
-      const int n = binning->GetNumberOfTileLights(tx, ty);
-      internals.TileRanges[2 * t] = static_cast<float>(internals.TileIndices.size());
-      internals.TileRanges[2 * t + 1] = static_cast<float>(n);
-      for (int k = 0; k < n; ++k)
-      {
-        internals.TileIndices.push_back(static_cast<float>(binning->GetTileLight(tx, ty, k)));
-      }
+      ++points;
     }
+    internals.TileRanges[3 * t] = static_cast<float>(offsets[t]);
+    internals.TileRanges[3 * t + 1] = static_cast<float>(offsets[t + 1] - offsets[t]);
+    internals.TileRanges[3 * t + 2] = static_cast<float>(points);
   }
   this->NumberOfTileEntries = static_cast<int>(internals.TileIndices.size());
   const size_t rows =
     std::max<size_t>(1, (internals.TileIndices.size() + TileIndexWidth - 1) / TileIndexWidth);
   internals.TileIndices.resize(rows * TileIndexWidth, 0.f);
+  // A point light's texels in its list's entry: the shader reads them
+  // without going through its index.
+  const size_t pointRows = std::max<size_t>(
+    1, (static_cast<size_t>(this->NumberOfTileEntries) * 2 + TileIndexWidth - 1) / TileIndexWidth);
+  internals.TilePoints.assign(pointRows * TileIndexWidth * 4, 0.f);
+  for (size_t t = 0; t < lists; ++t)
+  {
+    const int points = static_cast<int>(internals.TileRanges[3 * t + 2]);
+    for (int k = offsets[t]; k < offsets[t] + points; ++k)
+    {
+      const size_t light = static_cast<size_t>(entries[k]);
+      const float* texels = &internals.LightTexels[light * 4 * TexelsPerLight];
+      std::copy(texels, texels + 8, &internals.TilePoints[static_cast<size_t>(k) * 8]);
+    }
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -374,20 +546,36 @@ bool vtkDeferredLightingPass::RenderLighting(
   {
     return false; // the G-buffer warned, or lacks a channel lighting reads
   }
-  this->UpdateLights(ren, gbuffer, viewport[2], viewport[3]);
+  this->UpdateLights(ren);
+  internals.Lit = true;
+  // Ranged lights to bin: each tile's depths first.
+  const bool tiling = this->TileSize > 0 && internals.Complexity >= 3 &&
+    this->NumberOfLights > this->NumberOfGlobalLights;
+  const int tilesX = (viewport[2] + std::max(this->TileSize, 1) - 1) / std::max(this->TileSize, 1);
+  const int tilesY = (viewport[3] + std::max(this->TileSize, 1) - 1) / std::max(this->TileSize, 1);
+  const bool depths =
+    tiling && this->ReduceTileDepths(renWin, gbuffer, tilesX, tilesY, viewport[2], viewport[3]);
+  this->BinLights(ren, gbuffer, viewport[2], viewport[3], depths);
 
-  vtkOpenGLState* ostate = renWin->GetState();
   vtkDeferredPassUtilities::BeginViewport(renWin, ren, viewport);
 
   const bool tiled = this->NumberOfTiledLights > 0;
+  const int tiledMode = !tiled ? 0 : (internals.Binning->GetNumberOfTileSlices() > 1 ? 2 : 1);
   ao = ao && ao->Texture ? ao : nullptr; // none computed: no darkening
   const int occlusion = ao ? (ao->DarkenWholeColor ? 2 : 1) : 0;
   const bool occludeUnlit = ao && ao->OccludeUnlitProps;
   // A G-buffer without an ambient target (no prop has an ambient term).
   vtkTextureObject* ambient = gbuffer->GetChannelTexture(vtkGBufferPass::ALBEDO, 1);
-  const int variant =
-    2 * (2 * (2 * (3 * internals.Complexity + occlusion) + (occludeUnlit ? 1 : 0)) + (tiled ? 1 : 0)) +
-    (ambient ? 1 : 0);
+  // (A kind of light the frame lacks is left out: a loop's body runs once
+  // even for no light on a software rasterizer.)
+  const bool tiledSpots = tiled && internals.FirstTiledSpot < this->NumberOfLights;
+  const std::string config = "#define GB_LIGHTING_COMPLEXITY " +
+    std::to_string(internals.Complexity) + "\n#define GB_TILED " + std::to_string(tiledMode) +
+    "\n#define GB_TILED_GENERAL " + (tiledSpots ? "1" : "0") + "\n#define GB_GLOBAL_DIRECTIONAL " +
+    (internals.NumberOfDirectionalLights > 0 ? "1" : "0") + "\n#define GB_GLOBAL_OTHER " +
+    (this->NumberOfGlobalLights > internals.NumberOfDirectionalLights ? "1" : "0") +
+    "\n#define GB_AMBIENT " + (ambient ? "1" : "0") + "\n";
+  const std::string variant = config + std::to_string(occlusion) + (occludeUnlit ? "u" : "");
   if (internals.Quad && internals.QuadVariant != variant)
   {
     // The shader cache keeps the other variant's program.
@@ -396,10 +584,7 @@ bool vtkDeferredLightingPass::RenderLighting(
   if (!internals.Quad)
   {
     std::string fs = vtkDeferredLightingFS;
-    vtkShaderProgram::Substitute(fs, "//VTK::LightingConfig::Dec",
-      "#define GB_LIGHTING_COMPLEXITY " + std::to_string(internals.Complexity) +
-        "\n#define GB_TILED " + (tiled ? "1" : "0") + "\n#define GB_AMBIENT " +
-        (ambient ? "1" : "0") + "\n");
+    vtkShaderProgram::Substitute(fs, "//VTK::LightingConfig::Dec", config);
     vtkShaderProgram::Substitute(fs, "//VTK::GBufferCommon::Dec", vtkGBufferCommon);
     vtkShaderProgram::Substitute(fs, "//VTK::AmbientOcclusion::Dec",
       occlusion ? vtkDeferredAmbientOcclusion::GetShaderCode() : std::string());
@@ -430,13 +615,19 @@ bool vtkDeferredLightingPass::RenderLighting(
     internals.LightTexture = vtkDeferredPassUtilities::NewNearestTexture(renWin);
     internals.TileTexture = vtkDeferredPassUtilities::NewNearestTexture(renWin);
     internals.TileIndexTexture = vtkDeferredPassUtilities::NewNearestTexture(renWin);
+    internals.TilePointTexture = vtkDeferredPassUtilities::NewNearestTexture(renWin);
   }
   Upload(internals.LightTexture, TexelsPerLight, std::max(this->NumberOfLights, 1), 4,
     internals.LightTexels.data());
-  Upload(internals.TileTexture, internals.TilesX, internals.TilesY, 2, internals.TileRanges.data());
+  Upload(internals.TileTexture, internals.TilesX * internals.Binning->GetNumberOfTileSlices(),
+    internals.TilesY, 3, internals.TileRanges.data());
   Upload(internals.TileIndexTexture, TileIndexWidth,
     static_cast<int>(internals.TileIndices.size() / TileIndexWidth), 1,
     internals.TileIndices.data());
+  // (No binned point light: two texels, not a row.)
+  Upload(internals.TilePointTexture, this->NumberOfTileEntries > 0 ? TileIndexWidth : 2,
+    static_cast<int>(internals.TilePoints.size() / (4 * TileIndexWidth)), 4,
+    internals.TilePoints.data());
 
   struct Binding
   {
@@ -453,6 +644,8 @@ bool vtkDeferredLightingPass::RenderLighting(
     { "lightTexture", internals.LightTexture },
     { "tileTexture", internals.TileTexture },
     { "tileIndexTexture", internals.TileIndexTexture },
+    { "tilePointTexture", internals.TilePointTexture },
+    { "tileDepthTexture", tiledMode == 2 ? internals.TileDepth.Get() : nullptr },
   };
   for (const Binding& binding : bindings)
   {
@@ -471,8 +664,8 @@ bool vtkDeferredLightingPass::RenderLighting(
   const float size[2] = { static_cast<float>(viewport[2]), static_cast<float>(viewport[3]) };
   program->SetUniform2f("gbSize", size);
   program->SetUniformi("numberOfGlobalLights", this->NumberOfGlobalLights);
+  program->SetUniformi("numberOfDirectionalLights", internals.NumberOfDirectionalLights);
   program->SetUniformi("tileSize", std::max(this->TileSize, 1));
-  program->SetUniformi("tileIndexWidth", TileIndexWidth);
 
   vtkDeferredPassUtilities::RenderWithDepth(renWin, internals.Quad.get());
   // The clear (as the renderer's), then one pass that writes colour and
@@ -504,7 +697,10 @@ vtkTypeInt64 vtkDeferredLightingPass::GetAllocatedBytes()
   vtkInternals& internals = *this->Internals;
   return vtkDeferredPassUtilities::TextureBytes(internals.LightTexture) +
     vtkDeferredPassUtilities::TextureBytes(internals.TileTexture) +
-    vtkDeferredPassUtilities::TextureBytes(internals.TileIndexTexture);
+    vtkDeferredPassUtilities::TextureBytes(internals.TileIndexTexture) +
+    vtkDeferredPassUtilities::TextureBytes(internals.TilePointTexture) +
+    vtkDeferredPassUtilities::TextureBytes(internals.TileDepth) +
+    vtkDeferredPassUtilities::TextureBytes(internals.TileSlices);
 }
 
 //------------------------------------------------------------------------------
@@ -516,13 +712,22 @@ void vtkDeferredLightingPass::ReleaseGraphicsResources(vtkWindow* w)
     internals.LastWindow = nullptr; // it holds nothing there any more
   }
   internals.Graph.ReleaseGraphicsResources();
-  if (internals.Quad)
+  for (auto* quad : { &internals.Quad, &internals.DepthQuad })
   {
-    internals.Quad->ReleaseGraphicsResources(w);
-    internals.Quad.reset();
+    if (*quad)
+    {
+      (*quad)->ReleaseGraphicsResources(w);
+      quad->reset();
+    }
   }
-  for (auto* texture :
-    { &internals.LightTexture, &internals.TileTexture, &internals.TileIndexTexture })
+  if (internals.DepthFramebuffer)
+  {
+    internals.DepthFramebuffer->ReleaseGraphicsResources(w);
+    internals.DepthFramebuffer = nullptr;
+  }
+  for (auto* texture : { &internals.LightTexture, &internals.TileTexture,
+         &internals.TileIndexTexture, &internals.TilePointTexture, &internals.TileDepth,
+         &internals.TileSlices })
   {
     if (*texture)
     {
@@ -542,6 +747,9 @@ void vtkDeferredLightingPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "TileSize: " << this->TileSize << "\n";
+  os << indent << "LightCulling: " << GetLightCullingAsString(this->LightCulling) << "\n";
+  os << indent << "MeanLightsPerPixel: " << this->MeanLightsPerPixel << "\n";
+  os << indent << "MaximumLightsPerPixel: " << this->MaximumLightsPerPixel << "\n";
   os << indent << "NumberOfLights: " << this->NumberOfLights << "\n";
   os << indent << "NumberOfGlobalLights: " << this->NumberOfGlobalLights << "\n";
   os << indent << "NumberOfTiledLights: " << this->NumberOfTiledLights << "\n";
@@ -565,4 +773,49 @@ void vtkDeferredLightingPass::CopySettings(vtkDeferredLightingPass* other)
   }
   this->SetDrawNonOpaqueProps(other->DrawNonOpaqueProps);
   this->SetTileSize(other->TileSize);
+  this->SetLightCulling(other->LightCulling);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkDeferredLightingPass::GetLightsSummary() const
+{
+  const vtkInternals& internals = *this->Internals;
+  if (!internals.Lit)
+  {
+    return std::string();
+  }
+  char line[256];
+  const int binned = this->NumberOfLights - this->NumberOfGlobalLights;
+  if (binned <= 0)
+  {
+    std::snprintf(line, sizeof(line), "%d light%s reaching every pixel", this->NumberOfLights,
+      this->NumberOfLights == 1 ? "" : "s, each");
+    return line;
+  }
+  std::snprintf(line, sizeof(line),
+    "%d lights: %d reach%s every pixel, %d ranged (%d in view) culled by %s of %d pixels; "
+    "lights a covered pixel: mean %.2f, max %d",
+    this->NumberOfLights, this->NumberOfGlobalLights, this->NumberOfGlobalLights == 1 ? "es" : "",
+    binned, this->NumberOfTiledLights,
+    GetLightCullingAsString(internals.Binning->GetCulling()), this->TileSize,
+    this->MeanLightsPerPixel, this->MaximumLightsPerPixel);
+  return line;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkDeferredLightingPass::GetLightCullingAsString(int culling)
+{
+  switch (culling)
+  {
+    case SCREEN_TILES:
+      return "screen tiles";
+    case TILE_DEPTH_BOUNDS:
+      return "tile depth bounds";
+    case TILE_DEPTH_MASK:
+      return "tile depth mask";
+    case CLUSTERS:
+      return "clusters";
+    default:
+      return "unknown";
+  }
 }

@@ -17,8 +17,10 @@
  * lights whose attenuation falls off get a finite range (where their
  * contribution drops below 1/512 of full scale, see GetLightRange()); they
  * are binned per screen tile on the CPU each frame, so a pixel loops only
- * over the lights that reach its tile. Directional lights and lights
- * without a finite range reach every pixel.
+ * over the lights that reach its tile. A depth reduction of the G-buffer
+ * gives each tile the depths of what it lights, read back (a few bytes a
+ * tile), so lights are culled by depth as well (SetLightCulling()).
+ * Directional lights and lights without a finite range reach every pixel.
  *
  * VTK 9.1's OpenGL2 mappers do not use the renderer's ambient colour
  * (vtkRenderer::SetAmbient), so neither does this pass.
@@ -33,11 +35,13 @@
 #include "vtkRenderingDeferredModule.h" // for export macro
 
 #include <memory> // for std::unique_ptr
+#include <string> // for std::string
 
 class vtkDeferredSSAOPass;
 class vtkDeferredFrameContext;
 class vtkGBufferPass;
 class vtkLight;
+class vtkOpenGLRenderWindow;
 class vtkPropCollection;
 class vtkRenderer;
 
@@ -89,6 +93,29 @@ public:
   vtkSetClampMacro(TileSize, int, 0, 256);
   vtkGetMacro(TileSize, int);
   ///@}
+
+  /**
+   * How ranged lights are culled (see vtkDeferredLightBinning):
+   * SCREEN_TILES, by the tiles their sphere's projection touches (and
+   * tiles with nothing lit); TILE_DEPTH_BOUNDS, also by each tile's nearest
+   * and farthest lit depth; TILE_DEPTH_MASK, also by its 2.5D depth mask;
+   * CLUSTERS (the default), one list for each of 4 depth slices of a tile.
+   * The choice is by cost: Documentation/design.md ("Many lights").
+   */
+  enum LightCullingModes
+  {
+    SCREEN_TILES = 0,
+    TILE_DEPTH_BOUNDS = 1,
+    TILE_DEPTH_MASK = 2,
+    CLUSTERS = 3
+  };
+  vtkSetClampMacro(LightCulling, int, SCREEN_TILES, CLUSTERS);
+  vtkGetMacro(LightCulling, int);
+  void SetLightCullingToScreenTiles() { this->SetLightCulling(SCREEN_TILES); }
+  void SetLightCullingToTileDepthBounds() { this->SetLightCulling(TILE_DEPTH_BOUNDS); }
+  void SetLightCullingToTileDepthMask() { this->SetLightCulling(TILE_DEPTH_MASK); }
+  void SetLightCullingToClusters() { this->SetLightCulling(CLUSTERS); }
+  static const char* GetLightCullingAsString(int culling);
 
   /**
    * Draw the frame; see the class description.
@@ -155,6 +182,23 @@ public:
   vtkGetMacro(NumberOfTileEntries, int);
   ///@}
 
+  ///@{
+  /**
+   * Lights a lit pixel of the last frame loops over (the global ones and
+   * its tile's or cluster's list): the mean over the lit pixels and the
+   * most any has. The frame report's lighting stage says them too.
+   */
+  vtkGetMacro(MeanLightsPerPixel, double);
+  vtkGetMacro(MaximumLightsPerPixel, int);
+  ///@}
+
+  /**
+   * The last frame's lights in a line, as the frame report's lighting stage
+   * gives them: how many, how they were culled, and the lights a pixel.
+   * Empty before the first frame.
+   */
+  std::string GetLightsSummary() const;
+
   /**
    * Take the settings of `other`, not its state, results or GPU resources
    * (vtkDeferredPipeline keeps an instance for each renderer, all with the
@@ -166,17 +210,25 @@ protected:
   vtkDeferredLightingPass();
   ~vtkDeferredLightingPass() override;
 
-  // Fill the light and tile textures from the renderer's lights.
-  void UpdateLights(vtkRenderer* ren, vtkGBufferPass* gbuffer, int width, int height);
+  // Gather the renderer's lights into the light texture's data.
+  void UpdateLights(vtkRenderer* ren);
+  // The depth reduction: each tile's depths, read back for the binning.
+  bool ReduceTileDepths(vtkOpenGLRenderWindow* renWin, vtkGBufferPass* gbuffer, int tilesX,
+    int tilesY, int width, int height);
+  // Bin the ranged lights into the tile (or cluster) lists.
+  void BinLights(vtkRenderer* ren, vtkGBufferPass* gbuffer, int width, int height, bool depths);
 
   vtkGBufferPass* GBufferPass;
   vtkDeferredSSAOPass* AmbientOcclusionPass;
   bool DrawNonOpaqueProps;
   int TileSize;
+  int LightCulling;
   int NumberOfLights;
   int NumberOfGlobalLights;
   int NumberOfTiledLights;
   int NumberOfTileEntries;
+  double MeanLightsPerPixel;
+  int MaximumLightsPerPixel;
 
 private:
   vtkDeferredLightingPass(const vtkDeferredLightingPass&) = delete;

@@ -151,6 +151,7 @@ Stage vtkDeferredPipelineStages::DeferredLighting(vtkDeferredLightingPass* light
     }
     return std::string();
   };
+  stage.Note = [lighting]() { return lighting->GetLightsSummary(); };
   return stage;
 }
 

@@ -7,10 +7,12 @@
 //VTK::Output::Dec
 
 // Set by vtkDeferredLightingPass: VTK's light complexity (0 none, 1 headlight,
-// 2 directional, 3 positional), whether ranged lights are tiled and whether
-// the G-buffer has an ambient target. The
-// shader is specialised on them because software rasterizers run both sides
-// of a branch.
+// 2 directional, 3 positional), which kinds of lights there are (global
+// directional ones, other global ones, tiled spot lights), whether ranged
+// lights are tiled (1: a list a tile, 2: a list a cluster, 4 depth slices
+// of a tile) and whether the G-buffer has an ambient target. The shader is
+// specialised on them because software rasterizers run both sides of a
+// branch, and a loop's body at least once.
 //VTK::LightingConfig::Dec
 
 in vec2 texCoord;
@@ -30,13 +32,21 @@ uniform vec4 gbProjRow3;
 // (colour * intensity, positional), (direction, cone angle),
 // (position, exponent), (attenuation, range).
 uniform sampler2D lightTexture;
-uniform int numberOfGlobalLights; // lights 0 .. n-1 reach every pixel
-// Tiled culling of ranged lights: per tile (first index, count) into the
-// index texture, which holds light numbers row by row.
+uniform int numberOfGlobalLights; // lights 0 .. n-1 reach every pixel,
+uniform int numberOfDirectionalLights; // the first of them directional
+// Tiled culling of ranged lights: per tile, or per slice of a tile in
+// columns 4 tx .. 4 tx + 3, (first index, count, point lights) into the
+// index texture, which holds light numbers row by row, 4096 a row; a list
+// holds its point lights (gbAddPointLight()) before the others. Clusters read
+// the tile's covered depth range from the depth reduction to find a
+// pixel's slice.
 uniform sampler2D tileTexture;
+uniform sampler2D tileDepthTexture;
 uniform sampler2D tileIndexTexture;
+// The lists' point lights' own two texels (see gbAddPointLight()), two a
+// list entry, 2048 entries a row: read without the index.
+uniform sampler2D tilePointTexture;
 uniform int tileSize;
-uniform int tileIndexWidth;
 
 //VTK::GBufferCommon::Dec
 
@@ -73,6 +83,57 @@ void gbAddLight(int light, vec3 position, vec3 normal, vec3 toEye, float power,
     pow(max(0.0, dot(reflect(lightDirection, normal), toEye)), power);
   diffuse += df * colorPositional.rgb;
   specular += sf * colorPositional.rgb;
+}
+
+// gbAddLight for a directional light (two of its four texels). The
+// reflection's cosine is VTK's dot(reflect(l, n), toEye), expanded with
+// normalDotEye = dot(n, toEye) computed once a pixel.
+void gbAddDirectionalLight(int light, vec3 normal, vec3 toEye, float normalDotEye,
+  float power, inout vec3 diffuse, inout vec3 specular)
+{
+  vec3 color = texelFetch(lightTexture, ivec2(0, light), 0).rgb;
+  vec3 lightDirection = texelFetch(lightTexture, ivec2(1, light), 0).xyz;
+  float normalDotLight = dot(normal, lightDirection);
+  float df = max(0.0, -normalDotLight);
+  float reflected = dot(lightDirection, toEye) - 2.0 * normalDotLight * normalDotEye;
+  float sf = df > 0.0 ? pow(max(0.0, reflected), power) : 0.0;
+  diffuse += df * color;
+  specular += sf * color;
+}
+
+// gbAddLight for the binned positional light without a cone, with
+// quadratic fall-off a2 > 0, of list entry k, the same way. Its two texels
+// are (colour / a2, a0 / a2) and (position, a1 / a2): the attenuation's
+// denominator is divided by a2.
+void gbAddPointLight(int k, vec3 position, vec3 normal, vec3 toEye, float normalDotEye,
+  float power, inout vec3 diffuse, inout vec3 specular)
+{
+  ivec2 entry = ivec2(2 * (k & 2047), k >> 11);
+  vec4 colorA0 = texelFetch(tilePointTexture, entry, 0);
+  vec4 positionA1 = texelFetch(tilePointTexture, entry + ivec2(1, 0), 0);
+  vec3 color = colorA0.rgb;
+  vec3 attenuationValues = vec3(colorA0.w, positionA1.w, 1.0);
+  vec3 toPosition = position - positionA1.xyz;
+  float squaredDistance = dot(toPosition, toPosition);
+  float inverseDistance = inversesqrt(squaredDistance);
+  bool apart = squaredDistance > 0.0;
+  float distance = apart ? squaredDistance * inverseDistance : 0.0;
+  // A light exactly on the surface has no direction: VTK would make NaN.
+  vec3 lightDirection = apart ? toPosition * inverseDistance : -normal;
+  float denominator =
+    attenuationValues.x + (attenuationValues.y + attenuationValues.z * distance) * distance;
+  float attenuation = denominator > 0.0 ? 1.0 / denominator : 0.0;
+  float normalDotLight = dot(normal, lightDirection);
+  float df = max(0.0, -attenuation * normalDotLight);
+  float reflected = dot(lightDirection, toEye) - 2.0 * normalDotLight * normalDotEye;
+  float sf = df > 0.0 ? attenuation * pow(max(0.0, reflected), power) : 0.0;
+  diffuse += df * color;
+  specular += sf * color;
+}
+
+int gbTileLight(int k)
+{
+  return int(texelFetch(tileIndexTexture, ivec2(k & 4095, k >> 12), 0).r);
 }
 
 void main()
@@ -124,21 +185,40 @@ void main()
       vec3 position = gbReconstructPositionVC(ndc, viewDepth, gbProjRow0, gbProjRow1, gbProjRow3);
       float eyeDistance = length(position);
       vec3 toEye = eyeDistance > 0.0 ? -position / eyeDistance : vec3(0.0, 0.0, 1.0);
-      for (int i = 0; i < numberOfGlobalLights; ++i)
+      float normalDotEye = dot(normal, toEye);
+#if GB_GLOBAL_DIRECTIONAL
+      for (int i = 0; i < numberOfDirectionalLights; ++i)
+      {
+        gbAddDirectionalLight(i, normal, toEye, normalDotEye, power, diffuse, specular);
+      }
+#endif
+#if GB_GLOBAL_OTHER
+      for (int i = numberOfDirectionalLights; i < numberOfGlobalLights; ++i)
       {
         gbAddLight(i, position, normal, toEye, power, diffuse, specular);
       }
+#endif
 #if GB_TILED
       {
-        vec2 range = texelFetch(tileTexture, pixel / tileSize, 0).rg;
+        ivec2 tile = pixel / tileSize;
+#if GB_TILED == 2
+        vec2 depthRange = texelFetch(tileDepthTexture, tile, 0).rg;
+        tile.x = 4 * tile.x + gbLightCell(viewDepth, depthRange.x, depthRange.y) / 8;
+#endif
+        vec3 range = texelFetch(tileTexture, tile, 0).rgb;
         int first = int(range.x);
+        int points = first + int(range.z);
         int last = first + int(range.y);
-        for (int k = first; k < last; ++k)
+        for (int k = first; k < points; ++k)
         {
-          int light = int(texelFetch(tileIndexTexture,
-            ivec2(k % tileIndexWidth, k / tileIndexWidth), 0).r);
-          gbAddLight(light, position, normal, toEye, power, diffuse, specular);
+          gbAddPointLight(k, position, normal, toEye, normalDotEye, power, diffuse, specular);
         }
+#if GB_TILED_GENERAL
+        for (int k = points; k < last; ++k)
+        {
+          gbAddLight(gbTileLight(k), position, normal, toEye, power, diffuse, specular);
+        }
+#endif
       }
 #endif
     }

@@ -67,3 +67,12 @@ float gbViewZFromWindowDepth(float windowDepth, vec4 projRow2, vec4 projRow3)
   float ndc = windowDepth * 2.0 - 1.0;
   return (projRow2.w - ndc * projRow3.w) / (ndc * projRow3.z - projRow2.z);
 }
+
+// Tiled lighting's depth cell (0..31) of view depth d in a tile whose lit
+// depths span [nearest, farthest] (vtkDeferredLightBinning's 2.5D mask; a
+// slice is 8 cells). The depth reduction and the lighting use this one
+// expression, so both put a pixel in the same cell.
+int gbLightCell(float d, float nearest, float farthest)
+{
+  return clamp(int(floor((d - nearest) / max(farthest - nearest, 1e-30) * 32.0)), 0, 31);
+}

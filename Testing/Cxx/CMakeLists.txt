@@ -48,6 +48,7 @@ vtk_add_test_cxx(vtkDeferredCxxTests tests
   TestGBufferChannels.cxx,NO_VALID
   TestDeferredLightingParity.cxx,NO_VALID
   TestDeferredLightingStability.cxx,NO_VALID
+  TestDeferredLightingCulling.cxx,NO_VALID
   TestSSAOReference.cxx,NO_VALID
   TestSSAOStability.cxx,NO_VALID
   TestSSAOUnlit.cxx,NO_VALID

@@ -24,8 +24,14 @@ int TestDeferredLightingManyLights(int argc, char* argv[])
     lighting->GetNumberOfTileEntries());
   check(lighting->GetNumberOfLights() == 65, "all lights seen");
   check(lighting->GetNumberOfTiledLights() == 64, "the point lights are binned");
-  check(lighting->GetNumberOfTileEntries() < 64 * (25 * 19) / 2,
-    "culling keeps most lights out of most tiles");
+  const int tile = lighting->GetTileSize();
+  const int tiles = ((400 + tile - 1) / tile) * ((300 + tile - 1) / tile);
+  check(lighting->GetNumberOfTileEntries() < 64 * tiles / 4,
+    "culling keeps most lights out of most tiles (a quarter of them at most)");
+  std::printf("lights a covered pixel: mean %.2f, max %d\n", lighting->GetMeanLightsPerPixel(),
+    lighting->GetMaximumLightsPerPixel());
+  check(lighting->GetMeanLightsPerPixel() >= 1.0 && lighting->GetMeanLightsPerPixel() < 1 + 64 / 2,
+    "lights a pixel: the headlight and fewer than half of the 64");
   check(forward.Mean <= 0.5 && forward.Max <= 3.0, "tiled lighting matches VTK's forward");
 
   const std::vector<unsigned char> tiled = vtkDeferredLightingTest::Capture(window);
@@ -41,7 +47,7 @@ int TestDeferredLightingManyLights(int argc, char* argv[])
   std::printf("tiled against untiled: max %g/255\n", worst);
   check(worst <= 3.0, "tiled and untiled pictures agree within the parity bound");
 
-  lighting->SetTileSize(16);
+  lighting->SetTileSize(tile);
   window->Render();
   const int result = vtkRegressionTestImage(window);
   check(result != vtkRegressionTester::FAILED, "regression image");
@@ -55,6 +61,13 @@ int TestDeferredLightingManyLights(int argc, char* argv[])
       window, renderer, pipeline, pipeline->GetGBufferPass(), "64 lights, pipeline");
   check(pipeline->GetLightingPass()->GetNumberOfTiledLights() == 64,
     "the pipeline's lighting bins the point lights");
+  vtkDeferredFrameReport* report = pipeline->GetFrameReport();
+  const int stage = report->FindStage("Deferred lighting");
+  const char* stageNote = stage >= 0 ? report->GetStageNote(stage) : nullptr;
+  const std::string note = stageNote ? stageNote : "";
+  std::printf("report: %s\n", note.c_str());
+  check(note.find("lights a covered pixel: mean") != std::string::npos,
+    "the frame report's lighting stage gives the lights a pixel");
   check(viaPipeline.Covered == forward.Covered && viaPipeline.Mean <= 0.5 && viaPipeline.Max <= 3.0,
     "the pipeline's deferred lighting matches VTK's forward");
   renderer->SetPass(nullptr);
