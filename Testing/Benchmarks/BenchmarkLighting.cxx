@@ -4,12 +4,21 @@
 //   BenchmarkLighting [--size W H] [--frames N] [--rounds R] [--out DIR]
 //                     [--forward-lights L1,L2,...] [--deferred-lights L1,L2,...]
 //                     [--objects N1,N2,...] [--fixed-lights L]
+//                     [--culling screen,bounds,mask,clusters] [--tile-sizes T1,T2,...]
+//                     [--scene spheres|terrain]
 //
 // The scene: a ground plane of 120 x 120 units carrying a grid of spheres
 // (as many as asked for, 100 by default), lit by a dim headlight plus
 // coloured point lights with inverse-square fall-off spread over the ground
 // (ranged: each reaches about 5 units before its contribution drops below
-// 1/512). Each configuration renders in a process of its own and the
+// 1/512). --scene terrain lights real data instead: Mount St. Helens
+// (SainteHelens.dem), its lights just above the surface, each reaching
+// about 4 % of the terrain's width. Each deferred light count is run with
+// each light culling of --culling (default: clusters only; see
+// vtkDeferredLightingPass::SetLightCulling()) and tile size of --tile-sizes
+// (default: the pass's), and prints the lights a covered
+// pixel loops over (mean and maximum, the pass's
+// GetMeanLightsPerPixel()). Each configuration renders in a process of its own and the
 // processes take turns in rounds, in a new order each round, so machine
 // noise hits all alike (medians with their interquartile range); frames
 // are timed until the GPU is done. VTK's forward path compiles one shader
@@ -20,6 +29,8 @@
 #include "vtkActor.h"
 #include "vtkAxis.h"
 #include "vtkCamera.h"
+#include "vtkDataSet.h"
+#include "vtkMapper.h"
 #include "vtkChartXY.h"
 #include "vtkContextScene.h"
 #include "vtkContextView.h"
@@ -44,6 +55,7 @@
 
 #include "vtkBenchmarkScenes.h"
 #include "vtkBenchmarkUtilities.h"
+#include "vtkRealDataScenes.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -66,18 +78,73 @@ std::vector<int> ParseList(const char* text)
   return values;
 }
 
-// The child process: one configuration, prints one time (ms) per line.
-int RunConfiguration(bool deferred, int lights, int objects, int width, int height, int frames)
+const char* const CullingNames[] = { "screen", "bounds", "mask", "clusters" };
+
+// Mount St. Helens lit by a dim headlight and lights - 1 coloured point
+// lights a little above random points of its surface.
+void AddTerrainLights(vtkRenderer* renderer, int lights)
+{
+  vtkRealDataScenes::Scene scene =
+    vtkRealDataScenes::AddStHelens(renderer, VTKDEFERRED_DATA_DIR);
+  vtkDataSet* surface = vtkActor::SafeDownCast(scene.Turning)->GetMapper()->GetInput();
+  const double* bounds = surface->GetBounds();
+  const double width = bounds[1] - bounds[0];
+  const double range = 0.04 * width;
+  renderer->RemoveAllLights();
+  vtkNew<vtkLight> head;
+  head->SetLightTypeToHeadlight();
+  head->SetIntensity(0.2);
+  renderer->AddLight(head);
+  vtkNew<vtkMinimalStandardRandomSequence> random;
+  random->SetSeed(11);
+  const vtkIdType points = surface->GetNumberOfPoints();
+  for (int i = 1; i < lights && points > 0; ++i)
+  {
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToSceneLight();
+    light->SetPositional(true);
+    light->SetConeAngle(180);
+    double rgb[3];
+    vtkMath::HSVToRGB(random->GetNextRangeValue(0, 1), 0.7, 1.0, rgb, rgb + 1, rgb + 2);
+    light->SetColor(rgb);
+    const vtkIdType id =
+      std::min(points - 1, static_cast<vtkIdType>(random->GetNextRangeValue(0, points)));
+    double p[3];
+    surface->GetPoint(id, p);
+    p[2] += random->GetNextRangeValue(0.05, 0.3) * range;
+    light->SetPosition(p);
+    // Full colour falls to 1/512 at the range (see GetLightRange()).
+    light->SetAttenuationValues(0.0, 0.0, 1024.0 / (range * range));
+    renderer->AddLight(light);
+  }
+}
+
+// The child process: one configuration, prints one time (ms) per line, then
+// "lights-a-pixel MEAN MAX" for the deferred path.
+int RunConfiguration(bool deferred, int lights, int objects, int width, int height, int frames,
+  int culling, int tileSize, bool terrain)
 {
   auto window = vtkBenchmark::NewOffscreenWindow(width, height);
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0.1, 0.1, 0.12);
   window->AddRenderer(renderer);
 
-  vtkBenchmark::AddLightsScene(renderer, lights, objects);
+  if (terrain)
+  {
+    AddTerrainLights(renderer, lights);
+  }
+  else
+  {
+    vtkBenchmark::AddLightsScene(renderer, lights, objects);
+  }
   vtkCamera* camera = renderer->GetActiveCamera();
 
   vtkNew<vtkDeferredLightingPass> lighting;
+  lighting->SetLightCulling(culling);
+  if (tileSize > 0)
+  {
+    lighting->SetTileSize(tileSize);
+  }
   if (deferred)
   {
     renderer->SetPass(lighting);
@@ -93,6 +160,11 @@ int RunConfiguration(bool deferred, int lights, int objects, int width, int heig
     {
       std::printf("%.4f\n", ms);
     }
+  }
+  if (deferred)
+  {
+    std::printf("lights-a-pixel %.3f %d\n", lighting->GetMeanLightsPerPixel(),
+      lighting->GetMaximumLightsPerPixel());
   }
   lighting->ReleaseGraphicsResources(window);
   return EXIT_SUCCESS;
@@ -156,7 +228,11 @@ int main(int argc, char* argv[])
   std::vector<int> forwardLights = { 1, 8, 64, 256, 512 };
   std::vector<int> deferredLights = { 1, 8, 64, 512, 1024, 4096 };
   std::vector<int> objects = { 10, 100, 1000 };
-  int childMode = -1, childLights = 0, childObjects = 100;
+  int childMode = -1, childLights = 0, childObjects = 100, childCulling = 0, childTile = 0;
+  vtkNew<vtkDeferredLightingPass> defaults;
+  std::vector<int> cullings = { defaults->GetLightCulling() };
+  std::vector<int> tileSizes = { defaults->GetTileSize() };
+  bool terrain = false;
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
@@ -194,24 +270,58 @@ int main(int argc, char* argv[])
     {
       fixedLights = std::max(1, std::atoi(argv[++i]));
     }
-    else if (arg == "--child" && i + 3 < argc)
+    else if (arg == "--culling" && more)
+    {
+      cullings.clear();
+      for (const std::string& item : vtkBenchmark::SplitList(argv[++i]))
+      {
+        const auto* found = std::find(std::begin(CullingNames), std::end(CullingNames), item);
+        if (found == std::end(CullingNames))
+        {
+          std::fprintf(stderr, "unknown culling %s (screen, bounds, mask, clusters)\n",
+            item.c_str());
+          return EXIT_FAILURE;
+        }
+        cullings.push_back(static_cast<int>(found - std::begin(CullingNames)));
+      }
+    }
+    else if (arg == "--scene" && more)
+    {
+      const std::string scene = argv[++i];
+      if (scene != "spheres" && scene != "terrain")
+      {
+        std::fprintf(stderr, "unknown scene %s (spheres, terrain)\n", scene.c_str());
+        return EXIT_FAILURE;
+      }
+      terrain = scene == "terrain";
+    }
+    else if (arg == "--tile-sizes" && more)
+    {
+      tileSizes = ParseList(argv[++i]);
+    }
+    else if (arg == "--child" && i + 5 < argc)
     {
       childMode = std::atoi(argv[++i]);
       childLights = std::atoi(argv[++i]);
       childObjects = std::atoi(argv[++i]);
+      childCulling = std::atoi(argv[++i]);
+      childTile = std::atoi(argv[++i]);
     }
     else
     {
       std::fprintf(stderr,
         "usage: %s [--size W H] [--frames N] [--rounds R] [--out DIR] [--forward-lights "
-        "L,...] [--deferred-lights L,...] [--objects N,...] [--fixed-lights L]\n",
+        "L,...] [--deferred-lights L,...] [--objects N,...] [--fixed-lights L] [--culling "
+        "screen,bounds,mask,clusters] [--tile-sizes T,...] [--scene spheres|terrain]\n",
         argv[0]);
       return EXIT_FAILURE;
     }
   }
   if (childMode >= 0)
   {
-    return RunConfiguration(childMode == 1, childLights, childObjects, width, height, frames);
+    return RunConfiguration(
+      childMode == 1, childLights, childObjects, width, height, frames, childCulling, childTile,
+      terrain);
   }
   if (!vtkBenchmark::MakeOutputDirectory(out))
   {
@@ -224,22 +334,35 @@ int main(int argc, char* argv[])
     bool Deferred;
     int Lights;
     int Objects;
+    int Culling;
+    int TileSize;
     std::vector<double> Milliseconds;
+    double MeanLightsPerPixel = 0.0;
+    int MaximumLightsPerPixel = 0;
     bool Failed = false;
   };
   std::vector<Run> runs;
+  // The chart shows the last culling and tile size given.
+  const int defaultCulling = cullings.back();
+  const int defaultTile = tileSizes.back();
   for (int l : forwardLights)
   {
-    runs.push_back({ "lights", false, l, 100, {} });
+    runs.push_back({ "lights", false, l, 100, defaultCulling, defaultTile, {} });
   }
   for (int l : deferredLights)
   {
-    runs.push_back({ "lights", true, l, 100, {} });
+    for (int tile : tileSizes)
+    {
+      for (int culling : cullings)
+      {
+        runs.push_back({ "lights", true, l, 100, culling, tile, {} });
+      }
+    }
   }
-  for (int n : objects)
+  for (int n : terrain ? std::vector<int>() : objects)
   {
-    runs.push_back({ "objects", false, fixedLights, n, {} });
-    runs.push_back({ "objects", true, fixedLights, n, {} });
+    runs.push_back({ "objects", false, fixedLights, n, defaultCulling, defaultTile, {} });
+    runs.push_back({ "objects", true, fixedLights, n, defaultCulling, defaultTile, {} });
   }
 
   rounds = std::min(rounds, frames);
@@ -255,13 +378,23 @@ int main(int argc, char* argv[])
       }
       const std::string command = std::string("\"") + argv[0] + "\" --child " +
         (run.Deferred ? "1 " : "0 ") + std::to_string(run.Lights) + " " +
-        std::to_string(run.Objects) + " --frames " + std::to_string(n) + " --size " +
-        std::to_string(width) + " " + std::to_string(height) + " 2>/dev/null";
+        std::to_string(run.Objects) + " " + std::to_string(run.Culling) + " " +
+        std::to_string(run.TileSize) + " --frames " +
+        std::to_string(n) + " --size " + std::to_string(width) + " " + std::to_string(height) +
+        (terrain ? " --scene terrain" : "") + " 2>/dev/null";
       FILE* child = popen(command.c_str(), "r");
       double value = 0.0;
       while (child && std::fscanf(child, "%lf", &value) == 1)
       {
         run.Milliseconds.push_back(value);
+      }
+      if (child && run.Deferred)
+      {
+        if (std::fscanf(child, " lights-a-pixel %lf %d", &run.MeanLightsPerPixel,
+              &run.MaximumLightsPerPixel) != 2)
+        {
+          run.MeanLightsPerPixel = -1.0;
+        }
       }
       if (!child || pclose(child) != 0 || run.Milliseconds.empty())
       {
@@ -272,23 +405,28 @@ int main(int argc, char* argv[])
 
   const std::string csvPath = out + "/benchmark_lighting.csv";
   std::ofstream csv(csvPath);
-  csv << "study,method,lights,objects,width,height,frames,median_ms,min_ms,max_ms,q1_ms,q3_ms\n";
-  std::printf("%dx%d, median (interquartile range) of %d frames in %d rounds, shuffled each "
-              "round\n",
-    width, height, frames, rounds);
-  std::printf(
-    "%-8s %-9s %7s %8s %10s %17s\n", "study", "method", "lights", "objects", "median ms", "IQR ms");
+  csv << "scene,study,method,culling,tile_size,lights,objects,width,height,frames,median_ms,"
+         "min_ms,max_ms,q1_ms,q3_ms,lights_a_pixel_mean,lights_a_pixel_max\n";
+  const char* sceneName = terrain ? "terrain" : "spheres";
+  std::printf("%s scene, %dx%d, median (interquartile range) of %d frames in %d rounds, shuffled "
+              "each round\n",
+    sceneName, width, height, frames, rounds);
+  std::printf("%-8s %-9s %-9s %4s %7s %8s %10s %17s %22s\n", "study", "method", "culling", "tile",
+    "lights", "objects", "median ms", "IQR ms", "lights a pixel mean/max");
   bool deferredFailed = false;
   std::map<std::string, Series> series;
   for (const Run& run : runs)
   {
     const char* method = run.Deferred ? "deferred" : "forward";
+    const char* culling = run.Deferred ? CullingNames[run.Culling] : "-";
+    const std::string tile = run.Deferred ? std::to_string(run.TileSize) : std::string("-");
     if (run.Failed)
     {
-      std::printf(
-        "%-8s %-9s %7d %8d %10s\n", run.Study.c_str(), method, run.Lights, run.Objects, "failed");
-      csv << run.Study << "," << method << "," << run.Lights << "," << run.Objects << "," << width
-          << "," << height << ",0,,,,,\n";
+      std::printf("%-8s %-9s %-9s %4s %7d %8d %10s\n", run.Study.c_str(), method, culling,
+        tile.c_str(), run.Lights, run.Objects, "failed");
+      csv << sceneName << "," << run.Study << "," << method << "," << culling << "," << tile << ","
+          << run.Lights
+          << "," << run.Objects << "," << width << "," << height << ",0,,,,,,,\n";
       // (VTK's forward shader may not compile with many lights: a result.
       // The deferred path has no such limit: its failure is the benchmark's.)
       deferredFailed = deferredFailed || run.Deferred;
@@ -297,11 +435,31 @@ int main(int argc, char* argv[])
     const vtkBenchmark::Spread spread = vtkBenchmark::Quartiles(run.Milliseconds);
     const double median = spread.Median;
     const auto range = std::minmax_element(run.Milliseconds.begin(), run.Milliseconds.end());
-    std::printf("%-8s %-9s %7d %8d %10.2f %8.2f-%-8.2f\n", run.Study.c_str(), method, run.Lights,
-      run.Objects, median, spread.Q1, spread.Q3);
-    csv << run.Study << "," << method << "," << run.Lights << "," << run.Objects << "," << width
-        << "," << height << "," << run.Milliseconds.size() << "," << median << "," << *range.first
-        << "," << *range.second << "," << spread.Q1 << "," << spread.Q3 << "\n";
+    std::printf("%-8s %-9s %-9s %4s %7d %8d %10.2f %8.2f-%-8.2f", run.Study.c_str(), method,
+      culling, tile.c_str(), run.Lights, run.Objects, median, spread.Q1, spread.Q3);
+    if (run.Deferred)
+    {
+      std::printf(" %14.2f / %d", run.MeanLightsPerPixel, run.MaximumLightsPerPixel);
+    }
+    std::printf("\n");
+    csv << sceneName << "," << run.Study << "," << method << "," << culling << "," << tile << ","
+        << run.Lights << "," << run.Objects << "," << width << "," << height << ","
+        << run.Milliseconds.size()
+        << "," << median << "," << *range.first << "," << *range.second << "," << spread.Q1 << ","
+        << spread.Q3 << ",";
+    if (run.Deferred)
+    {
+      csv << run.MeanLightsPerPixel << "," << run.MaximumLightsPerPixel;
+    }
+    else
+    {
+      csv << ",";
+    }
+    csv << "\n";
+    if (run.Deferred && (run.Culling != defaultCulling || run.TileSize != defaultTile))
+    {
+      continue; // the chart shows the default culling
+    }
     Series& s = series[run.Study + method];
     s.Name = method;
     s.X.push_back(run.Study == "lights" ? run.Lights : run.Objects);

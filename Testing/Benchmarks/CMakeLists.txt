@@ -15,9 +15,12 @@ vtk_module_autoinit(TARGETS BenchmarkGBuffer
   MODULES vtkDeferred::RenderingDeferred VTK::RenderingOpenGL2)
 
 add_executable(BenchmarkLighting BenchmarkLighting.cxx)
+target_compile_definitions(BenchmarkLighting PRIVATE
+  VTKDEFERRED_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data")
 target_link_libraries(BenchmarkLighting PRIVATE
-  vtkDeferred::RenderingDeferred
-  VTK::ChartsCore VTK::CommonDataModel VTK::FiltersSources VTK::IOImage
+  vtkDeferred::RenderingDeferred vtkDeferredReference
+  VTK::ChartsCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral
+  VTK::FiltersGeometry VTK::FiltersSources VTK::IOImage VTK::RenderingAnnotation
   VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::RenderingCore
   VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::ViewsContext2D)
 vtk_module_autoinit(TARGETS BenchmarkLighting
