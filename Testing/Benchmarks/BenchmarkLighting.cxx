@@ -90,33 +90,19 @@ void AddTerrainLights(vtkRenderer* renderer, int lights)
   const double* bounds = surface->GetBounds();
   const double width = bounds[1] - bounds[0];
   const double range = 0.04 * width;
-  renderer->RemoveAllLights();
-  vtkNew<vtkLight> head;
-  head->SetLightTypeToHeadlight();
-  head->SetIntensity(0.2);
-  renderer->AddLight(head);
-  vtkNew<vtkMinimalStandardRandomSequence> random;
-  random->SetSeed(11);
   const vtkIdType points = surface->GetNumberOfPoints();
-  for (int i = 1; i < lights && points > 0; ++i)
-  {
-    vtkNew<vtkLight> light;
-    light->SetLightTypeToSceneLight();
-    light->SetPositional(true);
-    light->SetConeAngle(180);
-    double rgb[3];
-    vtkMath::HSVToRGB(random->GetNextRangeValue(0, 1), 0.7, 1.0, rgb, rgb + 1, rgb + 2);
-    light->SetColor(rgb);
-    const vtkIdType id =
-      std::min(points - 1, static_cast<vtkIdType>(random->GetNextRangeValue(0, points)));
-    double p[3];
-    surface->GetPoint(id, p);
-    p[2] += random->GetNextRangeValue(0.05, 0.3) * range;
-    light->SetPosition(p);
-    // Full colour falls to 1/512 at the range (see GetLightRange()).
-    light->SetAttenuationValues(0.0, 0.0, 1024.0 / (range * range));
-    renderer->AddLight(light);
-  }
+  vtkBenchmark::AddPointLights(renderer, points > 0 ? lights : 1,
+    [surface, points, range](vtkMinimalStandardRandomSequence* random, vtkLight* light)
+    {
+      const vtkIdType id =
+        std::min(points - 1, static_cast<vtkIdType>(random->GetNextRangeValue(0, points)));
+      double p[3];
+      surface->GetPoint(id, p);
+      p[2] += random->GetNextRangeValue(0.05, 0.3) * range;
+      light->SetPosition(p);
+      // Full colour falls to 1/512 at the range (see GetLightRange()).
+      light->SetAttenuationValues(0.0, 0.0, 1024.0 / (range * range));
+    });
 }
 
 // The child process: one configuration, prints one time (ms) per line, then

@@ -15,9 +15,37 @@
 #include "vtkSphereSource.h"
 
 #include <cmath>
+#include <functional>
 
 namespace vtkBenchmark
 {
+/// The renderer's lights replaced by a dim headlight plus `lights` - 1
+/// coloured point lights (no cone), each placed, and given its fall-off, by
+/// `place` from the same random sequence that chose its hue.
+inline void AddPointLights(vtkRenderer* renderer, int lights,
+  const std::function<void(vtkMinimalStandardRandomSequence*, vtkLight*)>& place)
+{
+  renderer->RemoveAllLights();
+  vtkNew<vtkLight> head;
+  head->SetLightTypeToHeadlight();
+  head->SetIntensity(0.2);
+  renderer->AddLight(head);
+  vtkNew<vtkMinimalStandardRandomSequence> random;
+  random->SetSeed(11);
+  for (int i = 1; i < lights; ++i)
+  {
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToSceneLight();
+    light->SetPositional(true);
+    light->SetConeAngle(180);
+    double rgb[3];
+    vtkMath::HSVToRGB(random->GetNextRangeValue(0, 1), 0.7, 1.0, rgb, rgb + 1, rgb + 2);
+    light->SetColor(rgb);
+    place(random, light);
+    renderer->AddLight(light);
+  }
+}
+
 /// A ground of 120 x 120 units carrying a grid of `objects` spheres, lit
 /// by a dim headlight plus `lights` - 1 coloured point lights with
 /// inverse-square fall-off spread over the ground (each reaches about 5
@@ -55,27 +83,13 @@ inline void AddLightsScene(vtkRenderer* renderer, int lights, int objects)
     renderer->AddActor(ball);
   }
 
-  renderer->RemoveAllLights();
-  vtkNew<vtkLight> head;
-  head->SetLightTypeToHeadlight();
-  head->SetIntensity(0.2);
-  renderer->AddLight(head);
-  vtkNew<vtkMinimalStandardRandomSequence> random;
-  random->SetSeed(11);
-  for (int i = 1; i < lights; ++i)
-  {
-    vtkNew<vtkLight> light;
-    light->SetLightTypeToSceneLight();
-    light->SetPositional(true);
-    light->SetConeAngle(180);
-    double rgb[3];
-    vtkMath::HSVToRGB(random->GetNextRangeValue(0, 1), 0.7, 1.0, rgb, rgb + 1, rgb + 2);
-    light->SetColor(rgb);
-    light->SetPosition(random->GetNextRangeValue(-extent, extent),
-      random->GetNextRangeValue(-extent, extent), random->GetNextRangeValue(1.5, 4.0));
-    light->SetAttenuationValues(0.0, 0.0, 40.0);
-    renderer->AddLight(light);
-  }
+  AddPointLights(renderer, lights,
+    [extent](vtkMinimalStandardRandomSequence* random, vtkLight* light)
+    {
+      light->SetPosition(random->GetNextRangeValue(-extent, extent),
+        random->GetNextRangeValue(-extent, extent), random->GetNextRangeValue(1.5, 4.0));
+      light->SetAttenuationValues(0.0, 0.0, 40.0);
+    });
 
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetPosition(0, -1.25 * extent, 1.0 * extent);
