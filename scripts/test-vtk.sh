@@ -25,6 +25,18 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 source="${1:-$root/../shared/vtk/vtk-9.7.0-linux-x86_64.tar.xz}"
+# Nothing there: say so (and, with no argument, what to pass) before
+# installing anything.
+if [ ! -e "$source" ]; then
+  if [ $# -eq 0 ]; then
+    echo "test-vtk: no argument, and no VTK 9.7 tarball beside the clone ($source)." >&2
+    echo "test-vtk: pass a VTK install prefix (a folder with lib/cmake/vtk-X.Y) or its" \
+      "tarball, e.g. bash scripts/test-vtk.sh /path/to/vtk-9.7.0-linux-x86_64.tar.xz" >&2
+  else
+    echo "test-vtk: no VTK prefix or tarball at $source" >&2
+  fi
+  exit 2
+fi
 shift $(( $# > 0 ? 1 : 0 ))
 jobs="$(nproc)"
 

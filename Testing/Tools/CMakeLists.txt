@@ -41,6 +41,11 @@ set_tests_properties(vtkDeferredTools-SceneRegressionTest PROPERTIES
   ENVIRONMENT "LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 
 # One report: vtkdeferred-bench all --quick (about a minute), and collect.
+add_test(NAME vtkDeferredTools-TestScripts
+  COMMAND "${tools_python}" "${CMAKE_CURRENT_SOURCE_DIR}/TestScripts.py" "${CMAKE_SOURCE_DIR}"
+          "${CMAKE_BINARY_DIR}/Testing/Temporary/Scripts")
+set_tests_properties(vtkDeferredTools-TestScripts PROPERTIES FAIL_REGULAR_EXPRESSION "FAILED")
+
 add_test(NAME vtkDeferredTools-TestBench
   COMMAND "${tools_python}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBench.py"
           "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/vtkdeferred-bench"
