@@ -88,7 +88,7 @@ public:
   /**
    * Size in pixels of the screen tiles that ranged lights are binned into.
    * 0 turns tiling off: every light is applied to every pixel (for tests
-   * and comparisons). Default 16.
+   * and comparisons). Default 8.
    */
   vtkSetClampMacro(TileSize, int, 0, 256);
   vtkGetMacro(TileSize, int);
