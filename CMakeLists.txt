@@ -34,8 +34,12 @@ set(vtkdeferred_examples_components
   TestingRendering InteractionStyle)
 set(vtkdeferred_cli_components
   CommonDataModel DomainsChemistry DomainsChemistryOpenGL2 FiltersCore FiltersGeneral
-  FiltersGeometry IOChemistry IOGeometry IOImage IOLegacy IOPLY IOXML RenderingAnnotation
+  FiltersGeometry IOChemistry IOGeometry IOImage IOLegacy IOPLY IOXML IOXMLParser
+  RenderingAnnotation
   RenderingCore RenderingFreeType RenderingOpenGL2 RenderingVolumeOpenGL2 InteractionStyle)
+# Readers the command line uses where the VTK has them (it names the module
+# a file needs otherwise).
+set(vtkdeferred_cli_reader_components IOEnSight IOExodus IOHDF IOImport IOMINC)
 set(vtkdeferred_benchmark_components
   ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2 FiltersTexture
   FiltersExtraction FiltersFlowPaths
@@ -47,7 +51,8 @@ list(REMOVE_DUPLICATES vtkdeferred_optional_components)
 list(REMOVE_ITEM vtkdeferred_optional_components ${vtkdeferred_library_components})
 find_package(VTK 9.1 REQUIRED
   COMPONENTS ${vtkdeferred_library_components}
-  OPTIONAL_COMPONENTS opengl WrappingPythonCore IOMINC ${vtkdeferred_optional_components})
+  OPTIONAL_COMPONENTS opengl WrappingPythonCore ${vtkdeferred_cli_reader_components}
+    ${vtkdeferred_optional_components})
 message(STATUS "vtkDeferred: VTK ${VTK_VERSION} from ${VTK_DIR}")
 
 # vtkdeferred_part(<variable> <what> [OPTION <option>] [COMPONENTS <c>...] [REQUIRES <var> <why>]...)

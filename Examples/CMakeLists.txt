@@ -31,19 +31,23 @@ endif ()
 
 if (vtkdeferred_build_cli)
   # The command line for real data: vtkdeferred-render INPUT... -o OUT.png.
-  add_executable(vtkdeferred-render vtkdeferred-render.cxx)
+  add_executable(vtkdeferred-render vtkdeferred-render.cxx vtkdeferred-render-input.cxx)
   target_link_libraries(vtkdeferred-render PRIVATE
     vtkDeferred::RenderingDeferred
     VTK::CommonDataModel VTK::DomainsChemistry VTK::DomainsChemistryOpenGL2 VTK::FiltersCore
     VTK::FiltersGeneral VTK::FiltersGeometry VTK::IOChemistry VTK::IOGeometry VTK::IOImage
-    VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::RenderingAnnotation VTK::RenderingCore
-    VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
-  # MNI object files (.obj) where VTK has their reader (Debian's 9.1 does;
-  # the 9.7 prefix not: there the program says so).
-  if (TARGET VTK::IOMINC)
-    target_link_libraries(vtkdeferred-render PRIVATE VTK::IOMINC)
-    target_compile_definitions(vtkdeferred-render PRIVATE VTKDEFERRED_RENDER_HAVE_MNI=1)
-  endif ()
+    VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::IOXMLParser VTK::RenderingAnnotation
+    VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
+    VTK::InteractionStyle)
+  # The readers of modules a VTK may lack (vtkdeferred_cli_reader_components):
+  # linked where VTK has them; the program names the module where not.
+  foreach (component IN LISTS vtkdeferred_cli_reader_components)
+    if (TARGET VTK::${component})
+      string(TOUPPER "${component}" upper)
+      target_link_libraries(vtkdeferred-render PRIVATE VTK::${component})
+      target_compile_definitions(vtkdeferred-render PRIVATE VTKDEFERRED_RENDER_HAVE_${upper}=1)
+    endif ()
+  endforeach ()
   vtk_module_autoinit(TARGETS vtkdeferred-render
     MODULES vtkDeferred::RenderingDeferred VTK::DomainsChemistryOpenGL2 VTK::RenderingFreeType
             VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)

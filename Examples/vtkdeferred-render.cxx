@@ -1,55 +1,56 @@
 // vtkdeferred-render: render real data through vtkDeferredPipeline to PNG.
 //
-//   vtkdeferred-render INPUT... -o OUT.png [--size WxH] [--color-by ARRAY]
+//   vtkdeferred-render INPUT... -o OUT.png [--size WxH] [--color-by ARRAY [--component C]]
 //       [--contour VALUE] [--volume] [--ssao] [--eye-dome-lighting] [--outlines]
 //       [--motion-blur] [--anti-aliasing] [--lights N] [--azimuth DEG] [--elevation DEG]
-//       [--turntable N] [--direct-colors] [--report] [--help]
+//       [--turntable N | --time T | --animate [--frames N]] [--direct-colors]
+//       [--no-pipeline] [--report] [--formats] [--help]
 //
-// Reads .vtp .vtu .vts .vti .vtk (legacy, any dataset type), .stl .ply .obj
-// .pdb .slc .dem; several files go into one scene. Volumetric data (image
-// data, grids) shows its surface, or the isosurface of its first point
-// scalars at --contour VALUE, or a volume rendering with --volume (image
-// data). --color-by colours by a named point or cell array through a lookup
-// table, with a scalar bar (without it, point scalars colour the data, as
-// in VTK); single-component scalars of any type (unsigned char CT values
-// too) go through the lookup table, and so do 3- and 4-component unsigned
-// char ones unless --direct-colors shows them as colours; an MNI .obj is
-// told from a Wavefront one by its first line; flat data is seen at three
-// quarters of its largest face; molecules (.pdb) are drawn by vtkMoleculeMapper;
-// an elevation model (.dem) is warped by its height. --turntable N writes N
-// frames OUT_0000.png ... turning the camera 360 / N degrees a frame (motion
-// blurred with --motion-blur). --report prints the pipeline's frame report.
+// Reads what VTK reads (vtkdeferred-render-input.cxx, --formats): VTK's XML
+// and legacy files and collections (.pvd), Exodus, EnSight, VTK HDF,
+// MetaImage, NRRD, STL, PLY, OBJ (with its materials through VTK's
+// importer), BYU, 3D Studio and glTF scenes, molecules, point clouds;
+// several files go into one scene. Volumetric data (image data, grids)
+// shows its surface, or the isosurface of its first point scalars at
+// --contour VALUE, or a volume rendering with --volume (image data; four
+// unsigned char components as RGBA). --color-by colours by a named point
+// or cell array through a lookup table, with a scalar bar over the data's
+// range (a vector by its magnitude, or by --component X|Y|Z|N); without it,
+// point scalars colour the data, as in VTK; 3- and 4-component unsigned
+// char ones show as colours with --direct-colors; flat data is seen at
+// three quarters of its largest face; molecules are drawn by
+// vtkMoleculeMapper; an elevation model (.dem) is warped by its height.
+// --turntable N writes N frames OUT_0000.png ... turning the camera 360 / N
+// degrees a frame; --time T draws the time step at T; --animate writes a
+// frame a time step (or N frames over the time range with --frames N);
+// --motion-blur blurs what moves between the frames of both, deforming
+// data too. --no-pipeline draws VTK's own frame of the same scene.
+// --report prints the pipeline's frame report.
 //
 // Bad input gets one line on stderr naming the problem and exit code 2:
-// bad options, unreadable files, and damaged ones: a reader's error or
+// bad options or options that do not apply, unreadable files, a format
+// whose VTK module this build lacks, and damaged files: a reader's error or
 // warning, a size the file's header declares and the file lacks, a reader
 // or filter that crashes or hangs (the work runs in a child process).
+#include "vtkdeferred-render-input.h"
+
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkContourFilter.h"
-#include "vtkDEMReader.h"
 #include "vtkDataSetMapper.h"
-#include "vtkDataSetReader.h"
+#include "vtkDeferredFrameReport.h"
 #include "vtkDeferredPipeline.h"
 #include "vtkImageData.h"
 #include "vtkImageDataGeometryFilter.h"
 #include "vtkLight.h"
-#include "vtkLogger.h"
 #include "vtkLookupTable.h"
 #include "vtkMath.h"
 #include "vtkMinimalStandardRandomSequence.h"
 #include "vtkMolecule.h"
 #include "vtkMoleculeMapper.h"
 #include "vtkNew.h"
-#include "vtkOBJReader.h"
-#if VTKDEFERRED_RENDER_HAVE_MNI
-#include "vtkMNIObjectReader.h"
-#endif
-#include "vtkOutputWindow.h"
-#include "vtkPDBReader.h"
-#include "vtkPLYReader.h"
 #include "vtkPNGWriter.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -58,8 +59,6 @@
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkSLCReader.h"
-#include "vtkSTLReader.h"
 #include "vtkScalarBarActor.h"
 #include "vtkSmartPointer.h"
 #include "vtkSmartVolumeMapper.h"
@@ -68,12 +67,7 @@
 #include "vtkVolumeProperty.h"
 #include "vtkWarpScalar.h"
 #include "vtkWindowToImageFilter.h"
-#include "vtkXMLImageDataReader.h"
-#include "vtkXMLPolyDataReader.h"
-#include "vtkXMLStructuredGridReader.h"
-#include "vtkXMLUnstructuredGridReader.h"
 
-#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -85,45 +79,21 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <functional>
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <vector>
+
+using namespace vtkdeferred_render;
 
 namespace
 {
 const char* const Usage =
-  "usage: vtkdeferred-render INPUT... -o OUT.png [--size WxH] [--color-by ARRAY]\n"
-  "    [--contour VALUE] [--volume] [--ssao] [--eye-dome-lighting] [--outlines]\n"
-  "    [--motion-blur] [--anti-aliasing] [--lights N] [--azimuth DEG] [--elevation DEG]\n"
-  "    [--turntable N] [--direct-colors] [--report] [--help]\n"
-  "Reads .vtp .vtu .vts .vti .vtk .stl .ply .obj .pdb .slc .dem.\n";
-
-// Where the run's one line goes: stderr, or, in the child process that
-// does the work (Supervise), a file its parent reads.
-FILE* Messages = nullptr;
-
-// Bad input: one line, exit code 2.
-[[noreturn]] void Fail(const std::string& message)
-{
-  std::fprintf(Messages ? Messages : stderr, "vtkdeferred-render: %s\n", message.c_str());
-  std::fflush(nullptr);
-  std::_Exit(2);
-}
-
-// What the run is doing, for the line its parent prints if it crashes.
-std::string Doing = "its work";
-void Progress(const std::string& what)
-{
-  Doing = what;
-  if (Messages)
-  {
-    std::fprintf(Messages, "doing: %s\n", what.c_str());
-    std::fflush(Messages);
-  }
-}
+  "usage: vtkdeferred-render INPUT... -o OUT.png [--size WxH] [--color-by ARRAY\n"
+  "    [--component C]] [--contour VALUE] [--volume] [--ssao] [--eye-dome-lighting]\n"
+  "    [--outlines] [--motion-blur] [--anti-aliasing] [--lights N] [--azimuth DEG]\n"
+  "    [--elevation DEG] [--turntable N | --time T | --animate [--frames N]]\n"
+  "    [--direct-colors] [--no-pipeline] [--report] [--formats] [--help]\n";
 
 struct Options
 {
@@ -132,6 +102,7 @@ struct Options
   int Width = 800;
   int Height = 600;
   std::string ColorBy;
+  std::string Component; // of a vector --color-by: "" for its magnitude
   bool DirectColors = false;
   bool Contour = false;
   double ContourValue = 0.0;
@@ -145,6 +116,11 @@ struct Options
   double Azimuth = 0.0;
   double Elevation = 0.0;
   int Turntable = 0;
+  bool HasTime = false;
+  double Time = 0.0;
+  bool Animate = false;
+  int Frames = 0; // of --animate: 0 for one a time step
+  bool NoPipeline = false;
   bool Report = false;
 };
 
@@ -188,6 +164,12 @@ Options ParseOptions(int argc, char* argv[])
     if (arg == "--help" || arg == "-h")
     {
       std::fputs(Usage, stdout);
+      std::printf("Reads %s (--formats: the readers).\n", ReadableExtensions().c_str());
+      std::exit(0);
+    }
+    else if (arg == "--formats")
+    {
+      std::fputs(FormatTable().c_str(), stdout);
       std::exit(0);
     }
     else if (arg == "-o" || arg == "--output")
@@ -258,6 +240,27 @@ Options ParseOptions(int argc, char* argv[])
     {
       options.Report = true;
     }
+    else if (arg == "--component")
+    {
+      options.Component = value(i, arg);
+    }
+    else if (arg == "--time")
+    {
+      options.HasTime = true;
+      options.Time = ParseNumber(arg, value(i, arg));
+    }
+    else if (arg == "--animate")
+    {
+      options.Animate = true;
+    }
+    else if (arg == "--frames")
+    {
+      options.Frames = ParseCount(arg, value(i, arg), 1, 100000);
+    }
+    else if (arg == "--no-pipeline")
+    {
+      options.NoPipeline = true;
+    }
     else if (arg == "--direct-colors")
     {
       options.DirectColors = true;
@@ -283,493 +286,27 @@ Options ParseOptions(int argc, char* argv[])
   {
     Fail("--contour and --volume exclude each other");
   }
+  // Options that do not apply: said, exit 2.
+  if ((options.Turntable > 0) + options.HasTime + options.Animate > 1)
+  {
+    Fail("--turntable, --time and --animate exclude each other");
+  }
+  if (options.Frames > 0 && !options.Animate)
+  {
+    Fail("--frames applies to --animate only");
+  }
+  if (!options.Component.empty() && options.ColorBy.empty())
+  {
+    Fail("--component applies to --color-by only");
+  }
+  if (options.NoPipeline &&
+    (options.SSAO || options.EyeDomeLighting || options.Outlines || options.MotionBlur ||
+      options.AntiAliasing || options.Report))
+  {
+    Fail("--no-pipeline draws VTK's own frame: it has no --ssao, --eye-dome-lighting, "
+         "--outlines, --motion-blur, --anti-aliasing or --report");
+  }
   return options;
-}
-
-// A number as a user writes it (%g).
-std::string Number(double value)
-{
-  char text[32];
-  std::snprintf(text, sizeof(text), "%g", value);
-  return text;
-}
-
-std::string Extension(const std::string& path)
-{
-  const size_t dot = path.find_last_of('.');
-  const size_t slash = path.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-  {
-    return "";
-  }
-  std::string extension = path.substr(dot);
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
-
-// VTK's own errors and warnings while a file is read or written: kept, not
-// printed. A reader that complains has not read the whole file (a cut or
-// damaged one), so its first complaint is told in one line and the file is
-// refused (exit 2), rather than a partial picture drawn.
-class MessageCatcher : public vtkOutputWindow
-{
-public:
-  static MessageCatcher* New()
-  {
-    auto* catcher = new MessageCatcher;
-    catcher->InitializeObjectBase();
-    return catcher;
-  }
-  vtkTypeMacro(MessageCatcher, vtkOutputWindow);
-  void DisplayErrorText(const char* text) override { this->Keep(text); }
-  void DisplayWarningText(const char* text) override { this->Keep(text); }
-  void DisplayGenericWarningText(const char* text) override { this->Keep(text); }
-  void DisplayText(const char*) override {}
-  void DisplayDebugText(const char*) override {}
-  std::string First; // the first complaint's message (its last line)
-
-private:
-  void Keep(const char* text)
-  {
-    // An information key of a module this program does not link (an
-    // Exodus key kept in a .vtu's field data): metadata, not damage.
-    if (!this->First.empty() || !text || std::strstr(text, "Could not locate key"))
-    {
-      return;
-    }
-    // "ERROR: In file.cxx, line N\nvtkReader (0x...): message\n\n": the message.
-    std::string message(text);
-    while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
-    {
-      message.pop_back();
-    }
-    const size_t line = message.rfind('\n');
-    message = line == std::string::npos ? message : message.substr(line + 1);
-    const size_t colon = message.find("): ");
-    this->First = colon == std::string::npos ? message : message.substr(colon + 3);
-    // Readers quote the bytes they choked on: one printable line.
-    for (char& c : this->First)
-    {
-      c = (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126) ? '?' : c;
-    }
-    if (this->First.size() > 200)
-    {
-      this->First = this->First.substr(0, 200) + "...";
-    }
-    if (this->First.empty())
-    {
-      this->First = "(no message)";
-    }
-  }
-};
-
-// Makes a MessageCatcher VTK's output window for its lifetime.
-class Quiet
-{
-public:
-  Quiet()
-    : Previous(vtkOutputWindow::GetInstance())
-    , Verbosity(vtkLogger::GetCurrentVerbosityCutoff())
-  {
-    vtkOutputWindow::SetInstance(this->Catcher);
-    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF); // VTK's logger prints them too
-  }
-  ~Quiet()
-  {
-    vtkLogger::SetStderrVerbosity(this->Verbosity);
-    vtkOutputWindow::SetInstance(this->Previous);
-  }
-  const std::string& GetFirstComplaint() const { return this->Catcher->First; }
-
-private:
-  vtkNew<MessageCatcher> Catcher;
-  vtkSmartPointer<vtkOutputWindow> Previous;
-  vtkLogger::Verbosity Verbosity;
-};
-
-// Formats that declare their size in their header, cut short, are read
-// by VTK without a complaint: what is missing is told here (exit 2).
-// Binary STL: 84 bytes and 50 a triangle; PLY: the elements its header
-// declares; DEM: whole records of 1024 bytes. Text formats that declare no
-// size (OBJ, PDB, ASCII STL) can lose lines at their end without a trace.
-void CheckDeclaredSize(
-  const std::string& path, const std::string& extension, long long size, vtkDataSet* data)
-{
-  std::ifstream file(path, std::ios::binary);
-  if (extension == ".stl" && !data)
-  {
-    char header[84] = {};
-    file.read(header, sizeof(header));
-    const bool text = std::string(header, header + 5) == "solid" &&
-      std::all_of(
-        header, header + 80, [](char c) { return c == 0 || std::isprint(c) || std::isspace(c); });
-    if (!text && file.gcount() == 84)
-    {
-      unsigned char count[4];
-      std::copy(header + 80, header + 84, count);
-      const long long triangles =
-        count[0] | (count[1] << 8) | (count[2] << 16) | (static_cast<long long>(count[3]) << 24);
-      const long long expected = 84 + 50 * triangles;
-      if (size < expected)
-      {
-        Fail(path + " is cut short: its header declares " + std::to_string(triangles) +
-          " triangles (" + std::to_string(expected) + " bytes), the file has " +
-          std::to_string(size) + " bytes");
-      }
-    }
-  }
-  else if (extension == ".ply" && data)
-  {
-    // The header: its format, and each element's count and record (fixed
-    // properties in bytes; a list, such as a face's vertices, counts the
-    // size of its count only: a lower bound).
-    std::string line, format;
-    std::vector<std::pair<std::string, long long>> elements;
-    std::vector<long long> recordBytes;
-    bool ended = false;
-    const auto bytesOf = [](const std::string& type) -> long long
-    {
-      if (type == "char" || type == "uchar" || type == "int8" || type == "uint8")
-      {
-        return 1;
-      }
-      if (type == "short" || type == "ushort" || type == "int16" || type == "uint16")
-      {
-        return 2;
-      }
-      return type == "double" || type == "float64" ? 8 : 4;
-    };
-    while (!ended && std::getline(file, line))
-    {
-      ended = line.compare(0, 10, "end_header") == 0;
-      std::istringstream words(line);
-      std::string keyword, first, second;
-      words >> keyword >> first >> second;
-      if (keyword == "format")
-      {
-        format = first;
-      }
-      else if (keyword == "element")
-      {
-        elements.emplace_back(first, std::atoll(second.c_str()));
-        recordBytes.push_back(0);
-      }
-      else if (keyword == "property" && !recordBytes.empty())
-      {
-        recordBytes.back() += bytesOf(first == "list" ? second : first);
-      }
-    }
-    if (!ended)
-    {
-      Fail(path + " is cut short: its header has no end_header");
-    }
-    long long records = 0, leastBytes = 0;
-    for (size_t e = 0; e < elements.size(); ++e)
-    {
-      records += elements[e].second;
-      leastBytes += elements[e].second * recordBytes[e];
-    }
-    if (format == "ascii")
-    {
-      long long lines = 0;
-      while (lines < records && std::getline(file, line))
-      {
-        lines += line.find_first_not_of(" \t\r") != std::string::npos ? 1 : 0;
-      }
-      if (lines < records)
-      {
-        Fail(path + " is cut short: its header declares " + std::to_string(records) +
-          " records, the file has " + std::to_string(lines));
-      }
-    }
-    else if (size - static_cast<long long>(file.tellg()) < leastBytes)
-    {
-      Fail(path + " is cut short: its header declares at least " + std::to_string(leastBytes) +
-        " bytes of data, the file has " +
-        std::to_string(size - static_cast<long long>(file.tellg())));
-    }
-  }
-  else if (extension == ".stl" && data)
-  {
-    // An ASCII STL ends with its endsolid line.
-    char start[5] = {};
-    file.read(start, 5);
-    if (std::string(start, start + 5) == "solid" && size > 5)
-    {
-      const long long tail = std::min<long long>(size, 256);
-      std::string end(static_cast<size_t>(tail), ' ');
-      file.clear();
-      file.seekg(size - tail);
-      file.read(&end[0], tail);
-      const bool text = std::all_of(end.begin(), end.end(),
-        [](char c) { return std::isprint(static_cast<unsigned char>(c)) || std::isspace(c); });
-      if (text && end.find("endsolid") == std::string::npos)
-      {
-        Fail(path + " is cut short: an ASCII STL ends with endsolid, this one does not");
-      }
-    }
-  }
-  else if (extension == ".vtk" && data)
-  {
-    // An ASCII legacy file: the numbers its sections declare, at least
-    // (points 3 a point, cells their size, cell types and attributes one or
-    // more a tuple), against the numbers it holds.
-    std::string line;
-    for (int k = 0; k < 3 && std::getline(file, line); ++k)
-    {
-    }
-    if (line.compare(0, 5, "ASCII") == 0)
-    {
-      long long declared = 0, numbers = 0, tuples = 0;
-      std::string word;
-      while (file >> word)
-      {
-        const char c = word[0];
-        if (std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+' || c == '.')
-        {
-          ++numbers;
-          continue;
-        }
-        long long a = 0, b = 0;
-        if (word == "POINTS" && file >> a >> word)
-        {
-          declared += 3 * a;
-        }
-        else if ((word == "CELLS" || word == "POLYGONS" || word == "LINES" || word == "VERTICES" ||
-                   word == "TRIANGLE_STRIPS") &&
-          file >> a >> b)
-        {
-          declared += b;
-        }
-        else if (word == "CELL_TYPES" && file >> a)
-        {
-          declared += a;
-        }
-        else if ((word == "POINT_DATA" || word == "CELL_DATA") && file >> a)
-        {
-          tuples = a;
-        }
-        else if (word == "SCALARS" || word == "VECTORS" || word == "NORMALS")
-        {
-          std::string name, type, rest;
-          file >> name >> type;
-          std::getline(file, rest);
-          const long long components =
-            word == "SCALARS" ? std::max(1LL, std::atoll(rest.c_str())) : 3;
-          declared += components * tuples;
-        }
-      }
-      if (numbers < declared)
-      {
-        Fail(path + " is cut short: its sections declare at least " + std::to_string(declared) +
-          " numbers, the file holds " + std::to_string(numbers));
-      }
-    }
-  }
-  else if (extension == ".dem" && (size < 1024 || size % 1024 != 0))
-  {
-    Fail(path +
-      " is cut short: an elevation model is whole records of 1024 bytes, the file "
-      "has " +
-      std::to_string(size) + " bytes");
-  }
-}
-
-// An MNI object file (BIC's surface format, also .obj) starts with its
-// object class: an upper-case letter (P polygons, L lines...) and numbers
-// when ASCII, a lower-case one and binary data when binary. Wavefront files
-// start with lower-case keywords and text (v, vn, f, o, g, #, mtllib...).
-bool IsMNIObject(const std::string& path)
-{
-  std::ifstream file(path, std::ios::binary);
-  char head[12] = {};
-  file.read(head, sizeof(head));
-  const std::streamsize n = file.gcount();
-  if (n < 2)
-  {
-    return false;
-  }
-  if (std::strchr("PLMFXQTV", head[0]) && head[0] && (head[1] == ' ' || head[1] == '\t'))
-  {
-    return true;
-  }
-  if (!std::strchr("plmfxqtv", head[0]) || !head[0])
-  {
-    return false;
-  }
-  for (std::streamsize k = 1; k < n; ++k)
-  {
-    const unsigned char c = static_cast<unsigned char>(head[k]);
-    if (!std::isprint(c) && !std::isspace(c))
-    {
-      return true; // binary data after the class letter
-    }
-  }
-  return false;
-}
-
-// Read one file; fails with a line naming it.
-vtkSmartPointer<vtkDataObject> Read(const std::string& path)
-{
-  struct stat status;
-  if (stat(path.c_str(), &status) != 0)
-  {
-    Fail("cannot read " + path + " (no such file)");
-  }
-  if (S_ISDIR(status.st_mode))
-  {
-    Fail("cannot read " + path + ": it is a directory");
-  }
-  {
-    std::ifstream probe(path, std::ios::binary);
-    if (!probe)
-    {
-      Fail("cannot read " + path + " (not readable)");
-    }
-    if (probe.peek() == std::ifstream::traits_type::eof())
-    {
-      Fail(path + " is empty");
-    }
-  }
-  const std::string extension = Extension(path);
-  vtkSmartPointer<vtkAlgorithm> reader;
-  if (extension == ".vtp")
-  {
-    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (extension == ".vtu")
-  {
-    auto r = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (extension == ".vts")
-  {
-    auto r = vtkSmartPointer<vtkXMLStructuredGridReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (extension == ".vti")
-  {
-    auto r = vtkSmartPointer<vtkXMLImageDataReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (extension == ".vtk")
-  {
-    auto r = vtkSmartPointer<vtkDataSetReader>::New();
-    r->SetFileName(path.c_str());
-    r->ReadAllScalarsOn();
-    r->ReadAllVectorsOn();
-    r->ReadAllFieldsOn();
-    reader = r;
-  }
-  else if (extension == ".stl")
-  {
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (extension == ".ply")
-  {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (extension == ".obj" && IsMNIObject(path))
-  {
-#if VTKDEFERRED_RENDER_HAVE_MNI
-    auto r = vtkSmartPointer<vtkMNIObjectReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-#else
-    Fail(path +
-      " is an MNI object file (not Wavefront): this build reads none (its VTK lacks "
-      "IOMINC)");
-#endif
-  }
-  else if (extension == ".obj")
-  {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (extension == ".pdb")
-  {
-    auto r = vtkSmartPointer<vtkPDBReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (extension == ".slc")
-  {
-    auto r = vtkSmartPointer<vtkSLCReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (extension == ".dem")
-  {
-    auto r = vtkSmartPointer<vtkDEMReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else
-  {
-    Fail("unknown file type '" + (extension.empty() ? path : extension) + "' of " + path +
-      " (reads .vtp .vtu .vts .vti .vtk .stl .ply .obj .pdb .slc .dem)");
-  }
-  // The sizes binary headers declare, checked before a reader meets them.
-  CheckDeclaredSize(path, extension, static_cast<long long>(status.st_size), nullptr);
-  const bool molecule = extension == ".pdb";
-  vtkSmartPointer<vtkDataObject> data;
-  {
-    Quiet quiet;
-    reader->Update();
-    // A molecule reader's port 1 is the molecule.
-    data = reader->GetOutputDataObject(molecule ? 1 : 0);
-    if (!quiet.GetFirstComplaint().empty())
-    {
-      Fail(path + " is damaged or incomplete: VTK's reader says \"" + quiet.GetFirstComplaint() +
-        "\"");
-    }
-  }
-  vtkDataSet* dataset = vtkDataSet::SafeDownCast(data);
-  vtkMolecule* atoms = vtkMolecule::SafeDownCast(data);
-  bool sane = data &&
-    (molecule ? atoms && atoms->GetNumberOfAtoms() > 0
-              : dataset && dataset->GetNumberOfPoints() > 0);
-  if (sane && dataset)
-  {
-    double bounds[6];
-    dataset->GetBounds(bounds);
-    for (double b : bounds)
-    {
-      sane = sane && std::isfinite(b);
-    }
-  }
-  if (sane && extension == ".dem")
-  {
-    // An elevation model starts with a 1024-byte header (its A record) and
-    // is a grid of heights.
-    vtkImageData* heights = vtkImageData::SafeDownCast(data);
-    int dimensions[3] = { 0, 0, 0 };
-    if (heights)
-    {
-      heights->GetDimensions(dimensions);
-    }
-    sane = status.st_size >= 1024 && dimensions[0] > 1 && dimensions[1] > 1 &&
-      heights->GetPointData()->GetScalars();
-  }
-  if (!sane)
-  {
-    Fail(path + " is corrupt or holds no data (nothing could be read)");
-  }
-  CheckDeclaredSize(path, extension, static_cast<long long>(status.st_size), dataset);
-  auto copy = vtkSmartPointer<vtkDataObject>::Take(data->NewInstance());
-  copy->ShallowCopy(data);
-  return copy;
 }
 
 // The names of a dataset's point and cell arrays, for an error message.
@@ -790,10 +327,40 @@ std::string ArrayNames(vtkDataSet* data)
   return names.empty() ? "none" : names;
 }
 
+// What --report adds before the frame report (the colouring and its range).
+std::vector<std::string> Notes;
+
+// The component --component names of an array of `components`: X, Y, Z or
+// a number; fails saying what it takes.
+int ComponentIndex(const std::string& component, const std::string& name, int components)
+{
+  if (components == 1)
+  {
+    Fail("--component " + component + " does not apply: " + name + " has one component");
+  }
+  std::string upper = component;
+  std::transform(upper.begin(), upper.end(), upper.begin(),
+    [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  int k = upper == "X" ? 0 : upper == "Y" ? 1 : upper == "Z" ? 2 : -1;
+  if (k < 0 && !component.empty() &&
+    std::all_of(component.begin(), component.end(), [](char c) { return std::isdigit(c); }))
+  {
+    k = std::atoi(component.c_str());
+  }
+  if (k < 0 || k >= components)
+  {
+    Fail("--component needs X, Y, Z or a number from 0 to " + std::to_string(components - 1) +
+      " for " + name + " (" + std::to_string(components) + " components), not '" + component +
+      "'");
+  }
+  return k;
+}
+
 // Colour `mapper` by `name` (point arrays first, then cell arrays) through
-// a lookup table over its range; adds a scalar bar once.
-bool ColorBy(vtkMapper* mapper, vtkDataSet* data, const std::string& name, vtkRenderer* renderer,
-  bool& haveBar, bool directColors)
+// a lookup table over its range (a vector's magnitude, or `component`);
+// adds a scalar bar once, its labels the range with the digits it needs.
+bool ColorBy(vtkMapper* mapper, vtkDataSet* data, const std::string& name,
+  const std::string& component, vtkRenderer* renderer, bool& haveBar, bool directColors)
 {
   vtkDataArray* array = data->GetPointData()->GetArray(name.c_str());
   const bool points = array != nullptr;
@@ -814,33 +381,69 @@ bool ColorBy(vtkMapper* mapper, vtkDataSet* data, const std::string& name, vtkRe
   mapper->ScalarVisibilityOn();
   // Colours as they are: 3 or 4 unsigned char components, when asked.
   const int components = array->GetNumberOfComponents();
-  if (directColors && array->GetDataType() == VTK_UNSIGNED_CHAR &&
+  if (directColors && component.empty() && array->GetDataType() == VTK_UNSIGNED_CHAR &&
     (components == 3 || components == 4))
   {
     mapper->SetColorModeToDirectScalars();
+    Notes.push_back("Colour: " + name + " (its values as colours)");
     return true;
   }
   // Everything else through the lookup table: VTK's default would show
   // unsigned char values (a CT or MR volume's) as grey levels themselves.
   mapper->SetColorModeToMapScalars();
+  const int k = component.empty() ? (components == 1 ? 0 : -1)
+                                  : ComponentIndex(component, name, components);
   double range[2];
-  array->GetRange(range, array->GetNumberOfComponents() > 1 ? -1 : 0);
+  array->GetRange(range, k); // (-1: the magnitude)
+  const std::string what = components == 1 ? "" : k < 0 ? " (magnitude)"
+                                                       : " (component " + std::to_string(k) + ")";
+  Notes.push_back(
+    "Colour: " + name + what + " over [" + Number(range[0]) + ", " + Number(range[1]) + "]");
+  // A range too narrow for float (a unit normal's magnitude): one colour,
+  // not its rounding noise stretched over the table.
+  double shown[2] = { range[0], range[1] };
+  const double scale = std::max(std::fabs(range[0]), std::fabs(range[1]));
+  const bool constant = !(range[1] - range[0] > 1e-6 * scale);
+  if (constant)
+  {
+    const double pad = std::max(1e-6 * scale, 1e-30);
+    shown[0] -= pad;
+    shown[1] += pad;
+    std::fprintf(stderr,
+      "vtkdeferred-render: --color-by %s: its %s is %s everywhere: one colour%s\n", name.c_str(),
+      k < 0 ? "magnitude" : "value", Number(range[0]).c_str(),
+      components > 1 && k < 0 ? " (--component picks one of its components)" : "");
+  }
   vtkNew<vtkLookupTable> table;
   table->SetHueRange(0.667, 0.0);
-  table->SetTableRange(range);
+  table->SetTableRange(shown);
+  if (components > 1)
+  {
+    if (k < 0)
+    {
+      table->SetVectorModeToMagnitude();
+    }
+    else
+    {
+      table->SetVectorModeToComponent();
+      table->SetVectorComponent(k);
+    }
+  }
   table->Build();
   mapper->SetLookupTable(table);
-  if (array->GetNumberOfComponents() > 1)
-  {
-    table->SetVectorModeToMagnitude();
-  }
-  mapper->SetScalarRange(range);
+  mapper->SetScalarRange(shown);
   if (!haveBar)
   {
     vtkNew<vtkScalarBarActor> bar;
     bar->SetLookupTable(table);
-    bar->SetTitle(name.c_str());
-    bar->SetNumberOfLabels(5);
+    bar->SetTitle((name + what).c_str());
+    bar->SetNumberOfLabels(constant ? 2 : 5);
+    // The labels tell the range apart: as many digits as its width needs.
+    const double width = range[1] - range[0];
+    const int digits = constant || !(scale > 0)
+      ? 3
+      : std::min(12, std::max(3, 3 + static_cast<int>(std::ceil(std::log10(scale / width)))));
+    bar->SetLabelFormat(("%-#." + std::to_string(digits) + "g").c_str());
     // One size for every title and label, whatever the length of the name
     // (VTK otherwise fits the title into the bar's width).
     bar->UnconstrainedFontSizeOn();
@@ -887,56 +490,94 @@ bool HasSurfaces(vtkDataSet* data)
   return false;
 }
 
-// Add one file's props to the renderer.
-void AddData(const std::string& path, vtkDataObject* data, const Options& options,
-  vtkRenderer* renderer, bool& haveBar, bool& surfaces)
+// What an option that applies to data only says of a scene or a molecule.
+void DataOnly(const Options& options, const Input& input, const std::string& what)
 {
-  const std::string extension = Extension(path);
-  if (extension == ".pdb")
+  for (const auto& option : { std::make_pair(options.Volume, "--volume"),
+         std::make_pair(options.Contour, "--contour"),
+         std::make_pair(!options.ColorBy.empty(), "--color-by") })
   {
-    vtkNew<vtkMoleculeMapper> mapper;
-    mapper->SetInputData(vtkMolecule::SafeDownCast(data));
-    mapper->UseBallAndStickSettings();
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    renderer->AddActor(actor);
-    surfaces = true; // spheres and sticks
-    return;
-  }
-  vtkDataSet* dataset = vtkDataSet::SafeDownCast(data);
-  vtkImageData* image = vtkImageData::SafeDownCast(data);
-  if (options.Volume)
-  {
-    if (!image || !image->GetPointData()->GetScalars())
+    if (option.first)
     {
-      Fail("--volume needs image data with point scalars (.vti, .slc, structured points .vtk); " +
-        path + " has none");
+      Fail(std::string(option.second) + " does not apply to " + input.Path + ": it is " + what +
+        " (" + input.Format + ")");
     }
+  }
+}
+
+// A volume rendering of `image`'s point scalars: one component through a
+// transfer function over its range, or four unsigned char ones as RGBA
+// (VTK's dependent components: colour as it is, opacity from the fourth).
+void AddVolume(const Input& input, vtkImageData* image, vtkRenderer* renderer,
+  std::function<void(vtkDataObject*)>& show)
+{
+  vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
+  if (!scalars)
+  {
+    Fail("--volume needs image data with point scalars (.vti, .slc, .mha, .nrrd, structured "
+         "points .vtk); " +
+      input.Path + " has none");
+  }
+  const int components = scalars->GetNumberOfComponents();
+  const bool rgba = components == 4 && scalars->GetDataType() == VTK_UNSIGNED_CHAR;
+  if (components != 1 && !rgba)
+  {
+    Fail("--volume draws one component through a transfer function, or 4 unsigned char ones as "
+         "RGBA (as VTK does); " +
+      input.Path + "'s scalars have " + std::to_string(components) + " components of type " +
+      scalars->GetDataTypeAsString());
+  }
+  vtkNew<vtkSmartVolumeMapper> mapper;
+  mapper->SetInputData(image);
+  vtkNew<vtkVolumeProperty> property;
+  vtkNew<vtkPiecewiseFunction> opacity;
+  if (rgba)
+  {
+    property->IndependentComponentsOff();
+    opacity->AddPoint(0.0, 0.0);
+    opacity->AddPoint(255.0, 1.0);
+    Notes.push_back("Volume: " + input.Path + " as RGBA (its 4 unsigned char components)");
+  }
+  else
+  {
     double range[2];
-    image->GetPointData()->GetScalars()->GetRange(range);
-    vtkNew<vtkSmartVolumeMapper> mapper;
-    mapper->SetInputData(image);
+    scalars->GetRange(range);
     vtkNew<vtkColorTransferFunction> colors;
     colors->AddRGBPoint(range[0], 0.1, 0.1, 0.3);
     colors->AddRGBPoint(0.5 * (range[0] + range[1]), 0.9, 0.5, 0.2);
     colors->AddRGBPoint(range[1], 1.0, 1.0, 0.9);
-    vtkNew<vtkPiecewiseFunction> opacity;
+    property->SetColor(colors);
     opacity->AddPoint(range[0], 0.0);
     opacity->AddPoint(range[0] + 0.25 * (range[1] - range[0]), 0.0);
     opacity->AddPoint(range[1], 0.6);
-    vtkNew<vtkVolumeProperty> property;
-    property->SetColor(colors);
-    property->SetScalarOpacity(opacity);
-    property->SetInterpolationTypeToLinear();
-    property->ShadeOn();
-    vtkNew<vtkVolume> volume;
-    volume->SetMapper(mapper);
-    volume->SetProperty(property);
-    renderer->AddVolume(volume);
-    surfaces = true; // its front
-    return;
   }
+  property->SetScalarOpacity(opacity);
+  property->SetInterpolationTypeToLinear();
+  property->SetShade(!rgba); // (shaded, VTK's RGBA volumes come out black here)
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  renderer->AddVolume(volume);
+  vtkSmartPointer<vtkSmartVolumeMapper> kept = mapper.Get();
+  const std::string path = input.Path;
+  show = [kept, path](vtkDataObject* data)
+  {
+    vtkImageData* step = vtkImageData::SafeDownCast(data);
+    if (!step)
+    {
+      Fail(path + ": a time step is not image data");
+    }
+    kept->SetInputData(step);
+  };
+}
+
+// What a dataset shows: the isosurface at --contour, an elevation model
+// warped by its height, poly data with normals; the dataset otherwise.
+vtkSmartPointer<vtkDataSet> Shape(const Input& input, vtkDataSet* dataset, const Options& options)
+{
+  const std::string& path = input.Path;
   vtkSmartPointer<vtkDataSet> shown = dataset;
+  vtkImageData* image = vtkImageData::SafeDownCast(dataset);
   if (options.Contour)
   {
     vtkDataArray* scalars = dataset->GetPointData()->GetScalars();
@@ -963,7 +604,7 @@ void AddData(const std::string& path, vtkDataObject* data, const Options& option
         " (its scalars range from " + Number(range[0]) + " to " + Number(range[1]) + ")");
     }
   }
-  else if (extension == ".dem" && image)
+  else if (Extension(path) == ".dem" && image)
   {
     // An elevation model: its surface warped by its height.
     vtkNew<vtkImageDataGeometryFilter> surface;
@@ -987,12 +628,53 @@ void AddData(const std::string& path, vtkDataObject* data, const Options& option
       shown = normals->GetOutput();
     }
   }
+  return shown;
+}
+
+// Add one input's props to the renderer; `show` then puts another time
+// step's data into them.
+void AddData(const Input& input, const Options& options, vtkRenderer* renderer, bool& haveBar,
+  bool& surfaces, std::function<void(vtkDataObject*)>& show)
+{
+  const std::string& path = input.Path;
+  if (!input.Actors.empty())
+  {
+    // An importer's scene: its actors and their materials, as they are.
+    DataOnly(options, input, "a scene of " + std::to_string(input.Actors.size()) + " actors");
+    for (vtkActor* actor : input.Actors)
+    {
+      renderer->AddActor(actor);
+    }
+    surfaces = true;
+    return;
+  }
+  if (vtkMolecule* molecule = vtkMolecule::SafeDownCast(input.Data))
+  {
+    DataOnly(options, input, "a molecule");
+    vtkNew<vtkMoleculeMapper> mapper;
+    mapper->SetInputData(molecule);
+    mapper->UseBallAndStickSettings();
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    renderer->AddActor(actor);
+    surfaces = true; // spheres and sticks
+    return;
+  }
+  vtkDataSet* dataset = vtkDataSet::SafeDownCast(input.Data);
+  if (options.Volume)
+  {
+    AddVolume(input, vtkImageData::SafeDownCast(dataset), renderer, show);
+    surfaces = true; // its front
+    return;
+  }
+  vtkSmartPointer<vtkDataSet> shown = Shape(input, dataset, options);
   surfaces = surfaces || HasSurfaces(shown);
   vtkNew<vtkDataSetMapper> mapper;
   mapper->SetInputData(shown);
   mapper->ScalarVisibilityOff();
   if (!options.ColorBy.empty() &&
-    !ColorBy(mapper, shown, options.ColorBy, renderer, haveBar, options.DirectColors))
+    !ColorBy(mapper, shown, options.ColorBy, options.Component, renderer, haveBar,
+      options.DirectColors))
   {
     Fail(
       "no array '" + options.ColorBy + "' in " + path + " (its arrays: " + ArrayNames(shown) + ")");
@@ -1006,7 +688,7 @@ void AddData(const std::string& path, vtkDataObject* data, const Options& option
     {
       scalars->SetName("scalars"); // (selected by name)
     }
-    ColorBy(mapper, shown, scalars->GetName(), renderer, haveBar, options.DirectColors);
+    ColorBy(mapper, shown, scalars->GetName(), "", renderer, haveBar, options.DirectColors);
   }
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
@@ -1014,6 +696,23 @@ void AddData(const std::string& path, vtkDataObject* data, const Options& option
   actor->GetProperty()->SetSpecular(0.2);
   actor->GetProperty()->SetSpecularPower(20);
   renderer->AddActor(actor);
+  vtkSmartPointer<vtkDataSetMapper> kept = mapper.Get();
+  const Input* from = &input;
+  show = [kept, from, &options](vtkDataObject* data)
+  {
+    vtkDataSet* step = vtkDataSet::SafeDownCast(data);
+    if (!step)
+    {
+      Fail(from->Path + ": a time step holds no data set");
+    }
+    vtkSmartPointer<vtkDataSet> stepShown = Shape(*from, step, options);
+    vtkDataArray* stepScalars = stepShown->GetPointData()->GetScalars();
+    if (stepScalars && (!stepScalars->GetName() || !*stepScalars->GetName()))
+    {
+      stepScalars->SetName("scalars");
+    }
+    kept->SetInputData(stepShown);
+  };
 }
 
 // A dim headlight and `count` coloured point lights at random places in the
@@ -1228,11 +927,63 @@ int Supervise(const std::function<int()>& run)
 
 int Run(const Options& options)
 {
-  std::vector<vtkSmartPointer<vtkDataObject>> data;
+  std::vector<Input> inputs;
+  std::string all;
   for (const std::string& path : options.Inputs)
   {
     Progress("while reading " + path);
-    data.push_back(Read(path));
+    inputs.push_back(Open(path));
+    all += (all.empty() ? "" : ", ") + path;
+  }
+  // The time steps of every input, together.
+  std::vector<double> times;
+  for (const Input& input : inputs)
+  {
+    times.insert(times.end(), input.Times.begin(), input.Times.end());
+  }
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  if ((options.HasTime || options.Animate) && times.empty())
+  {
+    Fail(std::string(options.Animate ? "--animate" : "--time") + " does not apply: " + all +
+      (inputs.size() > 1 ? " have" : " has") + " no time steps");
+  }
+  std::vector<double> frameTimes; // --animate's
+  if (options.Animate)
+  {
+    const int n = options.Frames > 0 ? options.Frames : static_cast<int>(times.size());
+    for (int k = 0; k < n; ++k)
+    {
+      frameTimes.push_back(options.Frames > 0 && n > 1
+          ? times.front() + (times.back() - times.front()) * k / (n - 1)
+          : options.Frames > 0 ? times.front() : times[k]);
+    }
+  }
+  if (options.HasTime &&
+    (options.Time < times.front() - 1e-12 * std::fabs(times.front()) ||
+      options.Time > times.back() + 1e-12 * std::fabs(times.back())))
+  {
+    Fail("--time " + Number(options.Time) + " is outside the time steps of " + all + " (" +
+      Number(times.front()) + " to " + Number(times.back()) + ")");
+  }
+  auto readAt = [&inputs](double time)
+  {
+    for (Input& input : inputs)
+    {
+      if (input.ReadAt)
+      {
+        Progress("while reading " + input.Path + " at time " + Number(time));
+        input.Data = input.ReadAt(time);
+      }
+    }
+  };
+  if (options.HasTime)
+  {
+    readAt(options.Time);
+  }
+  else if (options.Animate)
+  {
+    readAt(frameTimes.front());
   }
 
   vtkNew<vtkRenderer> renderer;
@@ -1241,10 +992,11 @@ int Run(const Options& options)
   renderer->GradientBackgroundOn();
   bool haveBar = false;
   bool surfaces = false;
-  for (size_t k = 0; k < data.size(); ++k)
+  std::vector<std::function<void(vtkDataObject*)>> shows(inputs.size());
+  for (size_t k = 0; k < inputs.size(); ++k)
   {
-    Progress("while preparing " + options.Inputs[k]);
-    AddData(options.Inputs[k], data[k], options, renderer, haveBar, surfaces);
+    Progress("while preparing " + inputs[k].Path);
+    AddData(inputs[k], options, renderer, haveBar, surfaces, shows[k]);
   }
   // SSAO darkens surfaces: with points and lines only it has nothing to do.
   const bool ssao = options.SSAO && surfaces;
@@ -1269,7 +1021,10 @@ int Run(const Options& options)
   pipeline->SetOutlines(options.Outlines);
   pipeline->SetMotionBlur(options.MotionBlur);
   pipeline->SetAntiAliasing(options.AntiAliasing);
-  renderer->SetPass(pipeline);
+  if (!options.NoPipeline)
+  {
+    renderer->SetPass(pipeline);
+  }
   renderer->ResetCamera();
   vtkCamera* camera = renderer->GetActiveCamera();
   ViewFlatData(renderer);
@@ -1278,19 +1033,15 @@ int Run(const Options& options)
   camera->OrthogonalizeViewUp();
   renderer->ResetCameraClippingRange();
 
-  std::string all;
-  for (const std::string& path : options.Inputs)
-  {
-    all += (all.empty() ? "" : ", ") + path;
-  }
   Progress("while drawing " + all);
   // Anti-aliasing (asked for, or the pipeline's own in a multisampled window
   // for a frame lit deferred) finishes its first frame in this one Render()
   // (jittered subframes, in any window); a turntable's first frame is drawn
-  // once still so that the blur has a previous frame.
+  // once still so that the blur has a previous frame, and an animation's
+  // first frame is its first step.
   pipeline->FinishFirstFrameOn();
   window->Render();
-  if (options.Turntable == 0)
+  if (options.Turntable == 0 && !options.Animate)
   {
     WritePNG(window, options.Output);
   }
@@ -1301,8 +1052,46 @@ int Run(const Options& options)
     window->Render();
     WritePNG(window, FrameName(options.Output, frame));
   }
+  int blurred = 0; // frames of the animation the blur ran on
+  for (size_t frame = 0; frame < frameTimes.size(); ++frame)
+  {
+    if (frame > 0)
+    {
+      readAt(frameTimes[frame]);
+      for (size_t k = 0; k < inputs.size(); ++k)
+      {
+        if (inputs[k].ReadAt && shows[k])
+        {
+          shows[k](inputs[k].Data);
+        }
+      }
+      Progress("while drawing " + all + " at time " + Number(frameTimes[frame]));
+      renderer->ResetCameraClippingRange();
+      window->Render();
+      vtkDeferredFrameReport* report = pipeline->GetFrameReport();
+      const int blur = report->FindStage("Motion blur");
+      blurred += !options.NoPipeline && blur >= 0 && report->GetStageRan(blur) ? 1 : 0;
+    }
+    WritePNG(window, FrameName(options.Output, static_cast<int>(frame)));
+  }
   if (options.Report)
   {
+    for (const std::string& note : Notes)
+    {
+      std::cout << note << "\n";
+    }
+    if (!frameTimes.empty())
+    {
+      std::cout << "Time: " << frameTimes.size() << " frames, times " << Number(frameTimes.front())
+                << " to " << Number(frameTimes.back()) << " (" << times.size() << " time steps)";
+      if (options.MotionBlur)
+      {
+        std::cout << "; motion blur on " << blurred << " of the " << frameTimes.size() - 1
+                  << " frames after the first"
+                  << (blurred == 0 ? " (nothing moved between them)" : "");
+      }
+      std::cout << "\n";
+    }
     pipeline->GetFrameReport()->Print(std::cout);
   }
   pipeline->ReleaseGraphicsResources(window);

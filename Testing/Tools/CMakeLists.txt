@@ -1,6 +1,13 @@
 # The command line for real data, run on every file of Testing/Data and on
 # every kind of bad input.
 set(tools_python "${Python3_EXECUTABLE}")
+# The reader modules this VTK lacks: their formats must be refused, naming them.
+set(vtkdeferred_cli_missing_readers)
+foreach (component IN LISTS vtkdeferred_cli_reader_components)
+  if (NOT TARGET VTK::${component})
+    string(APPEND vtkdeferred_cli_missing_readers "${component},")
+  endif ()
+endforeach ()
 if (NOT tools_python)
   set(tools_python python3)
 endif ()
@@ -8,7 +15,7 @@ add_test(NAME vtkDeferredTools-TestRenderCommand
   COMMAND "${tools_python}" "${CMAKE_CURRENT_SOURCE_DIR}/TestRenderCommand.py"
           "$<TARGET_FILE:vtkdeferred-render>" "${CMAKE_SOURCE_DIR}/Testing/Data"
           "${CMAKE_BINARY_DIR}/Testing/Temporary/RenderCommand"
-          $<$<NOT:$<TARGET_EXISTS:VTK::IOMINC>>:--without-mni>)
+          --missing "${vtkdeferred_cli_missing_readers}")
 set_tests_properties(vtkDeferredTools-TestRenderCommand PROPERTIES
   ENVIRONMENT "LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
   FAIL_REGULAR_EXPRESSION "FAILED|Traceback")

@@ -18,8 +18,19 @@ and lines alone says so in one line (exit 0).
 
 The README's sample frame report is what the command it names prints.
 
-  python3 TestRenderCommand.py BINARY DATA_DIR WORK_DIR [--without-mni]
+Every format opens: one small file of each (Testing/Data, written by
+scripts/make-format-data.py) renders, and with no effects its picture is
+VTK's own frame of the same reader output (--no-pipeline), to 0/255; a
+format whose VTK module the build lacks (--missing) is refused with a line
+naming the module. Time series play (--time, --animate, --frames), blurred
+where the data deforms and not where only scalars change; a vector colours
+by its magnitude or a component, the report giving the data's range; a
+4-component unsigned char image is a volume in RGBA; options that do not
+apply say why (exit 2).
+
+  python3 TestRenderCommand.py BINARY DATA_DIR WORK_DIR [--missing MODULE,...]
 """
+import math
 import os
 import re
 import shutil
@@ -31,7 +42,10 @@ import struct
 from png_pixels import pixels
 
 binary, data, work = sys.argv[1], sys.argv[2], sys.argv[3]
-with_mni = "--without-mni" not in sys.argv[4:]
+missing_modules = set()
+if "--missing" in sys.argv[4:]:
+    missing_modules = set(m for m in sys.argv[sys.argv.index("--missing") + 1].split(",") if m)
+with_mni = "IOMINC" not in missing_modules
 os.makedirs(work, exist_ok=True)
 failures = []
 
@@ -73,14 +87,56 @@ def bad(args, expected, what):
     check(ok, "%s: exit 2 and one line naming it (got %d: %s)" % (what, code, lines))
 
 
-# Every data file renders.
+# Every data file renders: the files of Testing/Data, and those that come
+# with companions in folders of their own.
+in_folders = ["materials/boxes.obj", "ensight/bricks.case", "series/wave.pvd",
+              "series/heat.pvd"]
+# The readers' modules a VTK may lack (Examples/CMakeLists.txt).
+needs = {".3ds": "IOImport", ".case": "IOEnSight", ".exo": "IOExodus", ".vtkhdf": "IOHDF"}
 files = sorted(f for f in os.listdir(data) if os.path.isfile(os.path.join(data, f)))
-for name in files:
-    out = os.path.join(work, name + ".png")
+for name in files + in_folders:
+    out = os.path.join(work, name.replace("/", "_") + ".png")
     code, _, stderr = run(os.path.join(data, name), "-o", out, "--size", "200x150")
+    module = needs.get(os.path.splitext(name)[1])
+    if module in missing_modules:
+        lines = our_lines(stderr)
+        check(code == 2 and len(lines) == 1 and module in lines[0] and name in lines[0],
+              "%s: this VTK lacks %s: exit 2 and one line naming it (got %d: %s)" %
+              (name, module, code, lines))
+        continue
     check(code == 0 and png_size(out) == (200, 150), "%s renders (exit %d %s)" %
           (name, code, our_lines(stderr)))
-check(len(files) >= 11, "the data holds every kind of file (%d files)" % len(files))
+check(len(files) >= 25, "the data holds every kind of file (%d files)" % len(files))
+
+# One file of each format, against VTK's own frame of the same reader
+# output: with no effects the pipeline draws what VTK draws, to 0/255.
+formats = {".vtp": "Human.vtp", ".vtu": "can.vtu", ".vts": "shell.vts", ".vtr": "flow.vtr",
+           ".vti": "rgba.vti", ".vtm": "blocks.vtm", ".pvd": "series/wave.pvd",
+           ".vtk": "hexa.vtk", ".vtkhdf": "density.vtkhdf", ".stl": "gears.stl",
+           ".ply": "bunny.ply", ".obj": "tigerfighter_decimated.obj",
+           ".obj with materials": "materials/boxes.obj", ".g (BYU)": "sphere.g",
+           ".3ds": "boxes.3ds", ".gltf": "pyramid.gltf", ".exo": "beam.exo",
+           ".case": "ensight/bricks.case", ".mha": "blob.mha", ".nrrd": "blob.nrrd",
+           ".slc": "embryo.slc", ".dem": "SainteHelens.dem", ".pdb": "caffeine.pdb",
+           ".xyz (molecule)": "methane.xyz", ".xyz (points)": "helix.xyz", ".pts": "cloud.pts"}
+for kind, name in sorted(formats.items()):
+    if needs.get(os.path.splitext(name)[1]) in missing_modules:
+        continue  # (refused above, naming the module)
+    shots = []
+    for extra in ([], ["--no-pipeline"]):
+        out = os.path.join(work, "format_%s%s.png" % (name.replace("/", "_"), "_vtk" if extra else ""))
+        if os.path.exists(out):
+            os.remove(out)
+        code, _, stderr = run(os.path.join(data, name), "-o", out, "--size", "160x120", *extra)
+        shots.append(pixels(out) if code == 0 else [])
+    first, vtk_frame = shots
+    same = len(first) == 160 * 120 and len(vtk_frame) == len(first)
+    worst = max((max(abs(a - b) for a, b in zip(p, q)) for p, q in zip(first, vtk_frame)),
+                default=-1) if same else -1
+    drawn = sum(1 for p in first if max(p) - min(p) > 40 or max(p) > 150) if same else 0
+    check(same and worst == 0 and drawn > 30,
+          "%s (%s): the picture is VTK's own frame (max %d/255, %d pixels drawn)" %
+          (kind, name, worst, drawn))
 
 # Options.
 out = os.path.join(work, "turn.png")
@@ -150,7 +206,7 @@ check(code == 0 and coloured > 2000, "unsigned char scalars go through the looku
 
 square = ("# vtk DataFile Version 3.0\ncolours\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n"
           "0 0 0 1 0 0 1 1 0 0 1 0\nPOLYGONS 1 5\n4 0 1 2 3\nPOINT_DATA 4\n"
-          "COLOR_SCALARS rgb 3\n0 1 0 0 1 0 0 1 0 0 1 0\n")
+          "COLOR_SCALARS rgb 3\n0 1 0 0 1 0 0 1 0 1 1 1\n")
 colours = write("colours.vtk", square)
 code, image, _ = render(colours, "--direct-colors")
 green = sum(1 for r, g, b in image if g > 120 and r < 60 and b < 60)
@@ -219,6 +275,147 @@ darker = sum(1 for a, b in zip(plain_image, edl_image) if sum(b) < sum(a))
 check(code == 0 and code_edl == 0 and darker > 100,
       "--eye-dome-lighting darkens the bunny's silhouettes and folds (%d pixels darker)" % darker)
 
+# Time series: --animate writes a picture a step; blurred where the points
+# move, not where only the scalars change; --time draws one step.
+def animate(name, *args):
+    folder = os.path.join(work, "animate_" + os.path.basename(name))
+    shutil.rmtree(folder, ignore_errors=True)
+    os.makedirs(folder)
+    code, stdout, stderr = run(os.path.join(data, name), "-o", os.path.join(folder, "f.png"),
+                               "--size", "120x90", "--animate", "--report", *args)
+    return code, stdout, sorted(os.listdir(folder)), our_lines(stderr)
+
+
+for name in ("series/wave.pvd", "beam.exo"):
+    if needs.get(os.path.splitext(name)[1]) in missing_modules:
+        continue
+    code, stdout, written, lines = animate(name, "--motion-blur")
+    check(code == 0 and written == ["f_%04d.png" % k for k in range(12)],
+          "%s --animate: one picture a time step, 12 (exit %d, %d written %s)" %
+          (name, code, len(written), lines))
+    check("motion blur on 11 of the 11 frames after the first" in stdout and
+          re.search(r"Motion blur +ran", stdout) is not None,
+          "%s deforms: every step after the first is blurred, and the report says so" % name)
+code, stdout, written, _ = animate("series/heat.pvd", "--motion-blur")
+check(code == 0 and len(written) == 12 and "motion blur on 0 of the 11" in stdout and
+      re.search(r"Motion blur +left out: nothing moved", stdout) is not None,
+      "series/heat.pvd (only its scalars change): no blur, the report says nothing moved")
+code, stdout, written, _ = animate("series/wave.pvd", "--frames", "4")
+check(code == 0 and len(written) == 4 and "4 frames, times 0 to 5.5 (12 time steps)" in stdout,
+      "--animate --frames 4: 4 pictures over the time range (%d)" % len(written))
+# --time 2.7 draws the step at 2.5 (the sixth): the picture of its file.
+out = os.path.join(work, "time.png")
+code, _, _ = run(os.path.join(data, "series/wave.pvd"), "--time", "2.7", "-o", out,
+                 "--size", "120x90")
+step_out = os.path.join(work, "step5.png")
+code_s, _, _ = run(os.path.join(data, "series/wave_05.vtp"), "-o", step_out, "--size", "120x90")
+other_out = os.path.join(work, "step4.png")
+run(os.path.join(data, "series/wave_04.vtp"), "-o", other_out, "--size", "120x90")
+check(code == 0 and code_s == 0 and pixels(out) == pixels(step_out) and
+      pixels(out) != pixels(other_out),
+      "--time 2.7 draws the step at 2.5: the picture of its file (wave_05.vtp), not wave_04's")
+bad([os.path.join(data, "series/wave.pvd"), "--time", "9", "-o", out], "0 to 5.5",
+    "--time outside the steps (the line gives their range)")
+bad([bunny, "--time", "1", "-o", out], "no time steps", "--time on data without time steps")
+bad([bunny, "--animate", "-o", out], "no time steps", "--animate on data without time steps")
+bad([bunny, "--frames", "3", "-o", out], "--frames", "--frames without --animate")
+bad([bunny, "--animate", "--turntable", "3", "-o", out], "exclude", "--animate with --turntable")
+
+# Colouring by a vector: its magnitude (or --component), the report and the
+# scalar bar over the data's range.
+grid_points, vectors, unit = [], [], []
+for j in range(6):
+    for i in range(8):
+        grid_points.append((i, j, 0))
+        vectors.append((0.5 * i - 1.0, 0.25 * j, 3.0))
+        a = 0.3 * i + 0.2 * j
+        unit.append((math.cos(a), math.sin(a), 0.0))
+cells = [(j * 8 + i, j * 8 + i + 1, (j + 1) * 8 + i + 1, (j + 1) * 8 + i)
+         for j in range(5) for i in range(7)]
+vector_file = write("vectors.vtk", "# vtk DataFile Version 3.0\nvectors\nASCII\nDATASET POLYDATA\n"
+                    "POINTS %d float\n%s\nPOLYGONS %d %d\n%s\nPOINT_DATA %d\n"
+                    "VECTORS Velocity float\n%s\nVECTORS Direction float\n%s\n" % (
+                        len(grid_points), "\n".join("%g %g %g" % p for p in grid_points),
+                        len(cells), 5 * len(cells), "\n".join("4 %d %d %d %d" % c for c in cells),
+                        len(grid_points), "\n".join("%g %g %g" % v for v in vectors),
+                        "\n".join("%.9g %.9g %.9g" % v for v in unit)))
+magnitudes = [math.sqrt(sum(c * c for c in v)) for v in vectors]
+
+
+def colour_range(stdout, label):
+    found = re.search(re.escape(label) + r" over \[([^,]+), ([^\]]+)\]", stdout)
+    return (float(found.group(1)), float(found.group(2))) if found else None
+
+
+def close(found, expected):
+    return found is not None and all(abs(a - b) <= 1e-5 * max(1.0, abs(b))
+                                     for a, b in zip(found, expected))
+
+
+code, stdout, stderr = run(vector_file, "--color-by", "Velocity", "--report", "-o",
+                           os.path.join(work, "velocity.png"), "--size", "160x120")
+image = pixels(os.path.join(work, "velocity.png"))
+hues = set()
+for r, g, b in image:
+    if max(r, g, b) - min(r, g, b) > 80:
+        hues.add((r > 128, g > 128, b > 128))
+found = colour_range(stdout, "Colour: Velocity (magnitude)")
+check(code == 0 and close(found, (min(magnitudes), max(magnitudes))) and len(hues) >= 3,
+      "--color-by a vector: its magnitude over the data's range %s (%s; %d hues)" %
+      ((min(magnitudes), max(magnitudes)), found, len(hues)))
+code, stdout, _ = run(vector_file, "--color-by", "Velocity", "--component", "X", "--report",
+                      "-o", os.path.join(work, "velocity_x.png"), "--size", "160x120")
+found = colour_range(stdout, "Colour: Velocity (component 0)")
+check(code == 0 and close(found, (-1.0, 2.5)),
+      "--component X: component 0 over its range [-1, 2.5] (%s)" % (found,))
+code, stdout, stderr = run(vector_file, "--color-by", "Direction", "--report", "-o",
+                           os.path.join(work, "direction.png"), "--size", "160x120")
+image = pixels(os.path.join(work, "direction.png"))
+# (left of the scalar bar, which shows the whole table)
+colours = set(p for k, p in enumerate(image) if k % 160 < 130 and max(p) - min(p) > 60)
+hue_sets = set(max(range(3), key=lambda c: p[c]) for p in colours)  # (its strongest channel)
+lines = our_lines(stderr)
+check(code == 0 and len(lines) == 1 and "magnitude is 1 everywhere" in lines[0] and
+      close(colour_range(stdout, "Colour: Direction (magnitude)"), (1.0, 1.0)) and
+      len(hue_sets) == 1,
+      "a unit vector (constant magnitude): one colour, not noise, and one line saying so "
+      "(%d strongest channels, %s)" % (len(hue_sets), lines))
+bad([vector_file, "--color-by", "Velocity", "--component", "W", "-o", out], "--component",
+    "--component W on a 3-component array")
+scalar_file = os.path.join(data, "carotid.vtk")
+bad([scalar_file, "--color-by", "scalars", "--component", "X", "-o", out], "one component",
+    "--component on a 1-component array")
+bad([bunny, "--component", "X", "-o", out], "--color-by", "--component without --color-by")
+
+# Volumes: 4 unsigned char components as RGBA (VTK's dependent components);
+# other components: the line says why.
+code, stdout, stderr = run(os.path.join(data, "rgba.vti"), "--volume", "--report", "-o",
+                           os.path.join(work, "rgba.png"), "--size", "160x120")
+image = pixels(os.path.join(work, "rgba.png"))
+reds = sum(1 for r, g, b in image if r > g + 30 and r > b + 30)
+greens = sum(1 for r, g, b in image if g > r + 30 and g > b + 30)
+check(code == 0 and "as RGBA" in stdout and reds > 30 and greens > 30,
+      "--volume on 4 unsigned char components: RGBA (%d red, %d green pixels; exit %d %s)" %
+      (reds, greens, code, our_lines(stderr)))
+n = 6
+float4 = write("float4.vtk", "# vtk DataFile Version 3.0\nf4\nASCII\nDATASET STRUCTURED_POINTS\n"
+               "DIMENSIONS %d %d %d\nORIGIN 0 0 0\nSPACING 1 1 1\nPOINT_DATA %d\n"
+               "SCALARS rgba float 4\nLOOKUP_TABLE default\n%s\n" %
+               (n, n, n, n ** 3, " ".join("0.5" for _ in range(4 * n ** 3))))
+bad([float4, "--volume", "-o", out], "4 components of type float",
+    "--volume on 4 float components (the line says why)")
+bad([os.path.join(data, "caffeine.pdb"), "--volume", "-o", out], "molecule",
+    "--volume on a molecule")
+if "IOImport" not in missing_modules:
+    bad([os.path.join(data, "boxes.3ds"), "--color-by", "x", "-o", out], "scene",
+        "--color-by on an imported scene")
+bad([bunny, "--no-pipeline", "--ssao", "-o", out], "--no-pipeline", "--no-pipeline with --ssao")
+code, stdout, _ = run("--formats")
+check(code == 0 and "vtkExodusIIReader (IOExodus)" in stdout and
+      all(("(%s): not in this build's VTK" % m) in stdout or m not in needs.values()
+          for m in missing_modules),
+      "--formats lists the readers, and those this build lacks")
+
 # Bad input.
 missing = os.path.join(work, "no_such_file.vtp")
 bad([missing, "-o", os.path.join(work, "x.png")], "no_such_file.vtp", "a missing file")
@@ -245,10 +442,10 @@ for extension, content in ((".vtp", b"<VTKFile type='PolyData'><broken"),
 empty = os.path.join(work, "empty.stl")
 open(empty, "wb").close()
 bad([empty, "-o", os.path.join(work, "x.png")], "empty.stl", "an empty file")
-unknown = os.path.join(work, "data.xyz")
+unknown = os.path.join(work, "data.qqq")
 with open(unknown, "w") as f:
     f.write("1 2 3\n")
-bad([unknown, "-o", os.path.join(work, "x.png")], ".xyz", "an unknown extension")
+bad([unknown, "-o", os.path.join(work, "x.png")], ".qqq", "an unknown extension")
 bad([os.path.join(data, "Human.vtp"), "--color-by", "Nope", "-o", os.path.join(work, "x.png")],
     "Color", "an unknown array (the line lists the arrays)")
 bad([bunny, "-o", os.path.join(work, "x.png"), "--size", "0x0"], "--size", "--size 0x0")

@@ -1,0 +1,1085 @@
+// vtkdeferred-render's input: formats, readers, time steps (see the header).
+#include "vtkdeferred-render-input.h"
+
+#include "vtkBYUReader.h"
+#include "vtkCompositeDataGeometryFilter.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDEMReader.h"
+#include "vtkDataSet.h"
+#include "vtkDataSetReader.h"
+#include "vtkGLTFReader.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkLogger.h"
+#include "vtkMapper.h"
+#include "vtkMath.h"
+#include "vtkMetaImageReader.h"
+#include "vtkMolecule.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNrrdReader.h"
+#include "vtkOBJReader.h"
+#include "vtkPDBReader.h"
+#include "vtkPLYReader.h"
+#include "vtkPTSReader.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSLCReader.h"
+#include "vtkSTLReader.h"
+#include "vtkSimplePointsReader.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkXMLDataElement.h"
+#include "vtkXMLImageDataReader.h"
+#include "vtkXMLMultiBlockDataReader.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtkXMLRectilinearGridReader.h"
+#include "vtkXMLStructuredGridReader.h"
+#include "vtkXMLUnstructuredGridReader.h"
+#include "vtkXMLUtilities.h"
+#include "vtkXYZMolReader2.h"
+// The readers of VTK modules a build may lack (Examples/CMakeLists.txt
+// says which it has): the only place that asks.
+#if VTKDEFERRED_RENDER_HAVE_IOMINC
+#include "vtkMNIObjectReader.h"
+#endif
+#if VTKDEFERRED_RENDER_HAVE_IOEXODUS
+#include "vtkExodusIIReader.h"
+#endif
+#if VTKDEFERRED_RENDER_HAVE_IOENSIGHT
+#include "vtkGenericEnSightReader.h"
+#endif
+#if VTKDEFERRED_RENDER_HAVE_IOHDF
+#include "vtkHDFReader.h"
+#endif
+#if VTKDEFERRED_RENDER_HAVE_IOIMPORT
+#include "vtk3DSImporter.h"
+#include "vtkActorCollection.h"
+#include "vtkGLTFImporter.h"
+#include "vtkOBJImporter.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkVRMLImporter.h"
+#endif
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+namespace vtkdeferred_render
+{
+FILE* Messages = nullptr;
+std::string Doing = "its work";
+
+void Fail(const std::string& message)
+{
+  std::fprintf(Messages ? Messages : stderr, "vtkdeferred-render: %s\n", message.c_str());
+  std::fflush(nullptr);
+  std::_Exit(2);
+}
+
+void Progress(const std::string& what)
+{
+  Doing = what;
+  if (Messages)
+  {
+    std::fprintf(Messages, "doing: %s\n", what.c_str());
+    std::fflush(Messages);
+  }
+}
+
+std::string Number(double value)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", value);
+  return text;
+}
+
+std::string Extension(const std::string& path)
+{
+  const size_t dot = path.find_last_of('.');
+  const size_t slash = path.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+  {
+    return "";
+  }
+  std::string extension = path.substr(dot);
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
+// VTK's output window while a Quiet lives: keeps the first complaint.
+class MessageCatcher : public vtkOutputWindow
+{
+public:
+  static MessageCatcher* New()
+  {
+    auto* catcher = new MessageCatcher;
+    catcher->InitializeObjectBase();
+    return catcher;
+  }
+  vtkTypeMacro(MessageCatcher, vtkOutputWindow);
+  void DisplayErrorText(const char* text) override { this->Keep(text); }
+  void DisplayWarningText(const char* text) override { this->Keep(text); }
+  void DisplayGenericWarningText(const char* text) override { this->Keep(text); }
+  void DisplayText(const char*) override {}
+  void DisplayDebugText(const char*) override {}
+  std::string First;
+
+private:
+  void Keep(const char* text)
+  {
+    // An information key of a module this program does not link (an
+    // Exodus key kept in a .vtu's field data): metadata, not damage.
+    if (!this->First.empty() || !text || std::strstr(text, "Could not locate key"))
+    {
+      return;
+    }
+    // "ERROR: In file.cxx, line N\nvtkReader (0x...): message\n\n": the message.
+    std::string message(text);
+    while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
+    {
+      message.pop_back();
+    }
+    const size_t line = message.rfind('\n');
+    message = line == std::string::npos ? message : message.substr(line + 1);
+    const size_t colon = message.find("): ");
+    this->First = colon == std::string::npos ? message : message.substr(colon + 3);
+    // Readers quote the bytes they choked on: one printable line.
+    for (char& c : this->First)
+    {
+      c = (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126) ? '?' : c;
+    }
+    if (this->First.size() > 200)
+    {
+      this->First = this->First.substr(0, 200) + "...";
+    }
+    if (this->First.empty())
+    {
+      this->First = "(no message)";
+    }
+  }
+};
+
+Quiet::Quiet()
+  : Catcher(vtkSmartPointer<MessageCatcher>::New())
+  , Previous(vtkOutputWindow::GetInstance())
+  , Verbosity(vtkLogger::GetCurrentVerbosityCutoff())
+{
+  vtkOutputWindow::SetInstance(this->Catcher);
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF); // VTK's logger prints them too
+}
+
+Quiet::~Quiet()
+{
+  vtkLogger::SetStderrVerbosity(static_cast<vtkLogger::Verbosity>(this->Verbosity));
+  vtkOutputWindow::SetInstance(this->Previous);
+}
+
+const std::string& Quiet::GetFirstComplaint() const
+{
+  return this->Catcher->First;
+}
+
+namespace
+{
+// Formats that declare their size in their header, cut short, are read
+// by VTK without a complaint: what is missing is told here (exit 2).
+// Binary STL: 84 bytes and 50 a triangle; PLY: the elements its header
+// declares; DEM: whole records of 1024 bytes. Text formats that declare no
+// size (OBJ, PDB, ASCII STL) can lose lines at their end without a trace.
+void CheckDeclaredSize(
+  const std::string& path, const std::string& extension, long long size, vtkDataSet* data)
+{
+  std::ifstream file(path, std::ios::binary);
+  if (extension == ".stl" && !data)
+  {
+    char header[84] = {};
+    file.read(header, sizeof(header));
+    const bool text = std::string(header, header + 5) == "solid" &&
+      std::all_of(
+        header, header + 80, [](char c) { return c == 0 || std::isprint(c) || std::isspace(c); });
+    if (!text && file.gcount() == 84)
+    {
+      unsigned char count[4];
+      std::copy(header + 80, header + 84, count);
+      const long long triangles =
+        count[0] | (count[1] << 8) | (count[2] << 16) | (static_cast<long long>(count[3]) << 24);
+      const long long expected = 84 + 50 * triangles;
+      if (size < expected)
+      {
+        Fail(path + " is cut short: its header declares " + std::to_string(triangles) +
+          " triangles (" + std::to_string(expected) + " bytes), the file has " +
+          std::to_string(size) + " bytes");
+      }
+    }
+  }
+  else if (extension == ".ply" && data)
+  {
+    // The header: its format, and each element's count and record (fixed
+    // properties in bytes; a list, such as a face's vertices, counts the
+    // size of its count only: a lower bound).
+    std::string line, format;
+    std::vector<std::pair<std::string, long long>> elements;
+    std::vector<long long> recordBytes;
+    bool ended = false;
+    const auto bytesOf = [](const std::string& type) -> long long
+    {
+      if (type == "char" || type == "uchar" || type == "int8" || type == "uint8")
+      {
+        return 1;
+      }
+      if (type == "short" || type == "ushort" || type == "int16" || type == "uint16")
+      {
+        return 2;
+      }
+      return type == "double" || type == "float64" ? 8 : 4;
+    };
+    while (!ended && std::getline(file, line))
+    {
+      ended = line.compare(0, 10, "end_header") == 0;
+      std::istringstream words(line);
+      std::string keyword, first, second;
+      words >> keyword >> first >> second;
+      if (keyword == "format")
+      {
+        format = first;
+      }
+      else if (keyword == "element")
+      {
+        elements.emplace_back(first, std::atoll(second.c_str()));
+        recordBytes.push_back(0);
+      }
+      else if (keyword == "property" && !recordBytes.empty())
+      {
+        recordBytes.back() += bytesOf(first == "list" ? second : first);
+      }
+    }
+    if (!ended)
+    {
+      Fail(path + " is cut short: its header has no end_header");
+    }
+    long long records = 0, leastBytes = 0;
+    for (size_t e = 0; e < elements.size(); ++e)
+    {
+      records += elements[e].second;
+      leastBytes += elements[e].second * recordBytes[e];
+    }
+    if (format == "ascii")
+    {
+      long long lines = 0;
+      while (lines < records && std::getline(file, line))
+      {
+        lines += line.find_first_not_of(" \t\r") != std::string::npos ? 1 : 0;
+      }
+      if (lines < records)
+      {
+        Fail(path + " is cut short: its header declares " + std::to_string(records) +
+          " records, the file has " + std::to_string(lines));
+      }
+    }
+    else if (size - static_cast<long long>(file.tellg()) < leastBytes)
+    {
+      Fail(path + " is cut short: its header declares at least " + std::to_string(leastBytes) +
+        " bytes of data, the file has " +
+        std::to_string(size - static_cast<long long>(file.tellg())));
+    }
+  }
+  else if (extension == ".stl" && data)
+  {
+    // An ASCII STL ends with its endsolid line.
+    char start[5] = {};
+    file.read(start, 5);
+    if (std::string(start, start + 5) == "solid" && size > 5)
+    {
+      const long long tail = std::min<long long>(size, 256);
+      std::string end(static_cast<size_t>(tail), ' ');
+      file.clear();
+      file.seekg(size - tail);
+      file.read(&end[0], tail);
+      const bool text = std::all_of(end.begin(), end.end(),
+        [](char c) { return std::isprint(static_cast<unsigned char>(c)) || std::isspace(c); });
+      if (text && end.find("endsolid") == std::string::npos)
+      {
+        Fail(path + " is cut short: an ASCII STL ends with endsolid, this one does not");
+      }
+    }
+  }
+  else if (extension == ".vtk" && data)
+  {
+    // An ASCII legacy file: the numbers its sections declare, at least
+    // (points 3 a point, cells their size, cell types and attributes one or
+    // more a tuple), against the numbers it holds.
+    std::string line;
+    for (int k = 0; k < 3 && std::getline(file, line); ++k)
+    {
+    }
+    if (line.compare(0, 5, "ASCII") == 0)
+    {
+      long long declared = 0, numbers = 0, tuples = 0;
+      std::string word;
+      while (file >> word)
+      {
+        const char c = word[0];
+        if (std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+' || c == '.')
+        {
+          ++numbers;
+          continue;
+        }
+        long long a = 0, b = 0;
+        if (word == "POINTS" && file >> a >> word)
+        {
+          declared += 3 * a;
+        }
+        else if ((word == "CELLS" || word == "POLYGONS" || word == "LINES" || word == "VERTICES" ||
+                   word == "TRIANGLE_STRIPS") &&
+          file >> a >> b)
+        {
+          declared += b;
+        }
+        else if (word == "CELL_TYPES" && file >> a)
+        {
+          declared += a;
+        }
+        else if ((word == "POINT_DATA" || word == "CELL_DATA") && file >> a)
+        {
+          tuples = a;
+        }
+        else if (word == "SCALARS" || word == "VECTORS" || word == "NORMALS")
+        {
+          std::string name, type, rest;
+          file >> name >> type;
+          std::getline(file, rest);
+          const long long components =
+            word == "SCALARS" ? std::max(1LL, std::atoll(rest.c_str())) : 3;
+          declared += components * tuples;
+        }
+      }
+      if (numbers < declared)
+      {
+        Fail(path + " is cut short: its sections declare at least " + std::to_string(declared) +
+          " numbers, the file holds " + std::to_string(numbers));
+      }
+    }
+  }
+  else if (extension == ".dem" && (size < 1024 || size % 1024 != 0))
+  {
+    Fail(path +
+      " is cut short: an elevation model is whole records of 1024 bytes, the file "
+      "has " +
+      std::to_string(size) + " bytes");
+  }
+}
+
+// An MNI object file (BIC's surface format, also .obj) starts with its
+// object class: an upper-case letter (P polygons, L lines...) and numbers
+// when ASCII, a lower-case one and binary data when binary. Wavefront files
+// start with lower-case keywords and text (v, vn, f, o, g, #, mtllib...).
+bool IsMNIObject(const std::string& path)
+{
+  std::ifstream file(path, std::ios::binary);
+  char head[12] = {};
+  file.read(head, sizeof(head));
+  const std::streamsize n = file.gcount();
+  if (n < 2)
+  {
+    return false;
+  }
+  if (std::strchr("PLMFXQTV", head[0]) && head[0] && (head[1] == ' ' || head[1] == '\t'))
+  {
+    return true;
+  }
+  if (!std::strchr("plmfxqtv", head[0]) || !head[0])
+  {
+    return false;
+  }
+  for (std::streamsize k = 1; k < n; ++k)
+  {
+    const unsigned char c = static_cast<unsigned char>(head[k]);
+    if (!std::isprint(c) && !std::isspace(c))
+    {
+      return true; // binary data after the class letter
+    }
+  }
+  return false;
+}
+
+// The first `n` bytes of a file.
+std::string Head(const std::string& path, size_t n)
+{
+  std::ifstream file(path, std::ios::binary);
+  std::string head(n, '\0');
+  file.read(&head[0], static_cast<std::streamsize>(n));
+  head.resize(static_cast<size_t>(std::max<std::streamsize>(file.gcount(), 0)));
+  return head;
+}
+
+// NetCDF (classic or 64-bit) or HDF5: an Exodus file, whatever its extension.
+bool IsNetCDF(const std::string& path)
+{
+  const std::string head = Head(path, 8);
+  return head.compare(0, 3, "CDF") == 0 || head == std::string("\x89HDF\r\n\x1a\n", 8);
+}
+
+// An XYZ molecule: its first line is the number of atoms (a point cloud's
+// .xyz starts with coordinates).
+bool IsXYZMolecule(const std::string& path)
+{
+  std::ifstream file(path);
+  std::string line;
+  std::getline(file, line);
+  std::istringstream words(line);
+  long long atoms = 0;
+  std::string rest;
+  return static_cast<bool>(words >> atoms) && !(words >> rest) && atoms > 0;
+}
+
+std::string Directory(const std::string& path)
+{
+  const size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : path.substr(0, slash == 0 ? 1 : slash);
+}
+
+std::string Beside(const std::string& path, const std::string& name)
+{
+  return !name.empty() && name[0] == '/' ? name : Directory(path) + "/" + name;
+}
+
+bool Exists(const std::string& path)
+{
+  struct stat status;
+  return stat(path.c_str(), &status) == 0 && S_ISREG(status.st_mode);
+}
+
+// A Wavefront file's material library (its mtllib line), when it is there.
+std::string MaterialLibrary(const std::string& path)
+{
+  std::ifstream file(path);
+  std::string line;
+  for (int k = 0; k < 100000 && std::getline(file, line); ++k)
+  {
+    if (line.compare(0, 7, "mtllib ") == 0)
+    {
+      std::string name = line.substr(7);
+      while (!name.empty() && std::isspace(static_cast<unsigned char>(name.back())))
+      {
+        name.pop_back();
+      }
+      const std::string library = Beside(path, name);
+      return Exists(library) ? library : "";
+    }
+  }
+  return "";
+}
+
+// A reader's complaint: the file is refused.
+void Refuse(const std::string& path, const Quiet& quiet)
+{
+  if (!quiet.GetFirstComplaint().empty())
+  {
+    Fail(path + " is damaged or incomplete: VTK's reader says \"" + quiet.GetFirstComplaint() +
+      "\"");
+  }
+}
+
+// Composite data (blocks, an Exodus or EnSight file): the surfaces of its
+// blocks as one poly data (with the arrays they have in common).
+vtkSmartPointer<vtkDataObject> Flatten(vtkDataObject* data)
+{
+  if (!vtkCompositeDataSet::SafeDownCast(data))
+  {
+    return data;
+  }
+  vtkNew<vtkCompositeDataGeometryFilter> surfaces;
+  surfaces->SetInputData(data);
+  {
+    Quiet quiet; // (blocks without cells: nothing to say)
+    surfaces->Update();
+  }
+  vtkSmartPointer<vtkDataObject> flat = surfaces->GetOutput();
+  return flat;
+}
+
+// Data a picture can be made of: points (atoms), and finite bounds.
+void CheckSane(const std::string& path, const std::string& extension, long long size,
+  vtkDataObject* data)
+{
+  vtkDataSet* dataset = vtkDataSet::SafeDownCast(data);
+  vtkMolecule* atoms = vtkMolecule::SafeDownCast(data);
+  bool sane = (atoms && atoms->GetNumberOfAtoms() > 0) ||
+    (dataset && dataset->GetNumberOfPoints() > 0);
+  if (sane && dataset)
+  {
+    double bounds[6];
+    dataset->GetBounds(bounds);
+    for (double b : bounds)
+    {
+      sane = sane && std::isfinite(b);
+    }
+  }
+  if (sane && extension == ".dem")
+  {
+    // An elevation model starts with a 1024-byte header (its A record) and
+    // is a grid of heights.
+    vtkImageData* heights = vtkImageData::SafeDownCast(data);
+    int dimensions[3] = { 0, 0, 0 };
+    if (heights)
+    {
+      heights->GetDimensions(dimensions);
+    }
+    sane = size >= 1024 && dimensions[0] > 1 && dimensions[1] > 1 &&
+      heights->GetPointData()->GetScalars();
+  }
+  if (!sane)
+  {
+    Fail(path + " is corrupt or holds no data (nothing could be read)");
+  }
+}
+
+// A reader's time steps (TIME_STEPS of its output), ascending.
+std::vector<double> TimeSteps(vtkAlgorithm* reader, int port)
+{
+  std::vector<double> times;
+  vtkInformation* info = reader->GetOutputInformation(port);
+  auto* key = vtkStreamingDemandDrivenPipeline::TIME_STEPS();
+  if (info && info->Has(key))
+  {
+    const double* steps = info->Get(key);
+    times.assign(steps, steps + info->Length(key));
+  }
+  times.erase(std::remove_if(times.begin(), times.end(), [](double t) { return !std::isfinite(t); }),
+    times.end());
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  return times;
+}
+
+// The step of `times` that time `time` shows: the last at or before it.
+double StepAt(const std::vector<double>& times, double time)
+{
+  auto next = std::upper_bound(times.begin(), times.end(), time);
+  return next == times.begin() ? times.front() : *(next - 1);
+}
+
+// A file read by a VTK algorithm (most formats): read at its first step,
+// and ReadAt() for the others.
+Input ReadWith(vtkSmartPointer<vtkAlgorithm> reader, const std::string& path, const char* what,
+  int port, long long size)
+{
+  const std::string extension = Extension(path);
+  // The sizes binary headers declare, checked before a reader meets them.
+  CheckDeclaredSize(path, extension, size, nullptr);
+  {
+    Quiet quiet;
+    reader->UpdateInformation();
+    Refuse(path, quiet);
+  }
+  Input input;
+  input.Path = path;
+  input.Format = what;
+  input.Times = TimeSteps(reader, port);
+  const std::vector<double> times = input.Times;
+  auto read = [reader, path, extension, size, port, times](bool timed, double time)
+  {
+    vtkSmartPointer<vtkDataObject> data;
+    {
+      Quiet quiet;
+      if (timed)
+      {
+        reader->UpdateTimeStep(StepAt(times, time));
+      }
+      else
+      {
+        reader->Update();
+      }
+      data = reader->GetOutputDataObject(port);
+      Refuse(path, quiet);
+    }
+    if (data)
+    {
+      auto copy = vtkSmartPointer<vtkDataObject>::Take(data->NewInstance());
+      copy->ShallowCopy(data);
+      data = Flatten(copy);
+    }
+    CheckSane(path, extension, size, data);
+    CheckDeclaredSize(path, extension, size, vtkDataSet::SafeDownCast(data));
+    return data;
+  };
+  input.Data = read(!times.empty(), times.empty() ? 0.0 : times.front());
+  if (!times.empty())
+  {
+    input.ReadAt = [read](double time) { return read(true, time); };
+  }
+  return input;
+}
+
+#if VTKDEFERRED_RENDER_HAVE_IOIMPORT
+// A scene read by one of VTK's importers: its actors (with their materials).
+Input Import(vtkImporter* importer, const std::string& path, const char* what)
+{
+  vtkNew<vtkRenderWindow> window; // (never drawn: the importer's renderer's home)
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  importer->SetRenderWindow(window);
+  {
+    Quiet quiet;
+    importer->Update();
+    Refuse(path, quiet);
+  }
+  Input input;
+  input.Path = path;
+  input.Format = what;
+  vtkActorCollection* actors = renderer->GetActors();
+  actors->InitTraversal();
+  while (vtkActor* actor = actors->GetNextActor())
+  {
+    vtkMapper* mapper = actor->GetMapper();
+    if (!mapper)
+    {
+      continue;
+    }
+    {
+      Quiet quiet;
+      mapper->Update();
+      Refuse(path, quiet);
+    }
+    vtkDataSet* data = mapper->GetInput();
+    if (data && data->GetNumberOfPoints() > 0)
+    {
+      CheckSane(path, Extension(path), 0, data);
+      input.Actors.emplace_back(actor);
+    }
+  }
+  if (input.Actors.empty())
+  {
+    Fail(path + " is corrupt or holds no data (nothing could be read)");
+  }
+  importer->SetRenderWindow(nullptr);
+  return input;
+}
+#endif
+
+Input OpenPVD(const std::string& path);
+
+// One format: what the table prints, and how a file of it is read.
+struct Format
+{
+  const char* Key;        // one per row (an extension names several when content decides)
+  const char* Extensions; // as the usage lists them
+  const char* What;
+  const char* Reader;
+  const char* Module;
+  bool Available;
+  std::function<Input(const std::string& path, long long size)> Open;
+};
+
+template <typename Reader>
+std::function<Input(const std::string&, long long)> Simple(const char* what, int port = 0)
+{
+  return [what, port](const std::string& path, long long size)
+  {
+    auto reader = vtkSmartPointer<Reader>::New();
+    reader->SetFileName(path.c_str());
+    return ReadWith(reader, path, what, port, size);
+  };
+}
+
+const std::vector<Format>& Formats()
+{
+  static const std::vector<Format> formats = {
+    { "vtp", ".vtp", "VTK XML poly data", "vtkXMLPolyDataReader", "IOXML", true,
+      Simple<vtkXMLPolyDataReader>("VTK XML poly data") },
+    { "vtu", ".vtu", "VTK XML unstructured grid", "vtkXMLUnstructuredGridReader", "IOXML", true,
+      Simple<vtkXMLUnstructuredGridReader>("VTK XML unstructured grid") },
+    { "vts", ".vts", "VTK XML structured grid", "vtkXMLStructuredGridReader", "IOXML", true,
+      Simple<vtkXMLStructuredGridReader>("VTK XML structured grid") },
+    { "vtr", ".vtr", "VTK XML rectilinear grid", "vtkXMLRectilinearGridReader", "IOXML", true,
+      Simple<vtkXMLRectilinearGridReader>("VTK XML rectilinear grid") },
+    { "vti", ".vti", "VTK XML image data", "vtkXMLImageDataReader", "IOXML", true,
+      Simple<vtkXMLImageDataReader>("VTK XML image data") },
+    { "vtm", ".vtm", "VTK XML multiblock data", "vtkXMLMultiBlockDataReader", "IOXML", true,
+      Simple<vtkXMLMultiBlockDataReader>("VTK XML multiblock data") },
+    { "pvd", ".pvd", "ParaView data collection (time steps, parts)",
+      "vtkXMLUtilities, then each file's", "IOXMLParser", true,
+      [](const std::string& path, long long) { return OpenPVD(path); } },
+    { "vtk", ".vtk", "VTK legacy data", "vtkDataSetReader", "IOLegacy", true,
+      [](const std::string& path, long long size)
+      {
+        auto reader = vtkSmartPointer<vtkDataSetReader>::New();
+        reader->SetFileName(path.c_str());
+        reader->ReadAllScalarsOn();
+        reader->ReadAllVectorsOn();
+        reader->ReadAllFieldsOn();
+        return ReadWith(reader, path, "VTK legacy data", 0, size);
+      } },
+    { "vtkhdf", ".vtkhdf .hdf", "VTK HDF", "vtkHDFReader", "IOHDF",
+#if VTKDEFERRED_RENDER_HAVE_IOHDF
+      true, Simple<vtkHDFReader>("VTK HDF") },
+#else
+      false, nullptr },
+#endif
+    { "stl", ".stl", "stereolithography", "vtkSTLReader", "IOGeometry", true,
+      Simple<vtkSTLReader>("stereolithography") },
+    { "ply", ".ply", "Stanford PLY", "vtkPLYReader", "IOPLY", true,
+      Simple<vtkPLYReader>("Stanford PLY") },
+    { "obj-scene", ".obj (with its .mtl)", "Wavefront OBJ with materials", "vtkOBJImporter",
+      "IOImport",
+#if VTKDEFERRED_RENDER_HAVE_IOIMPORT
+      true,
+      [](const std::string& path, long long)
+      {
+        vtkNew<vtkOBJImporter> importer;
+        importer->SetFileName(path.c_str());
+        importer->SetFileNameMTL(MaterialLibrary(path).c_str());
+        importer->SetTexturePath(Directory(path).c_str());
+        return Import(importer, path, "Wavefront OBJ with materials");
+      } },
+#else
+      false, nullptr },
+#endif
+    { "obj", ".obj", "Wavefront OBJ", "vtkOBJReader", "IOGeometry", true,
+      Simple<vtkOBJReader>("Wavefront OBJ") },
+    { "mni", ".obj (MNI)", "MNI object", "vtkMNIObjectReader", "IOMINC",
+#if VTKDEFERRED_RENDER_HAVE_IOMINC
+      true, Simple<vtkMNIObjectReader>("MNI object") },
+#else
+      false, nullptr },
+#endif
+    { "byu", ".g .byu", "Movie.BYU", "vtkBYUReader", "IOGeometry", true,
+      Simple<vtkBYUReader>("Movie.BYU") },
+    { "3ds", ".3ds", "3D Studio scene", "vtk3DSImporter", "IOImport",
+#if VTKDEFERRED_RENDER_HAVE_IOIMPORT
+      true,
+      [](const std::string& path, long long)
+      {
+        vtkNew<vtk3DSImporter> importer;
+        importer->SetFileName(path.c_str());
+        importer->ComputeNormalsOn();
+        return Import(importer, path, "3D Studio scene");
+      } },
+#else
+      false, nullptr },
+#endif
+    { "gltf-scene", ".gltf .glb", "glTF scene", "vtkGLTFImporter", "IOImport",
+#if VTKDEFERRED_RENDER_HAVE_IOIMPORT
+      true,
+      [](const std::string& path, long long)
+      {
+        vtkNew<vtkGLTFImporter> importer;
+        importer->SetFileName(path.c_str());
+        return Import(importer, path, "glTF scene");
+      } },
+#else
+      false, nullptr },
+#endif
+    { "gltf", ".gltf .glb (geometry)", "glTF geometry", "vtkGLTFReader", "IOGeometry", true,
+      Simple<vtkGLTFReader>("glTF geometry") },
+    { "exodus", ".e .ex2 .exo .exii .g (netCDF)", "Exodus II (every block, time steps)",
+      "vtkExodusIIReader", "IOExodus",
+#if VTKDEFERRED_RENDER_HAVE_IOEXODUS
+      true,
+      [](const std::string& path, long long size)
+      {
+        auto reader = vtkSmartPointer<vtkExodusIIReader>::New();
+        reader->SetFileName(path.c_str());
+        {
+          Quiet quiet;
+          reader->UpdateInformation();
+          Refuse(path, quiet);
+        }
+        for (int type : { vtkExodusIIReader::ELEM_BLOCK_ELEM_CONN, vtkExodusIIReader::NODAL,
+               vtkExodusIIReader::ELEM_BLOCK, vtkExodusIIReader::GLOBAL })
+        {
+          reader->SetAllArrayStatus(type, 1);
+        }
+        return ReadWith(reader, path, "Exodus II", 0, size);
+      } },
+#else
+      false, nullptr },
+#endif
+    { "ensight", ".case", "EnSight (time steps)", "vtkGenericEnSightReader", "IOEnSight",
+#if VTKDEFERRED_RENDER_HAVE_IOENSIGHT
+      true,
+      [](const std::string& path, long long size)
+      {
+        auto reader = vtkSmartPointer<vtkGenericEnSightReader>::New();
+        reader->SetCaseFileName(path.c_str());
+        return ReadWith(reader, path, "EnSight", 0, size);
+      } },
+#else
+      false, nullptr },
+#endif
+    { "mha", ".mha .mhd", "MetaImage", "vtkMetaImageReader", "IOImage", true,
+      Simple<vtkMetaImageReader>("MetaImage") },
+    { "nrrd", ".nrrd .nhdr", "NRRD", "vtkNrrdReader", "IOImage", true,
+      Simple<vtkNrrdReader>("NRRD") },
+    { "slc", ".slc", "SLC volume", "vtkSLCReader", "IOImage", true,
+      Simple<vtkSLCReader>("SLC volume") },
+    { "dem", ".dem", "USGS elevation model", "vtkDEMReader", "IOImage", true,
+      Simple<vtkDEMReader>("USGS elevation model") },
+    { "pdb", ".pdb", "Protein Data Bank molecule", "vtkPDBReader", "IOChemistry", true,
+      Simple<vtkPDBReader>("Protein Data Bank molecule", 1) },
+    { "xyz-molecule", ".xyz (atoms)", "XYZ molecule", "vtkXYZMolReader2", "IOChemistry", true,
+      Simple<vtkXYZMolReader2>("XYZ molecule") },
+    { "xyz", ".xyz", "points, x y z a line", "vtkSimplePointsReader", "IOGeometry", true,
+      Simple<vtkSimplePointsReader>("points (x y z)") },
+    { "pts", ".pts", "point cloud (x y z, intensity, colour)", "vtkPTSReader", "IOGeometry", true,
+      Simple<vtkPTSReader>("point cloud") },
+  };
+  return formats;
+}
+
+const Format* Find(const std::string& key)
+{
+  for (const Format& format : Formats())
+  {
+    if (key == format.Key)
+    {
+      return &format;
+    }
+  }
+  return nullptr;
+}
+
+// The row that reads `path`: by its extension, and by its content where an
+// extension names several formats. Null: an unknown extension.
+const Format* Choose(const std::string& path)
+{
+  const std::string extension = Extension(path);
+  if (extension == ".obj")
+  {
+    if (IsMNIObject(path))
+    {
+      return Find("mni");
+    }
+    // With its material library: the importer, where this build has it.
+    const Format* scene = Find("obj-scene");
+    return !MaterialLibrary(path).empty() && scene->Available ? scene : Find("obj");
+  }
+  if (extension == ".g")
+  {
+    return Find(IsNetCDF(path) ? "exodus" : "byu");
+  }
+  if (extension == ".xyz")
+  {
+    return Find(IsXYZMolecule(path) ? "xyz-molecule" : "xyz");
+  }
+  if (extension == ".gltf" || extension == ".glb")
+  {
+    const Format* scene = Find("gltf-scene");
+    return scene->Available ? scene : Find("gltf");
+  }
+  for (const Format& format : Formats())
+  {
+    std::istringstream words(format.Extensions);
+    std::string word;
+    while (words >> word)
+    {
+      if (word == extension)
+      {
+        return &format;
+      }
+    }
+  }
+  return nullptr;
+}
+
+// .pvd nesting: a collection that names a collection is refused.
+int CollectionDepth = 0;
+
+// A ParaView data file: a collection of XML data files, each with its time
+// step and part. A step's parts are read as blocks of one data set.
+Input OpenPVD(const std::string& path)
+{
+  vtkSmartPointer<vtkXMLDataElement> root;
+  {
+    Quiet quiet;
+    root = vtkSmartPointer<vtkXMLDataElement>::Take(
+      vtkXMLUtilities::ReadElementFromFile(path.c_str()));
+    Refuse(path, quiet);
+  }
+  vtkXMLDataElement* collection = root ? root->FindNestedElementWithName("Collection") : nullptr;
+  if (!root || !root->GetName() || std::string(root->GetName()) != "VTKFile" || !collection)
+  {
+    Fail(path + " is corrupt: a .pvd is a VTKFile with a Collection, this one has none");
+  }
+  std::map<double, std::vector<std::string>> steps;
+  bool timed = false;
+  for (int i = 0; i < collection->GetNumberOfNestedElements(); ++i)
+  {
+    vtkXMLDataElement* entry = collection->GetNestedElement(i);
+    if (!entry->GetName() || std::string(entry->GetName()) != "DataSet")
+    {
+      continue;
+    }
+    const char* file = entry->GetAttribute("file");
+    const char* step = entry->GetAttribute("timestep");
+    if (!file || !*file)
+    {
+      Fail(path + " is corrupt: a DataSet without a file");
+    }
+    double time = 0.0;
+    if (step)
+    {
+      char* end = nullptr;
+      time = std::strtod(step, &end);
+      if (!*step || *end || !std::isfinite(time))
+      {
+        Fail(path + " is corrupt: a DataSet's timestep is '" + step + "', not a number");
+      }
+      timed = true;
+    }
+    if (Extension(file) == ".pvd")
+    {
+      Fail(path + " names another collection (" + file + "): not read");
+    }
+    steps[time].push_back(Beside(path, file));
+  }
+  if (steps.empty())
+  {
+    Fail(path + " lists no data sets");
+  }
+  Input input;
+  input.Path = path;
+  input.Format = "ParaView data collection";
+  for (const auto& step : steps)
+  {
+    input.Times.push_back(step.first);
+  }
+  const std::vector<double> times = input.Times;
+  auto read = [path, steps, times](double time)
+  {
+    const std::vector<std::string>& files = steps.at(StepAt(times, time));
+    vtkNew<vtkMultiBlockDataSet> parts;
+    for (const std::string& file : files)
+    {
+      Progress("while reading " + file + " (named by " + path + ")");
+      if (!Exists(file))
+      {
+        Fail("cannot read " + file + ", which " + path + " names (no such file)");
+      }
+      Input part = Open(file);
+      if (!part.Data || vtkMolecule::SafeDownCast(part.Data))
+      {
+        Fail(path + " names " + file + ", which is not VTK data");
+      }
+      parts->SetBlock(parts->GetNumberOfBlocks(), part.Data);
+    }
+    return files.size() == 1 ? vtkSmartPointer<vtkDataObject>(parts->GetBlock(0))
+                             : Flatten(parts);
+  };
+  input.Data = read(input.Times.front());
+  if (timed)
+  {
+    input.ReadAt = read;
+  }
+  else
+  {
+    input.Times.clear();
+  }
+  return input;
+}
+}
+
+Input Open(const std::string& path)
+{
+  struct stat status;
+  if (stat(path.c_str(), &status) != 0)
+  {
+    Fail("cannot read " + path + " (no such file)");
+  }
+  if (S_ISDIR(status.st_mode))
+  {
+    Fail("cannot read " + path + ": it is a directory");
+  }
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe)
+    {
+      Fail("cannot read " + path + " (not readable)");
+    }
+    if (probe.peek() == std::ifstream::traits_type::eof())
+    {
+      Fail(path + " is empty");
+    }
+  }
+  const Format* format = Choose(path);
+  if (!format)
+  {
+    const std::string extension = Extension(path);
+    Fail("unknown file type '" + (extension.empty() ? path : extension) + "' of " + path +
+      " (reads " + ReadableExtensions() + "; --formats lists them)");
+  }
+  if (!format->Available)
+  {
+    Fail(path + " is " + format->What + ": this build reads none, its VTK lacks the module " +
+      format->Module + " (" + format->Reader + ")");
+  }
+  // A scene's reader missing, its geometry's there: read that, and say what
+  // is not shown.
+  const std::string key = format->Key;
+  const Format* scene = Find(key == "obj" ? "obj-scene" : key == "gltf" ? "gltf-scene" : "");
+  if (scene && !scene->Available && (key == "gltf" || !MaterialLibrary(path).empty()))
+  {
+    std::fprintf(stderr,
+      "vtkdeferred-render: %s: its materials are not shown: this build's VTK lacks the module %s "
+      "(%s); its geometry is read by %s\n",
+      path.c_str(), scene->Module, scene->Reader, format->Reader);
+  }
+  const bool collection = key == "pvd";
+  if (collection && CollectionDepth > 0)
+  {
+    Fail(path + " is a collection inside a collection: not read");
+  }
+  CollectionDepth += collection ? 1 : 0;
+  Input input = format->Open(path, static_cast<long long>(status.st_size));
+  CollectionDepth -= collection ? 1 : 0;
+  return input;
+}
+
+std::string FormatTable()
+{
+  std::ostringstream table;
+  for (const Format& format : Formats())
+  {
+    char line[256];
+    std::snprintf(line, sizeof(line), "  %-30s %-44s %s (%s)%s\n", format.Extensions, format.What,
+      format.Reader, format.Module, format.Available ? "" : ": not in this build's VTK");
+    table << line;
+  }
+  return table.str();
+}
+
+std::string ReadableExtensions()
+{
+  std::vector<std::string> all;
+  for (const Format& format : Formats())
+  {
+    std::istringstream words(format.Extensions);
+    std::string word;
+    while (format.Available && words >> word)
+    {
+      const bool extension = word.size() > 1 && word[0] == '.' &&
+        std::all_of(word.begin() + 1, word.end(), [](char c) { return std::isalnum(c); });
+      if (extension && std::find(all.begin(), all.end(), word) == all.end())
+      {
+        all.push_back(word);
+      }
+    }
+  }
+  std::string text;
+  for (const std::string& word : all)
+  {
+    text += (text.empty() ? "" : " ") + word;
+  }
+  return text;
+}
+}
