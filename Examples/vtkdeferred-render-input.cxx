@@ -442,6 +442,273 @@ bool IsXYZMolecule(const std::string& path)
   return static_cast<bool>(words >> atoms) && !(words >> rest) && atoms > 0;
 }
 
+// The bytes a netCDF classic or 64-bit-offset file (Exodus) declares in its
+// header: its variables' data reach begin + size (record variables: every
+// record), so a shorter file is cut. -1 when the header is not understood
+// (HDF5-based netCDF-4, streaming record counts).
+long long NetCDFDeclaredBytes(const std::string& path, long long size)
+{
+  std::ifstream file(path, std::ios::binary);
+  char magic[4] = {};
+  file.read(magic, 4);
+  if (std::string(magic, 3) != "CDF" || (magic[3] != 1 && magic[3] != 2))
+  {
+    return -1;
+  }
+  const bool wide = magic[3] == 2;
+  bool ok = true;
+  auto word = [&]() -> long long
+  {
+    unsigned char b[4] = {};
+    file.read(reinterpret_cast<char*>(b), 4);
+    ok = ok && file.gcount() == 4;
+    return (static_cast<long long>(b[0]) << 24) | (b[1] << 16) | (b[2] << 8) | b[3];
+  };
+  auto skip = [&](long long bytes)
+  {
+    ok = ok && bytes >= 0 && bytes <= size;
+    if (ok)
+    {
+      file.seekg(bytes, std::ios::cur);
+      ok = static_cast<bool>(file);
+    }
+  };
+  auto padded = [](long long n) { return (n + 3) / 4 * 4; };
+  auto name = [&]() { skip(padded(word())); };
+  const long long typeBytes[7] = { 0, 1, 1, 2, 4, 4, 8 };
+  auto attributes = [&]()
+  {
+    const long long tag = word();
+    const long long count = word();
+    for (long long a = 0; ok && tag == 0x0C && a < count; ++a)
+    {
+      name();
+      const long long type = word();
+      const long long n = word();
+      ok = ok && type >= 1 && type <= 6;
+      skip(ok ? padded(n * typeBytes[type]) : 0);
+    }
+  };
+  const long long records = word();
+  if (records == 0xFFFFFFFFLL)
+  {
+    return -1;
+  }
+  // Dimensions: the record dimension is the one of length 0.
+  std::vector<long long> lengths;
+  if (word() == 0x0A)
+  {
+    const long long count = word();
+    for (long long d = 0; ok && d < count && d < 100000; ++d)
+    {
+      name();
+      lengths.push_back(word());
+    }
+  }
+  else
+  {
+    word();
+  }
+  attributes();
+  long long needed = 0, recordBytes = 0, firstRecord = -1;
+  std::vector<std::pair<long long, long long>> recordVariables; // (begin, size)
+  if (ok && word() == 0x0B)
+  {
+    const long long count = word();
+    for (long long v = 0; ok && v < count && v < 100000; ++v)
+    {
+      name();
+      const long long dimensions = word();
+      long long first = -1;
+      for (long long d = 0; ok && d < dimensions && d < 1024; ++d)
+      {
+        const long long id = word();
+        first = d == 0 ? id : first;
+      }
+      attributes();
+      word(); // its type
+      const long long bytes = word();
+      const long long begin = wide ? (word() << 32) | word() : word();
+      const bool record = first >= 0 && first < static_cast<long long>(lengths.size()) &&
+        lengths[static_cast<size_t>(first)] == 0;
+      if (record)
+      {
+        recordBytes += bytes;
+        recordVariables.emplace_back(begin, bytes);
+        firstRecord = firstRecord < 0 ? begin : std::min(firstRecord, begin);
+      }
+      else
+      {
+        needed = std::max(needed, begin + bytes);
+      }
+    }
+  }
+  if (!ok)
+  {
+    return size + 1; // the header itself is cut
+  }
+  for (const auto& variable : recordVariables)
+  {
+    if (records > 0)
+    {
+      needed = std::max(needed,
+        variable.first + (records - 1) * (recordVariables.size() > 1 ? recordBytes : variable.second) +
+          variable.second);
+    }
+  }
+  return needed;
+}
+
+// The "key = value" lines of a MetaImage header, up to its data.
+std::map<std::string, std::string> MetaImageHeader(std::ifstream& file)
+{
+  std::map<std::string, std::string> header;
+  std::string line;
+  while (std::getline(file, line))
+  {
+    const size_t equals = line.find('=');
+    if (equals == std::string::npos)
+    {
+      break;
+    }
+    auto trim = [](std::string text)
+    {
+      const size_t first = text.find_first_not_of(" \t\r");
+      const size_t last = text.find_last_not_of(" \t\r");
+      return first == std::string::npos ? std::string() : text.substr(first, last - first + 1);
+    };
+    const std::string key = trim(line.substr(0, equals));
+    header[key] = trim(line.substr(equals + 1));
+    if (key == "ElementDataFile")
+    {
+      break; // the data follow
+    }
+  }
+  return header;
+}
+
+// The product of the numbers in `text` ("20 20 20"), 0 when there are none.
+long long Product(const std::string& text)
+{
+  std::istringstream numbers(text);
+  long long product = 1, n = 0, count = 0;
+  while (numbers >> n)
+  {
+    product = n > 0 && product < (1LL << 40) ? product * n : 0;
+    ++count;
+  }
+  return count ? product : 0;
+}
+
+// Cut files of formats whose headers declare their size, seen before a
+// reader meets them (some of VTK's readers loop for ever at an early end):
+// netCDF (Exodus), MetaImage and NRRD with their data inside, Movie.BYU.
+void CheckHeaderSizes(const std::string& path, const std::string& extension, long long size)
+{
+  std::ifstream file(path, std::ios::binary);
+  if (IsNetCDF(path))
+  {
+    const long long needed = NetCDFDeclaredBytes(path, size);
+    if (needed > size)
+    {
+      Fail(path + " is cut short: its netCDF header declares " + std::to_string(needed) +
+        " bytes, the file has " + std::to_string(size));
+    }
+  }
+  else if (extension == ".mha")
+  {
+    std::map<std::string, std::string> header = MetaImageHeader(file);
+    const std::string type = header["ElementType"];
+    const long long bytes = type.find("CHAR") != std::string::npos ? 1
+      : type.find("SHORT") != std::string::npos                    ? 2
+      : type.find("DOUBLE") != std::string::npos || type.find("LONG") != std::string::npos
+      ? 8
+      : 4;
+    const long long channels = std::max(1LL, std::atoll(header["ElementNumberOfChannels"].c_str()));
+    const bool compressed = header["CompressedData"] == "True";
+    if (header["ElementDataFile"] != "LOCAL" || header.count("DimSize") == 0)
+    {
+      if (header.count("ElementDataFile") == 0)
+      {
+        Fail(path + " is cut short: its MetaImage header has no ElementDataFile line");
+      }
+      return; // (its data in another file)
+    }
+    const long long expected = Product(header["DimSize"]) * bytes * channels;
+    const long long left = size - static_cast<long long>(file.tellg());
+    if (!compressed && left < expected)
+    {
+      Fail(path + " is cut short: its header declares " + std::to_string(expected) +
+        " bytes of data, the file has " + std::to_string(left));
+    }
+  }
+  else if (extension == ".nrrd")
+  {
+    // The header ends with an empty line; raw data follow it.
+    std::string line, encoding = "raw", type, sizes;
+    bool ended = false;
+    while (std::getline(file, line))
+    {
+      if (line.empty() || line == "\r")
+      {
+        ended = true;
+        break;
+      }
+      const size_t colon = line.find(": ");
+      if (colon != std::string::npos)
+      {
+        const std::string key = line.substr(0, colon), value = line.substr(colon + 2);
+        encoding = key == "encoding" ? value : encoding;
+        type = key == "type" ? value : type;
+        sizes = key == "sizes" ? value : sizes;
+        if (key == "data file" || key == "datafile")
+        {
+          return; // (detached data)
+        }
+      }
+    }
+    if (!ended)
+    {
+      Fail(path + " is cut short: its NRRD header does not end (no empty line)");
+    }
+    const long long bytes = type.find("char") != std::string::npos ? 1
+      : type.find("short") != std::string::npos                    ? 2
+      : type.find("double") != std::string::npos || type.find("long") != std::string::npos
+      ? 8
+      : 4;
+    const long long expected = Product(sizes) * bytes;
+    const long long left = size - static_cast<long long>(file.tellg());
+    if (encoding == "raw" && left < expected)
+    {
+      Fail(path + " is cut short: its header declares " + std::to_string(expected) +
+        " bytes of data, the file has " + std::to_string(left));
+    }
+  }
+  else if (extension == ".g" || extension == ".byu")
+  {
+    // Movie.BYU: parts, vertices, polygons, connectivity entries; then the
+    // parts' ranges, the coordinates and the connectivity, all numbers.
+    long long parts = 0, vertices = 0, polygons = 0, entries = 0;
+    if (!(file >> parts >> vertices >> polygons >> entries) || parts < 0 || vertices < 0 ||
+      entries < 0)
+    {
+      Fail(path + " is corrupt: a Movie.BYU file starts with four counts");
+    }
+    const long long expected = 2 * parts + 3 * vertices + entries;
+    long long numbers = 0;
+    std::string word;
+    while (numbers < expected && file >> word)
+    {
+      ++numbers;
+    }
+    if (numbers < expected)
+    {
+      Fail(path + " is cut short: its header declares " + std::to_string(expected) +
+        " numbers, the file holds " + std::to_string(numbers));
+    }
+  }
+}
+
 std::string Directory(const std::string& path)
 {
   const size_t slash = path.find_last_of('/');
@@ -577,6 +844,7 @@ Input ReadWith(vtkSmartPointer<vtkAlgorithm> reader, const std::string& path, co
   const std::string extension = Extension(path);
   // The sizes binary headers declare, checked before a reader meets them.
   CheckDeclaredSize(path, extension, size, nullptr);
+  CheckHeaderSizes(path, extension, size);
   {
     Quiet quiet;
     reader->UpdateInformation();

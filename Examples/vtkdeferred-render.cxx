@@ -4,7 +4,7 @@
 //       [--contour VALUE] [--volume] [--ssao] [--eye-dome-lighting] [--outlines]
 //       [--motion-blur] [--anti-aliasing] [--lights N] [--azimuth DEG] [--elevation DEG]
 //       [--turntable N | --time T | --animate [--frames N]] [--direct-colors]
-//       [--no-pipeline] [--report] [--formats] [--help]
+//       [--no-pipeline] [--report] [--time-limit S] [--formats] [--help]
 //
 // Reads what VTK reads (vtkdeferred-render-input.cxx, --formats): VTK's XML
 // and legacy files and collections (.pvd), Exodus, EnSight, VTK HDF,
@@ -25,7 +25,8 @@
 // frame a time step (or N frames over the time range with --frames N);
 // --motion-blur blurs what moves between the frames of both, deforming
 // data too. --no-pipeline draws VTK's own frame of the same scene.
-// --report prints the pipeline's frame report.
+// --report prints the pipeline's frame report. --time-limit S gives up
+// after S seconds (300 by default), exit 2.
 //
 // Bad input gets one line on stderr naming the problem and exit code 2:
 // bad options or options that do not apply, unreadable files, a format
@@ -93,7 +94,7 @@ const char* const Usage =
   "    [--component C]] [--contour VALUE] [--volume] [--ssao] [--eye-dome-lighting]\n"
   "    [--outlines] [--motion-blur] [--anti-aliasing] [--lights N] [--azimuth DEG]\n"
   "    [--elevation DEG] [--turntable N | --time T | --animate [--frames N]]\n"
-  "    [--direct-colors] [--no-pipeline] [--report] [--formats] [--help]\n";
+  "    [--direct-colors] [--no-pipeline] [--report] [--time-limit S] [--formats] [--help]\n";
 
 struct Options
 {
@@ -122,6 +123,7 @@ struct Options
   int Frames = 0; // of --animate: 0 for one a time step
   bool NoPipeline = false;
   bool Report = false;
+  int TimeLimit = 300; // seconds before the run is given up (a reader that hangs)
 };
 
 // A number for `option`, the whole of `text`.
@@ -256,6 +258,10 @@ Options ParseOptions(int argc, char* argv[])
     else if (arg == "--frames")
     {
       options.Frames = ParseCount(arg, value(i, arg), 1, 100000);
+    }
+    else if (arg == "--time-limit")
+    {
+      options.TimeLimit = ParseCount(arg, value(i, arg), 1, 86400);
     }
     else if (arg == "--no-pipeline")
     {
@@ -832,7 +838,7 @@ std::string FrameName(const std::string& output, int frame)
 // shown; one that fails has its line shown alone; one that dies by a
 // signal, or runs for longer than RunSeconds, makes one line naming what it
 // was doing, and exit 2.
-const unsigned int RunSeconds = 300;
+unsigned int RunSeconds = 300; // --time-limit
 
 int Supervise(const std::function<int()>& run)
 {
@@ -1101,5 +1107,6 @@ int Run(const Options& options)
 int main(int argc, char* argv[])
 {
   const Options options = ParseOptions(argc, argv);
+  RunSeconds = static_cast<unsigned int>(options.TimeLimit);
   return Supervise([&options] { return Run(options); });
 }
