@@ -106,3 +106,10 @@ foreach (mode IN ITEMS missing both)
     COMMAND ${xvfb} bash "${CMAKE_CURRENT_SOURCE_DIR}/TestClientServer.sh" ${mode})
   set_tests_properties(vtkDeferredParaView.TestClientServer-${mode} PROPERTIES TIMEOUT 180)
 endforeach ()
+
+# The README's suite table's row for the plugin counts the tests listed here.
+add_test(NAME vtkDeferredParaView.TestReadmeFigures
+  COMMAND env -u PYTHONPATH /usr/bin/python3
+          "${vtkdeferred_source_dir}/Testing/Tools/TestReadmeFigures.py"
+          "${vtkdeferred_source_dir}/README.md" "${CMAKE_BINARY_DIR}" "9.2")
+set_tests_properties(vtkDeferredParaView.TestReadmeFigures PROPERTIES FAIL_REGULAR_EXPRESSION "FAILED")

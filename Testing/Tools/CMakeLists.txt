@@ -53,6 +53,16 @@ add_test(NAME vtkDeferredTools-TestScripts
           "${CMAKE_BINARY_DIR}/Testing/Temporary/Scripts")
 set_tests_properties(vtkDeferredTools-TestScripts PROPERTIES FAIL_REGULAR_EXPRESSION "FAILED")
 
+# The README's counts for this VTK (its suite table's row, the CLI's formats),
+# against what ctest and the CLI list.
+add_test(NAME vtkDeferredTools-TestReadmeFigures
+  COMMAND "${tools_python}" "${CMAKE_CURRENT_SOURCE_DIR}/TestReadmeFigures.py"
+          "${CMAKE_SOURCE_DIR}/README.md" "${CMAKE_BINARY_DIR}" "${VTK_VERSION}"
+          "$<TARGET_FILE:vtkdeferred-render>")
+set_tests_properties(vtkDeferredTools-TestReadmeFigures PROPERTIES
+  ENVIRONMENT "LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
+  FAIL_REGULAR_EXPRESSION "FAILED|Traceback")
+
 add_test(NAME vtkDeferredTools-TestBench
   COMMAND "${tools_python}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBench.py"
           "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/vtkdeferred-bench"

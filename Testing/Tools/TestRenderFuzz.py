@@ -18,6 +18,7 @@ materials) are damaged beside a copy of them.
 import concurrent.futures
 import os
 import random
+import re
 import shutil
 import subprocess
 import sys
@@ -112,4 +113,11 @@ print("%d damaged files: %d refused with one line (exit 2), %d of them given up 
       "%d rendered (exit 0), %d failures" %
       (len(all_cases), len(all_cases) - len(rendered) - len(failures), len(given_up),
        len(rendered), len(failures)))
+# The README's count of cases is this one (asserted, not copied).
+readme = open(os.path.join(data, "..", "..", "README.md")).read()
+stated = re.search(r"(\d+) cases, no signal", readme)
+if not stated or int(stated.group(1)) != len(all_cases):
+    failures.append("README")
+    print("FAILED: the README says %s cases, the fuzz makes %d" %
+          (stated.group(1) if stated else "no number of", len(all_cases)))
 sys.exit(1 if failures else 0)
