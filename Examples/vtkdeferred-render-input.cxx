@@ -26,6 +26,7 @@
 #include "vtkPolyData.h"
 #include "vtkSLCReader.h"
 #include "vtkSTLReader.h"
+#include "vtkTIFFReader.h"
 #include "vtkSimplePointsReader.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkXMLDataElement.h"
@@ -937,6 +938,9 @@ Input Import(vtkImporter* importer, const std::string& path, const char* what)
 
 Input OpenPVD(const std::string& path);
 
+// How a file of a format is read (`what`: the format, for messages).
+using Opener = std::function<Input(const std::string& path, const char* what, long long size)>;
+
 // One format: what the table prints, and how a file of it is read.
 struct Format
 {
@@ -946,13 +950,14 @@ struct Format
   const char* Reader;
   const char* Module;
   bool Available;
-  std::function<Input(const std::string& path, long long size)> Open;
+  Opener Open;
 };
 
+// A reader that needs its file name only (its output port `port`).
 template <typename Reader>
-std::function<Input(const std::string&, long long)> Simple(const char* what, int port = 0)
+Opener Simple(int port = 0)
 {
-  return [what, port](const std::string& path, long long size)
+  return [port](const std::string& path, const char* what, long long size)
   {
     auto reader = vtkSmartPointer<Reader>::New();
     reader->SetFileName(path.c_str());
@@ -964,74 +969,74 @@ const std::vector<Format>& Formats()
 {
   static const std::vector<Format> formats = {
     { "vtp", ".vtp", "VTK XML poly data", "vtkXMLPolyDataReader", "IOXML", true,
-      Simple<vtkXMLPolyDataReader>("VTK XML poly data") },
+      Simple<vtkXMLPolyDataReader>() },
     { "vtu", ".vtu", "VTK XML unstructured grid", "vtkXMLUnstructuredGridReader", "IOXML", true,
-      Simple<vtkXMLUnstructuredGridReader>("VTK XML unstructured grid") },
+      Simple<vtkXMLUnstructuredGridReader>() },
     { "vts", ".vts", "VTK XML structured grid", "vtkXMLStructuredGridReader", "IOXML", true,
-      Simple<vtkXMLStructuredGridReader>("VTK XML structured grid") },
+      Simple<vtkXMLStructuredGridReader>() },
     { "vtr", ".vtr", "VTK XML rectilinear grid", "vtkXMLRectilinearGridReader", "IOXML", true,
-      Simple<vtkXMLRectilinearGridReader>("VTK XML rectilinear grid") },
+      Simple<vtkXMLRectilinearGridReader>() },
     { "vti", ".vti", "VTK XML image data", "vtkXMLImageDataReader", "IOXML", true,
-      Simple<vtkXMLImageDataReader>("VTK XML image data") },
+      Simple<vtkXMLImageDataReader>() },
     { "vtm", ".vtm", "VTK XML multiblock data", "vtkXMLMultiBlockDataReader", "IOXML", true,
-      Simple<vtkXMLMultiBlockDataReader>("VTK XML multiblock data") },
+      Simple<vtkXMLMultiBlockDataReader>() },
     { "pvd", ".pvd", "ParaView data collection (time steps, parts)",
       "vtkXMLUtilities, then each file's", "IOXMLParser", true,
-      [](const std::string& path, long long) { return OpenPVD(path); } },
+      [](const std::string& path, const char*, long long) { return OpenPVD(path); } },
     { "vtk", ".vtk", "VTK legacy data", "vtkDataSetReader", "IOLegacy", true,
-      [](const std::string& path, long long size)
+      [](const std::string& path, const char* what, long long size)
       {
         auto reader = vtkSmartPointer<vtkDataSetReader>::New();
         reader->SetFileName(path.c_str());
         reader->ReadAllScalarsOn();
         reader->ReadAllVectorsOn();
         reader->ReadAllFieldsOn();
-        return ReadWith(reader, path, "VTK legacy data", 0, size);
+        return ReadWith(reader, path, what, 0, size);
       } },
     { "vtkhdf", ".vtkhdf .hdf", "VTK HDF", "vtkHDFReader", "IOHDF",
 #if VTKDEFERRED_RENDER_HAVE_IOHDF
-      true, Simple<vtkHDFReader>("VTK HDF") },
+      true, Simple<vtkHDFReader>() },
 #else
       false, nullptr },
 #endif
     { "stl", ".stl", "stereolithography", "vtkSTLReader", "IOGeometry", true,
-      Simple<vtkSTLReader>("stereolithography") },
+      Simple<vtkSTLReader>() },
     { "ply", ".ply", "Stanford PLY", "vtkPLYReader", "IOPLY", true,
-      Simple<vtkPLYReader>("Stanford PLY") },
+      Simple<vtkPLYReader>() },
     { "obj-scene", ".obj (with its .mtl)", "Wavefront OBJ with materials", "vtkOBJImporter",
       "IOImport",
 #if VTKDEFERRED_RENDER_HAVE_IOIMPORT
       true,
-      [](const std::string& path, long long)
+      [](const std::string& path, const char* what, long long)
       {
         vtkNew<vtkOBJImporter> importer;
         importer->SetFileName(path.c_str());
         importer->SetFileNameMTL(MaterialLibrary(path).c_str());
         importer->SetTexturePath(Directory(path).c_str());
-        return Import(importer, path, "Wavefront OBJ with materials");
+        return Import(importer, path, what);
       } },
 #else
       false, nullptr },
 #endif
     { "obj", ".obj", "Wavefront OBJ", "vtkOBJReader", "IOGeometry", true,
-      Simple<vtkOBJReader>("Wavefront OBJ") },
+      Simple<vtkOBJReader>() },
     { "mni", ".obj (MNI)", "MNI object", "vtkMNIObjectReader", "IOMINC",
 #if VTKDEFERRED_RENDER_HAVE_IOMINC
-      true, Simple<vtkMNIObjectReader>("MNI object") },
+      true, Simple<vtkMNIObjectReader>() },
 #else
       false, nullptr },
 #endif
     { "byu", ".g .byu", "Movie.BYU", "vtkBYUReader", "IOGeometry", true,
-      Simple<vtkBYUReader>("Movie.BYU") },
+      Simple<vtkBYUReader>() },
     { "3ds", ".3ds", "3D Studio scene", "vtk3DSImporter", "IOImport",
 #if VTKDEFERRED_RENDER_HAVE_IOIMPORT
       true,
-      [](const std::string& path, long long)
+      [](const std::string& path, const char* what, long long)
       {
         vtkNew<vtk3DSImporter> importer;
         importer->SetFileName(path.c_str());
         importer->ComputeNormalsOn();
-        return Import(importer, path, "3D Studio scene");
+        return Import(importer, path, what);
       } },
 #else
       false, nullptr },
@@ -1039,22 +1044,34 @@ const std::vector<Format>& Formats()
     { "gltf-scene", ".gltf .glb", "glTF scene", "vtkGLTFImporter", "IOImport",
 #if VTKDEFERRED_RENDER_HAVE_IOIMPORT
       true,
-      [](const std::string& path, long long)
+      [](const std::string& path, const char* what, long long)
       {
         vtkNew<vtkGLTFImporter> importer;
         importer->SetFileName(path.c_str());
-        return Import(importer, path, "glTF scene");
+        return Import(importer, path, what);
+      } },
+#else
+      false, nullptr },
+#endif
+    { "vrml", ".wrl .vrml", "VRML scene", "vtkVRMLImporter", "IOImport",
+#if VTKDEFERRED_RENDER_HAVE_IOIMPORT
+      true,
+      [](const std::string& path, const char* what, long long)
+      {
+        vtkNew<vtkVRMLImporter> importer;
+        importer->SetFileName(path.c_str());
+        return Import(importer, path, what);
       } },
 #else
       false, nullptr },
 #endif
     { "gltf", ".gltf .glb (geometry)", "glTF geometry", "vtkGLTFReader", "IOGeometry", true,
-      Simple<vtkGLTFReader>("glTF geometry") },
+      Simple<vtkGLTFReader>() },
     { "exodus", ".e .ex2 .exo .exii .g (netCDF)", "Exodus II (every block, time steps)",
       "vtkExodusIIReader", "IOExodus",
 #if VTKDEFERRED_RENDER_HAVE_IOEXODUS
       true,
-      [](const std::string& path, long long size)
+      [](const std::string& path, const char* what, long long size)
       {
         auto reader = vtkSmartPointer<vtkExodusIIReader>::New();
         reader->SetFileName(path.c_str());
@@ -1068,7 +1085,7 @@ const std::vector<Format>& Formats()
         {
           reader->SetAllArrayStatus(type, 1);
         }
-        return ReadWith(reader, path, "Exodus II", 0, size);
+        return ReadWith(reader, path, what, 0, size);
       } },
 #else
       false, nullptr },
@@ -1076,31 +1093,33 @@ const std::vector<Format>& Formats()
     { "ensight", ".case", "EnSight (time steps)", "vtkGenericEnSightReader", "IOEnSight",
 #if VTKDEFERRED_RENDER_HAVE_IOENSIGHT
       true,
-      [](const std::string& path, long long size)
+      [](const std::string& path, const char* what, long long size)
       {
         auto reader = vtkSmartPointer<vtkGenericEnSightReader>::New();
         reader->SetCaseFileName(path.c_str());
-        return ReadWith(reader, path, "EnSight", 0, size);
+        return ReadWith(reader, path, what, 0, size);
       } },
 #else
       false, nullptr },
 #endif
     { "mha", ".mha .mhd", "MetaImage", "vtkMetaImageReader", "IOImage", true,
-      Simple<vtkMetaImageReader>("MetaImage") },
+      Simple<vtkMetaImageReader>() },
     { "nrrd", ".nrrd .nhdr", "NRRD", "vtkNrrdReader", "IOImage", true,
-      Simple<vtkNrrdReader>("NRRD") },
+      Simple<vtkNrrdReader>() },
+    { "tiff", ".tif .tiff", "TIFF image (a stack: a volume)", "vtkTIFFReader", "IOImage", true,
+      Simple<vtkTIFFReader>() },
     { "slc", ".slc", "SLC volume", "vtkSLCReader", "IOImage", true,
-      Simple<vtkSLCReader>("SLC volume") },
+      Simple<vtkSLCReader>() },
     { "dem", ".dem", "USGS elevation model", "vtkDEMReader", "IOImage", true,
-      Simple<vtkDEMReader>("USGS elevation model") },
+      Simple<vtkDEMReader>() },
     { "pdb", ".pdb", "Protein Data Bank molecule", "vtkPDBReader", "IOChemistry", true,
-      Simple<vtkPDBReader>("Protein Data Bank molecule", 1) },
+      Simple<vtkPDBReader>(1) },
     { "xyz-molecule", ".xyz (atoms)", "XYZ molecule", "vtkXYZMolReader2", "IOChemistry", true,
-      Simple<vtkXYZMolReader2>("XYZ molecule") },
+      Simple<vtkXYZMolReader2>() },
     { "xyz", ".xyz", "points, x y z a line", "vtkSimplePointsReader", "IOGeometry", true,
-      Simple<vtkSimplePointsReader>("points (x y z)") },
+      Simple<vtkSimplePointsReader>() },
     { "pts", ".pts", "point cloud (x y z, intensity, colour)", "vtkPTSReader", "IOGeometry", true,
-      Simple<vtkPTSReader>("point cloud") },
+      Simple<vtkPTSReader>() },
   };
   return formats;
 }
@@ -1288,7 +1307,7 @@ Input Open(const std::string& path)
   }
   if (!format->Available)
   {
-    Fail(path + " is " + format->What + ": this build reads none, its VTK lacks the module " +
+    Fail(path + " (" + format->What + ") cannot be read by this build: its VTK lacks the module " +
       format->Module + " (" + format->Reader + ")");
   }
   // A scene's reader missing, its geometry's there: read that, and say what
@@ -1308,7 +1327,7 @@ Input Open(const std::string& path)
     Fail(path + " is a collection inside a collection: not read");
   }
   CollectionDepth += collection ? 1 : 0;
-  Input input = format->Open(path, static_cast<long long>(status.st_size));
+  Input input = format->Open(path, format->What, static_cast<long long>(status.st_size));
   CollectionDepth -= collection ? 1 : 0;
   return input;
 }

@@ -386,6 +386,32 @@ with open(path("methane.xyz"), "w") as f:
     f.write("5\nmethane\nC 0.0 0.0 0.0\nH 0.629 0.629 0.629\nH -0.629 -0.629 0.629\n"
             "H -0.629 0.629 -0.629\nH 0.629 -0.629 -0.629\n")
 
+# VRML 2.0, by hand: a face set and a sphere, each with its material.
+with open(path("shapes.wrl"), "w") as f:
+    f.write("#VRML V2.0 utf8\n"
+            "Shape {\n  appearance Appearance { material Material { diffuseColor 0.2 0.5 0.9 } }\n"
+            "  geometry IndexedFaceSet {\n"
+            "    coord Coordinate { point [ -1 0 -1, 1 0 -1, 1 0 1, -1 0 1, 0 1.2 0 ] }\n"
+            "    coordIndex [ 0 1 4 -1, 1 2 4 -1, 2 3 4 -1, 3 0 4 -1, 0 3 2 1 -1 ]\n  }\n}\n"
+            "Transform {\n  translation 1.8 0.5 0\n  children [ Shape {\n"
+            "    appearance Appearance { material Material { diffuseColor 0.9 0.3 0.2 } }\n"
+            "    geometry Sphere { radius 0.5 }\n  } ]\n}\n")
+
+# TIFF: a 2D image (grey levels of a pattern).
+from vtkmodules.vtkIOImage import vtkTIFFWriter
+plate = vtkImageData()
+plate.SetDimensions(48, 32, 1)
+grey = vtkUnsignedCharArray()
+grey.SetName("Tiff")
+for j in range(32):
+    for i in range(48):
+        grey.InsertNextValue(int(127.5 * (1 + math.sin(0.25 * i) * math.cos(0.3 * j))))
+plate.GetPointData().SetScalars(grey)
+tiff = vtkTIFFWriter()
+tiff.SetInputData(plate)
+tiff.SetFileName(path("pattern.tif"))
+tiff.Write()
+
 # VTK HDF: VTK 9.1 has no writer, so the HDF5 C library writes it (h5cc, of
 # Debian's libhdf5-dev): scripts/make-vtkhdf.c.
 with tempfile.TemporaryDirectory() as tmp:

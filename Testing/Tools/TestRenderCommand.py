@@ -92,7 +92,8 @@ def bad(args, expected, what):
 in_folders = ["materials/boxes.obj", "ensight/bricks.case", "series/wave.pvd",
               "series/heat.pvd"]
 # The readers' modules a VTK may lack (Examples/CMakeLists.txt).
-needs = {".3ds": "IOImport", ".case": "IOEnSight", ".exo": "IOExodus", ".vtkhdf": "IOHDF"}
+needs = {".3ds": "IOImport", ".wrl": "IOImport", ".case": "IOEnSight", ".exo": "IOExodus",
+         ".vtkhdf": "IOHDF"}
 files = sorted(f for f in os.listdir(data) if os.path.isfile(os.path.join(data, f)))
 for name in files + in_folders:
     out = os.path.join(work, name.replace("/", "_") + ".png")
@@ -106,7 +107,7 @@ for name in files + in_folders:
         continue
     check(code == 0 and png_size(out) == (200, 150), "%s renders (exit %d %s)" %
           (name, code, our_lines(stderr)))
-check(len(files) >= 25, "the data holds every kind of file (%d files)" % len(files))
+check(len(files) >= 27, "the data holds every kind of file (%d files)" % len(files))
 
 # One file of each format, against VTK's own frame of the same reader
 # output: with no effects the pipeline draws what VTK draws, to 0/255.
@@ -117,7 +118,7 @@ formats = {".vtp": "Human.vtp", ".vtu": "can.vtu", ".vts": "shell.vts", ".vtr": 
            ".obj with materials": "materials/boxes.obj", ".g (BYU)": "sphere.g",
            ".3ds": "boxes.3ds", ".gltf": "pyramid.gltf", ".exo": "beam.exo",
            ".case": "ensight/bricks.case", ".mha": "blob.mha", ".nrrd": "blob.nrrd",
-           ".slc": "embryo.slc", ".dem": "SainteHelens.dem", ".pdb": "caffeine.pdb",
+           ".wrl": "shapes.wrl", ".tif": "pattern.tif", ".slc": "embryo.slc", ".dem": "SainteHelens.dem", ".pdb": "caffeine.pdb",
            ".xyz (molecule)": "methane.xyz", ".xyz (points)": "helix.xyz", ".pts": "cloud.pts"}
 for kind, name in sorted(formats.items()):
     if needs.get(os.path.splitext(name)[1]) in missing_modules:
@@ -225,7 +226,7 @@ if with_mni:
     check(code == 0 and lit > 2000, "an MNI .obj is read (exit %d, %d lit pixels %s)" %
           (code, lit, our_lines(stderr)))
 else:
-    bad([mni, "-o", os.path.join(work, "x.png")], "MNI object file",
+    bad([mni, "-o", os.path.join(work, "x.png")], "lacks the module IOMINC",
         "an MNI .obj where VTK has no MNI reader")
 
 flat = write("flat_xz.vtk", "# vtk DataFile Version 3.0\nflat\nASCII\nDATASET POLYDATA\n"

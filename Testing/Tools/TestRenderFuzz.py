@@ -4,7 +4,8 @@ over the file) and with random bytes flipped (five files a source, a fixed
 seed), each given to vtkdeferred-render. Every case must end in exit 0
 (a picture) or exit 2 with one line on stderr naming the file, within 120 s:
 never a signal, never a hang. A cut file must be refused (exit 2) unless its
-format declares no size (PDB, OBJ, XYZ, PTS: text that may end at any line):
+format declares no size (PDB, OBJ, XYZ, PTS, VRML: text that may end at any
+line):
 the CLI turns a reader's error or warning into exit 2, and checks the sizes
 that binary STL, PLY, DEM, netCDF (Exodus), MetaImage, NRRD and BYU headers
 declare. A reader that loops for ever on a damaged file is given up by the
@@ -26,13 +27,13 @@ import sys
 render, data, work = sys.argv[1:4]
 os.makedirs(work, exist_ok=True)
 extensions = (".vtp", ".vtu", ".vts", ".vtr", ".vti", ".vtm", ".vtk", ".vtkhdf", ".stl", ".ply",
-              ".obj", ".g", ".3ds", ".gltf", ".exo", ".mha", ".nrrd", ".pdb", ".xyz", ".pts",
+              ".obj", ".g", ".3ds", ".wrl", ".tif", ".gltf", ".exo", ".mha", ".nrrd", ".pdb", ".xyz", ".pts",
               ".slc", ".dem")
 sources = sorted(f for f in os.listdir(data) if f.lower().endswith(extensions))
 sources += ["materials/boxes.obj", "ensight/bricks.case", "series/wave.pvd"]
 # Formats that declare no size (text that may end at any line): a cut file
 # may still give a picture.
-no_size = ("pdb", "obj", "xyz", "pts")
+no_size = ("pdb", "obj", "xyz", "pts", "wrl")
 for folder in ("blocks", "materials", "ensight", "series"):
     shutil.rmtree(os.path.join(work, folder), ignore_errors=True)
     shutil.copytree(os.path.join(data, folder), os.path.join(work, folder))
