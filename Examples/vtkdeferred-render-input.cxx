@@ -70,6 +70,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -446,7 +447,8 @@ bool IsXYZMolecule(const std::string& path)
 // The bytes a netCDF classic or 64-bit-offset file (Exodus) declares in its
 // header: its variables' data reach begin + size (record variables: every
 // record), so a shorter file is cut. -1 when the header is not understood
-// (HDF5-based netCDF-4, streaming record counts).
+// (HDF5-based netCDF-4, streaming record counts), -2 when the header itself
+// is cut.
 long long NetCDFDeclaredBytes(const std::string& path, long long size)
 {
   std::ifstream file(path, std::ios::binary);
@@ -529,7 +531,13 @@ long long NetCDFDeclaredBytes(const std::string& path, long long size)
       attributes();
       word(); // its type
       const long long bytes = word();
-      const long long begin = wide ? (word() << 32) | word() : word();
+      long long begin = word();
+      if (wide)
+      {
+        const long long low = word();
+        ok = ok && begin < (1LL << 30); // (an offset past 2^62 bytes: not a file)
+        begin = (begin << 32) | low;
+      }
       const bool record = first >= 0 && first < static_cast<long long>(lengths.size()) &&
         lengths[static_cast<size_t>(first)] == 0;
       if (record)
@@ -546,18 +554,22 @@ long long NetCDFDeclaredBytes(const std::string& path, long long size)
   }
   if (!ok)
   {
-    return size + 1; // the header itself is cut
+    return -2; // the header itself is cut
   }
+  // In double: a damaged header's products do not overflow. One record
+  // variable's records are not padded: up to 3 bytes a record less.
+  double bytes = static_cast<double>(needed);
   for (const auto& variable : recordVariables)
   {
+    const bool alone = recordVariables.size() == 1;
+    const double stride = static_cast<double>(alone ? std::max(0LL, variable.second - 3) : recordBytes);
+    const double last = static_cast<double>(alone ? std::max(0LL, variable.second - 3) : variable.second);
     if (records > 0)
     {
-      needed = std::max(needed,
-        variable.first + (records - 1) * (recordVariables.size() > 1 ? recordBytes : variable.second) +
-          variable.second);
+      bytes = std::max(bytes, static_cast<double>(variable.first) + (records - 1) * stride + last);
     }
   }
-  return needed;
+  return bytes > 9e18 ? std::numeric_limits<long long>::max() : static_cast<long long>(bytes);
 }
 
 // The "key = value" lines of a MetaImage header, up to its data.
@@ -595,7 +607,9 @@ long long Product(const std::string& text)
   long long product = 1, n = 0, count = 0;
   while (numbers >> n)
   {
-    product = n > 0 && product < (1LL << 40) ? product * n : 0;
+    product = n > 0 && n < (1LL << 40) && product < (1LL << 40) ? product * n
+      : n > 0                                                     ? (1LL << 60) // (saturated)
+                                                                  : 0;
     ++count;
   }
   return count ? product : 0;
@@ -610,6 +624,10 @@ void CheckHeaderSizes(const std::string& path, const std::string& extension, lon
   if (IsNetCDF(path))
   {
     const long long needed = NetCDFDeclaredBytes(path, size);
+    if (needed == -2)
+    {
+      Fail(path + " is cut short: its netCDF header ends early");
+    }
     if (needed > size)
     {
       Fail(path + " is cut short: its netCDF header declares " + std::to_string(needed) +
@@ -619,14 +637,24 @@ void CheckHeaderSizes(const std::string& path, const std::string& extension, lon
   else if (extension == ".mha")
   {
     std::map<std::string, std::string> header = MetaImageHeader(file);
+    // MetaIO's element sizes: MET_LONG is 4 bytes, MET_LONG_LONG 8.
     const std::string type = header["ElementType"];
     const long long bytes = type.find("CHAR") != std::string::npos ? 1
       : type.find("SHORT") != std::string::npos                    ? 2
-      : type.find("DOUBLE") != std::string::npos || type.find("LONG") != std::string::npos
+      : type.find("DOUBLE") != std::string::npos || type.find("LONG_LONG") != std::string::npos
       ? 8
       : 4;
-    const long long channels = std::max(1LL, std::atoll(header["ElementNumberOfChannels"].c_str()));
-    const bool compressed = header["CompressedData"] == "True";
+    const long long channels =
+      std::max(1LL, std::atoll(header["ElementNumberOfChannels"].c_str()));
+    auto yes = [](std::string flag)
+    {
+      std::transform(flag.begin(), flag.end(), flag.begin(),
+        [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+      return flag == "true" || flag == "1";
+    };
+    // Only raw binary data has a size to check (text and compressed do not).
+    const bool raw = !yes(header["CompressedData"]) &&
+      (header.count("BinaryData") == 0 || yes(header["BinaryData"]));
     if (header["ElementDataFile"] != "LOCAL" || header.count("DimSize") == 0)
     {
       if (header.count("ElementDataFile") == 0)
@@ -635,11 +663,11 @@ void CheckHeaderSizes(const std::string& path, const std::string& extension, lon
       }
       return; // (its data in another file)
     }
-    const long long expected = Product(header["DimSize"]) * bytes * channels;
+    const double expected = static_cast<double>(Product(header["DimSize"])) * bytes * channels;
     const long long left = size - static_cast<long long>(file.tellg());
-    if (!compressed && left < expected)
+    if (raw && left < expected)
     {
-      Fail(path + " is cut short: its header declares " + std::to_string(expected) +
+      Fail(path + " is cut short: its header declares " + Number(expected) +
         " bytes of data, the file has " + std::to_string(left));
     }
   }
@@ -672,16 +700,28 @@ void CheckHeaderSizes(const std::string& path, const std::string& extension, lon
     {
       Fail(path + " is cut short: its NRRD header does not end (no empty line)");
     }
-    const long long bytes = type.find("char") != std::string::npos ? 1
-      : type.find("short") != std::string::npos                    ? 2
-      : type.find("double") != std::string::npos || type.find("long") != std::string::npos
-      ? 8
-      : 4;
-    const long long expected = Product(sizes) * bytes;
-    const long long left = size - static_cast<long long>(file.tellg());
-    if (encoding == "raw" && left < expected)
+    // NRRD's type names (its specification's table): the size of each.
+    long long bytes = 0;
+    const std::vector<std::pair<long long, std::vector<std::string>>> types = {
+      { 1, { "signed char", "int8", "int8_t", "uchar", "unsigned char", "uint8", "uint8_t" } },
+      { 2, { "short", "short int", "signed short", "signed short int", "int16", "int16_t", "ushort",
+             "unsigned short", "unsigned short int", "uint16", "uint16_t" } },
+      { 4, { "int", "signed int", "int32", "int32_t", "uint", "unsigned int", "uint32", "uint32_t",
+             "float" } },
+      { 8, { "longlong", "long long", "long long int", "signed long long", "signed long long int",
+             "int64", "int64_t", "ulonglong", "unsigned long long", "unsigned long long int",
+             "uint64", "uint64_t", "double" } },
+    };
+    for (const auto& row : types)
     {
-      Fail(path + " is cut short: its header declares " + std::to_string(expected) +
+      bytes = std::find(row.second.begin(), row.second.end(), type) != row.second.end() ? row.first
+                                                                                      : bytes;
+    }
+    const double expected = static_cast<double>(Product(sizes)) * bytes;
+    const long long left = size - static_cast<long long>(file.tellg());
+    if (encoding == "raw" && bytes > 0 && left < expected)
+    {
+      Fail(path + " is cut short: its header declares " + Number(expected) +
         " bytes of data, the file has " + std::to_string(left));
     }
   }
@@ -695,17 +735,25 @@ void CheckHeaderSizes(const std::string& path, const std::string& extension, lon
     {
       Fail(path + " is corrupt: a Movie.BYU file starts with four counts");
     }
-    const long long expected = 2 * parts + 3 * vertices + entries;
-    long long numbers = 0;
-    std::string word;
-    while (numbers < expected && file >> word)
+    // Numbers, as the reader's fscanf takes them: Fortran's E format runs
+    // them together ("1.0E+00-2.0E+00").
+    const double expected = 2.0 * parts + 3.0 * vertices + entries;
+    double numbers = 0;
+    std::string line;
+    while (numbers < expected && std::getline(file, line))
     {
-      ++numbers;
+      const char* at = line.c_str();
+      char* end = nullptr;
+      for (std::strtod(at, &end); end != at; std::strtod(at, &end))
+      {
+        at = end;
+        ++numbers;
+      }
     }
     if (numbers < expected)
     {
-      Fail(path + " is cut short: its header declares " + std::to_string(expected) +
-        " numbers, the file holds " + std::to_string(numbers));
+      Fail(path + " is cut short: its header declares " + Number(expected) +
+        " numbers, the file holds " + Number(numbers));
     }
   }
 }
@@ -830,10 +878,15 @@ std::vector<double> TimeSteps(vtkAlgorithm* reader, int port)
   return times;
 }
 
-// The step of `times` that time `time` shows: the last at or before it.
+// The step of `times` that time `time` shows: the last at or before it
+// (within a millionth of the steps' span: times written as float, or a
+// frame's time summed up, land on their step).
 double StepAt(const std::vector<double>& times, double time)
 {
-  auto next = std::upper_bound(times.begin(), times.end(), time);
+  const double span = times.back() - times.front();
+  const double slack =
+    std::max(1e-6 * span, 4 * std::numeric_limits<double>::epsilon() * std::fabs(time));
+  auto next = std::upper_bound(times.begin(), times.end(), time + slack);
   return next == times.begin() ? times.front() : *(next - 1);
 }
 
@@ -1073,6 +1126,7 @@ const std::vector<Format>& Formats()
       true,
       [](const std::string& path, const char* what, long long size)
       {
+        CheckHeaderSizes(path, Extension(path), size); // (before the reader opens it)
         auto reader = vtkSmartPointer<vtkExodusIIReader>::New();
         reader->SetFileName(path.c_str());
         {
@@ -1302,7 +1356,8 @@ Input Open(const std::string& path)
   if (!format)
   {
     const std::string extension = Extension(path);
-    Fail("unknown file type '" + (extension.empty() ? path : extension) + "' of " + path +
+    Fail((extension.empty() ? "no extension tells the format of " + path
+                            : "unknown file type '" + extension + "' of " + path) +
       " (reads " + ReadableExtensions() + "; --formats lists them)");
   }
   if (!format->Available)

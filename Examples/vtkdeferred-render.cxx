@@ -355,7 +355,8 @@ int ComponentIndex(const std::string& component, const std::string& name, int co
   }
   if (k < 0 || k >= components)
   {
-    Fail("--component needs X, Y, Z or a number from 0 to " + std::to_string(components - 1) +
+    Fail(std::string("--component needs ") + (components == 2 ? "X, Y" : "X, Y, Z") +
+      " or a number from 0 to " + std::to_string(components - 1) +
       " for " + name + " (" + std::to_string(components) + " components), not '" + component +
       "'");
   }
@@ -664,6 +665,16 @@ void AddData(const Input& input, const Options& options, vtkRenderer* renderer, 
     actor->SetMapper(mapper);
     renderer->AddActor(actor);
     surfaces = true; // spheres and sticks
+    vtkSmartPointer<vtkMoleculeMapper> kept = mapper.Get();
+    show = [kept, path](vtkDataObject* data)
+    {
+      vtkMolecule* step = vtkMolecule::SafeDownCast(data);
+      if (!step)
+      {
+        Fail(path + ": a time step holds no molecule");
+      }
+      kept->SetInputData(step);
+    };
     return;
   }
   vtkDataSet* dataset = vtkDataSet::SafeDownCast(input.Data);
@@ -919,7 +930,9 @@ int Supervise(const std::function<int()>& run)
   const int signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
   if (signal == SIGALRM)
   {
-    std::fprintf(stderr, "vtkdeferred-render: %s took longer than %u s (a damaged file?)\n",
+    std::fprintf(stderr,
+      "vtkdeferred-render: gave up %s: it took longer than %u s (a damaged file? --time-limit S "
+      "allows longer)\n",
       doing.c_str(), RunSeconds);
   }
   else
@@ -961,13 +974,15 @@ int Run(const Options& options)
     for (int k = 0; k < n; ++k)
     {
       frameTimes.push_back(options.Frames > 0 && n > 1
-          ? times.front() + (times.back() - times.front()) * k / (n - 1)
+          ? (k == n - 1 ? times.back() : times.front() + (times.back() - times.front()) * k / (n - 1))
           : options.Frames > 0 ? times.front() : times[k]);
     }
   }
+  // (within a millionth of the span, as the step picked: times stored as float)
+  const double slack = times.empty() ? 0.0 : 1e-6 * (times.back() - times.front());
   if (options.HasTime &&
-    (options.Time < times.front() - 1e-12 * std::fabs(times.front()) ||
-      options.Time > times.back() + 1e-12 * std::fabs(times.back())))
+    (options.Time < times.front() - slack - 1e-12 * std::fabs(times.front()) ||
+      options.Time > times.back() + slack + 1e-12 * std::fabs(times.back())))
   {
     Fail("--time " + Number(options.Time) + " is outside the time steps of " + all + " (" +
       Number(times.front()) + " to " + Number(times.back()) + ")");

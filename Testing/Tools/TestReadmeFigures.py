@@ -49,6 +49,12 @@ if row is not None:
     passing = re.findall(r"(\d+) / (\d+)", row)
     check(passing and all(int(a) == total and int(b) == total for a, b in passing),
           "the %s row's passing counts %s are the %d tests ctest lists" % (suite, passing, total))
+    python = sum(1 for name in names if name.startswith("vtkDeferredPython-"))
+    stated_python = re.search(r"(\d+) Python", row)
+    if python or stated_python:
+        check(stated_python is not None and int(stated_python.group(1)) == python,
+              "the %s row's Python tests (%s) are the %d ctest lists" %
+              (suite, stated_python.group(1) if stated_python else None, python))
     stated = re.search(r"(\d+) C\+\+ tests", row)
     if cxx:
         check(stated is not None and int(stated.group(1)) == cxx,

@@ -30,6 +30,7 @@ apply say why (exit 2).
 
   python3 TestRenderCommand.py BINARY DATA_DIR WORK_DIR [--missing MODULE,...]
 """
+import gzip
 import math
 import os
 import re
@@ -276,6 +277,31 @@ darker = sum(1 for a, b in zip(plain_image, edl_image) if sum(b) < sum(a))
 check(code == 0 and code_edl == 0 and darker > 100,
       "--eye-dome-lighting darkens the bunny's silhouettes and folds (%d pixels darker)" % darker)
 
+# Valid files the header-size checks must not refuse: NRRD with uint8 and
+# gzip, MetaImage with MET_LONG and text data, BYU in Fortran's E format
+# (numbers run together).
+cube = bytes((i * 4) % 256 for i in range(64))
+header = "NRRD0004\ntype: %s\ndimension: 3\nsizes: 4 4 4\nencoding: %s\n\n"
+for name, content in (
+        ("uint8.nrrd", (header % ("uint8", "raw")).encode() + cube),
+        ("gzip.nrrd", (header % ("unsigned char", "gzip")).encode() + gzip.compress(cube)),
+        ("long.mha", b"ObjectType = Image\nNDims = 3\nDimSize = 4 4 4\nElementType = MET_LONG\n"
+                     b"ElementDataFile = LOCAL\n" + b"".join(struct.pack("<i", v) for v in cube)),
+        ("text.mha", b"ObjectType = Image\nNDims = 3\nDimSize = 4 4 4\nBinaryData = False\n"
+                     b"ElementType = MET_FLOAT\nElementDataFile = LOCAL\n" +
+                     " ".join(str(v) for v in cube).encode() + b"\n"),
+        ("fortran.g", b"       1       4       2       6\n       1       2\n"
+                      b" 0.00000E+00 0.00000E+00 0.00000E+00 1.00000E+00-1.00000E+00 0.00000E+00\n"
+                      b" 1.00000E+00 1.00000E+00 0.00000E+00-1.00000E+00 1.00000E+00 0.00000E+00\n"
+                      b"       1       2      -3       1       3      -4\n")):
+    path = os.path.join(work, name)
+    with open(path, "wb") as f:
+        f.write(content)
+    code, image, stderr = render(path)
+    check(code == 0 and len(image) == 160 * 120,
+          "%s: a valid file the header checks let through (exit %d %s)" %
+          (name, code, our_lines(stderr)))
+
 # Time series: --animate writes a picture a step; blurred where the points
 # move, not where only the scalars change; --time draws one step.
 def animate(name, *args):
@@ -315,6 +341,12 @@ run(os.path.join(data, "series/wave_04.vtp"), "-o", other_out, "--size", "120x90
 check(code == 0 and code_s == 0 and pixels(out) == pixels(step_out) and
       pixels(out) != pixels(other_out),
       "--time 2.7 draws the step at 2.5: the picture of its file (wave_05.vtp), not wave_04's")
+# A time a rounding below a step (a float-stored time, a sum) is that step.
+near = os.path.join(work, "time_near.png")
+code, _, _ = run(os.path.join(data, "series/wave.pvd"), "--time", "2.4999999", "-o", near,
+                 "--size", "120x90")
+check(code == 0 and pixels(near) == pixels(step_out),
+      "--time 2.4999999 draws the step at 2.5 (within a millionth of the steps' span)")
 bad([os.path.join(data, "series/wave.pvd"), "--time", "9", "-o", out], "0 to 5.5",
     "--time outside the steps (the line gives their range)")
 bad([bunny, "--time", "1", "-o", out], "no time steps", "--time on data without time steps")

@@ -74,7 +74,7 @@ def run(case):
     if result.returncode < 0:
         return what, "died by signal %d" % -result.returncode
     if result.returncode == 2:
-        if len(lines) == 1 and "took longer than" in lines[0]:
+        if len(lines) == 1 and "took longer than" in lines[0] and path in lines[0]:
             os.remove(path)
             return what, 3
         if len(lines) != 1 or not lines[0].startswith("vtkdeferred-render: ") or path not in lines[0]:
@@ -110,6 +110,10 @@ for what in rendered:
     print("rendered (exit 0): %s" % what)
 for what in given_up:
     print("given up after 20 s (exit 2): %s" % what)
+    # The README names the formats whose readers loop on damaged files.
+    if what.split()[0].rsplit(".", 1)[-1].lower() not in ("3ds", "vtkhdf"):
+        failures.append(what)
+        print("FAILED: %s: given up, though the README names only .3ds and .vtkhdf" % what)
 print("%d damaged files: %d refused with one line (exit 2), %d of them given up after 20 s, "
       "%d rendered (exit 0), %d failures" %
       (len(all_cases), len(all_cases) - len(rendered) - len(failures), len(given_up),
