@@ -562,8 +562,9 @@ long long NetCDFDeclaredBytes(const std::string& path, long long size)
   for (const auto& variable : recordVariables)
   {
     const bool alone = recordVariables.size() == 1;
-    const double stride = static_cast<double>(alone ? std::max(0LL, variable.second - 3) : recordBytes);
-    const double last = static_cast<double>(alone ? std::max(0LL, variable.second - 3) : variable.second);
+    const long long unpadded = std::max(0LL, variable.second - 3);
+    const double stride = static_cast<double>(alone ? unpadded : recordBytes);
+    const double last = static_cast<double>(alone ? unpadded : variable.second);
     if (records > 0)
     {
       bytes = std::max(bytes, static_cast<double>(variable.first) + (records - 1) * stride + last);
@@ -871,7 +872,8 @@ std::vector<double> TimeSteps(vtkAlgorithm* reader, int port)
     const double* steps = info->Get(key);
     times.assign(steps, steps + info->Length(key));
   }
-  times.erase(std::remove_if(times.begin(), times.end(), [](double t) { return !std::isfinite(t); }),
+  times.erase(
+    std::remove_if(times.begin(), times.end(), [](double t) { return !std::isfinite(t); }),
     times.end());
   std::sort(times.begin(), times.end());
   times.erase(std::unique(times.begin(), times.end()), times.end());
@@ -1018,6 +1020,90 @@ Opener Simple(int port = 0)
   };
 }
 
+// The readers of the modules a VTK may lack: each opener empty, and its
+// row unavailable, where the build has no such module.
+#if VTKDEFERRED_RENDER_HAVE_IOIMPORT
+// A scene read by one of VTK's importers, `setup` given it first.
+template <typename Importer>
+Opener Imported(std::function<void(Importer*, const std::string& path)> setup = nullptr)
+{
+  return [setup](const std::string& path, const char* what, long long)
+  {
+    vtkNew<Importer> importer;
+    importer->SetFileName(path.c_str());
+    if (setup)
+    {
+      setup(importer, path);
+    }
+    return Import(importer, path, what);
+  };
+}
+constexpr bool HaveIOImport = true;
+const Opener OpenOBJScene = Imported<vtkOBJImporter>(
+  [](vtkOBJImporter* importer, const std::string& path)
+  {
+    importer->SetFileNameMTL(MaterialLibrary(path).c_str());
+    importer->SetTexturePath(Directory(path).c_str());
+  });
+const Opener Open3DS = Imported<vtk3DSImporter>(
+  [](vtk3DSImporter* importer, const std::string&) { importer->ComputeNormalsOn(); });
+const Opener OpenVRML = Imported<vtkVRMLImporter>();
+const Opener OpenGLTFScene = Imported<vtkGLTFImporter>();
+#else
+constexpr bool HaveIOImport = false;
+const Opener OpenOBJScene, Open3DS, OpenVRML, OpenGLTFScene;
+#endif
+#if VTKDEFERRED_RENDER_HAVE_IOEXODUS
+constexpr bool HaveIOExodus = true;
+// Every block and every variable, its time steps.
+const Opener OpenExodus = [](const std::string& path, const char* what, long long size)
+{
+  CheckHeaderSizes(path, Extension(path), size); // (before the reader opens it)
+  auto reader = vtkSmartPointer<vtkExodusIIReader>::New();
+  reader->SetFileName(path.c_str());
+  {
+    Quiet quiet;
+    reader->UpdateInformation();
+    Refuse(path, quiet);
+  }
+  for (int type : { vtkExodusIIReader::ELEM_BLOCK_ELEM_CONN, vtkExodusIIReader::NODAL,
+         vtkExodusIIReader::ELEM_BLOCK, vtkExodusIIReader::GLOBAL })
+  {
+    reader->SetAllArrayStatus(type, 1);
+  }
+  return ReadWith(reader, path, what, 0, size);
+};
+#else
+constexpr bool HaveIOExodus = false;
+const Opener OpenExodus;
+#endif
+#if VTKDEFERRED_RENDER_HAVE_IOENSIGHT
+constexpr bool HaveIOEnSight = true;
+const Opener OpenEnSight = [](const std::string& path, const char* what, long long size)
+{
+  auto reader = vtkSmartPointer<vtkGenericEnSightReader>::New();
+  reader->SetCaseFileName(path.c_str());
+  return ReadWith(reader, path, what, 0, size);
+};
+#else
+constexpr bool HaveIOEnSight = false;
+const Opener OpenEnSight;
+#endif
+#if VTKDEFERRED_RENDER_HAVE_IOHDF
+constexpr bool HaveIOHDF = true;
+const Opener OpenHDF = Simple<vtkHDFReader>();
+#else
+constexpr bool HaveIOHDF = false;
+const Opener OpenHDF;
+#endif
+#if VTKDEFERRED_RENDER_HAVE_IOMINC
+constexpr bool HaveIOMINC = true;
+const Opener OpenMNI = Simple<vtkMNIObjectReader>();
+#else
+constexpr bool HaveIOMINC = false;
+const Opener OpenMNI;
+#endif
+
 const std::vector<Format>& Formats()
 {
   static const std::vector<Format> formats = {
@@ -1046,116 +1132,28 @@ const std::vector<Format>& Formats()
         reader->ReadAllFieldsOn();
         return ReadWith(reader, path, what, 0, size);
       } },
-    { "vtkhdf", ".vtkhdf .hdf", "VTK HDF", "vtkHDFReader", "IOHDF",
-#if VTKDEFERRED_RENDER_HAVE_IOHDF
-      true, Simple<vtkHDFReader>() },
-#else
-      false, nullptr },
-#endif
+    { "vtkhdf", ".vtkhdf .hdf", "VTK HDF", "vtkHDFReader", "IOHDF", HaveIOHDF, OpenHDF },
     { "stl", ".stl", "stereolithography", "vtkSTLReader", "IOGeometry", true,
       Simple<vtkSTLReader>() },
     { "ply", ".ply", "Stanford PLY", "vtkPLYReader", "IOPLY", true,
       Simple<vtkPLYReader>() },
     { "obj-scene", ".obj (with its .mtl)", "Wavefront OBJ with materials", "vtkOBJImporter",
-      "IOImport",
-#if VTKDEFERRED_RENDER_HAVE_IOIMPORT
-      true,
-      [](const std::string& path, const char* what, long long)
-      {
-        vtkNew<vtkOBJImporter> importer;
-        importer->SetFileName(path.c_str());
-        importer->SetFileNameMTL(MaterialLibrary(path).c_str());
-        importer->SetTexturePath(Directory(path).c_str());
-        return Import(importer, path, what);
-      } },
-#else
-      false, nullptr },
-#endif
+      "IOImport", HaveIOImport, OpenOBJScene },
     { "obj", ".obj", "Wavefront OBJ", "vtkOBJReader", "IOGeometry", true,
       Simple<vtkOBJReader>() },
-    { "mni", ".obj (MNI)", "MNI object", "vtkMNIObjectReader", "IOMINC",
-#if VTKDEFERRED_RENDER_HAVE_IOMINC
-      true, Simple<vtkMNIObjectReader>() },
-#else
-      false, nullptr },
-#endif
+    { "mni", ".obj (MNI)", "MNI object", "vtkMNIObjectReader", "IOMINC", HaveIOMINC, OpenMNI },
     { "byu", ".g .byu", "Movie.BYU", "vtkBYUReader", "IOGeometry", true,
       Simple<vtkBYUReader>() },
-    { "3ds", ".3ds", "3D Studio scene", "vtk3DSImporter", "IOImport",
-#if VTKDEFERRED_RENDER_HAVE_IOIMPORT
-      true,
-      [](const std::string& path, const char* what, long long)
-      {
-        vtkNew<vtk3DSImporter> importer;
-        importer->SetFileName(path.c_str());
-        importer->ComputeNormalsOn();
-        return Import(importer, path, what);
-      } },
-#else
-      false, nullptr },
-#endif
-    { "gltf-scene", ".gltf .glb", "glTF scene", "vtkGLTFImporter", "IOImport",
-#if VTKDEFERRED_RENDER_HAVE_IOIMPORT
-      true,
-      [](const std::string& path, const char* what, long long)
-      {
-        vtkNew<vtkGLTFImporter> importer;
-        importer->SetFileName(path.c_str());
-        return Import(importer, path, what);
-      } },
-#else
-      false, nullptr },
-#endif
-    { "vrml", ".wrl .vrml", "VRML scene", "vtkVRMLImporter", "IOImport",
-#if VTKDEFERRED_RENDER_HAVE_IOIMPORT
-      true,
-      [](const std::string& path, const char* what, long long)
-      {
-        vtkNew<vtkVRMLImporter> importer;
-        importer->SetFileName(path.c_str());
-        return Import(importer, path, what);
-      } },
-#else
-      false, nullptr },
-#endif
+    { "3ds", ".3ds", "3D Studio scene", "vtk3DSImporter", "IOImport", HaveIOImport, Open3DS },
+    { "gltf-scene", ".gltf .glb", "glTF scene", "vtkGLTFImporter", "IOImport", HaveIOImport,
+      OpenGLTFScene },
+    { "vrml", ".wrl .vrml", "VRML scene", "vtkVRMLImporter", "IOImport", HaveIOImport, OpenVRML },
     { "gltf", ".gltf .glb (geometry)", "glTF geometry", "vtkGLTFReader", "IOGeometry", true,
       Simple<vtkGLTFReader>() },
     { "exodus", ".e .ex2 .exo .exii .g (netCDF)", "Exodus II (every block, time steps)",
-      "vtkExodusIIReader", "IOExodus",
-#if VTKDEFERRED_RENDER_HAVE_IOEXODUS
-      true,
-      [](const std::string& path, const char* what, long long size)
-      {
-        CheckHeaderSizes(path, Extension(path), size); // (before the reader opens it)
-        auto reader = vtkSmartPointer<vtkExodusIIReader>::New();
-        reader->SetFileName(path.c_str());
-        {
-          Quiet quiet;
-          reader->UpdateInformation();
-          Refuse(path, quiet);
-        }
-        for (int type : { vtkExodusIIReader::ELEM_BLOCK_ELEM_CONN, vtkExodusIIReader::NODAL,
-               vtkExodusIIReader::ELEM_BLOCK, vtkExodusIIReader::GLOBAL })
-        {
-          reader->SetAllArrayStatus(type, 1);
-        }
-        return ReadWith(reader, path, what, 0, size);
-      } },
-#else
-      false, nullptr },
-#endif
+      "vtkExodusIIReader", "IOExodus", HaveIOExodus, OpenExodus },
     { "ensight", ".case", "EnSight (time steps)", "vtkGenericEnSightReader", "IOEnSight",
-#if VTKDEFERRED_RENDER_HAVE_IOENSIGHT
-      true,
-      [](const std::string& path, const char* what, long long size)
-      {
-        auto reader = vtkSmartPointer<vtkGenericEnSightReader>::New();
-        reader->SetCaseFileName(path.c_str());
-        return ReadWith(reader, path, what, 0, size);
-      } },
-#else
-      false, nullptr },
-#endif
+      HaveIOEnSight, OpenEnSight },
     { "mha", ".mha .mhd", "MetaImage", "vtkMetaImageReader", "IOImage", true,
       Simple<vtkMetaImageReader>() },
     { "nrrd", ".nrrd .nhdr", "NRRD", "vtkNrrdReader", "IOImage", true,

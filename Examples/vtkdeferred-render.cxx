@@ -973,9 +973,11 @@ int Run(const Options& options)
     const int n = options.Frames > 0 ? options.Frames : static_cast<int>(times.size());
     for (int k = 0; k < n; ++k)
     {
-      frameTimes.push_back(options.Frames > 0 && n > 1
-          ? (k == n - 1 ? times.back() : times.front() + (times.back() - times.front()) * k / (n - 1))
-          : options.Frames > 0 ? times.front() : times[k]);
+      const double spread = times.front() + (times.back() - times.front()) * k / std::max(n - 1, 1);
+      frameTimes.push_back(options.Frames == 0 ? times[k]
+          : n > 1 && k == n - 1                ? times.back()
+          : n > 1                              ? spread
+                                               : times.front());
     }
   }
   // (within a millionth of the span, as the step picked: times stored as float)

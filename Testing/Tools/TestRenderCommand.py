@@ -119,14 +119,16 @@ formats = {".vtp": "Human.vtp", ".vtu": "can.vtu", ".vts": "shell.vts", ".vtr": 
            ".obj with materials": "materials/boxes.obj", ".g (BYU)": "sphere.g",
            ".3ds": "boxes.3ds", ".gltf": "pyramid.gltf", ".exo": "beam.exo",
            ".case": "ensight/bricks.case", ".mha": "blob.mha", ".nrrd": "blob.nrrd",
-           ".wrl": "shapes.wrl", ".tif": "pattern.tif", ".slc": "embryo.slc", ".dem": "SainteHelens.dem", ".pdb": "caffeine.pdb",
+           ".wrl": "shapes.wrl", ".tif": "pattern.tif", ".slc": "embryo.slc",
+           ".dem": "SainteHelens.dem", ".pdb": "caffeine.pdb",
            ".xyz (molecule)": "methane.xyz", ".xyz (points)": "helix.xyz", ".pts": "cloud.pts"}
 for kind, name in sorted(formats.items()):
     if needs.get(os.path.splitext(name)[1]) in missing_modules:
         continue  # (refused above, naming the module)
     shots = []
     for extra in ([], ["--no-pipeline"]):
-        out = os.path.join(work, "format_%s%s.png" % (name.replace("/", "_"), "_vtk" if extra else ""))
+        out = os.path.join(work, "format_%s%s.png" %
+                           (name.replace("/", "_"), "_vtk" if extra else ""))
         if os.path.exists(out):
             os.remove(out)
         code, _, stderr = run(os.path.join(data, name), "-o", out, "--size", "160x120", *extra)
