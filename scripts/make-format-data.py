@@ -417,6 +417,6 @@ tiff.Write()
 with tempfile.TemporaryDirectory() as tmp:
     exe = os.path.join(tmp, "make-vtkhdf")
     subprocess.run(["h5cc", "-o", exe, os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                                   "make-vtkhdf.c"), "-lm"], check=True)
+                                                   "make-vtkhdf.c"), "-lm"], check=True, cwd=tmp)
     subprocess.run([exe, path("density.vtkhdf")], check=True)
 print("written to", out)

@@ -108,6 +108,13 @@ for name in files + in_folders:
         continue
     check(code == 0 and png_size(out) == (200, 150), "%s renders (exit %d %s)" %
           (name, code, our_lines(stderr)))
+    # Without VTK's importers, a scene's geometry is read, and the line says
+    # its materials are not shown.
+    if "IOImport" in missing_modules and name in ("materials/boxes.obj", "pyramid.gltf"):
+        lines = our_lines(stderr)
+        check(len(lines) == 1 and "materials are not shown" in lines[0] and "IOImport" in lines[0],
+              "%s without IOImport: one line says its materials are not shown (%s)" %
+              (name, lines))
 check(len(files) >= 27, "the data holds every kind of file (%d files)" % len(files))
 
 # One file of each format, against VTK's own frame of the same reader
